@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(zsonbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(ZSN_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+include(cmake/zsn_module.cmake)
+
+# Shared third-party packages (Debian, installed by .ci/install).
+find_package(nlohmann_json 3 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+include(cmake/OpenCVParts.cmake)
+find_package(assimp REQUIRED)
+find_package(meshoptimizer REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)  # the CMake config wants libzip-tools
+find_package(tomlplusplus REQUIRED)
+
+if(ZSN_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+endif()
+
+# The source root, so includes read "scenes/layout/layout.h".
+set(ZSN_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+# Where the git revision comes from for run records.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  OUTPUT_VARIABLE ZSN_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT ZSN_GIT_REVISION)
+  set(ZSN_GIT_REVISION unknown)
+endif()
+
+add_subdirectory(sim)
+add_subdirectory(scenes)
+add_subdirectory(agent)
+add_subdirectory(benchmark)
+if(ZSN_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,33 @@
+// The zsonbench command: one binary, a subcommand per job.
+#include <malloc.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "benchmark/cli/scenes_commands.h"
+#include "sim/api/error.h"
+
+int main(int argc, char** argv) {
+  // glibc trimming makes large per-frame allocations slow (DESIGN.md).
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+
+  CLI::App app{"zsonbench: a benchmark harness for zero-shot object navigation in simulated houses"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("zsonbench ") + ZSN_VERSION + " (" + ZSN_GIT_REVISION + ")");
+  zsn::cli::AddScenesCommands(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const zsn::Error& e) {
+    std::cerr << "zsonbench: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "zsonbench: unexpected error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,3 @@
+zsn_module(NAME scenes_grid
+  SOURCES floor_grid.cc
+  DEPS zsn::scenes::layout OpenCV::core OpenCV::imgproc)

@@ -1,0 +1,12 @@
+// Whole-file reads and crash-safe writes: a write goes to a temporary file in the
+// same folder and is renamed over the target, so a reader never sees half a file.
+#pragma once
+
+#include <string>
+
+namespace zsn::scenes {
+
+std::string ReadFile(const std::string& path);  // throws IoError naming the path
+void WriteFileAtomic(const std::string& path, const std::string& contents);
+
+}  // namespace zsn::scenes

@@ -1,0 +1,109 @@
+#include "scenes/layout/layout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace zsn::scenes {
+
+std::string_view PlacementName(Placement p) {
+  switch (p) {
+    case Placement::kWall: return "wall";
+    case Placement::kCorner: return "corner";
+    case Placement::kMiddle: return "middle";
+    case Placement::kOnWall: return "on_wall";
+    case Placement::kOnTop: return "on_top";
+  }
+  return "middle";
+}
+
+double SignedArea(const Polygon& polygon) {
+  double sum = 0.0;
+  const size_t n = polygon.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2& p = polygon[i];
+    const Vec2& q = polygon[(i + 1) % n];
+    sum += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * sum;
+}
+
+double Area(const Polygon& polygon) { return std::abs(SignedArea(polygon)); }
+
+bool Contains(const Polygon& polygon, const Vec2& point) {
+  bool inside = false;
+  const size_t n = polygon.size();
+  for (size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vec2& a = polygon[i];
+    const Vec2& b = polygon[j];
+    if ((a.y() > point.y()) != (b.y() > point.y())) {
+      const double x = (b.x() - a.x()) * (point.y() - a.y()) / (b.y() - a.y()) + a.x();
+      if (point.x() < x) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+Vec2 Centroid(const Polygon& polygon) {
+  const double a = SignedArea(polygon);
+  if (std::abs(a) < 1e-12) {
+    Vec2 mean = Vec2::Zero();
+    for (const Vec2& p : polygon) mean += p;
+    return polygon.empty() ? mean : Vec2(mean / static_cast<double>(polygon.size()));
+  }
+  Vec2 c = Vec2::Zero();
+  const size_t n = polygon.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2& p = polygon[i];
+    const Vec2& q = polygon[(i + 1) % n];
+    const double cross = p.x() * q.y() - q.x() * p.y();
+    c += (p + q) * cross;
+  }
+  return c / (6.0 * a);
+}
+
+Polygon Footprint(const ObjectInstance& object) {
+  const double c = std::cos(object.yaw);
+  const double s = std::sin(object.yaw);
+  const Vec2 ux(c, s);
+  const Vec2 uy(-s, c);
+  const Vec2 center = object.position.head<2>();
+  const double hx = 0.5 * object.size.x();
+  const double hy = 0.5 * object.size.y();
+  return {center - hx * ux - hy * uy, center + hx * ux - hy * uy, center + hx * ux + hy * uy,
+          center - hx * ux + hy * uy};
+}
+
+std::pair<Vec2, Vec2> Bounds(const Layout& layout) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Vec2 lo(kInf, kInf);
+  Vec2 hi(-kInf, -kInf);
+  auto add = [&](const Vec2& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  for (const Room& r : layout.rooms) {
+    for (const Vec2& p : r.polygon) add(p);
+  }
+  for (const Wall& w : layout.walls) {
+    add(w.a);
+    add(w.b);
+  }
+  if (lo.x() > hi.x()) return {Vec2::Zero(), Vec2::Zero()};
+  return {lo, hi};
+}
+
+double FloorArea(const Layout& layout) {
+  double area = 0.0;
+  for (const Room& r : layout.rooms) area += Area(r.polygon);
+  return area;
+}
+
+int RoomIndex(const Layout& layout, int room_id) {
+  for (size_t i = 0; i < layout.rooms.size(); ++i) {
+    if (layout.rooms[i].id == room_id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+}  // namespace zsn::scenes
