@@ -1,24 +1,102 @@
 #include "benchmark/cli/scenes_commands.h"
 
+#include <filesystem>
 #include <iostream>
+#include <memory>
 
+#include "scenes/dataset/batch_import.h"
+#include "scenes/layout/file_io.h"
 #include "scenes/layout/layout_json.h"
+#include "scenes/topdown/topdown.h"
+#include "sim/api/error.h"
 
 namespace zsn::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct ImportArgs {
+  std::string source;
+  std::string root;
+  std::string out;
+  std::string report;
+  int limit = 0;
+  int pictures = 0;
+};
+
+struct ShowArgs {
+  std::string file;
+  std::string out;
+  double ppm = 40.0;
+};
+
+void RunImport(const ImportArgs& a) {
+  std::vector<std::string> plans = scenes::ListPlans(a.source, a.root);
+  if (a.limit > 0 && static_cast<int>(plans.size()) > a.limit) plans.resize(a.limit);
+  const scenes::ImportReport report = scenes::ImportPlans(a.source, a.root, plans);
+  std::cout << report.Summary();
+  if (!a.report.empty()) {
+    scenes::WriteFileAtomic(a.report, report.Csv());
+    std::cout << "report: " << a.report << "\n";
+  }
+  if (!a.out.empty()) {
+    for (size_t i = 0; i < report.layouts.size(); ++i) {
+      const scenes::Layout& l = report.layouts[i];
+      scenes::WriteLayoutFile((fs::path(a.out) / (l.name + ".layout.json")).string(), l);
+      if (static_cast<int>(i) < a.pictures) scenes::WriteTopDown((fs::path(a.out) / (l.name + ".png")).string(), l);
+    }
+    std::cout << "layouts: " << a.out << "\n";
+  }
+}
+
+std::string SidecarOrLayout(const std::string& file) { return file; }
+
+void RunShow(const ShowArgs& a) {
+  const scenes::Layout layout = scenes::ReadLayoutFile(SidecarOrLayout(a.file));
+  std::string out = a.out;
+  if (out.empty()) {
+    fs::path p(a.file);
+    std::string stem = p.filename().string();
+    stem = stem.substr(0, stem.find('.'));
+    out = (p.parent_path() / (stem + ".png")).string();
+  }
+  scenes::TopDownOptions options;
+  options.pixels_per_metre = a.ppm;
+  scenes::WriteTopDown(out, layout, options);
+  std::cout << out << "\n";
+}
+
+}  // namespace
 
 void AddScenesCommands(CLI::App& app) {
   CLI::App* scenes = app.add_subcommand("scenes", "make, import, check and draw houses");
   scenes->require_subcommand(1);
 
+  auto check_path = std::make_shared<std::string>();
   auto* check = scenes->add_subcommand("check", "read a layout file strictly and print a summary");
-  static std::string path;
-  check->add_option("LAYOUT", path, "a .layout.json file")->required();
-  check->callback([] {
-    const scenes::Layout layout = scenes::ReadLayoutFile(path);
-    std::cout << layout.name << ": " << layout.rooms.size() << " rooms, " << layout.doors.size()
-              << " doors, " << layout.objects.size() << " objects, "
-              << scenes::FloorArea(layout) << " m2\n";
+  check->add_option("LAYOUT", *check_path, "a .layout.json file")->required();
+  check->callback([check_path] {
+    const scenes::Layout layout = scenes::ReadLayoutFile(*check_path);
+    std::cout << layout.name << ": " << layout.rooms.size() << " rooms, " << layout.doors.size() << " doors, "
+              << layout.objects.size() << " objects, " << scenes::FloorArea(layout) << " m2\n";
   });
+
+  auto imp = std::make_shared<ImportArgs>();
+  auto* import = scenes->add_subcommand("import", "import real floor plans (r2v, rplan) with a per-plan report");
+  import->add_option("SOURCE", imp->source, "r2v or rplan")->required()->check(CLI::IsMember({"r2v", "rplan"}));
+  import->add_option("DIR", imp->root, "folder of plans (e.g. ../shared/data/r2v-floorplans/plans)")->required();
+  import->add_option("--out", imp->out, "write each imported house as <name>.layout.json here");
+  import->add_option("--report", imp->report, "write the plan,status,reason CSV here");
+  import->add_option("--limit", imp->limit, "import only the first N plans (sorted by path)");
+  import->add_option("--pictures", imp->pictures, "also draw the first N imported houses as PNG");
+  import->callback([imp] { RunImport(*imp); });
+
+  auto show = std::make_shared<ShowArgs>();
+  auto* sh = scenes->add_subcommand("show", "write a top-down PNG of a house");
+  sh->add_option("FILE", show->file, "a .layout.json or .scene.json file")->required();
+  sh->add_option("--out", show->out, "PNG path (default: beside FILE)");
+  sh->add_option("--ppm", show->ppm, "pixels per metre")->capture_default_str();
+  sh->callback([show] { RunShow(*show); });
 }
 
 }  // namespace zsn::cli

@@ -196,7 +196,10 @@ std::vector<int> RoomsUnreachableThroughDoors(const Layout& layout) {
       }
     }
   }
-  int start = n ? 0 : -1;
+  int start = -1;  // the largest room unless there is a front door
+  for (size_t i = 0; i < n; ++i) {
+    if (start < 0 || Area(layout.rooms[i].polygon) > Area(layout.rooms[start].polygon)) start = static_cast<int>(i);
+  }
   if (layout.exterior_door >= 0 && !layout.doors[layout.exterior_door].rooms.empty()) {
     const int i = RoomIndex(layout, layout.doors[layout.exterior_door].rooms.front());
     if (i >= 0) start = i;

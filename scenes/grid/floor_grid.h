@@ -71,7 +71,8 @@ struct Reachability {
 // Main part = the connected navigable region holding the most cells.
 Reachability CheckReachability(const Layout& layout, const FloorGrid& grid, double radius);
 
-// Rooms joined to the exterior door's room (or to room 0) through doors alone.
+// Rooms not joined through doors to the front door's room (or, in a house
+// without one, to the largest room).
 std::vector<int> RoomsUnreachableThroughDoors(const Layout& layout);
 
 }  // namespace zsn::scenes

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace zsn::scenes {
 
@@ -97,6 +98,49 @@ double FloorArea(const Layout& layout) {
   double area = 0.0;
   for (const Room& r : layout.rooms) area += Area(r.polygon);
   return area;
+}
+
+void RemoveRooms(Layout& layout, const std::vector<int>& room_ids) {
+  if (room_ids.empty()) return;
+  std::map<int, int> renumber;
+  std::vector<Room> rooms;
+  for (Room& r : layout.rooms) {
+    if (std::find(room_ids.begin(), room_ids.end(), r.id) != room_ids.end()) continue;
+    renumber[r.id] = static_cast<int>(rooms.size());
+    r.id = static_cast<int>(rooms.size());
+    rooms.push_back(std::move(r));
+  }
+  layout.rooms = std::move(rooms);
+  auto remap = [&](std::vector<Opening>& openings, int* tracked) {
+    std::vector<Opening> kept;
+    int new_tracked = -1;
+    for (size_t i = 0; i < openings.size(); ++i) {
+      Opening o = openings[i];
+      std::vector<int> rs;
+      for (int r : o.rooms) {
+        auto it = renumber.find(r);
+        if (it != renumber.end()) rs.push_back(it->second);
+      }
+      // An inner opening that lost a side leads nowhere now.
+      if (rs.empty() || (!o.exterior && rs.size() < o.rooms.size())) continue;
+      o.rooms = rs;
+      o.id = static_cast<int>(kept.size());
+      if (tracked && static_cast<int>(i) == *tracked) new_tracked = o.id;
+      kept.push_back(o);
+    }
+    openings = std::move(kept);
+    if (tracked) *tracked = new_tracked;
+  };
+  remap(layout.doors, &layout.exterior_door);
+  remap(layout.windows, nullptr);
+  std::vector<ObjectInstance> objects;
+  for (ObjectInstance& o : layout.objects) {
+    auto it = renumber.find(o.room);
+    if (it == renumber.end()) continue;
+    o.room = it->second;
+    objects.push_back(std::move(o));
+  }
+  layout.objects = std::move(objects);
 }
 
 int RoomIndex(const Layout& layout, int room_id) {

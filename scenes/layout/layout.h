@@ -83,6 +83,11 @@ Polygon Footprint(const ObjectInstance& object);
 std::pair<Vec2, Vec2> Bounds(const Layout& layout);
 double FloorArea(const Layout& layout);
 
+// Removes the rooms with these ids, with the doors and windows that touch only
+// them and the objects standing in them, and renumbers room ids 0..n-1 (room ids
+// in doors, windows and objects follow; exterior_door follows or becomes -1).
+void RemoveRooms(Layout& layout, const std::vector<int>& room_ids);
+
 // Room index by id, -1 if none.
 int RoomIndex(const Layout& layout, int room_id);
 

@@ -1,0 +1,45 @@
+// Batch import of real floor plans: every plan of a source folder through its
+// importer, with a per-plan report (`plan,status,reason`): imported, rejected
+// with the importer's reason, or skipped because the file does not parse.
+// A bad plan never stops the batch.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scenes/layout/layout.h"
+
+namespace zsn::scenes {
+
+struct ImportRow {
+  std::string plan;    // path relative to the source folder
+  std::string status;  // "imported", "rejected" or "error"
+  std::string reason;  // empty when imported
+  int added_doors = 0;    // doors the importer inferred (R2V)
+  int dropped_rooms = 0;  // rooms of other floors left out (R2V)
+};
+
+struct ImportReport {
+  std::string source;  // "r2v", "rplan"
+  std::vector<ImportRow> rows;
+  std::vector<Layout> layouts;  // the imported houses, in row order
+  int imported() const;
+  int rejected() const;
+  int errors() const;
+  std::string Csv() const;      // header plan,status,reason
+  std::string Summary() const;  // a few lines for the screen
+};
+
+// The plan files of a source under `root`, sorted: R2V `**/*.txt`, RPLAN `*.json`
+// (list.txt excluded).
+std::vector<std::string> ListPlans(const std::string& source, const std::string& root);
+
+// A house name from a plan path: the relative path with '/' as '-', no extension.
+std::string PlanName(const std::string& source, const std::string& relative);
+
+// Imports `relative` paths under `root` with the source's importer.
+ImportReport ImportPlans(const std::string& source, const std::string& root,
+                         const std::vector<std::string>& relative);
+
+}  // namespace zsn::scenes

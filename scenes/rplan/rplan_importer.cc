@@ -1,0 +1,220 @@
+#include "scenes/rplan/rplan_importer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "scenes/grid/floor_grid.h"
+#include "scenes/layout/file_io.h"
+#include "sim/api/error.h"
+
+namespace zsn::scenes {
+namespace {
+
+using nlohmann::json;
+
+constexpr int kFrontDoor = 15;
+constexpr int kInteriorDoor = 17;
+
+struct Box {
+  double x0, y0, x1, y1;
+  double Long() const { return std::max(x1 - x0, y1 - y0); }
+  double Short() const { return std::min(x1 - x0, y1 - y0); }
+};
+
+ImportOutcome Reject(std::string reason) {
+  ImportOutcome out;
+  out.reason = std::move(reason);
+  return out;
+}
+
+}  // namespace
+
+ImportOutcome ImportRplan(const std::string& text, const std::string& name, const std::string& where,
+                          const RplanOptions& opt) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw FormatError(where + ": not valid JSON: " + e.what());
+  }
+  for (const char* key : {"room_type", "boxes", "edges"}) {
+    if (!root.contains(key) || !root[key].is_array()) {
+      throw FormatError(where + ": missing array '" + std::string(key) + "'");
+    }
+  }
+  const json& types = root["room_type"];
+  const json& boxes = root["boxes"];
+  const json& edges = root["edges"];
+  if (types.size() != boxes.size()) {
+    throw FormatError(where + ": room_type has " + std::to_string(types.size()) + " entries but boxes " +
+                      std::to_string(boxes.size()));
+  }
+  std::vector<int> codes;
+  std::vector<Box> bx;
+  for (size_t i = 0; i < types.size(); ++i) {
+    if (!types[i].is_number_integer()) throw FormatError(where + ": room_type[" + std::to_string(i) + "]: expected an integer");
+    codes.push_back(types[i].get<int>());
+    const json& b = boxes[i];
+    if (!b.is_array() || b.size() != 4 || !b[0].is_number()) {
+      throw FormatError(where + ": boxes[" + std::to_string(i) + "]: expected [x0, y0, x1, y1]");
+    }
+    bx.push_back({b[0].get<double>(), b[1].get<double>(), b[2].get<double>(), b[3].get<double>()});
+  }
+  // Outlines: edges chained into closed loops, one per room_type entry.
+  std::vector<std::vector<Vec2>> loops;
+  std::vector<Vec2> current;
+  for (size_t i = 0; i < edges.size(); ++i) {
+    const json& e = edges[i];
+    if (!e.is_array() || e.size() < 4 || !e[0].is_number()) {
+      throw FormatError(where + ": edges[" + std::to_string(i) + "]: expected [x0, y0, x1, y1, ...]");
+    }
+    const Vec2 a(e[0].get<double>(), e[1].get<double>());
+    const Vec2 b(e[2].get<double>(), e[3].get<double>());
+    if (current.empty()) current.push_back(a);
+    current.push_back(b);
+    if ((b - current.front()).norm() < 1e-6) {
+      current.pop_back();
+      loops.push_back(current);
+      current.clear();
+    }
+  }
+  if (!current.empty()) throw FormatError(where + ": edges: the last outline does not close");
+  if (loops.size() != codes.size()) {
+    throw FormatError(where + ": edges form " + std::to_string(loops.size()) + " outlines for " +
+                      std::to_string(codes.size()) + " room_type entries");
+  }
+
+  std::vector<double> door_lengths;
+  for (size_t i = 0; i < codes.size(); ++i) {
+    if (codes[i] == kInteriorDoor) door_lengths.push_back(bx[i].Long());
+  }
+  if (door_lengths.empty()) return Reject("no interior doors (the scale comes from door widths)");
+  std::nth_element(door_lengths.begin(), door_lengths.begin() + door_lengths.size() / 2, door_lengths.end());
+  const double scale = opt.door_width / door_lengths[door_lengths.size() / 2];
+  // Wall thickness: the gap between rooms, i.e. a door box's depth plus the
+  // pixel either side that RPLAN leaves.
+  std::vector<double> depths;
+  for (size_t i = 0; i < codes.size(); ++i) {
+    if (codes[i] == kInteriorDoor) depths.push_back(bx[i].Short() + 2.0);
+  }
+  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
+  const double thickness = std::clamp(depths[depths.size() / 2] * scale, 0.08, 0.4);
+  const double max_y = 256.0;
+  auto to_m = [&](const Vec2& p) { return Vec2(p.x() * scale, (max_y - p.y()) * scale); };
+
+  Layout layout;
+  layout.name = name;
+  layout.source = "rplan";
+  layout.source_id = where;
+  layout.wall_height = opt.wall_height;
+  for (size_t i = 0; i < codes.size(); ++i) {
+    if (codes[i] == kFrontDoor || codes[i] == kInteriorDoor) continue;
+    const auto type = api::RoomTypeFromRplanCode(codes[i]);
+    Room room;
+    room.id = static_cast<int>(layout.rooms.size());
+    room.type = type.value_or(api::RoomType::kOther);
+    room.source_label = std::to_string(codes[i]);
+    for (const Vec2& p : loops[i]) room.polygon.push_back(to_m(p));
+    if (SignedArea(room.polygon) < 0) std::reverse(room.polygon.begin(), room.polygon.end());
+    if (Area(room.polygon) < 0.1) continue;
+    layout.rooms.push_back(std::move(room));
+  }
+  if (layout.rooms.empty()) return Reject("no rooms");
+
+  auto room_at = [&](const Vec2& p) {
+    for (const Room& r : layout.rooms) {
+      if (Contains(r.polygon, p)) return r.id;
+    }
+    return -1;
+  };
+  // Walls along every room edge, centred half a wall outside it; one per place.
+  for (const Room& r : layout.rooms) {
+    const size_t n = r.polygon.size();
+    for (size_t k = 0; k < n; ++k) {
+      const Vec2 a = r.polygon[k];
+      const Vec2 b = r.polygon[(k + 1) % n];
+      if ((b - a).norm() < 1e-6) continue;
+      const Vec2 d = (b - a).normalized();
+      const Vec2 out(d.y(), -d.x());  // outward for a counter-clockwise polygon
+      Wall w;
+      w.a = a + 0.5 * thickness * out;
+      w.b = b + 0.5 * thickness * out;
+      w.thickness = thickness;
+      const Vec2 m = 0.5 * (w.a + w.b);
+      w.exterior = room_at(m + (0.5 * thickness + 0.1) * out) < 0;
+      bool duplicate = false;
+      for (const Wall& o : layout.walls) {
+        if (((o.a - w.a).norm() < 0.02 && (o.b - w.b).norm() < 0.02) ||
+            ((o.a - w.b).norm() < 0.02 && (o.b - w.a).norm() < 0.02)) {
+          duplicate = true;
+          break;
+        }
+      }
+      if (duplicate) continue;
+      w.id = static_cast<int>(layout.walls.size());
+      layout.walls.push_back(w);
+    }
+  }
+  // Doors: the long axis of each door box.
+  for (size_t i = 0; i < codes.size(); ++i) {
+    if (codes[i] != kFrontDoor && codes[i] != kInteriorDoor) continue;
+    const Box& b = bx[i];
+    const bool along_x = (b.x1 - b.x0) >= (b.y1 - b.y0);
+    const double cy = 0.5 * (b.y0 + b.y1), cx = 0.5 * (b.x0 + b.x1);
+    Opening o;
+    o.a = to_m(along_x ? Vec2(b.x0, cy) : Vec2(cx, b.y0));
+    o.b = to_m(along_x ? Vec2(b.x1, cy) : Vec2(cx, b.y1));
+    if (o.width() < 1e-6) continue;
+    const Vec2 d = (o.b - o.a).normalized();
+    const Vec2 n(-d.y(), d.x());
+    const Vec2 m = 0.5 * (o.a + o.b);
+    const double off = 0.5 * b.Short() * scale + thickness;
+    const int s0 = room_at(m + off * n);
+    const int s1 = room_at(m - off * n);
+    o.exterior = codes[i] == kFrontDoor;
+    if (o.exterior) {
+      const int r = s0 >= 0 ? s0 : s1;
+      if (r < 0) continue;
+      o.rooms = {r};
+    } else {
+      if (s0 < 0 || s1 < 0 || s0 == s1) continue;
+      o.rooms = {s0, s1};
+    }
+    // The wall nearest its middle, parallel to it.
+    double best = 1e9;
+    for (const Wall& w : layout.walls) {
+      const Vec2 wd = (w.b - w.a).normalized();
+      if (std::abs(wd.dot(d)) < 0.99) continue;
+      const double t = (m - w.a).dot(wd);
+      if (t < -0.05 || t > (w.b - w.a).norm() + 0.05) continue;
+      const double dist = std::abs((m - w.a).dot(Vec2(-wd.y(), wd.x())));
+      if (dist < best && dist < thickness) {
+        best = dist;
+        o.wall = w.id;
+      }
+    }
+    o.id = static_cast<int>(layout.doors.size());
+    if (o.exterior && layout.exterior_door < 0) layout.exterior_door = o.id;
+    layout.doors.push_back(o);
+  }
+  if (layout.exterior_door < 0) return Reject("no exterior door");
+  const std::vector<int> cut_off = RoomsUnreachableThroughDoors(layout);
+  if (!cut_off.empty()) {
+    std::string ids;
+    for (int id : cut_off) ids += (ids.empty() ? "" : " ") + layout.rooms[RoomIndex(layout, id)].source_label + "#" + std::to_string(id);
+    return Reject("unreachable rooms: " + ids);
+  }
+  ImportOutcome out;
+  out.ok = true;
+  out.layout = std::move(layout);
+  out.scale = scale;
+  return out;
+}
+
+ImportOutcome ImportRplanFile(const std::string& path, const std::string& name, const RplanOptions& options) {
+  return ImportRplan(ReadFile(path), name, path, options);
+}
+
+}  // namespace zsn::scenes
