@@ -6,6 +6,7 @@
 
 #include "scenes/dataset/batch_import.h"
 #include "scenes/layout/file_io.h"
+#include "scenes/procgen/house_generator.h"
 #include "scenes/layout/layout_json.h"
 #include "scenes/topdown/topdown.h"
 #include "sim/api/error.h"
@@ -23,6 +24,24 @@ struct ImportArgs {
   int limit = 0;
   int pictures = 0;
 };
+
+struct GenerateArgs {
+  uint64_t seed = 0;
+  int count = 4;
+  std::string out = "results/houses";
+  int pictures = 4;
+  scenes::HouseGeneratorConfig config;
+};
+
+void RunGenerate(const GenerateArgs& a) {
+  for (int i = 0; i < a.count; ++i) {
+    const uint64_t seed = a.seed + static_cast<uint64_t>(i);
+    const scenes::Layout l = scenes::GenerateHouse(seed, a.config, "procgen-" + std::to_string(seed));
+    scenes::WriteLayoutFile((fs::path(a.out) / (l.name + ".layout.json")).string(), l);
+    if (i < a.pictures) scenes::WriteTopDown((fs::path(a.out) / (l.name + ".png")).string(), l);
+    std::cout << l.name << ": " << l.rooms.size() << " rooms, " << scenes::FloorArea(l) << " m2\n";
+  }
+}
 
 struct ShowArgs {
   std::string file;
@@ -90,6 +109,16 @@ void AddScenesCommands(CLI::App& app) {
   import->add_option("--limit", imp->limit, "import only the first N plans (sorted by path)");
   import->add_option("--pictures", imp->pictures, "also draw the first N imported houses as PNG");
   import->callback([imp] { RunImport(*imp); });
+
+  auto gen = std::make_shared<GenerateArgs>();
+  auto* g = scenes->add_subcommand("generate", "generate procedural houses (unfurnished layouts)");
+  g->add_option("--seed", gen->seed, "seed of the first house; house i uses seed + i")->capture_default_str();
+  g->add_option("--count", gen->count, "number of houses")->capture_default_str();
+  g->add_option("--out", gen->out, "output folder")->capture_default_str();
+  g->add_option("--pictures", gen->pictures, "draw the first N as PNG")->capture_default_str();
+  g->add_option("--min-rooms", gen->config.min_rooms)->capture_default_str();
+  g->add_option("--max-rooms", gen->config.max_rooms)->capture_default_str();
+  g->callback([gen] { RunGenerate(*gen); });
 
   auto show = std::make_shared<ShowArgs>();
   auto* sh = scenes->add_subcommand("show", "write a top-down PNG of a house");
