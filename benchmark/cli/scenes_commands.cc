@@ -7,6 +7,8 @@
 #include "scenes/dataset/batch_import.h"
 #include "scenes/layout/file_io.h"
 #include "scenes/procgen/house_generator.h"
+#include "scenes/furnish/furnisher.h"
+#include "scenes/dataset/house_stats.h"
 #include "scenes/layout/layout_json.h"
 #include "scenes/topdown/topdown.h"
 #include "sim/api/error.h"
@@ -30,13 +32,15 @@ struct GenerateArgs {
   int count = 4;
   std::string out = "results/houses";
   int pictures = 4;
+  bool furnish = true;
   scenes::HouseGeneratorConfig config;
 };
 
 void RunGenerate(const GenerateArgs& a) {
   for (int i = 0; i < a.count; ++i) {
     const uint64_t seed = a.seed + static_cast<uint64_t>(i);
-    const scenes::Layout l = scenes::GenerateHouse(seed, a.config, "procgen-" + std::to_string(seed));
+    scenes::Layout l = scenes::GenerateHouse(seed, a.config, "procgen-" + std::to_string(seed));
+    if (a.furnish) scenes::Furnish(l, seed ^ 0x9e3779b97f4a7c15ULL);
     scenes::WriteLayoutFile((fs::path(a.out) / (l.name + ".layout.json")).string(), l);
     if (i < a.pictures) scenes::WriteTopDown((fs::path(a.out) / (l.name + ".png")).string(), l);
     std::cout << l.name << ": " << l.rooms.size() << " rooms, " << scenes::FloorArea(l) << " m2\n";
@@ -118,7 +122,28 @@ void AddScenesCommands(CLI::App& app) {
   g->add_option("--pictures", gen->pictures, "draw the first N as PNG")->capture_default_str();
   g->add_option("--min-rooms", gen->config.min_rooms)->capture_default_str();
   g->add_option("--max-rooms", gen->config.max_rooms)->capture_default_str();
+  g->add_flag("!--no-furniture", gen->furnish, "leave the houses unfurnished");
   g->callback([gen] { RunGenerate(*gen); });
+
+  auto priors_data = std::make_shared<std::string>("../shared/data");
+  auto priors_out = std::make_shared<std::string>("scenes/furnish/priors.json");
+  auto* pr = scenes->add_subcommand("priors", "compute the furniture priors from ProcTHOR and MP3D (train) annotations");
+  pr->add_option("--data", *priors_data, "the shared data folder")->capture_default_str();
+  pr->add_option("--out", *priors_out, "where to write the priors")->capture_default_str();
+  pr->callback([priors_data, priors_out] {
+    const scenes::FurniturePriors p = scenes::ComputePriors(*priors_data);
+    scenes::WriteFileAtomic(*priors_out, p.ToJson());
+    size_t n = 0;
+    for (const auto& [room, list] : p.rooms) n += list.size();
+    std::cout << *priors_out << ": " << n << " (room type, piece) priors over " << p.rooms.size() << " room types\n";
+  });
+
+  auto rep = std::make_shared<scenes::ProcgenReportArgs>();
+  auto* r = scenes->add_subcommand("report", "generate and furnish N procedural houses and report their statistics");
+  r->add_option("--count", rep->count, "houses")->capture_default_str();
+  r->add_option("--seed", rep->seed, "first seed")->capture_default_str();
+  r->add_option("--csv", rep->csv, "per-house CSV");
+  r->callback([rep] { std::cout << scenes::ProcgenReport(*rep); });
 
   auto show = std::make_shared<ShowArgs>();
   auto* sh = scenes->add_subcommand("show", "write a top-down PNG of a house");

@@ -53,7 +53,7 @@ struct ObjectInstance {
   std::string asset;       // finer kind for mesh and size choice ("Desk", "washing_basin")
   int room = -1;           // the room it stands in
   Vec3 position = Vec3::Zero();  // centre of the bottom face
-  double yaw = 0.0;        // radians; the object's front faces +x rotated by yaw
+  double yaw = 0.0;        // radians: its local x (width) axis is the plan x axis turned by yaw; its front faces local +y
   Vec3 size = Vec3::Ones();  // extent along its own x (width), y (depth), z (height)
   Placement placement = Placement::kMiddle;
   std::string mesh;        // "box", or "sh3f:<library>:<model id>"

@@ -147,6 +147,8 @@ const std::pair<const char*, ObjectCategory> kMpcat40[] = {
     {"gym_equipment", O::kGymEquipment}, {"seating", O::kSeating},
     {"furniture", O::kFurniture},   {"appliances", O::kAppliances},
     {"clothes", O::kClothes},
+    // Spellings of the llm_scene_understanding room files.
+    {"tv", O::kTvMonitor},          {"appliance", O::kAppliances},
 };
 
 // ProcTHOR object types (normalised) that are furniture-sized and placed on the
