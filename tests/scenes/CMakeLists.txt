@@ -1,2 +1,6 @@
 add_subdirectory(layout)
 add_subdirectory(grid)
+add_subdirectory(r2v)
+add_subdirectory(rplan)
+add_subdirectory(procgen)
+add_subdirectory(furnish)
