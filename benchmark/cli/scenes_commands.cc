@@ -1,6 +1,7 @@
 #include "benchmark/cli/scenes_commands.h"
 
 #include <filesystem>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -91,7 +92,32 @@ void RunShow(const ShowArgs& a) {
 
 }  // namespace
 
+void RunQuickstart(const std::string& out, int count) {
+  std::cout << "zsonbench quickstart: " << count << " furnished procedural houses into " << out << "\n\n";
+  std::printf("%-12s %5s %8s %7s %9s %11s\n", "house", "rooms", "area_m2", "objects", "rules_ok", "longest_d0_m");
+  for (int i = 0; i < count; ++i) {
+    const uint64_t seed = 1000 + static_cast<uint64_t>(i);
+    scenes::Layout l = scenes::GenerateHouse(seed, {}, "procgen-" + std::to_string(seed));
+    scenes::Furnish(l, seed ^ 0x9e3779b97f4a7c15ULL);
+    const scenes::HouseRules r = scenes::CheckHouseRules(l);
+    const bool ok = r.kitchen_next_to_dining && r.bathroom_from_each_bedroom && r.hallways_join_zones &&
+                    r.one_exterior_door && r.every_room_reachable;
+    scenes::WriteLayoutFile((fs::path(out) / (l.name + ".layout.json")).string(), l);
+    scenes::WriteTopDown((fs::path(out) / (l.name + ".png")).string(), l);
+    std::printf("%-12s %5zu %8.1f %7zu %9s %11.1f\n", l.name.c_str(), l.rooms.size(), scenes::FloorArea(l),
+                l.objects.size(), ok ? "yes" : "no", scenes::LongestObjectGeodesic(l));
+  }
+  std::cout << "\ntop-down pictures: " << out << "/procgen-*.png\n";
+}
+
 void AddScenesCommands(CLI::App& app) {
+  auto qs_out = std::make_shared<std::string>("results/quickstart");
+  auto qs_count = std::make_shared<int>(4);
+  auto* qs = app.add_subcommand("quickstart", "the README's main job: make a few furnished houses and draw them");
+  qs->add_option("--out", *qs_out, "output folder")->capture_default_str();
+  qs->add_option("--count", *qs_count, "houses")->capture_default_str();
+  qs->callback([qs_out, qs_count] { RunQuickstart(*qs_out, *qs_count); });
+
   CLI::App* scenes = app.add_subcommand("scenes", "make, import, check and draw houses");
   scenes->require_subcommand(1);
 
