@@ -54,31 +54,87 @@ class Placer {
     baseline_ = Reachable(grid_.free() & ~furniture_);
   }
 
+  // Tries the piece's own placement, then, for a corner piece, anywhere along a
+  // wall; a chair first tries the sides of a table already in the room.
   bool TryPlace(ObjectInstance& o, const Room& room, Rng& rng) {
-    const GridSpec& g = grid_.spec();
+    if (o.category == api::ObjectCategory::kChair && o.asset == "Chair") {
+      for (const ObjectInstance& t : layout_.objects) {
+        if (t.room != room.id || (t.asset != "DiningTable" && t.asset != "Desk")) continue;
+        for (int side = 0; side < 4; ++side) {
+          if (TryAt(o, room, ChairBeside(o, t, (side + rng.Int(0, 3)) % 4))) return true;
+        }
+      }
+    }
+    if (TryKind(o, room, rng)) return true;
+    if (o.placement == Placement::kCorner) {
+      o.placement = Placement::kWall;
+      if (TryKind(o, room, rng)) return true;
+      o.placement = Placement::kCorner;
+    }
+    return false;
+  }
+
+  bool TryKind(ObjectInstance& o, const Room& room, Rng& rng) {
     for (int attempt = 0; attempt < config_.tries; ++attempt) {
       if (!Propose(o, room, rng)) continue;
-      if (o.placement == Placement::kOnTop) return true;
+      if (o.placement == Placement::kOnTop) return true;  // stands on its base
+      if (TryAt(o, room, o)) return true;
+    }
+    return false;
+  }
+
+  // Accepts `candidate` (a pose for o) if it is valid, copying it into o.
+  bool TryAt(ObjectInstance& o, const Room& room, const ObjectInstance& candidate) {
+    const GridSpec& g = grid_.spec();
+    {
+      o.position = candidate.position;
+      o.yaw = candidate.yaw;
+
       // Inside the room.
       const Polygon fp = Footprint(o);
       bool inside = true;
       for (const Vec2& p : fp) inside &= Contains(room.polygon, p);
-      if (!inside) continue;
+      if (!inside) return false;
       cv::Mat mask = cv::Mat::zeros(g.rows, g.cols, CV_8U);
       cv::fillConvexPoly(mask, Cells(g, fp), cv::Scalar(255), cv::LINE_8, kShift);
       if (o.placement == Placement::kOnWall) {
-        if (cv::countNonZero(mask & (doors_ | wall_items_))) continue;
+        if (cv::countNonZero(mask & (doors_ | wall_items_))) return false;
         wall_items_ |= mask;
         return true;
       }
-      if (cv::countNonZero(mask & (blocked_ | doors_ | furniture_))) continue;
+      // Walls are checked with the footprint 3 cm smaller: the room polygon test
+      // above is exact, and a piece 2 cm from a wall would touch its raster.
+      cv::Mat core = cv::Mat::zeros(g.rows, g.cols, CV_8U);
+      cv::fillConvexPoly(core, Cells(g, Grow({}, o, -0.03)), cv::Scalar(255), cv::LINE_8, kShift);
+      if (cv::countNonZero(core & blocked_) || cv::countNonZero(mask & (doors_ | furniture_))) return false;
       const cv::Mat trial = furniture_ | mask;
       const Reach r = Reachable(grid_.free() & ~trial);
-      if (r.unreachable_rooms > baseline_.unreachable_rooms || r.components > baseline_.components) continue;
+      if (r.unreachable_rooms > baseline_.unreachable_rooms || r.components > baseline_.components) return false;
       furniture_ = trial;
       return true;
     }
-    return false;
+  }
+
+  // A chair at the middle of one side of a table, facing it.
+  static ObjectInstance ChairBeside(const ObjectInstance& chair, const ObjectInstance& table, int side) {
+    ObjectInstance c = chair;
+    const Vec2 ux(std::cos(table.yaw), std::sin(table.yaw));
+    const Vec2 uy(-ux.y(), ux.x());
+    const Vec2 centre = table.position.head<2>();
+    Vec2 out;
+    double reach;
+    if (side % 2 == 0) {
+      out = side == 0 ? uy : Vec2(-uy);
+      reach = 0.5 * table.size.y();
+    } else {
+      out = side == 1 ? ux : Vec2(-ux);
+      reach = 0.5 * table.size.x();
+    }
+    const Vec2 p = centre + out * (reach + 0.5 * chair.size.y() - 0.05);
+    c.position = Vec3(p.x(), p.y(), 0.0);
+    // The chair's front (local +y) faces the table.
+    c.yaw = std::atan2(-out.y(), -out.x()) - 0.5 * M_PI;
+    return c;
   }
 
  private:
@@ -217,12 +273,35 @@ FurnishStats Furnish(Layout& layout, uint64_t seed, const FurniturePriors& prior
         o.placement = p.placement;
         o.mesh = "box";
         placer.on_ = p.on;
+        // A piece that stands on another brings its base when the room has none.
+        if (o.placement == Placement::kOnTop &&
+            std::none_of(layout.objects.begin(), layout.objects.end(),
+                         [&](const ObjectInstance& b) { return b.room == room.id && b.asset == p.on; })) {
+          auto base = std::find_if(list.begin(), list.end(), [&](const FurniturePrior& q) { return q.asset == p.on; });
+          if (base == list.end()) continue;
+          ObjectInstance b;
+          b.category = base->category;
+          b.asset = base->asset;
+          b.room = room.id;
+          b.size = base->size;
+          b.placement = base->placement;
+          b.mesh = "box";
+          if (!placer.TryPlace(b, room, rng)) {
+            ++stats.failed;
+            ++stats.failed_by_asset[o.asset];
+            continue;
+          }
+          b.id = next_id++;
+          layout.objects.push_back(b);
+          ++stats.placed;
+        }
         if (placer.TryPlace(o, room, rng)) {
           o.id = next_id++;
           layout.objects.push_back(o);
           ++stats.placed;
         } else {
           ++stats.failed;
+          ++stats.failed_by_asset[o.asset];
         }
       }
     }

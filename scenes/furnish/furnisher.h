@@ -7,6 +7,8 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <string>
 
 #include "scenes/furnish/priors.h"
 #include "scenes/layout/layout.h"
@@ -24,6 +26,7 @@ struct FurnishConfig {
 struct FurnishStats {
   int placed = 0;
   int failed = 0;  // pieces drawn that found no valid place
+  std::map<std::string, int> failed_by_asset;
 };
 
 // Adds to layout.objects (keeping what is there, e.g. imported fixtures).

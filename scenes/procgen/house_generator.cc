@@ -28,15 +28,15 @@ struct Door {
 // Room areas in m² (floor inside walls), uniform in [lo, hi].
 std::pair<double, double> AreaRange(RoomType t) {
   switch (t) {
-    case RoomType::kBedroom: return {9.0, 16.0};
-    case RoomType::kBathroom: return {3.5, 7.0};
-    case RoomType::kKitchen: return {7.0, 14.0};
-    case RoomType::kLivingRoom: return {16.0, 32.0};
-    case RoomType::kDiningRoom: return {8.0, 15.0};
-    case RoomType::kOffice: return {7.0, 12.0};
-    case RoomType::kLaundry: return {3.5, 6.0};
-    case RoomType::kCloset: return {2.5, 4.5};
-    case RoomType::kEntryway: return {3.5, 7.0};
+    case RoomType::kBedroom: return {10.0, 18.0};
+    case RoomType::kBathroom: return {4.0, 8.0};
+    case RoomType::kKitchen: return {8.0, 16.0};
+    case RoomType::kLivingRoom: return {20.0, 40.0};
+    case RoomType::kDiningRoom: return {10.0, 18.0};
+    case RoomType::kOffice: return {8.0, 14.0};
+    case RoomType::kLaundry: return {4.0, 7.0};
+    case RoomType::kCloset: return {3.0, 5.0};
+    case RoomType::kEntryway: return {4.0, 8.0};
     default: return {6.0, 10.0};
   }
 }
@@ -67,15 +67,22 @@ std::vector<RoomType> RoomProgram(Rng& rng, const HouseGeneratorConfig& c) {
   return p;
 }
 
-// Lays rooms of the given areas along a strip [x, x + length] x [y0, y1],
-// widths in proportion to area, at least min_width each.
+constexpr double kMinRoomWidth = 1.8;  // m: a door, its frame and a turning robot
+
+// Lays rooms of the given areas along a strip [x, x + length] x [y0, y1]:
+// widths area / depth, at least kMinRoomWidth, stretched to fill the length
+// (which is at least their sum).
 void LayStrip(std::vector<Rect>& rects, const std::vector<std::pair<RoomType, double>>& rooms, double x,
               double length, double y0, double y1) {
+  std::vector<double> widths;
   double total = 0.0;
-  for (const auto& r : rooms) total += r.second;
+  for (const auto& r : rooms) {
+    widths.push_back(std::max(kMinRoomWidth, r.second / (y1 - y0)));
+    total += widths.back();
+  }
   double cursor = x;
   for (size_t i = 0; i < rooms.size(); ++i) {
-    const double w = i + 1 == rooms.size() ? x + length - cursor : length * rooms[i].second / total;
+    const double w = i + 1 == rooms.size() ? x + length - cursor : length * widths[i] / total;
     rects.push_back({cursor, y0, cursor + w, y1, rooms[i].first});
     cursor += w;
   }
@@ -114,7 +121,7 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
   std::map<RoomType, std::vector<double>> areas;
   for (RoomType t : program) {
     auto [lo, hi] = AreaRange(t);
-    areas[t].push_back(rng.Uniform(lo, hi));
+    areas[t].push_back(c.room_scale * rng.Uniform(lo, hi));
   }
   auto take = [&](RoomType t) {
     auto& v = areas[t];
@@ -134,8 +141,13 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
   std::sort(priv.begin(), priv.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   std::vector<std::pair<RoomType, double>> top, bottom;
   double top_area = 0.0, bottom_area = 0.0;
+  // Some larger houses have a single-loaded hallway: every private room on one side.
+  // (only while that hallway stays under 16 m, as in ranch-style houses).
+  double single_length = 0.0;
+  for (const auto& r : priv) single_length += std::max(kMinRoomWidth, r.second / 3.6);
+  const bool single_loaded = rng.Bernoulli(0.35) && hallway && priv.size() >= 4 && single_length <= 16.0;
   for (const auto& r : priv) {
-    if (!hallway || top_area <= bottom_area) {
+    if (!hallway || single_loaded || top_area <= bottom_area) {
       top.push_back(r);
       top_area += r.second;
     } else {
@@ -152,7 +164,7 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
   const double depth_bottom = bottom.empty() ? 0.0 : std::clamp(std::sqrt(bottom_area / bottom.size()) * rng.Uniform(1.0, 1.3), 2.8, 4.6);
   auto strip_length = [](const std::vector<std::pair<RoomType, double>>& side, double depth) {
     double len = 0.0;
-    for (const auto& r : side) len += std::max(1.8, r.second / depth);
+    for (const auto& r : side) len += std::max(kMinRoomWidth, r.second / depth);
     return len;
   };
   const double length = std::max(strip_length(top, depth_top), strip_length(bottom, depth_bottom));
@@ -171,12 +183,17 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
   std::vector<Rect> rects;
   {
     // Column of kitchen, dining, entryway from the north: kitchen on top.
-    double y = depth;
-    double total = 0.0;
-    for (const auto& r : stack) total += r.second;
+    // Heights in proportion to area, each at least kMinRoomWidth.
     std::vector<std::pair<RoomType, double>> order(stack.rbegin(), stack.rend());  // kitchen first
+    std::vector<double> heights;
+    double total = 0.0;
+    for (const auto& r : order) {
+      heights.push_back(std::max(kMinRoomWidth * 1.2, depth * r.second / stack_area));
+      total += heights.back();
+    }
+    double y = depth;
     for (size_t i = 0; i < order.size(); ++i) {
-      const double h = i + 1 == order.size() ? y : depth * order[i].second / total;
+      const double h = i + 1 == order.size() ? y : depth * heights[i] / total;
       rects.push_back({0.0, y - h, stack_w, y, order[i].first});
       y -= h;
     }

@@ -24,6 +24,7 @@ struct HouseGeneratorConfig {
   double max_area = 300.0;
   double interior_wall = 0.10;  // m
   double exterior_wall = 0.20;  // m
+  double room_scale = 1.15;     // multiplies every room's sampled area (the tables are for modest homes)
   double wall_height = 2.6;
   double door_width = 0.9;
   double front_door_width = 1.0;
