@@ -1,3 +1,3 @@
 zsn_module(NAME scenes_topdown
   SOURCES topdown.cc
-  DEPS zsn::scenes::layout OpenCV::imgproc OpenCV::imgcodecs)
+  DEPS zsn::scenes::layout OpenCV::core OpenCV::imgproc OpenCV::imgcodecs)

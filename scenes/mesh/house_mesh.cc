@@ -1,0 +1,256 @@
+#include "scenes/mesh/house_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scenes/topdown/topdown.h"
+
+namespace zsn::scenes {
+namespace {
+
+using Eigen::Vector3f;
+
+Vector3f CategoryColour(api::ObjectCategory c) {
+  // A fixed pleasant palette by category id.
+  static const float palette[][3] = {
+      {0.55f, 0.36f, 0.22f}, {0.62f, 0.45f, 0.30f}, {0.80f, 0.30f, 0.30f}, {0.70f, 0.60f, 0.45f},
+      {0.85f, 0.55f, 0.35f}, {0.35f, 0.40f, 0.65f}, {0.75f, 0.70f, 0.85f}, {0.50f, 0.35f, 0.25f},
+      {0.25f, 0.60f, 0.30f}, {0.90f, 0.90f, 0.92f}, {0.95f, 0.95f, 0.95f}, {0.45f, 0.30f, 0.20f},
+      {0.40f, 0.65f, 0.80f}, {0.10f, 0.10f, 0.12f}, {0.80f, 0.85f, 0.90f}, {0.92f, 0.92f, 0.95f},
+      {0.55f, 0.55f, 0.58f}, {0.45f, 0.25f, 0.20f}, {0.30f, 0.30f, 0.35f}, {0.60f, 0.40f, 0.30f},
+      {0.70f, 0.30f, 0.50f}};
+  const int n = sizeof(palette) / sizeof(palette[0]);
+  const float* p = palette[static_cast<int>(c) % n];
+  return {p[0], p[1], p[2]};
+}
+
+Vector3f RoomFloorColour(api::RoomType t) {
+  const cv::Scalar bgr = RoomColour(t);
+  // Muted towards a wooden floor tone so rooms differ but stay plausible.
+  return 0.5f * Vector3f(static_cast<float>(bgr[2]), static_cast<float>(bgr[1]), static_cast<float>(bgr[0])) / 255.0f +
+         0.5f * Vector3f(0.62f, 0.50f, 0.38f);
+}
+
+double Cross(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+}
+
+bool InTriangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c) {
+  return Cross(a, b, p) >= -1e-12 && Cross(b, c, p) >= -1e-12 && Cross(c, a, p) >= -1e-12;
+}
+
+void AppendHorizontal(MeshPart& part, const Polygon& poly, float z, bool up) {
+  const uint32_t base = static_cast<uint32_t>(part.vertices.size());
+  for (const Vec2& p : poly) {
+    part.vertices.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()), z);
+    part.normals.emplace_back(0.0f, 0.0f, up ? 1.0f : -1.0f);
+  }
+  std::vector<uint32_t> tri = TriangulatePolygon(poly);
+  const bool ccw = SignedArea(poly) > 0;
+  for (size_t i = 0; i < tri.size(); i += 3) {
+    uint32_t a = tri[i], b = tri[i + 1], c = tri[i + 2];
+    if (ccw != up) std::swap(b, c);
+    part.indices.insert(part.indices.end(), {base + a, base + b, base + c});
+  }
+}
+
+// The openings on a wall as intervals along it, with their vertical extent.
+struct Cut {
+  double t0, t1, z0, z1;
+};
+
+std::vector<Cut> CutsOnWall(const Layout& layout, const Wall& w) {
+  std::vector<Cut> cuts;
+  const Vec2 d = (w.b - w.a).normalized();
+  const Vec2 n(-d.y(), d.x());
+  const double len = (w.b - w.a).norm();
+  auto add = [&](const Opening& o, double z0, double z1) {
+    const Vec2 m = 0.5 * (o.a + o.b);
+    if (std::abs((m - w.a).dot(n)) > 0.5 * w.thickness + 0.02) return;
+    if (std::abs((o.b - o.a).normalized().dot(d)) < 0.99) return;
+    double t0 = (o.a - w.a).dot(d), t1 = (o.b - w.a).dot(d);
+    if (t0 > t1) std::swap(t0, t1);
+    t0 = std::max(0.0, t0);
+    t1 = std::min(len, t1);
+    if (t1 - t0 > 0.05) cuts.push_back({t0, t1, z0, z1});
+  };
+  for (const Opening& o : layout.doors) {
+    if (o.wall == w.id || o.wall < 0) add(o, 0.0, std::min(o.height, layout.wall_height));
+  }
+  for (const Opening& o : layout.windows) {
+    if (o.wall == w.id || o.wall < 0) add(o, o.sill, std::min(o.sill + o.height, layout.wall_height));
+  }
+  std::sort(cuts.begin(), cuts.end(), [](const Cut& a, const Cut& b) { return a.t0 < b.t0; });
+  return cuts;
+}
+
+}  // namespace
+
+std::string_view MeshKindName(MeshKind kind) {
+  switch (kind) {
+    case MeshKind::kFloor: return "floor";
+    case MeshKind::kCeiling: return "ceiling";
+    case MeshKind::kWall: return "wall";
+    case MeshKind::kObject: return "object";
+  }
+  return "wall";
+}
+
+size_t HouseMesh::triangles() const {
+  size_t n = 0;
+  for (const MeshPart& p : parts) n += p.triangles();
+  return n;
+}
+
+size_t HouseMesh::vertices() const {
+  size_t n = 0;
+  for (const MeshPart& p : parts) n += p.vertices.size();
+  return n;
+}
+
+std::vector<uint32_t> TriangulatePolygon(const Polygon& input) {
+  std::vector<uint32_t> out;
+  const size_t n = input.size();
+  if (n < 3) return out;
+  std::vector<uint32_t> idx(n);
+  for (size_t i = 0; i < n; ++i) idx[i] = static_cast<uint32_t>(i);
+  if (SignedArea(input) < 0) std::reverse(idx.begin(), idx.end());
+  size_t guard = 0;
+  while (idx.size() > 3 && guard++ < 4 * n * n) {
+    bool clipped = false;
+    for (size_t i = 0; i < idx.size(); ++i) {
+      const uint32_t ia = idx[(i + idx.size() - 1) % idx.size()], ib = idx[i], ic = idx[(i + 1) % idx.size()];
+      const Vec2 &a = input[ia], &b = input[ib], &c = input[ic];
+      if (Cross(a, b, c) <= 1e-12) continue;  // reflex or degenerate
+      bool empty = true;
+      for (uint32_t j : idx) {
+        if (j == ia || j == ib || j == ic) continue;
+        if (InTriangle(input[j], a, b, c)) {
+          empty = false;
+          break;
+        }
+      }
+      if (!empty) continue;
+      out.insert(out.end(), {ia, ib, ic});
+      idx.erase(idx.begin() + static_cast<long>(i));
+      clipped = true;
+      break;
+    }
+    if (!clipped) {
+      // Collinear leftovers: drop the flattest vertex.
+      size_t best = 0;
+      double best_area = 1e18;
+      for (size_t i = 0; i < idx.size(); ++i) {
+        const double a = std::abs(Cross(input[idx[(i + idx.size() - 1) % idx.size()]], input[idx[i]], input[idx[(i + 1) % idx.size()]]));
+        if (a < best_area) {
+          best_area = a;
+          best = i;
+        }
+      }
+      idx.erase(idx.begin() + static_cast<long>(best));
+    }
+  }
+  if (idx.size() == 3 && Cross(input[idx[0]], input[idx[1]], input[idx[2]]) > 1e-12) {
+    out.insert(out.end(), {idx[0], idx[1], idx[2]});
+  }
+  return out;
+}
+
+void AppendBox(MeshPart& part, const Vector3f& centre, const Vector3f& half, float yaw) {
+  const float c = std::cos(yaw), s = std::sin(yaw);
+  auto world = [&](float x, float y, float z) {
+    return Vector3f(centre.x() + c * x - s * y, centre.y() + s * x + c * y, centre.z() + z);
+  };
+  auto rot = [&](const Vector3f& n) { return Vector3f(c * n.x() - s * n.y(), s * n.x() + c * n.y(), n.z()); };
+  // Each face: normal and its four corners counter-clockwise seen from outside.
+  const float hx = half.x(), hy = half.y(), hz = half.z();
+  const struct {
+    Vector3f n;
+    float v[4][3];
+  } faces[6] = {
+      {{1, 0, 0}, {{hx, -hy, -hz}, {hx, hy, -hz}, {hx, hy, hz}, {hx, -hy, hz}}},
+      {{-1, 0, 0}, {{-hx, hy, -hz}, {-hx, -hy, -hz}, {-hx, -hy, hz}, {-hx, hy, hz}}},
+      {{0, 1, 0}, {{hx, hy, -hz}, {-hx, hy, -hz}, {-hx, hy, hz}, {hx, hy, hz}}},
+      {{0, -1, 0}, {{-hx, -hy, -hz}, {hx, -hy, -hz}, {hx, -hy, hz}, {-hx, -hy, hz}}},
+      {{0, 0, 1}, {{-hx, -hy, hz}, {hx, -hy, hz}, {hx, hy, hz}, {-hx, hy, hz}}},
+      {{0, 0, -1}, {{-hx, hy, -hz}, {hx, hy, -hz}, {hx, -hy, -hz}, {-hx, -hy, -hz}}},
+  };
+  for (const auto& f : faces) {
+    const uint32_t base = static_cast<uint32_t>(part.vertices.size());
+    for (const auto& v : f.v) {
+      part.vertices.push_back(world(v[0], v[1], v[2]));
+      part.normals.push_back(rot(f.n));
+    }
+    part.indices.insert(part.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+  }
+}
+
+HouseMesh BuildHouseMesh(const Layout& layout, const HouseMeshOptions& options) {
+  HouseMesh mesh;
+  const float h = static_cast<float>(layout.wall_height);
+  for (const Room& r : layout.rooms) {
+    MeshPart floor;
+    floor.name = "floor_" + std::to_string(r.id);
+    floor.kind = MeshKind::kFloor;
+    floor.room = r.id;
+    floor.colour = RoomFloorColour(r.type);
+    AppendHorizontal(floor, r.polygon, 0.0f, true);
+    mesh.parts.push_back(std::move(floor));
+    if (options.ceilings) {
+      MeshPart ceiling;
+      ceiling.name = "ceiling_" + std::to_string(r.id);
+      ceiling.kind = MeshKind::kCeiling;
+      ceiling.room = r.id;
+      ceiling.colour = Vector3f(0.93f, 0.93f, 0.92f);
+      AppendHorizontal(ceiling, r.polygon, h, false);
+      mesh.parts.push_back(std::move(ceiling));
+    }
+  }
+  for (const Wall& w : layout.walls) {
+    MeshPart part;
+    part.name = "wall_" + std::to_string(w.id);
+    part.kind = MeshKind::kWall;
+    part.colour = w.exterior ? Vector3f(0.86f, 0.84f, 0.80f) : Vector3f(0.90f, 0.89f, 0.86f);
+    const double len = (w.b - w.a).norm();
+    if (len < 1e-6) continue;
+    const Vec2 d = (w.b - w.a) / len;
+    const float yaw = static_cast<float>(std::atan2(d.y(), d.x()));
+    const float half_t = static_cast<float>(0.5 * w.thickness);
+    // Extend solid ends by half the thickness so corners close.
+    auto piece = [&](double t0, double t1, double z0, double z1) {
+      if (t1 - t0 < 1e-4 || z1 - z0 < 1e-4) return;
+      const Vec2 m = w.a + 0.5 * (t0 + t1) * d;
+      AppendBox(part, Vector3f(static_cast<float>(m.x()), static_cast<float>(m.y()), static_cast<float>(0.5 * (z0 + z1))),
+                Vector3f(static_cast<float>(0.5 * (t1 - t0)), half_t, static_cast<float>(0.5 * (z1 - z0))), yaw);
+    };
+    double cursor = -0.5 * w.thickness;
+    for (const Cut& c : CutsOnWall(layout, w)) {
+      if (c.t0 < cursor) {  // overlapping openings: keep the wall between them out
+        cursor = std::max(cursor, c.t1);
+        continue;
+      }
+      piece(cursor, c.t0, 0.0, h);
+      piece(c.t0, c.t1, 0.0, c.z0);
+      piece(c.t0, c.t1, c.z1, h);
+      cursor = c.t1;
+    }
+    piece(cursor, len + 0.5 * w.thickness, 0.0, h);
+    if (!part.indices.empty()) mesh.parts.push_back(std::move(part));
+  }
+  for (const ObjectInstance& o : layout.objects) {
+    MeshPart part;
+    part.name = "object_" + std::to_string(o.id);
+    part.kind = MeshKind::kObject;
+    part.room = o.room;
+    part.instance_id = o.id;
+    part.colour = CategoryColour(o.category);
+    const Vector3f half = (0.5 * o.size).cast<float>();
+    AppendBox(part, Vector3f(static_cast<float>(o.position.x()), static_cast<float>(o.position.y()),
+                             static_cast<float>(o.position.z() + 0.5 * o.size.z())),
+              half, static_cast<float>(o.yaw));
+    mesh.parts.push_back(std::move(part));
+  }
+  return mesh;
+}
+
+}  // namespace zsn::scenes

@@ -1,0 +1,63 @@
+#include "scenes/mesh/house_mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "tests/scenes/fixtures.h"
+
+namespace zsn::scenes {
+namespace {
+
+TEST(HouseMesh, TriangulatesAnL) {
+  const Polygon ell = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+  const std::vector<uint32_t> tri = TriangulatePolygon(ell);
+  ASSERT_EQ(tri.size(), 12u);  // n - 2 triangles
+  double area = 0.0;
+  for (size_t i = 0; i < tri.size(); i += 3) area += Area({ell[tri[i]], ell[tri[i + 1]], ell[tri[i + 2]]});
+  EXPECT_NEAR(area, 3.0, 1e-12);
+}
+
+TEST(HouseMesh, BoxHasOutwardNormals) {
+  MeshPart p;
+  AppendBox(p, {1, 2, 0.5f}, {0.5f, 0.25f, 0.5f}, 0.0f);
+  ASSERT_EQ(p.vertices.size(), 24u);
+  ASSERT_EQ(p.triangles(), 12u);
+  for (size_t i = 0; i < p.indices.size(); i += 3) {
+    const Eigen::Vector3f a = p.vertices[p.indices[i]], b = p.vertices[p.indices[i + 1]], c = p.vertices[p.indices[i + 2]];
+    const Eigen::Vector3f n = (b - a).cross(c - a);
+    EXPECT_GT(n.dot(a - Eigen::Vector3f(1, 2, 0.5f)), 0.0f);  // winding agrees with outward
+    EXPECT_GT(n.normalized().dot(p.normals[p.indices[i]]), 0.99f);
+  }
+}
+
+TEST(HouseMesh, WallsHaveTheirOpeningsCut) {
+  const Layout l = testing::TwoRooms();
+  const HouseMesh m = BuildHouseMesh(l);
+  // 2 floors + 2 ceilings + 5 walls + 1 bed.
+  ASSERT_EQ(m.parts.size(), 10u);
+  auto part = [&](const std::string& name) -> const MeshPart& {
+    for (const MeshPart& p : m.parts) {
+      if (p.name == name) return p;
+    }
+    throw std::runtime_error(name);
+  };
+  // The partition wall (x = 4) with a door from y = 1 to 2: below-door piece is
+  // empty, so: solid before, lintel, solid after = 3 boxes.
+  EXPECT_EQ(part("wall_4").triangles(), 3u * 12u);
+  // The south wall has the front door: 3 boxes. The north wall has a window: 4.
+  EXPECT_EQ(part("wall_0").triangles(), 3u * 12u);
+  EXPECT_EQ(part("wall_2").triangles(), 4u * 12u);
+  EXPECT_EQ(part("wall_1").triangles(), 12u);
+  // No wall vertex inside the door opening below the lintel.
+  for (const auto& v : part("wall_4").vertices) {
+    const bool in_opening = v.y() > 1.001f && v.y() < 1.999f && v.z() < 2.099f;
+    EXPECT_FALSE(in_opening);
+  }
+  EXPECT_EQ(part("object_1").instance_id, 1);
+  EXPECT_EQ(part("object_1").kind, MeshKind::kObject);
+  EXPECT_EQ(part("floor_1").room, 1);
+}
+
+}  // namespace
+}  // namespace zsn::scenes
