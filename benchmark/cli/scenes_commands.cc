@@ -7,6 +7,8 @@
 
 #include "scenes/dataset/batch_import.h"
 #include "scenes/layout/file_io.h"
+#include "scenes/mesh/furniture_models.h"
+#include "scenes/mesh/scene_file.h"
 #include "scenes/procgen/house_generator.h"
 #include "scenes/furnish/furnisher.h"
 #include "scenes/dataset/house_stats.h"
@@ -73,10 +75,43 @@ void RunImport(const ImportArgs& a) {
   }
 }
 
-std::string SidecarOrLayout(const std::string& file) { return file; }
+scenes::Layout ReadAnyLayout(const std::string& file) {
+  const std::string suffix = ".scene.json";
+  if (file.size() > suffix.size() && file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    return scenes::LoadScene(file).layout;
+  }
+  return scenes::ReadLayoutFile(file);
+}
+
+struct ExportArgs {
+  std::string layout;
+  std::string out;
+  size_t budget = 60000;
+  uint64_t seed = 0;
+  bool boxes = false;
+};
+
+void RunExport(const ExportArgs& a) {
+  scenes::Layout l = ReadAnyLayout(a.layout);
+  auto catalog = a.boxes ? nullptr : scenes::FurnitureCatalog::Load();
+  if (catalog) scenes::AssignModels(l, *catalog, a.seed);
+  scenes::HouseMeshOptions options;
+  options.models = catalog.get();
+  options.triangle_budget = a.budget;
+  const scenes::HouseMesh mesh = scenes::BuildHouseMesh(l, options);
+  std::string stem = a.out;
+  if (stem.empty()) {
+    stem = a.layout.substr(0, a.layout.find(".layout.json"));
+  }
+  const std::string sidecar = scenes::ExportScene(stem, l, mesh);
+  size_t modelled = 0;
+  for (const auto& o : l.objects) modelled += o.mesh.rfind("sh3f:", 0) == 0;
+  std::cout << sidecar << ": " << mesh.parts.size() << " nodes, " << mesh.triangles() << " triangles, " << modelled
+            << " of " << l.objects.size() << " pieces with Sweet Home 3D models\n";
+}
 
 void RunShow(const ShowArgs& a) {
-  const scenes::Layout layout = scenes::ReadLayoutFile(SidecarOrLayout(a.file));
+  const scenes::Layout layout = ReadAnyLayout(a.file);
   std::string out = a.out;
   if (out.empty()) {
     fs::path p(a.file);
@@ -170,6 +205,15 @@ void AddScenesCommands(CLI::App& app) {
   r->add_option("--seed", rep->seed, "first seed")->capture_default_str();
   r->add_option("--csv", rep->csv, "per-house CSV");
   r->callback([rep] { std::cout << scenes::ProcgenReport(*rep); });
+
+  auto ex = std::make_shared<ExportArgs>();
+  auto* e = scenes->add_subcommand("export", "write a layout as a scene file: .glb mesh + .scene.json sidecar");
+  e->add_option("LAYOUT", ex->layout, "a .layout.json file")->required();
+  e->add_option("--out", ex->out, "output stem (default: beside LAYOUT)");
+  e->add_option("--budget", ex->budget, "triangles for the whole house")->capture_default_str();
+  e->add_option("--seed", ex->seed, "seed for choosing furniture models")->capture_default_str();
+  e->add_flag("--boxes", ex->boxes, "draw every piece as a box of its size (no Sweet Home 3D models)");
+  e->callback([ex] { RunExport(*ex); });
 
   auto show = std::make_shared<ShowArgs>();
   auto* sh = scenes->add_subcommand("show", "write a top-down PNG of a house");

@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
+#include "scenes/mesh/furniture_models.h"
 #include "scenes/topdown/topdown.h"
+#include "sim/api/error.h"
+#include "sim/api/log.h"
 
 namespace zsn::scenes {
 namespace {
@@ -237,18 +241,75 @@ HouseMesh BuildHouseMesh(const Layout& layout, const HouseMeshOptions& options) 
     piece(cursor, len + 0.5 * w.thickness, 0.0, h);
     if (!part.indices.empty()) mesh.parts.push_back(std::move(part));
   }
+  // The triangle budget: what the structure and the boxes leave goes to the
+  // modelled pieces, water-filled (a model smaller than its share keeps all of
+  // its triangles and frees the rest for the others).
+  std::map<int, size_t> share;  // instance id -> triangles
+  {
+    std::vector<std::pair<size_t, int>> wants;  // (model triangles, instance id)
+    size_t boxes = 0;
+    for (const ObjectInstance& o : layout.objects) {
+      const FurnitureModel* m = (options.models && o.mesh.rfind("sh3f:", 0) == 0) ? options.models->Find(o.mesh) : nullptr;
+      size_t n = 0;
+      if (m) {
+        try {
+          n = options.models->Triangles(*m);
+        } catch (const Error&) {
+          n = 0;  // reported when drawn
+        }
+      }
+      if (n > 0) wants.push_back({n, o.id});
+      else boxes += 12;
+    }
+    std::sort(wants.begin(), wants.end());
+    const size_t used = mesh.triangles() + boxes;
+    size_t left = options.triangle_budget > used ? options.triangle_budget - used : 0;
+    for (size_t i = 0; i < wants.size(); ++i) {
+      const size_t fair = std::max<size_t>(12, left / (wants.size() - i));
+      const size_t give = std::min(wants[i].first, fair);
+      share[wants[i].second] = give;
+      left = left > give ? left - give : 0;
+    }
+  }
   for (const ObjectInstance& o : layout.objects) {
-    MeshPart part;
-    part.name = "object_" + std::to_string(o.id);
-    part.kind = MeshKind::kObject;
-    part.room = o.room;
-    part.instance_id = o.id;
-    part.colour = CategoryColour(o.category);
-    const Vector3f half = (0.5 * o.size).cast<float>();
-    AppendBox(part, Vector3f(static_cast<float>(o.position.x()), static_cast<float>(o.position.y()),
-                             static_cast<float>(o.position.z() + 0.5 * o.size.z())),
-              half, static_cast<float>(o.yaw));
-    mesh.parts.push_back(std::move(part));
+    const std::string name = "object_" + std::to_string(o.id);
+    const FurnitureModel* model =
+        (options.models && o.mesh.rfind("sh3f:", 0) == 0) ? options.models->Find(o.mesh) : nullptr;
+    if (options.models && o.mesh.rfind("sh3f:", 0) == 0 && !model) {
+      Log("scenes")->warn("{}: object {} names an unknown model {}; drawn as a box", layout.name, o.id, o.mesh);
+    }
+    std::vector<MeshPart> pieces;
+    if (model) {
+      try {
+        pieces = options.models->Geometry(*model, o.size, share.count(o.id) ? share[o.id] : 12);
+      } catch (const Error& e) {
+        Log("scenes")->warn("{}: object {}: {}; drawn as a box", layout.name, o.id, e.what());
+        pieces.clear();
+      }
+      const float c = std::cos(static_cast<float>(o.yaw)), sn = std::sin(static_cast<float>(o.yaw));
+      const Vector3f t = o.position.cast<float>();
+      for (MeshPart& piece : pieces) {
+        for (auto& v : piece.vertices) v = Vector3f(c * v.x() - sn * v.y() + t.x(), sn * v.x() + c * v.y() + t.y(), v.z() + t.z());
+        for (auto& n : piece.normals) n = Vector3f(c * n.x() - sn * n.y(), sn * n.x() + c * n.y(), n.z());
+      }
+    }
+    if (pieces.empty()) {
+      MeshPart part;
+      part.colour = CategoryColour(o.category);
+      const Vector3f half = (0.5 * o.size).cast<float>();
+      AppendBox(part, Vector3f(static_cast<float>(o.position.x()), static_cast<float>(o.position.y()),
+                               static_cast<float>(o.position.z() + 0.5 * o.size.z())),
+                half, static_cast<float>(o.yaw));
+      pieces.push_back(std::move(part));
+    }
+    for (size_t k = 0; k < pieces.size(); ++k) {
+      MeshPart& part = pieces[k];
+      part.name = k == 0 ? name : name + "_" + std::to_string(k);
+      part.kind = MeshKind::kObject;
+      part.room = o.room;
+      part.instance_id = o.id;
+      mesh.parts.push_back(std::move(part));
+    }
   }
   return mesh;
 }

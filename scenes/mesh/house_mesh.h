@@ -35,8 +35,15 @@ struct HouseMesh {
   size_t vertices() const;
 };
 
+class FurnitureCatalog;
+
 struct HouseMeshOptions {
   bool ceilings = true;
+  // Where objects whose mesh is "sh3f:..." find their models; null: boxes.
+  const FurnitureCatalog* models = nullptr;
+  // Triangles for the whole house: what the structure leaves is shared equally
+  // by the modelled pieces, each simplified to its share (at least 12).
+  size_t triangle_budget = 60000;
 };
 
 HouseMesh BuildHouseMesh(const Layout& layout, const HouseMeshOptions& options = {});
