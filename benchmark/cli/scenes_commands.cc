@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "scenes/dataset/batch_import.h"
+#include "scenes/dataset/recipe.h"
 #include "scenes/layout/file_io.h"
 #include "scenes/mesh/furniture_models.h"
 #include "scenes/mesh/scene_file.h"
@@ -205,6 +206,23 @@ void AddScenesCommands(CLI::App& app) {
   r->add_option("--seed", rep->seed, "first seed")->capture_default_str();
   r->add_option("--csv", rep->csv, "per-house CSV");
   r->callback([rep] { std::cout << scenes::ProcgenReport(*rep); });
+
+  auto recipe = std::make_shared<std::string>();
+  auto bopt = std::make_shared<scenes::BuildOptions>();
+  auto* b = scenes->add_subcommand("build", "make a named data set of scene files from a recipe (scenes/recipes/*.toml)");
+  b->add_option("RECIPE", *recipe, "a recipe file, or a name in scenes/recipes (procgen-train, r2v-val, ...)")->required();
+  b->add_option("--data", bopt->data_dir, "the shared data folder (real plans)")->capture_default_str();
+  b->add_option("--cache", bopt->cache_dir, "output root (default $ZSN_CACHE or .cache/zsonbench)");
+  b->add_option("--limit", bopt->limit, "make only the first N houses");
+  b->callback([recipe, bopt] {
+    std::string path = *recipe;
+    if (!fs::exists(path)) path = std::string(ZSN_SOURCE_DIR) + "/scenes/recipes/" + *recipe + ".toml";
+    if (!fs::exists(path)) throw Error(*recipe + ": no such recipe file or name in scenes/recipes");
+    const scenes::BuildReport r = scenes::BuildDataset(scenes::ReadRecipe(path), *bopt);
+    std::cout << r.folder << ": " << r.houses << " houses";
+    if (r.skipped) std::cout << " (" << r.skipped << " plans rejected, see import.csv)";
+    std::cout << ", content hash " << r.index_hash << "\n";
+  });
 
   auto ex = std::make_shared<ExportArgs>();
   auto* e = scenes->add_subcommand("export", "write a layout as a scene file: .glb mesh + .scene.json sidecar");

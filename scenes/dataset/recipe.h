@@ -1,0 +1,64 @@
+// Dataset recipes (`scenes/recipes/*.toml`): what a named house data set is made
+// of and how, so that `zsonbench scenes build RECIPE` makes the same files from
+// the same recipe on any machine. Unknown keys are errors naming the file and key.
+//
+//   [dataset]  name, source = "procgen" | "r2v" | "rplan", seed, count (procgen),
+//              plans (r2v/rplan: folder under the data folder), split ("train",
+//              "val", "all"), limit (0 = all)
+//   [procgen]  min_rooms, max_rooms, min_area, max_area
+//   [furnish]  density, robot_radius
+//   [mesh]     triangle_budget, models (Sweet Home 3D models, or boxes), ceilings
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scenes/furnish/furnisher.h"
+#include "scenes/procgen/house_generator.h"
+
+namespace zsn::scenes {
+
+struct Recipe {
+  std::string name;
+  std::string source = "procgen";
+  uint64_t seed = 0;
+  int count = 0;
+  std::string plans;           // relative to the data folder
+  std::string split = "all";   // r2v / rplan: train, val or all
+  int limit = 0;
+  HouseGeneratorConfig procgen;
+  FurnishConfig furnish;
+  size_t triangle_budget = 60000;
+  bool models = true;
+  bool ceilings = true;
+};
+
+Recipe ReadRecipe(const std::string& path);
+
+// The fixed split of real plans: FNV-1a 64 of the plan's relative path; the
+// last decimal digit 8 or 9 is val (20%), the rest train.
+std::string PlanSplit(const std::string& relative_path);
+
+struct BuildOptions {
+  std::string data_dir = "../shared/data";
+  std::string cache_dir;  // default: $ZSN_CACHE, else .cache/zsonbench
+  int limit = 0;          // overrides the recipe's limit when > 0
+};
+
+struct BuildReport {
+  std::string folder;      // where the files went
+  int houses = 0;
+  int skipped = 0;         // plans rejected by their importer
+  std::string index_hash;  // FNV-1a 64 over every file written, in order (hex)
+};
+
+// Makes every house of the recipe: generate or import, furnish, choose models,
+// build meshes, export `<name>.glb` + `<name>.scene.json` + `<name>.layout.json`,
+// and write `dataset.json` (the recipe, the houses, each file's hash).
+BuildReport BuildDataset(const Recipe& recipe, const BuildOptions& options);
+
+std::string DefaultCacheDir();
+uint64_t Fnv1a64(const std::string& bytes, uint64_t hash = 14695981039346656037ULL);
+
+}  // namespace zsn::scenes

@@ -1,0 +1,2 @@
+zsn_test(NAME recipe_test SOURCES recipe_test.cc DEPS zsn::scenes::dataset)
+zsn_test(NAME batch_import_test SOURCES batch_import_test.cc DEPS zsn::scenes::dataset)

@@ -1,0 +1,98 @@
+#include "scenes/dataset/recipe.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "scenes/layout/file_io.h"
+#include "sim/api/error.h"
+
+namespace zsn::scenes {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Write(const fs::path& dir, const std::string& name, const std::string& text) {
+  fs::create_directories(dir);
+  const std::string path = (dir / name).string();
+  WriteFileAtomic(path, text);
+  return path;
+}
+
+class RecipeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("zsn_recipe_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(RecipeTest, ReadsTheCommittedRecipes) {
+  for (const char* name : {"procgen-train", "procgen-val", "procgen-test", "r2v-train", "r2v-val", "quick"}) {
+    const Recipe r = ReadRecipe(std::string("scenes/recipes/") + name + ".toml");
+    EXPECT_EQ(r.name, name);
+  }
+  const Recipe r = ReadRecipe("scenes/recipes/r2v-val.toml");
+  EXPECT_EQ(r.source, "r2v");
+  EXPECT_EQ(r.split, "val");
+}
+
+TEST_F(RecipeTest, BadRecipesNameTheKey) {
+  auto error = [&](const std::string& text) {
+    try {
+      ReadRecipe(Write(dir_, "r.toml", text));
+    } catch (const FormatError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("[dataset]\nname='x'\nsource='procgen'\ncount=2\ncolour='red'\n").find("dataset: unknown key 'colour'"),
+            std::string::npos);
+  EXPECT_NE(error("[dataset]\nname='x'\nsource='lidar'\n").find("unknown source 'lidar'"), std::string::npos);
+  EXPECT_NE(error("[dataset]\nname='x'\nsource='procgen'\ncount='two'\n").find("dataset.count: expected an integer"),
+            std::string::npos);
+  EXPECT_NE(error("[dataset]\nname='x'\nsource='procgen'\ncount=2\n[meshes]\n").find("unknown key 'meshes'"),
+            std::string::npos);
+  EXPECT_NE(error("[dataset\n").find("r.toml:"), std::string::npos);
+}
+
+TEST_F(RecipeTest, PlanSplitIsFixedAndAboutOneFifthVal) {
+  EXPECT_EQ(PlanSplit("00/19/d40dccd0897e4bb77ea3309a6b99/0002.txt"), PlanSplit("00/19/d40dccd0897e4bb77ea3309a6b99/0002.txt"));
+  int val = 0;
+  for (int i = 0; i < 1000; ++i) val += PlanSplit("plan/" + std::to_string(i) + ".txt") == "val";
+  EXPECT_GT(val, 150);
+  EXPECT_LT(val, 250);
+  EXPECT_EQ(Fnv1a64(""), 14695981039346656037ULL);
+  EXPECT_EQ(Fnv1a64("a"), 0xaf63dc4c8601ec8cULL);  // the published FNV-1a 64 test vector
+}
+
+TEST_F(RecipeTest, SameRecipeSameBytes) {
+  Recipe r;
+  r.name = "tiny";
+  r.source = "procgen";
+  r.seed = 77;
+  r.count = 2;
+  r.models = true;
+  r.triangle_budget = 20000;
+  BuildOptions a;
+  a.cache_dir = (dir_ / "a").string();
+  BuildOptions b;
+  b.cache_dir = (dir_ / "b").string();
+  const BuildReport ra = BuildDataset(r, a);
+  const BuildReport rb = BuildDataset(r, b);
+  EXPECT_EQ(ra.houses, 2);
+  EXPECT_EQ(ra.index_hash, rb.index_hash);
+  for (const char* f : {"tiny-0.glb", "tiny-0.scene.json", "tiny-1.glb", "tiny-1.layout.json", "dataset.json"}) {
+    EXPECT_EQ(Fnv1a64(ReadFile((dir_ / "a" / "tiny" / f).string())), Fnv1a64(ReadFile((dir_ / "b" / "tiny" / f).string())))
+        << f;
+  }
+  r.seed = 78;
+  BuildOptions c;
+  c.cache_dir = (dir_ / "c").string();
+  EXPECT_NE(BuildDataset(r, c).index_hash, ra.index_hash);
+}
+
+}  // namespace
+}  // namespace zsn::scenes
