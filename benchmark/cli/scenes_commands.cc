@@ -129,21 +129,30 @@ void RunShow(const ShowArgs& a) {
 }  // namespace
 
 void RunQuickstart(const std::string& out, int count) {
-  std::cout << "zsonbench quickstart: " << count << " furnished procedural houses into " << out << "\n\n";
-  std::printf("%-12s %5s %8s %7s %9s %11s\n", "house", "rooms", "area_m2", "objects", "rules_ok", "longest_d0_m");
+  std::cout << "zsonbench quickstart: " << count << " furnished procedural houses as scene files in " << out << "\n\n";
+  const auto catalog = scenes::FurnitureCatalog::Load();
+  std::printf("%-12s %5s %8s %7s %9s %9s %12s\n", "house", "rooms", "area_m2", "objects", "triangles", "rules_ok",
+              "longest_d0_m");
   for (int i = 0; i < count; ++i) {
     const uint64_t seed = 1000 + static_cast<uint64_t>(i);
     scenes::Layout l = scenes::GenerateHouse(seed, {}, "procgen-" + std::to_string(seed));
     scenes::Furnish(l, seed ^ 0x9e3779b97f4a7c15ULL);
+    scenes::AssignModels(l, *catalog, seed);
     const scenes::HouseRules r = scenes::CheckHouseRules(l);
     const bool ok = r.kitchen_next_to_dining && r.bathroom_from_each_bedroom && r.hallways_join_zones &&
                     r.one_exterior_door && r.every_room_reachable;
-    scenes::WriteLayoutFile((fs::path(out) / (l.name + ".layout.json")).string(), l);
-    scenes::WriteTopDown((fs::path(out) / (l.name + ".png")).string(), l);
-    std::printf("%-12s %5zu %8.1f %7zu %9s %11.1f\n", l.name.c_str(), l.rooms.size(), scenes::FloorArea(l),
-                l.objects.size(), ok ? "yes" : "no", scenes::LongestObjectGeodesic(l));
+    scenes::HouseMeshOptions options;
+    options.models = catalog.get();
+    const scenes::HouseMesh mesh = scenes::BuildHouseMesh(l, options);
+    const std::string stem = (fs::path(out) / l.name).string();
+    scenes::WriteLayoutFile(stem + ".layout.json", l);
+    scenes::ExportScene(stem, l, mesh);
+    scenes::WriteTopDown(stem + ".png", l);
+    std::printf("%-12s %5zu %8.1f %7zu %9zu %9s %12.1f\n", l.name.c_str(), l.rooms.size(), scenes::FloorArea(l),
+                l.objects.size(), mesh.triangles(), ok ? "yes" : "no", scenes::LongestObjectGeodesic(l));
   }
-  std::cout << "\ntop-down pictures: " << out << "/procgen-*.png\n";
+  std::cout << "\nscene files: " << out << "/procgen-*.glb + .scene.json; top-down pictures: " << out
+            << "/procgen-*.png\n";
 }
 
 void AddScenesCommands(CLI::App& app) {

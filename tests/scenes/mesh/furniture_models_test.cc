@@ -107,3 +107,39 @@ TEST_F(Catalogue, FurnishedHouseKeepsItsBudgetAndRoundTrips) {
 
 }  // namespace
 }  // namespace zsn::scenes
+
+namespace zsn::scenes {
+namespace {
+
+// Seats have their backs behind them: in the piece frame the front faces +y, so
+// the tall part of a sofa or an armchair lies at y < 0 (against the wall).
+TEST_F(Catalogue, SeatsFaceForward) {
+  int checked = 0, facing = 0;
+  for (const char* asset : {"Sofa", "ArmChair"}) {
+    for (const FurnitureModel* m : catalog_->Matches(asset)) {
+      const auto parts = catalog_->Geometry(*m, Vec3(1.0, 1.0, 1.0), 1u << 30);
+      double back = 0.0, front = 0.0;
+      size_t nb = 0, nf = 0;
+      for (const MeshPart& p : parts) {
+        for (const auto& v : p.vertices) {
+          if (v.z() < 0.6f) continue;  // only what rises above the seat
+          if (v.y() < 0.0f) {
+            back += 1;
+            ++nb;
+          } else {
+            front += 1;
+            ++nf;
+          }
+        }
+      }
+      ++checked;
+      facing += nb > nf;
+    }
+  }
+  ASSERT_GE(checked, 5);
+  // Nearly all: a few catalogue models are symmetric or face sideways.
+  EXPECT_GE(facing, checked * 3 / 4) << facing << " of " << checked << " seats face +y";
+}
+
+}  // namespace
+}  // namespace zsn::scenes
