@@ -63,6 +63,7 @@ std::string ProcgenReport(const ProcgenReportArgs& a) {
          "one_exterior_door,every_room_reachable,longest_object_geodesic_m\n";
   std::map<int, int> rooms_hist;
   std::vector<double> areas, geodesics;
+  std::map<api::ObjectCategory, int> with_target;
   int kd = 0, kd_n = 0, bath = 0, hall = 0, hall_n = 0, front = 0, reach = 0, long_range = 0, hm3d_all = 0;
   for (int i = 0; i < a.count; ++i) {
     const uint64_t seed = a.seed + static_cast<uint64_t>(i);
@@ -87,7 +88,9 @@ std::string ProcgenReport(const ProcgenReportArgs& a) {
     long_range += geo > 15.0;
     bool all_targets = true;
     for (api::ObjectCategory t : api::Hm3dTargets()) {
-      all_targets &= std::any_of(l.objects.begin(), l.objects.end(), [&](const ObjectInstance& o) { return o.category == t; });
+      const bool has = std::any_of(l.objects.begin(), l.objects.end(), [&](const ObjectInstance& o) { return o.category == t; });
+      with_target[t] += has;
+      all_targets &= has;
     }
     hm3d_all += all_targets;
     csv << seed << ',' << l.rooms.size() << ',' << FloorArea(l) << ',' << l.objects.size() << ','
@@ -113,7 +116,9 @@ std::string ProcgenReport(const ProcgenReportArgs& a) {
       << "bathroom from each bedroom " << pct(bath, a.count) << "%, hallways join zones " << pct(hall, hall_n)
       << "% (of " << hall_n << " with a hallway), one exterior door " << pct(front, a.count)
       << "%, every room reachable (robot r=0.18 m) " << pct(reach, a.count) << "%\n";
-  out << "all six HM3D targets present: " << pct(hm3d_all, a.count) << "%\n";
+  out << "houses holding each HM3D target:";
+  for (api::ObjectCategory t : api::Hm3dTargets()) out << ' ' << api::ObjectCategoryName(t) << ' ' << pct(with_target[t], a.count) << '%';
+  out << "; all six " << pct(hm3d_all, a.count) << "%\n";
   out << "longest start-to-object geodesic m: median " << quant(geodesics, 0.5) << ", p90 " << quant(geodesics, 0.9)
       << "; houses over 15 m: " << pct(long_range, a.count) << "%\n";
   return out.str();

@@ -9,6 +9,7 @@
 #include "scenes/layout/layout_json.h"
 #include "scenes/procgen/house_generator.h"
 #include "sim/api/error.h"
+#include <nlohmann/json.hpp>
 
 namespace zsn::scenes {
 namespace {
@@ -83,6 +84,46 @@ TEST_F(SceneFileTest, BadScenesNameTheProblem) {
     FAIL();
   } catch (const FormatError& e) {
     EXPECT_NE(std::string(e.what()).find("assimp could not read it"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace zsn::scenes
+
+namespace zsn::scenes {
+namespace {
+
+// Any assimp format with a sidecar: a z-up OBJ written by hand.
+TEST_F(SceneFileTest, LoadsAUsersObjWithASidecar) {
+  std::filesystem::create_directories(dir_);
+  WriteFileAtomic((dir_ / "room.obj").string(),
+                  "o floor_0\nv 0 0 0\nv 4 0 0\nv 4 3 0\nv 0 3 0\nf 1 2 3\nf 1 3 4\n"
+                  "o object_1\nv 1 1 0\nv 2 1 0\nv 1.5 1 1\nf 5 6 7\n");
+  nlohmann::json layout = LayoutToJson(GenerateHouse(1));
+  const nlohmann::json sidecar = {
+      {"format", kSceneFormat}, {"version", kSceneVersion}, {"mesh", "room.obj"}, {"up", "z"},
+      {"nodes", {{{"name", "floor_0"}, {"kind", "floor"}, {"room", 0}, {"instance_id", 0}, {"vertices", 4}, {"triangles", 2}},
+                 {{"name", "object_1"}, {"kind", "object"}, {"room", 0}, {"instance_id", 1}, {"vertices", 3}, {"triangles", 1},
+                  {"category", "chair"}}}},
+      {"layout", layout}};
+  WriteFileAtomic((dir_ / "room.scene.json").string(), sidecar.dump());
+  const SceneFile s = LoadScene((dir_ / "room.scene.json").string());
+  ASSERT_EQ(s.nodes.size(), 2u);
+  EXPECT_EQ(s.mesh.parts[0].triangles(), 2u);
+  EXPECT_EQ(s.nodes[1].category, "chair");
+  EXPECT_NEAR(s.bounds_max.x(), 4.0, 1e-6);
+  EXPECT_NEAR(s.bounds_max.y(), 3.0, 1e-6);
+  EXPECT_NEAR(s.bounds_max.z(), 1.0, 1e-6);  // z-up kept as it is
+
+  // A sidecar naming a node the mesh lacks.
+  nlohmann::json bad = sidecar;
+  bad["nodes"][1]["name"] = "object_9";
+  WriteFileAtomic((dir_ / "bad.scene.json").string(), bad.dump());
+  try {
+    LoadScene((dir_ / "bad.scene.json").string());
+    FAIL();
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("nodes[1]: the mesh has no node named 'object_9'"), std::string::npos) << e.what();
   }
 }
 
