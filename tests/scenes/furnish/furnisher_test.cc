@@ -52,7 +52,9 @@ TEST(Furnisher, ConstraintsHoldInGeneratedHouses) {
         const ObjectInstance& b = l.objects[j];
         const bool floor_pair = a.placement != Placement::kOnWall && b.placement != Placement::kOnWall &&
                                 a.placement != Placement::kOnTop && b.placement != Placement::kOnTop;
-        if (floor_pair) EXPECT_FALSE(Overlap(a, b)) << a.asset << " " << b.asset;
+        if (floor_pair) {
+          EXPECT_FALSE(Overlap(a, b)) << a.asset << " " << b.asset;
+        }
       }
       // Door clearance: no floor piece within 0.8 m in front of a door's middle.
       if (a.placement == Placement::kOnTop || a.placement == Placement::kOnWall) continue;

@@ -82,7 +82,9 @@ TEST_F(Catalogue, GeometryFitsTheSizeAndTheBudget) {
   EXPECT_NEAR(lo.z(), 0.0, 1e-4);
   EXPECT_NEAR(hi.z(), 0.8, 1e-3);
   EXPECT_NEAR(0.5f * (lo.x() + hi.x()), 0.0, 1e-3);
-  if (catalog_->Triangles(m) > 300) EXPECT_LE(triangles, 450u);
+  if (catalog_->Triangles(m) > 300) {
+    EXPECT_LE(triangles, 450u);
+  }
 }
 
 TEST_F(Catalogue, FurnishedHouseKeepsItsBudgetAndRoundTrips) {
