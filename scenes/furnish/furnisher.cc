@@ -236,6 +236,17 @@ class Placer {
   Reach baseline_;
 };
 
+ObjectInstance FromPrior(const FurniturePrior& p, int room) {
+  ObjectInstance o;
+  o.category = p.category;
+  o.asset = p.asset;
+  o.room = room;
+  o.size = p.size;
+  o.placement = p.placement;
+  o.mesh = "box";
+  return o;
+}
+
 }  // namespace
 
 FurnishStats Furnish(Layout& layout, uint64_t seed, const FurniturePriors& priors, const FurnishConfig& config) {
@@ -265,13 +276,7 @@ FurnishStats Furnish(Layout& layout, uint64_t seed, const FurniturePriors& prior
       if (have || !rng.Bernoulli(std::min(1.0, p.probability * config.density))) continue;
       const int count = p.max_count > 1 ? rng.Int(1, p.max_count) : 1;
       for (int i = 0; i < count; ++i) {
-        ObjectInstance o;
-        o.category = p.category;
-        o.asset = p.asset;
-        o.room = room.id;
-        o.size = p.size;
-        o.placement = p.placement;
-        o.mesh = "box";
+        ObjectInstance o = FromPrior(p, room.id);
         placer.on_ = p.on;
         // A piece that stands on another brings its base when the room has none.
         if (o.placement == Placement::kOnTop &&
@@ -279,13 +284,7 @@ FurnishStats Furnish(Layout& layout, uint64_t seed, const FurniturePriors& prior
                          [&](const ObjectInstance& b) { return b.room == room.id && b.asset == p.on; })) {
           auto base = std::find_if(list.begin(), list.end(), [&](const FurniturePrior& q) { return q.asset == p.on; });
           if (base == list.end()) continue;
-          ObjectInstance b;
-          b.category = base->category;
-          b.asset = base->asset;
-          b.room = room.id;
-          b.size = base->size;
-          b.placement = base->placement;
-          b.mesh = "box";
+          ObjectInstance b = FromPrior(*base, room.id);
           if (!placer.TryPlace(b, room, rng)) {
             ++stats.failed;
             ++stats.failed_by_asset[o.asset];

@@ -93,8 +93,6 @@ const std::vector<std::pair<RoomType, const char*>> kProcthorRooms = {
 
 double RatingProbability(int rating) { return rating >= 2 ? 0.8 : rating == 1 ? 0.3 : 0.0; }
 
-std::string_view PlacementKey(Placement p) { return PlacementName(p); }
-
 json ReadJson(const std::string& path) {
   try {
     return json::parse(ReadFile(path));
@@ -219,7 +217,7 @@ std::string FurniturePriors::ToJson() const {
                      {"category", std::string(api::ObjectCategoryName(p.category))},
                      {"probability", p.probability},
                      {"max_count", p.max_count},
-                     {"placement", std::string(PlacementKey(p.placement))},
+                     {"placement", std::string(PlacementName(p.placement))},
                      {"size", {p.size.x(), p.size.y(), p.size.z()}},
                      {"on", p.on},
                      {"sources", p.sources}});
@@ -252,14 +250,9 @@ FurniturePriors FurniturePriors::FromJson(const std::string& text, const std::st
         p.probability = e.at("probability").get<double>();
         p.max_count = e.at("max_count").get<int>();
         const std::string pl = e.at("placement").get<std::string>();
-        bool found = false;
-        for (Placement q : {Placement::kWall, Placement::kCorner, Placement::kMiddle, Placement::kOnWall, Placement::kOnTop}) {
-          if (pl == PlacementName(q)) {
-            p.placement = q;
-            found = true;
-          }
-        }
-        if (!found) throw FormatError(at + ".placement: unknown placement '" + pl + "'");
+        const auto placement = PlacementFromName(pl);
+        if (!placement) throw FormatError(at + ".placement: unknown placement '" + pl + "'");
+        p.placement = *placement;
         const json& s = e.at("size");
         p.size = Vec3(s.at(0).get<double>(), s.at(1).get<double>(), s.at(2).get<double>());
         p.on = e.at("on").get<std::string>();

@@ -18,6 +18,13 @@ std::string_view PlacementName(Placement p) {
   return "middle";
 }
 
+std::optional<Placement> PlacementFromName(std::string_view name) {
+  for (Placement p : {Placement::kWall, Placement::kCorner, Placement::kMiddle, Placement::kOnWall, Placement::kOnTop}) {
+    if (name == PlacementName(p)) return p;
+  }
+  return std::nullopt;
+}
+
 double SignedArea(const Polygon& polygon) {
   double sum = 0.0;
   const size_t n = polygon.size();

@@ -5,7 +5,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/api/taxonomy.h"
@@ -46,6 +48,7 @@ struct Opening {
 
 enum class Placement { kWall, kCorner, kMiddle, kOnWall, kOnTop };
 std::string_view PlacementName(Placement p);
+std::optional<Placement> PlacementFromName(std::string_view name);
 
 struct ObjectInstance {
   int id = 0;  // the instance id, unique in the house, > 0 (0 = background)

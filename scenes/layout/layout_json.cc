@@ -113,10 +113,7 @@ Opening ReadOpening(const Reader& r, bool window) {
 
 Placement ReadPlacement(const Reader& r) {
   const std::string name = r.String();
-  for (Placement p : {Placement::kWall, Placement::kCorner, Placement::kMiddle,
-                      Placement::kOnWall, Placement::kOnTop}) {
-    if (name == PlacementName(p)) return p;
-  }
+  if (const auto p = PlacementFromName(name)) return *p;
   r.Fail("unknown placement '" + name + "' (wanted wall, corner, middle, on_wall or on_top)");
 }
 
