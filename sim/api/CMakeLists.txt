@@ -1,3 +1,4 @@
+find_package(Eigen3 REQUIRED NO_MODULE)
 zsn_module(NAME sim_api
-  SOURCES taxonomy.cc
-  DEPS spdlog::spdlog)
+  SOURCES taxonomy.cc types.cc
+  DEPS spdlog::spdlog Eigen3::Eigen)

@@ -1,0 +1,64 @@
+// What an agent sees and does: the sensor spec, the robot pose, the discrete
+// actions and the observation. Fixed conventions (DESIGN.md): move_forward
+// 0.25 m, turns 30 degrees, camera 0.88 m high, HFOV 79 degrees, depth 0.5-5 m,
+// 640x480 (Habitat) and 160x120 (fast) presets.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace zsn::api {
+
+// Planar pose: x, y in metres on the floor, yaw about +z from +x (radians).
+struct Pose {
+  double x = 0.0;
+  double y = 0.0;
+  double yaw = 0.0;
+};
+
+enum class Action { kStop = 0, kMoveForward, kTurnLeft, kTurnRight };
+std::string_view ActionName(Action a);             // "stop", "move_forward", ...
+std::optional<Action> ActionFromName(std::string_view name);
+// One letter each: S, F, L, R (for `zsonbench drive --actions FFLFR`).
+std::optional<Action> ActionFromLetter(char c);
+
+struct SensorSpec {
+  int width = 160;
+  int height = 120;
+  double hfov_deg = 79.0;
+  double camera_height = 0.88;
+  double min_depth = 0.5;
+  double max_depth = 5.0;
+  static SensorSpec Habitat() { return {640, 480}; }
+  static SensorSpec Fast() { return {160, 120}; }
+  // Focal length in pixels along x (square pixels).
+  double focal() const;
+};
+
+// An image stored row-major, row 0 at the top.
+template <typename T>
+struct Image {
+  int width = 0;
+  int height = 0;
+  int channels = 1;
+  std::vector<T> data;
+  T& at(int row, int col, int c = 0) { return data[(static_cast<size_t>(row) * width + col) * channels + c]; }
+  const T& at(int row, int col, int c = 0) const {
+    return data[(static_cast<size_t>(row) * width + col) * channels + c];
+  }
+};
+
+struct Observation {
+  Image<uint8_t> rgb;        // 3 channels
+  Image<float> depth;        // metres; 0 where nothing is within [min_depth, max_depth]
+  Image<uint32_t> instance;  // instance id per pixel (0 = structure or nothing)
+  Pose pose;                 // noiseless GPS + compass
+  int step = 0;
+  bool collided = false;     // the last action met an obstacle
+};
+
+}  // namespace zsn::api

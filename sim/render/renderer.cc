@@ -1,0 +1,305 @@
+#include "sim/render/renderer.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "sim/api/error.h"
+
+namespace zsn::sim {
+namespace {
+
+const char* kVertexShader = R"(#version 450 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec3 colour;
+layout(location = 3) in uint instance;
+uniform mat4 view_projection;
+uniform vec3 eye;
+out vec3 v_colour;
+out vec3 v_normal;
+out vec3 v_to_eye;
+flat out uint v_instance;
+void main() {
+  gl_Position = view_projection * vec4(position, 1.0);
+  v_colour = colour;
+  v_normal = normal;
+  v_to_eye = eye - position;
+  v_instance = instance;
+}
+)";
+
+const char* kFragmentShader = R"(#version 450 core
+in vec3 v_colour;
+in vec3 v_normal;
+in vec3 v_to_eye;
+flat in uint v_instance;
+layout(location = 0) out vec4 out_colour;
+layout(location = 1) out uint out_instance;
+void main() {
+  vec3 n = normalize(v_normal);
+  // A sky light from above plus a head light, two-sided.
+  float sky = 0.5 + 0.5 * n.z;
+  float head = abs(dot(n, normalize(v_to_eye)));
+  vec3 c = v_colour * (0.25 + 0.35 * sky + 0.45 * head);
+  out_colour = vec4(min(c, vec3(1.0)), 1.0);
+  out_instance = v_instance;
+}
+)";
+
+GLuint Compile(GLenum type, const char* source) {
+  const GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &source, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw Error(std::string("renderer: shader does not compile: ") + log);
+  }
+  return s;
+}
+
+struct Vertex {
+  float position[3];
+  float normal[3];
+  float colour[3];
+  uint32_t instance;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  RendererConfig config;
+  OSMesaContext context = nullptr;
+  std::vector<uint8_t> dummy;  // OSMesa wants a buffer even when we draw to an FBO
+  GLuint program = 0, vao = 0, vbo = 0, ibo = 0, fbo = 0, colour_rb = 0, instance_rb = 0, depth_rb = 0;
+  GLint view_projection_loc = -1, eye_loc = -1;
+  GLsizei index_count = 0;
+  size_t triangles = 0;
+  std::vector<float> depth_buffer;
+  std::vector<uint8_t> rgba_buffer;
+  std::vector<uint32_t> instance_buffer;
+
+  void MakeCurrent() {
+    if (!OSMesaMakeCurrent(context, dummy.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+      throw Error("renderer: OSMesaMakeCurrent failed");
+    }
+  }
+
+  ~Impl() {
+    if (!context) return;
+    if (OSMesaMakeCurrent(context, dummy.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+      glDeleteFramebuffers(1, &fbo);
+      const GLuint rbs[3] = {colour_rb, instance_rb, depth_rb};
+      glDeleteRenderbuffers(3, rbs);
+      glDeleteBuffers(1, &vbo);
+      glDeleteBuffers(1, &ibo);
+      glDeleteVertexArrays(1, &vao);
+      glDeleteProgram(program);
+    }
+    OSMesaDestroyContext(context);
+  }
+};
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::~Renderer() = default;
+const RendererConfig& Renderer::config() const { return impl_->config; }
+size_t Renderer::triangles() const { return impl_->triangles; }
+
+std::unique_ptr<Renderer> Renderer::Make(const scenes::HouseMesh& mesh, const RendererConfig& config) {
+  auto impl = std::make_unique<Impl>();
+  impl->config = config;
+  const api::SensorSpec& s = config.sensor;
+  if (s.width <= 0 || s.height <= 0 || s.width > 8192 || s.height > 8192) {
+    throw Error("renderer: image size " + std::to_string(s.width) + "x" + std::to_string(s.height) + " is out of range");
+  }
+  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+  impl->context = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!impl->context) throw Error("renderer: OSMesa could not create a GL 4.5 core context");
+  impl->dummy.assign(4, 0);
+  impl->MakeCurrent();
+
+  // Program.
+  const GLuint vs = Compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fs = Compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  impl->program = glCreateProgram();
+  glAttachShader(impl->program, vs);
+  glAttachShader(impl->program, fs);
+  glLinkProgram(impl->program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint linked = 0;
+  glGetProgramiv(impl->program, GL_LINK_STATUS, &linked);
+  if (!linked) throw Error("renderer: shader program does not link");
+  impl->view_projection_loc = glGetUniformLocation(impl->program, "view_projection");
+  impl->eye_loc = glGetUniformLocation(impl->program, "eye");
+
+  // All parts in one vertex and one index buffer: one draw call per frame.
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> indices;
+  for (const scenes::MeshPart& part : mesh.parts) {
+    if (!config.ceilings && part.kind == scenes::MeshKind::kCeiling) continue;
+    const uint32_t base = static_cast<uint32_t>(vertices.size());
+    for (size_t i = 0; i < part.vertices.size(); ++i) {
+      Vertex v;
+      for (int k = 0; k < 3; ++k) {
+        v.position[k] = part.vertices[i][k];
+        v.normal[k] = part.normals[i][k];
+        v.colour[k] = part.colour[k];
+      }
+      v.instance = part.kind == scenes::MeshKind::kObject ? static_cast<uint32_t>(part.instance_id) : 0u;
+      vertices.push_back(v);
+    }
+    for (uint32_t i : part.indices) indices.push_back(base + i);
+  }
+  impl->index_count = static_cast<GLsizei>(indices.size());
+  impl->triangles = indices.size() / 3;
+  glGenVertexArrays(1, &impl->vao);
+  glBindVertexArray(impl->vao);
+  glGenBuffers(1, &impl->vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, impl->vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &impl->ibo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, impl->ibo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)), indices.data(),
+               GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, colour)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, instance)));
+
+  // Off-screen targets: colour, instance id, depth.
+  glGenFramebuffers(1, &impl->fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, impl->fbo);
+  auto storage = [&](GLuint* rb, GLenum format, GLenum attachment) {
+    glGenRenderbuffers(1, rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, *rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, format, s.width, s.height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, *rb);
+  };
+  storage(&impl->colour_rb, GL_RGBA8, GL_COLOR_ATTACHMENT0);
+  storage(&impl->instance_rb, GL_R32UI, GL_COLOR_ATTACHMENT1);
+  storage(&impl->depth_rb, GL_DEPTH_COMPONENT32F, GL_DEPTH_ATTACHMENT);
+  const GLenum draw_buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, draw_buffers);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw Error("renderer: the off-screen framebuffer is incomplete");
+  }
+  glViewport(0, 0, s.width, s.height);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);  // thin parts are seen from both sides
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
+}
+
+void Renderer::Render(const api::Pose& pose, api::Observation* out) {
+  Impl& r = *impl_;
+  const api::SensorSpec& s = r.config.sensor;
+  r.MakeCurrent();
+  constexpr double kNear = 0.05, kFar = 60.0;
+  // View: camera at the pose, looking level along yaw; z up.
+  const Eigen::Vector3d eye(pose.x, pose.y, s.camera_height);
+  const Eigen::Vector3d f(std::cos(pose.yaw), std::sin(pose.yaw), 0.0);
+  const Eigen::Vector3d up(0, 0, 1);
+  const Eigen::Vector3d side = f.cross(up).normalized();
+  const Eigen::Vector3d u = side.cross(f);
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+  view.block<1, 3>(0, 0) = side.transpose();
+  view.block<1, 3>(1, 0) = u.transpose();
+  view.block<1, 3>(2, 0) = -f.transpose();
+  view(0, 3) = -side.dot(eye);
+  view(1, 3) = -u.dot(eye);
+  view(2, 3) = f.dot(eye);
+  const double tan_x = std::tan(0.5 * s.hfov_deg * M_PI / 180.0);
+  const double tan_y = tan_x * s.height / s.width;
+  Eigen::Matrix4d proj = Eigen::Matrix4d::Zero();
+  proj(0, 0) = 1.0 / tan_x;
+  proj(1, 1) = 1.0 / tan_y;
+  proj(2, 2) = -(kFar + kNear) / (kFar - kNear);
+  proj(2, 3) = -2.0 * kFar * kNear / (kFar - kNear);
+  proj(3, 2) = -1.0;
+  const Eigen::Matrix4f vp = (proj * view).cast<float>();
+
+  glBindFramebuffer(GL_FRAMEBUFFER, r.fbo);
+  const float sky[4] = {0.75f, 0.8f, 0.85f, 1.0f};
+  const GLuint zero[4] = {0, 0, 0, 0};
+  const float far_depth = 1.0f;
+  glClearBufferfv(GL_COLOR, 0, sky);
+  glClearBufferuiv(GL_COLOR, 1, zero);
+  glClearBufferfv(GL_DEPTH, 0, &far_depth);
+  glUseProgram(r.program);
+  glUniformMatrix4fv(r.view_projection_loc, 1, GL_FALSE, vp.data());
+  const Eigen::Vector3f eyef = eye.cast<float>();
+  glUniform3fv(r.eye_loc, 1, eyef.data());
+  glBindVertexArray(r.vao);
+  glDrawElements(GL_TRIANGLES, r.index_count, GL_UNSIGNED_INT, nullptr);
+
+  const int w = s.width, h = s.height;
+  const size_t n = static_cast<size_t>(w) * h;
+  if (r.config.rgb) {
+    r.rgba_buffer.resize(n * 4);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, r.rgba_buffer.data());
+    out->rgb.width = w;
+    out->rgb.height = h;
+    out->rgb.channels = 3;
+    out->rgb.data.resize(n * 3);
+    for (int y = 0; y < h; ++y) {
+      const uint8_t* src = r.rgba_buffer.data() + static_cast<size_t>(h - 1 - y) * w * 4;
+      uint8_t* dst = out->rgb.data.data() + static_cast<size_t>(y) * w * 3;
+      for (int x = 0; x < w; ++x) {
+        dst[3 * x] = src[4 * x];
+        dst[3 * x + 1] = src[4 * x + 1];
+        dst[3 * x + 2] = src[4 * x + 2];
+      }
+    }
+  }
+  if (r.config.instance) {
+    r.instance_buffer.resize(n);
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, r.instance_buffer.data());
+    out->instance.width = w;
+    out->instance.height = h;
+    out->instance.channels = 1;
+    out->instance.data.resize(n);
+    for (int y = 0; y < h; ++y) {
+      std::copy_n(r.instance_buffer.data() + static_cast<size_t>(h - 1 - y) * w, w,
+                  out->instance.data.data() + static_cast<size_t>(y) * w);
+    }
+  }
+  if (r.config.depth) {
+    r.depth_buffer.resize(n);
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, r.depth_buffer.data());
+    out->depth.width = w;
+    out->depth.height = h;
+    out->depth.channels = 1;
+    out->depth.data.resize(n);
+    const float lo = static_cast<float>(s.min_depth), hi = static_cast<float>(s.max_depth);
+    const float a = static_cast<float>(kNear * kFar), b = static_cast<float>(kFar - kNear), c = static_cast<float>(kFar);
+    for (int y = 0; y < h; ++y) {
+      const float* src = r.depth_buffer.data() + static_cast<size_t>(h - 1 - y) * w;
+      float* dst = out->depth.data.data() + static_cast<size_t>(y) * w;
+      for (int x = 0; x < w; ++x) {
+        const float d = src[x];
+        const float z = d >= 1.0f ? hi : a / (c - d * b);  // window depth to metres along the axis
+        dst[x] = std::min(hi, std::max(lo, z));
+      }
+    }
+  }
+  out->pose = pose;
+}
+
+}  // namespace zsn::sim

@@ -1,0 +1,46 @@
+// Headless rendering on the CPU: OSMesa (Mesa llvmpipe) with a GL 4.5 core
+// context. One draw writes RGB (the parts' colours under simple lighting), an
+// integer instance-id image and depth; depth is read back as metres along the
+// optical axis, clamped to [min_depth, max_depth] as Habitat's depth sensor does.
+//
+// One Renderer per worker thread (each owns its context); contexts in parallel
+// threads work. OSMesa and GL stay inside this module (pimpl).
+#pragma once
+
+#include <memory>
+
+#include "scenes/mesh/house_mesh.h"
+#include "sim/api/types.h"
+
+namespace zsn::sim {
+
+struct RendererConfig {
+  api::SensorSpec sensor;
+  bool rgb = true;        // read back colour
+  bool depth = true;      // read back depth
+  bool instance = true;   // read back instance ids
+  bool ceilings = true;   // draw ceiling parts
+};
+
+class Renderer {
+ public:
+  // Uploads the mesh. Throws zsn::Error if no GL 4.5 context can be made.
+  static std::unique_ptr<Renderer> Make(const scenes::HouseMesh& mesh, const RendererConfig& config);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Renders the view of a camera at `pose` (camera_height above the floor,
+  // looking level along yaw) into the observation's images.
+  void Render(const api::Pose& pose, api::Observation* out);
+
+  const RendererConfig& config() const;
+  size_t triangles() const;
+
+ private:
+  struct Impl;
+  explicit Renderer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace zsn::sim

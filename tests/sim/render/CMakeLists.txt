@@ -1,0 +1,1 @@
+zsn_test(NAME renderer_test SOURCES renderer_test.cc DEPS zsn::sim::render zsn::scenes::mesh)

@@ -1,0 +1,83 @@
+#include "sim/render/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <thread>
+
+#include "scenes/mesh/house_mesh.h"
+#include "tests/scenes/fixtures.h"
+
+namespace zsn::sim {
+namespace {
+
+// The inline two-room house: bedroom [0.05, 3.95] x [0.05, 2.95], a bed
+// (instance 1) centred at (1.1, 1.5), 2.0 x 1.6 x 0.6.
+scenes::HouseMesh TwoRoomMesh() { return scenes::BuildHouseMesh(scenes::testing::TwoRooms()); }
+
+RendererConfig Config(int w = 160, int h = 120) {
+  RendererConfig c;
+  c.sensor.width = w;
+  c.sensor.height = h;
+  return c;
+}
+
+TEST(Renderer, DepthOfAWallTwoMetresAhead) {
+  auto r = Renderer::Make(TwoRoomMesh(), Config());
+  api::Observation obs;
+  // Facing +x from x = 1.95: the partition wall's face is at x = 3.95, 2.0 m ahead.
+  // (y = 2.6 keeps the bed out of view below the centre row.)
+  r->Render({1.95, 2.6, 0.0}, &obs);
+  ASSERT_EQ(obs.depth.width, 160);
+  ASSERT_EQ(obs.depth.height, 120);
+  EXPECT_NEAR(obs.depth.at(60, 80), 2.0, 0.01);
+  // Depth is along the axis, not along the ray: 6 degrees to the left (column
+  // 70; the side wall at y = 2.95 is further off) the wall is still 2.0 m away.
+  EXPECT_NEAR(obs.depth.at(60, 70), 2.0, 0.01);
+  // Too close is clamped to the minimum.
+  r->Render({3.7, 2.6, 0.0}, &obs);
+  EXPECT_FLOAT_EQ(obs.depth.at(60, 80), 0.5f);
+}
+
+TEST(Renderer, InstanceIdOfTheObjectInFront) {
+  auto r = Renderer::Make(TwoRoomMesh(), Config());
+  api::Observation obs;
+  // Standing at (3.5, 1.5) facing -x, looking down at the bed is not possible
+  // (level camera at 0.88 m), but the bed top at 0.6 m fills the lower centre.
+  r->Render({3.5, 1.5, M_PI}, &obs);
+  EXPECT_EQ(obs.instance.at(100, 80), 1u);
+  // The wall behind the bed at the centre row is structure.
+  EXPECT_EQ(obs.instance.at(40, 80), 0u);
+}
+
+TEST(Renderer, AViewOfARoomIsNotBlank) {
+  auto r = Renderer::Make(TwoRoomMesh(), Config(640, 480));
+  api::Observation obs;
+  r->Render({6.0, 1.5, M_PI / 2}, &obs);
+  ASSERT_EQ(obs.rgb.data.size(), 640u * 480u * 3u);
+  std::set<int> colours;
+  for (size_t i = 0; i < obs.rgb.data.size(); i += 3 * 97) {
+    colours.insert(obs.rgb.data[i] << 16 | obs.rgb.data[i + 1] << 8 | obs.rgb.data[i + 2]);
+  }
+  EXPECT_GT(colours.size(), 5u);
+}
+
+TEST(Renderer, ParallelContextsAgree) {
+  const scenes::HouseMesh mesh = TwoRoomMesh();
+  api::Observation a, b;
+  std::thread t1([&] { Renderer::Make(mesh, Config())->Render({1.95, 2.6, 0.0}, &a); });
+  std::thread t2([&] { Renderer::Make(mesh, Config())->Render({1.95, 2.6, 0.0}, &b); });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(a.rgb.data, b.rgb.data);
+  EXPECT_EQ(a.depth.data, b.depth.data);
+  EXPECT_NEAR(a.depth.at(60, 80), 2.0, 0.01);
+}
+
+TEST(Renderer, BadSizesAreErrors) {
+  EXPECT_ANY_THROW(Renderer::Make(TwoRoomMesh(), Config(0, 120)));
+}
+
+}  // namespace
+}  // namespace zsn::sim
