@@ -241,6 +241,22 @@ HouseMesh BuildHouseMesh(const Layout& layout, const HouseMeshOptions& options) 
     piece(cursor, len + 0.5 * w.thickness, 0.0, h);
     if (!part.indices.empty()) mesh.parts.push_back(std::move(part));
   }
+  // The front door (and any door to the outside) is closed: a leaf in its opening.
+  for (const Opening& d : layout.doors) {
+    if (!d.exterior || d.width() < 1e-6) continue;
+    MeshPart leaf;
+    leaf.name = "door_" + std::to_string(d.id);
+    leaf.kind = MeshKind::kWall;
+    leaf.colour = Vector3f(0.45f, 0.30f, 0.20f);
+    const Vec2 m = 0.5 * (d.a + d.b);
+    const Vec2 dir = (d.b - d.a) / d.width();
+    const float height = static_cast<float>(std::min(d.height, layout.wall_height));
+    AppendBox(leaf, Vector3f(static_cast<float>(m.x()), static_cast<float>(m.y()), 0.5f * height),
+              Vector3f(static_cast<float>(0.5 * d.width()), 0.025f, 0.5f * height),
+              static_cast<float>(std::atan2(dir.y(), dir.x())));
+    mesh.parts.push_back(std::move(leaf));
+  }
+
   // The triangle budget: what the structure and the boxes leave goes to the
   // modelled pieces, water-filled (a model smaller than its share keeps all of
   // its triangles and frees the rest for the others).

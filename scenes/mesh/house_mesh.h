@@ -18,7 +18,7 @@ enum class MeshKind { kFloor, kCeiling, kWall, kObject };
 std::string_view MeshKindName(MeshKind kind);
 
 struct MeshPart {
-  std::string name;   // unique node name: "floor_3", "wall_12", "object_7"
+  std::string name;   // unique node name: "floor_3", "wall_12", "door_2", "object_7"
   MeshKind kind = MeshKind::kWall;
   int room = -1;        // floors, ceilings, objects
   int instance_id = 0;  // objects: the layout's instance id

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 
 #include "tests/scenes/fixtures.h"
 
@@ -31,11 +32,16 @@ TEST(HouseMesh, BoxHasOutwardNormals) {
   }
 }
 
+int part_count(const HouseMesh& m, const std::string& name) {
+  return static_cast<int>(std::count_if(m.parts.begin(), m.parts.end(), [&](const MeshPart& p) { return p.name == name; }));
+}
+
 TEST(HouseMesh, WallsHaveTheirOpeningsCut) {
   const Layout l = testing::TwoRooms();
   const HouseMesh m = BuildHouseMesh(l);
-  // 2 floors + 2 ceilings + 5 walls + 1 bed.
-  ASSERT_EQ(m.parts.size(), 10u);
+  // 2 floors + 2 ceilings + 5 walls + the closed front door + 1 bed.
+  ASSERT_EQ(m.parts.size(), 11u);
+  EXPECT_EQ(part_count(m, "door_1"), 1);
   auto part = [&](const std::string& name) -> const MeshPart& {
     for (const MeshPart& p : m.parts) {
       if (p.name == name) return p;
