@@ -210,6 +210,21 @@ HouseMesh BuildHouseMesh(const Layout& layout, const HouseMeshOptions& options) 
       mesh.parts.push_back(std::move(ceiling));
     }
   }
+  // Floor under each doorway (room polygons stop at the wall faces).
+  for (const Opening& d : layout.doors) {
+    if (d.width() < 1e-6) continue;
+    double t = 0.12;
+    if (d.wall >= 0 && d.wall < static_cast<int>(layout.walls.size())) t = layout.walls[d.wall].thickness;
+    const Vec2 dir = (d.b - d.a) / d.width();
+    const Vec2 n = Vec2(-dir.y(), dir.x()) * (0.5 * t + 0.03);
+    MeshPart sill;
+    sill.name = "floor_door_" + std::to_string(d.id);
+    sill.kind = MeshKind::kFloor;
+    sill.room = d.rooms.empty() ? -1 : d.rooms.front();
+    sill.colour = Vector3f(0.62f, 0.50f, 0.38f);
+    AppendHorizontal(sill, {d.a - n, d.b - n, d.b + n, d.a + n}, 0.0f, true);
+    mesh.parts.push_back(std::move(sill));
+  }
   for (const Wall& w : layout.walls) {
     MeshPart part;
     part.name = "wall_" + std::to_string(w.id);

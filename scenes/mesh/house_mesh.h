@@ -1,9 +1,11 @@
 // Triangle meshes of a furnished house, in the plan frame (metres, z up): a
-// floor and a ceiling per room, walls as boxes with their door and window
-// openings cut out (lintels above doors, wall below and above windows), and one
-// mesh per furniture instance (a box of its size until a model is attached).
-// Each mesh carries what it is (floor / ceiling / wall / object), its room or
-// instance id and a colour, so the renderer can write instance ids.
+// floor and a ceiling per room, floor under each doorway ("floor_door_<id>"),
+// walls as boxes with their door and window openings cut out (lintels above
+// doors, wall below and above windows), a closed leaf in each door to the
+// outside (kind wall, "door_<id>"), and one mesh per furniture instance (its
+// Sweet Home 3D model, or a box of its size). Each mesh carries what it is
+// (floor / ceiling / wall / object), its room or instance id and a colour, so
+// the renderer can write instance ids.
 #pragma once
 
 #include <Eigen/Core>

@@ -39,8 +39,8 @@ int part_count(const HouseMesh& m, const std::string& name) {
 TEST(HouseMesh, WallsHaveTheirOpeningsCut) {
   const Layout l = testing::TwoRooms();
   const HouseMesh m = BuildHouseMesh(l);
-  // 2 floors + 2 ceilings + 5 walls + the closed front door + 1 bed.
-  ASSERT_EQ(m.parts.size(), 11u);
+  // 2 floors + 2 doorway floors + 2 ceilings + 5 walls + the closed front door + 1 bed.
+  ASSERT_EQ(m.parts.size(), 13u);
   EXPECT_EQ(part_count(m, "door_1"), 1);
   auto part = [&](const std::string& name) -> const MeshPart& {
     for (const MeshPart& p : m.parts) {

@@ -1,0 +1,1 @@
+zsn_test(NAME nav_grid_test SOURCES nav_grid_test.cc DEPS zsn::sim::nav)
