@@ -1,0 +1,79 @@
+#include "sim/env/env.h"
+
+#include <cmath>
+
+#include "sim/api/error.h"
+
+namespace zsn::sim {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace
+
+Env::Env(std::shared_ptr<const SceneModel> scene, const EnvConfig& config)
+    : scene_(std::move(scene)), config_(config) {
+  ZSN_CHECK(scene_ != nullptr);
+  RendererConfig rc;
+  rc.sensor = config.sensor;
+  renderer_ = Renderer::Make(scene_->mesh(), rc);
+  world_ = RobotWorld::Make(scene_->mesh(), scene_->layout(), config.robot);
+}
+
+api::Observation Env::Reset(const Episode& episode) {
+  if (!scene_->nav().Navigable(episode.start.x, episode.start.y)) {
+    throw Error(scene_->path() + ": episode " + episode.id + ": start (" + std::to_string(episode.start.x) + ", " +
+                std::to_string(episode.start.y) + ") is not on the navigable area");
+  }
+  episode_ = episode;
+  world_->Reset(episode.start);
+  done_ = false;
+  called_stop_ = false;
+  steps_ = 0;
+  collisions_ = 0;
+  path_length_ = 0.0;
+  timing_ = {};
+  trajectory_ = {world_->pose()};
+  return Observe(false);
+}
+
+api::Observation Env::Step(api::Action action) {
+  const int a = static_cast<int>(action);
+  if (a < 0 || a > static_cast<int>(api::Action::kTurnRight)) {
+    throw Error("Env::Step: unknown action " + std::to_string(a));
+  }
+  if (done_) throw Error("Env::Step: the episode is over (stop was called or the step budget is spent)");
+  ++steps_;
+  bool collided = false;
+  if (action == api::Action::kStop) {
+    called_stop_ = true;
+    done_ = true;
+  } else {
+    const auto t0 = std::chrono::steady_clock::now();
+    const api::Pose before = world_->pose();
+    const StepResult r = world_->Act(action);
+    timing_.physics += Seconds(t0);
+    const api::Pose after = world_->pose();
+    path_length_ += std::hypot(after.x - before.x, after.y - before.y);
+    collided = r.collided;
+    collisions_ += collided;
+    trajectory_.push_back(after);
+  }
+  if (steps_ >= config_.max_steps) done_ = true;
+  return Observe(collided);
+}
+
+api::Observation Env::Observe(bool collided) {
+  api::Observation obs;
+  const auto t0 = std::chrono::steady_clock::now();
+  renderer_->Render(world_->pose(), &obs);
+  timing_.render += Seconds(t0);
+  obs.pose = world_->pose();
+  obs.step = steps_;
+  obs.collided = collided;
+  return obs;
+}
+
+}  // namespace zsn::sim
