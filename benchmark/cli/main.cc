@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "benchmark/cli/scenes_commands.h"
+#include "benchmark/cli/sim_commands.h"
 #include "sim/api/error.h"
 
 int main(int argc, char** argv) {
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("zsonbench ") + ZSN_VERSION + " (" + ZSN_GIT_REVISION + ")");
   zsn::cli::AddScenesCommands(app);
+  zsn::cli::AddSimCommands(app);
 
   try {
     app.parse(argc, argv);

@@ -136,43 +136,54 @@ std::vector<Episode> MakeEpisodes(const SceneModel& scene, const std::string& sc
   std::vector<cv::Point> starts;
   if (main > 0) cv::findNonZero(labels == main, starts);
   if (starts.empty()) return out;
+  // For each target, the start cells whose d0 is in range; targets without any drop out.
+  std::vector<api::ObjectCategory> feasible;
+  std::vector<std::vector<cv::Point>> eligible;
+  for (api::ObjectCategory t : present) {
+    const cv::Mat& field = nav.GeodesicField(t);
+    std::vector<cv::Point> cells;
+    for (const cv::Point& c : starts) {
+      const double d0 = field.at<float>(c);
+      if (std::isfinite(d0) && d0 >= spec.min_d0 && d0 <= spec.max_d0) cells.push_back(c);
+    }
+    if (cells.empty()) continue;
+    feasible.push_back(t);
+    eligible.push_back(std::move(cells));
+  }
+  if (feasible.empty()) return out;
   uint64_t h = 14695981039346656037ULL;
   for (unsigned char c : scene.layout().name) h = (h ^ c) * 1099511628211ULL;
   scenes::Rng rng(spec.seed ^ h);
   for (int k = 0; k < spec.per_scene; ++k) {
-    const api::ObjectCategory target = present[static_cast<size_t>(rng.Int(0, static_cast<int>(present.size()) - 1))];
-    const cv::Mat& field = nav.GeodesicField(target);
-    for (int attempt = 0; attempt < spec.tries; ++attempt) {
-      const cv::Point c = starts[static_cast<size_t>(rng.Int(0, static_cast<int>(starts.size()) - 1))];
-      const double d0 = field.at<float>(c);
-      if (!std::isfinite(d0) || d0 < spec.min_d0 || d0 > spec.max_d0) continue;
-      Episode e;
-      e.id = scene.layout().name + ":" + std::to_string(k);
-      e.scene = scene_ref;
-      const scenes::Vec2 p = nav.spec().Center(c.x, c.y);
-      e.start = {p.x(), p.y(), rng.Uniform(-M_PI, M_PI)};
-      e.target = target;
-      e.d0 = d0;
-      const int room = nav.room_type().at<int>(c);
-      e.start_room = room >= 0 ? std::string(api::RoomTypeName(static_cast<api::RoomType>(room))) : "";
-      for (int id : nav.Instances(target)) {
-        GoalInstance g;
-        g.instance_id = id;
-        for (const scenes::ObjectInstance& o : scene.layout().objects) {
-          if (o.id == id) {
-            g.x = o.position.x();
-            g.y = o.position.y();
-          }
+    const size_t ti = static_cast<size_t>(rng.Int(0, static_cast<int>(feasible.size()) - 1));
+    const api::ObjectCategory target = feasible[ti];
+    const std::vector<cv::Point>& cells = eligible[ti];
+    const cv::Point c = cells[static_cast<size_t>(rng.Int(0, static_cast<int>(cells.size()) - 1))];
+    Episode e;
+    e.id = scene.layout().name + ":" + std::to_string(k);
+    e.scene = scene_ref;
+    const scenes::Vec2 p = nav.spec().Center(c.x, c.y);
+    e.start = {p.x(), p.y(), rng.Uniform(-M_PI, M_PI)};
+    e.target = target;
+    e.d0 = nav.GeodesicField(target).at<float>(c);
+    const int room = nav.room_type().at<int>(c);
+    e.start_room = room >= 0 ? std::string(api::RoomTypeName(static_cast<api::RoomType>(room))) : "";
+    for (int id : nav.Instances(target)) {
+      GoalInstance g;
+      g.instance_id = id;
+      for (const scenes::ObjectInstance& o : scene.layout().objects) {
+        if (o.id == id) {
+          g.x = o.position.x();
+          g.y = o.position.y();
         }
-        for (const cv::Point& v : nav.ViewPoints(id)) {
-          const scenes::Vec2 q = nav.spec().Center(v.x, v.y);
-          g.view_points.push_back({q.x(), q.y()});
-        }
-        if (!g.view_points.empty()) e.goals.push_back(std::move(g));
       }
-      out.push_back(std::move(e));
-      break;
+      for (const cv::Point& v : nav.ViewPoints(id)) {
+        const scenes::Vec2 q = nav.spec().Center(v.x, v.y);
+        g.view_points.push_back({q.x(), q.y()});
+      }
+      if (!g.view_points.empty()) e.goals.push_back(std::move(g));
     }
+    out.push_back(std::move(e));
   }
   return out;
 }

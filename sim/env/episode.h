@@ -43,12 +43,13 @@ struct EpisodeSpec {
   double max_d0 = 1e9;
   int per_scene = 10;
   uint64_t seed = 0;
-  int tries = 2000;  // start samples per episode before giving up
 };
 
-// Episodes in one scene: targets drawn among those present (with view points),
-// starts uniform over the main navigable region with d0 in range, headings
-// uniform. The same seed gives the same episodes.
+// Episodes in one scene: the target uniform among the categories present (with
+// view points) that have a start with d0 in range, the start uniform over the
+// cells of the main navigable region with d0 in range, the heading uniform.
+// The same seed gives the same episodes; a scene with no feasible target gives
+// none.
 std::vector<Episode> MakeEpisodes(const SceneModel& scene, const std::string& scene_ref, const EpisodeSpec& spec);
 
 }  // namespace zsn::sim
