@@ -6,6 +6,7 @@
 #include <GL/glext.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -17,38 +18,31 @@ namespace {
 
 const char* kVertexShader = R"(#version 450 core
 layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
-layout(location = 2) in vec3 colour;
+layout(location = 1) in vec4 normal;
+layout(location = 2) in vec4 colour;
 layout(location = 3) in uint instance;
 uniform mat4 view_projection;
 uniform vec3 eye;
 out vec3 v_colour;
-out vec3 v_normal;
-out vec3 v_to_eye;
 flat out uint v_instance;
 void main() {
   gl_Position = view_projection * vec4(position, 1.0);
-  v_colour = colour;
-  v_normal = normal;
-  v_to_eye = eye - position;
+  // Per-vertex light: a sky light from above plus a head light, two-sided.
+  vec3 n = normalize(normal.xyz);
+  float sky = 0.5 + 0.5 * n.z;
+  float head = abs(dot(n, normalize(eye - position)));
+  v_colour = min(colour.rgb * (0.25 + 0.35 * sky + 0.45 * head), vec3(1.0));
   v_instance = instance;
 }
 )";
 
 const char* kFragmentShader = R"(#version 450 core
 in vec3 v_colour;
-in vec3 v_normal;
-in vec3 v_to_eye;
 flat in uint v_instance;
 layout(location = 0) out vec4 out_colour;
 layout(location = 1) out uint out_instance;
 void main() {
-  vec3 n = normalize(v_normal);
-  // A sky light from above plus a head light, two-sided.
-  float sky = 0.5 + 0.5 * n.z;
-  float head = abs(dot(n, normalize(v_to_eye)));
-  vec3 c = v_colour * (0.25 + 0.35 * sky + 0.45 * head);
-  out_colour = vec4(min(c, vec3(1.0)), 1.0);
+  out_colour = vec4(v_colour, 1.0);
   out_instance = v_instance;
 }
 )";
@@ -67,12 +61,22 @@ GLuint Compile(GLenum type, const char* source) {
   return s;
 }
 
+// 24 bytes a vertex: position as floats, normal packed 10:10:10:2, colour as
+// normalised bytes (vertex fetch dominates on llvmpipe at small images).
 struct Vertex {
   float position[3];
-  float normal[3];
-  float colour[3];
+  uint32_t normal;
+  uint8_t colour[4];
   uint32_t instance;
 };
+
+uint32_t PackNormal(const Eigen::Vector3f& n) {
+  auto q = [](float v) {
+    const int i = static_cast<int>(std::lround(std::max(-1.0f, std::min(1.0f, v)) * 511.0f));
+    return static_cast<uint32_t>(i) & 0x3FFu;
+  };
+  return q(n.x()) | (q(n.y()) << 10) | (q(n.z()) << 20);
+}
 
 }  // namespace
 
@@ -153,9 +157,10 @@ std::unique_ptr<Renderer> Renderer::Make(const scenes::HouseMesh& mesh, const Re
       Vertex v;
       for (int k = 0; k < 3; ++k) {
         v.position[k] = part.vertices[i][k];
-        v.normal[k] = part.normals[i][k];
-        v.colour[k] = part.colour[k];
+        v.colour[k] = static_cast<uint8_t>(std::lround(std::max(0.0f, std::min(1.0f, part.colour[k])) * 255.0f));
       }
+      v.colour[3] = 255;
+      v.normal = PackNormal(part.normals[i]);
       v.instance = part.kind == scenes::MeshKind::kObject ? static_cast<uint32_t>(part.instance_id) : 0u;
       vertices.push_back(v);
     }
@@ -175,9 +180,9 @@ std::unique_ptr<Renderer> Renderer::Make(const scenes::HouseMesh& mesh, const Re
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
+  glVertexAttribPointer(1, 4, GL_INT_2_10_10_10_REV, GL_TRUE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
   glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, colour)));
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, colour)));
   glEnableVertexAttribArray(3);
   glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, instance)));
 
@@ -227,7 +232,7 @@ void Renderer::Render(const api::Pose& pose, api::Observation* out) {
   const double tan_y = tan_x * s.height / s.width;
   Eigen::Matrix4d proj = Eigen::Matrix4d::Zero();
   proj(0, 0) = 1.0 / tan_x;
-  proj(1, 1) = 1.0 / tan_y;
+  proj(1, 1) = -1.0 / tan_y;  // flipped: glReadPixels then returns the top row first
   proj(2, 2) = -(kFar + kNear) / (kFar - kNear);
   proj(2, 3) = -2.0 * kFar * kNear / (kFar - kNear);
   proj(3, 2) = -1.0;
@@ -258,7 +263,7 @@ void Renderer::Render(const api::Pose& pose, api::Observation* out) {
     out->rgb.channels = 3;
     out->rgb.data.resize(n * 3);
     for (int y = 0; y < h; ++y) {
-      const uint8_t* src = r.rgba_buffer.data() + static_cast<size_t>(h - 1 - y) * w * 4;
+      const uint8_t* src = r.rgba_buffer.data() + static_cast<size_t>(y) * w * 4;
       uint8_t* dst = out->rgb.data.data() + static_cast<size_t>(y) * w * 3;
       for (int x = 0; x < w; ++x) {
         dst[3 * x] = src[4 * x];
@@ -275,10 +280,7 @@ void Renderer::Render(const api::Pose& pose, api::Observation* out) {
     out->instance.height = h;
     out->instance.channels = 1;
     out->instance.data.resize(n);
-    for (int y = 0; y < h; ++y) {
-      std::copy_n(r.instance_buffer.data() + static_cast<size_t>(h - 1 - y) * w, w,
-                  out->instance.data.data() + static_cast<size_t>(y) * w);
-    }
+    std::copy_n(r.instance_buffer.data(), n, out->instance.data.data());
   }
   if (r.config.depth) {
     r.depth_buffer.resize(n);
@@ -290,7 +292,7 @@ void Renderer::Render(const api::Pose& pose, api::Observation* out) {
     const float lo = static_cast<float>(s.min_depth), hi = static_cast<float>(s.max_depth);
     const float a = static_cast<float>(kNear * kFar), b = static_cast<float>(kFar - kNear), c = static_cast<float>(kFar);
     for (int y = 0; y < h; ++y) {
-      const float* src = r.depth_buffer.data() + static_cast<size_t>(h - 1 - y) * w;
+      const float* src = r.depth_buffer.data() + static_cast<size_t>(y) * w;
       float* dst = out->depth.data.data() + static_cast<size_t>(y) * w;
       for (int x = 0; x < w; ++x) {
         const float d = src[x];

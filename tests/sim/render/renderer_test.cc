@@ -54,7 +54,7 @@ TEST(Renderer, InstanceIdOfTheObjectInFront) {
 TEST(Renderer, AViewOfARoomIsNotBlank) {
   auto r = Renderer::Make(TwoRoomMesh(), Config(640, 480));
   api::Observation obs;
-  r->Render({6.0, 1.5, M_PI / 2}, &obs);
+  r->Render({4.6, 0.6, 0.5}, &obs);  // across the living room to its far corner
   ASSERT_EQ(obs.rgb.data.size(), 640u * 480u * 3u);
   std::set<int> colours;
   for (size_t i = 0; i < obs.rgb.data.size(); i += 3 * 97) {

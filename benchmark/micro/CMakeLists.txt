@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+add_executable(sim_bench sim_bench.cc)
+target_compile_options(sim_bench PRIVATE -Wall -Wextra)
+target_include_directories(sim_bench PRIVATE ${ZSN_SOURCE_ROOT})
+target_link_libraries(sim_bench PRIVATE benchmark::benchmark zsn::sim::env zsn::sim::render zsn::scenes::furnish
+                      zsn::scenes::mesh zsn::scenes::procgen)

@@ -1,0 +1,155 @@
+// Speed of the simulator (issue: simulator, section 8). Each figure is run
+// beside its bare limit in the same process:
+//   BM_Render/<w>/<h>       our frame: RGB + instance ids + depth, with readbacks
+//   BM_BareDraw/<w>/<h>     the same triangles, constant colour, RGBA + depth readback
+//   BM_EnvStep/threads:N    Env::Step at 160x120 (physics + render), one Env per thread
+//   BM_PhysicsStep          RobotWorld::Act(move_forward / turn) alone
+//   BM_GeodesicField        one multi-source geodesic field over the house grid
+//   BM_NavGridBuild         the whole ground-truth grid (navigable, view points)
+// on a furnished procedural house with Sweet Home 3D models at about 60k triangles.
+#include <benchmark/benchmark.h>
+#include <malloc.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "scenes/furnish/furnisher.h"
+#include "scenes/mesh/furniture_models.h"
+#include "scenes/procgen/house_generator.h"
+#include "sim/env/env.h"
+#include "sim/render/bare_draw.h"
+#include "sim/render/renderer.h"
+
+namespace {
+
+using namespace zsn;
+
+struct House {
+  scenes::Layout layout;
+  scenes::HouseMesh mesh;
+  std::shared_ptr<const sim::SceneModel> scene;
+  api::Pose view;  // a pose looking across the largest room
+};
+
+const House& TheHouse() {
+  static const House house = [] {
+    House h;
+    h.layout = scenes::GenerateHouse(1002);
+    scenes::Furnish(h.layout, 1002);
+    auto catalog = scenes::FurnitureCatalog::Load();
+    scenes::AssignModels(h.layout, *catalog, 1002);
+    scenes::HouseMeshOptions o;
+    o.models = catalog.get();
+    o.triangle_budget = 60000;
+    h.mesh = scenes::BuildHouseMesh(h.layout, o);
+    h.scene = sim::SceneModel::FromLayout(h.layout, h.mesh);
+    std::vector<cv::Point> cells;
+    cv::findNonZero(h.scene->nav().navigable(), cells);
+    const scenes::Vec2 p = h.scene->nav().spec().Center(cells[cells.size() / 2].x, cells[cells.size() / 2].y);
+    h.view = {p.x(), p.y(), 0.3};
+    return h;
+  }();
+  return house;
+}
+
+api::SensorSpec Size(const benchmark::State& s) {
+  api::SensorSpec spec;
+  spec.width = static_cast<int>(s.range(0));
+  spec.height = static_cast<int>(s.range(1));
+  return spec;
+}
+
+void BM_Render(benchmark::State& state) {
+  const House& h = TheHouse();
+  sim::RendererConfig c;
+  c.sensor = Size(state);
+  auto r = sim::Renderer::Make(h.mesh, c);
+  api::Observation o;
+  api::Pose p = h.view;
+  for (auto _ : state) {
+    p.yaw += 0.01;
+    r->Render(p, &o);
+    benchmark::DoNotOptimize(o.depth.data.data());
+  }
+  state.counters["triangles"] = static_cast<double>(r->triangles());
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Render)->Args({160, 120})->Args({640, 480})->UseRealTime()->Unit(benchmark::kMillisecond);
+
+void BM_BareDraw(benchmark::State& state) {
+  const House& h = TheHouse();
+  auto b = sim::BareDraw::Make(h.mesh, Size(state));
+  api::Pose p = h.view;
+  for (auto _ : state) {
+    p.yaw += 0.01;
+    b->Draw(p);
+  }
+  state.counters["triangles"] = static_cast<double>(b->triangles());
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BareDraw)->Args({160, 120})->Args({640, 480})->UseRealTime()->Unit(benchmark::kMillisecond);
+
+void BM_EnvStep(benchmark::State& state) {
+  const House& h = TheHouse();
+  sim::EnvConfig c;  // 160x120
+  c.max_steps = 1 << 30;
+  sim::Env env(h.scene, c);
+  sim::Episode e;
+  e.id = "bench";
+  e.start = h.view;
+  env.Reset(e);
+  const api::Action cycle[] = {api::Action::kMoveForward, api::Action::kMoveForward, api::Action::kTurnLeft,
+                               api::Action::kMoveForward, api::Action::kTurnRight, api::Action::kMoveForward};
+  size_t i = 0;
+  for (auto _ : state) {
+    const api::Observation o = env.Step(cycle[i++ % 6]);
+    benchmark::DoNotOptimize(o.rgb.data.data());
+    if (i % 60 == 0) env.Reset(e);
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EnvStep)->Threads(1)->Threads(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+void BM_PhysicsStep(benchmark::State& state) {
+  const House& h = TheHouse();
+  auto w = sim::RobotWorld::Make(h.mesh, h.layout);
+  w->Reset(h.view);
+  size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(w->Act(i++ % 3 == 2 ? api::Action::kTurnLeft : api::Action::kMoveForward));
+    if (i % 60 == 0) w->Reset(h.view);
+  }
+}
+BENCHMARK(BM_PhysicsStep)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+void BM_GeodesicField(benchmark::State& state) {
+  const House& h = TheHouse();
+  const sim::NavGrid& nav = h.scene->nav();
+  std::vector<cv::Point> sources;
+  for (int id : nav.Instances(api::ObjectCategory::kChair)) {
+    const auto& v = nav.ViewPoints(id);
+    sources.insert(sources.end(), v.begin(), v.end());
+  }
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(scenes::GeodesicDistances(nav.navigable(), sources, nav.spec().cell).data);
+  }
+  state.counters["cells"] = static_cast<double>(nav.navigable().total());
+}
+BENCHMARK(BM_GeodesicField)->Unit(benchmark::kMillisecond);
+
+void BM_NavGridBuild(benchmark::State& state) {
+  const House& h = TheHouse();
+  for (auto _ : state) benchmark::DoNotOptimize(sim::NavGrid::Build(h.layout, h.mesh));
+}
+BENCHMARK(BM_NavGridBuild)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  return 0;
+}
