@@ -18,20 +18,14 @@ namespace {
 
 const char* kVertexShader = R"(#version 450 core
 layout(location = 0) in vec3 position;
-layout(location = 1) in vec4 normal;
 layout(location = 2) in vec4 colour;
 layout(location = 3) in uint instance;
 uniform mat4 view_projection;
-uniform vec3 eye;
 out vec3 v_colour;
 flat out uint v_instance;
 void main() {
   gl_Position = view_projection * vec4(position, 1.0);
-  // Per-vertex light: a sky light from above plus a head light, two-sided.
-  vec3 n = normalize(normal.xyz);
-  float sky = 0.5 + 0.5 * n.z;
-  float head = abs(dot(n, normalize(eye - position)));
-  v_colour = min(colour.rgb * (0.25 + 0.35 * sky + 0.45 * head), vec3(1.0));
+  v_colour = colour.rgb;
   v_instance = instance;
 }
 )";
@@ -61,21 +55,22 @@ GLuint Compile(GLenum type, const char* source) {
   return s;
 }
 
-// 24 bytes a vertex: position as floats, normal packed 10:10:10:2, colour as
-// normalised bytes (vertex fetch dominates on llvmpipe at small images).
+// 20 bytes a vertex: position, the lit colour as normalised bytes, the
+// instance id. Vertex work dominates on llvmpipe at small images, so the
+// lighting (a sky light from above and a fixed sun, two-sided) is baked into
+// the colours once at upload.
 struct Vertex {
   float position[3];
-  uint32_t normal;
   uint8_t colour[4];
   uint32_t instance;
 };
 
-uint32_t PackNormal(const Eigen::Vector3f& n) {
-  auto q = [](float v) {
-    const int i = static_cast<int>(std::lround(std::max(-1.0f, std::min(1.0f, v)) * 511.0f));
-    return static_cast<uint32_t>(i) & 0x3FFu;
-  };
-  return q(n.x()) | (q(n.y()) << 10) | (q(n.z()) << 20);
+Eigen::Vector3f Lit(const Eigen::Vector3f& colour, const Eigen::Vector3f& normal) {
+  const Eigen::Vector3f n = normal.normalized();
+  static const Eigen::Vector3f sun = Eigen::Vector3f(0.35f, 0.55f, 0.75f).normalized();
+  const float sky = 0.5f + 0.5f * std::abs(n.z());
+  const float light = 0.45f + 0.30f * sky + 0.30f * std::abs(n.dot(sun));
+  return (colour * light).cwiseMin(Eigen::Vector3f::Ones());
 }
 
 }  // namespace
@@ -85,7 +80,7 @@ struct Renderer::Impl {
   OSMesaContext context = nullptr;
   std::vector<uint8_t> dummy;  // OSMesa wants a buffer even when we draw to an FBO
   GLuint program = 0, vao = 0, vbo = 0, ibo = 0, fbo = 0, colour_rb = 0, instance_rb = 0, depth_rb = 0;
-  GLint view_projection_loc = -1, eye_loc = -1;
+  GLint view_projection_loc = -1;
   GLsizei index_count = 0;
   size_t triangles = 0;
   std::vector<float> depth_buffer;
@@ -145,7 +140,6 @@ std::unique_ptr<Renderer> Renderer::Make(const scenes::HouseMesh& mesh, const Re
   glGetProgramiv(impl->program, GL_LINK_STATUS, &linked);
   if (!linked) throw Error("renderer: shader program does not link");
   impl->view_projection_loc = glGetUniformLocation(impl->program, "view_projection");
-  impl->eye_loc = glGetUniformLocation(impl->program, "eye");
 
   // All parts in one vertex and one index buffer: one draw call per frame.
   std::vector<Vertex> vertices;
@@ -155,12 +149,12 @@ std::unique_ptr<Renderer> Renderer::Make(const scenes::HouseMesh& mesh, const Re
     const uint32_t base = static_cast<uint32_t>(vertices.size());
     for (size_t i = 0; i < part.vertices.size(); ++i) {
       Vertex v;
+      const Eigen::Vector3f lit = Lit(part.colour, part.normals[i]);
       for (int k = 0; k < 3; ++k) {
         v.position[k] = part.vertices[i][k];
-        v.colour[k] = static_cast<uint8_t>(std::lround(std::max(0.0f, std::min(1.0f, part.colour[k])) * 255.0f));
+        v.colour[k] = static_cast<uint8_t>(std::lround(std::max(0.0f, lit[k]) * 255.0f));
       }
       v.colour[3] = 255;
-      v.normal = PackNormal(part.normals[i]);
       v.instance = part.kind == scenes::MeshKind::kObject ? static_cast<uint32_t>(part.instance_id) : 0u;
       vertices.push_back(v);
     }
@@ -179,8 +173,6 @@ std::unique_ptr<Renderer> Renderer::Make(const scenes::HouseMesh& mesh, const Re
                GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_INT_2_10_10_10_REV, GL_TRUE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, colour)));
   glEnableVertexAttribArray(3);
@@ -247,8 +239,6 @@ void Renderer::Render(const api::Pose& pose, api::Observation* out) {
   glClearBufferfv(GL_DEPTH, 0, &far_depth);
   glUseProgram(r.program);
   glUniformMatrix4fv(r.view_projection_loc, 1, GL_FALSE, vp.data());
-  const Eigen::Vector3f eyef = eye.cast<float>();
-  glUniform3fv(r.eye_loc, 1, eyef.data());
   glBindVertexArray(r.vao);
   glDrawElements(GL_TRIANGLES, r.index_count, GL_UNSIGNED_INT, nullptr);
 

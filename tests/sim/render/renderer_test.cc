@@ -57,10 +57,16 @@ TEST(Renderer, AViewOfARoomIsNotBlank) {
   r->Render({4.6, 0.6, 0.5}, &obs);  // across the living room to its far corner
   ASSERT_EQ(obs.rgb.data.size(), 640u * 480u * 3u);
   std::set<int> colours;
-  for (size_t i = 0; i < obs.rgb.data.size(); i += 3 * 97) {
-    colours.insert(obs.rgb.data[i] << 16 | obs.rgb.data[i + 1] << 8 | obs.rgb.data[i + 2]);
+  bool sky = false;
+  for (size_t i = 0; i < obs.rgb.data.size(); i += 3) {
+    const int c = obs.rgb.data[i] << 16 | obs.rgb.data[i + 1] << 8 | obs.rgb.data[i + 2];
+    colours.insert(c);
+    sky |= c == (191 << 16 | 204 << 8 | 217);  // the clear colour: nothing drawn
   }
-  EXPECT_GT(colours.size(), 5u);
+  EXPECT_GE(colours.size(), 3u);
+  EXPECT_FALSE(sky);  // a closed room: every pixel hits a surface
+  // The floor (bottom row) and the far wall (centre) differ.
+  EXPECT_NE(obs.rgb.at(479, 320, 1), obs.rgb.at(240, 320, 1));
 }
 
 TEST(Renderer, ParallelContextsAgree) {
