@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   CLI::App app{"zsonbench: a benchmark harness for zero-shot object navigation in simulated houses"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("zsonbench ") + ZSN_VERSION + " (" + ZSN_GIT_REVISION + ")");
-  zsn::cli::AddScenesCommands(app);
+  zsn::cli::AddScenesCommands(app, zsn::cli::WriteFirstPersonView);
   zsn::cli::AddSimCommands(app);
 
   try {

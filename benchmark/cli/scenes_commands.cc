@@ -128,7 +128,7 @@ void RunShow(const ShowArgs& a) {
 
 }  // namespace
 
-void RunQuickstart(const std::string& out, int count) {
+void RunQuickstart(const std::string& out, int count, const ViewWriter& view) {
   std::cout << "zsonbench quickstart: " << count << " furnished procedural houses as scene files in " << out << "\n\n";
   const auto catalog = scenes::FurnitureCatalog::Load();
   std::printf("%-12s %5s %8s %7s %9s %9s %12s\n", "house", "rooms", "area_m2", "objects", "triangles", "rules_ok",
@@ -146,22 +146,24 @@ void RunQuickstart(const std::string& out, int count) {
     const scenes::HouseMesh mesh = scenes::BuildHouseMesh(l, options);
     const std::string stem = (fs::path(out) / l.name).string();
     scenes::WriteLayoutFile(stem + ".layout.json", l);
-    scenes::ExportScene(stem, l, mesh);
+    const std::string sidecar = scenes::ExportScene(stem, l, mesh);
     scenes::WriteTopDown(stem + ".png", l);
+    if (view) view(sidecar, stem + "_view.png");
     std::printf("%-12s %5zu %8.1f %7zu %9zu %9s %12.1f\n", l.name.c_str(), l.rooms.size(), scenes::FloorArea(l),
                 l.objects.size(), mesh.triangles(), ok ? "yes" : "no", scenes::LongestObjectGeodesic(l));
   }
   std::cout << "\nscene files: " << out << "/procgen-*.glb + .scene.json; top-down pictures: " << out
-            << "/procgen-*.png\n";
+            << "/procgen-*.png; first-person views (640x480, from the middle of the largest room): " << out
+            << "/procgen-*_view.png\n";
 }
 
-void AddScenesCommands(CLI::App& app) {
+void AddScenesCommands(CLI::App& app, const ViewWriter& view) {
   auto qs_out = std::make_shared<std::string>("results/quickstart");
   auto qs_count = std::make_shared<int>(4);
   auto* qs = app.add_subcommand("quickstart", "the README's main job: make a few furnished houses and draw them");
   qs->add_option("--out", *qs_out, "output folder")->capture_default_str();
   qs->add_option("--count", *qs_count, "houses")->capture_default_str();
-  qs->callback([qs_out, qs_count] { RunQuickstart(*qs_out, *qs_count); });
+  qs->callback([qs_out, qs_count, view] { RunQuickstart(*qs_out, *qs_count, view); });
 
   CLI::App* scenes = app.add_subcommand("scenes", "make, import, check and draw houses");
   scenes->require_subcommand(1);

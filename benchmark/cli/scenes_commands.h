@@ -2,9 +2,15 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
 
 namespace zsn::cli {
 
-void AddScenesCommands(CLI::App& app);
+// Writes a first-person picture of a scene file (the simulator's renderer),
+// for the quickstart; may be empty.
+using ViewWriter = std::function<void(const std::string& scene, const std::string& png)>;
+
+void AddScenesCommands(CLI::App& app, const ViewWriter& view);
 
 }  // namespace zsn::cli

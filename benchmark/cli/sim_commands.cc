@@ -203,6 +203,21 @@ void RunEpisodes(const EpisodeArgs& a) {
 
 }  // namespace
 
+void WriteFirstPersonView(const std::string& scene_path, const std::string& png) {
+  const auto scene = sim::SceneModel::Load(scene_path);
+  sim::EnvConfig c;
+  c.sensor = api::SensorSpec::Habitat();
+  sim::Env env(scene, c);
+  sim::Episode e;
+  e.id = "view";
+  e.start = DefaultStart(*scene);
+  const api::Observation o = env.Reset(e);
+  cv::Mat rgb(o.rgb.height, o.rgb.width, CV_8UC3, const_cast<uint8_t*>(o.rgb.data.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  WritePng(png, bgr);
+}
+
 void AddSimCommands(CLI::App& app) {
   auto ra = std::make_shared<RenderArgs>();
   auto* r = app.add_subcommand("render", "render RGB, depth and instance PNGs of a scene from a pose");

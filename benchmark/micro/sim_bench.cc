@@ -2,7 +2,8 @@
 // beside its bare limit in the same process:
 //   BM_Render/<w>/<h>       our frame: RGB + instance ids + depth, with readbacks
 //   BM_BareDraw/<w>/<h>     the same triangles, constant colour, RGBA + depth readback
-//   BM_EnvStep/threads:N    Env::Step at 160x120 (physics + render), one Env per thread
+//   BM_EnvStep              Env::Step at 160x120 (physics + render), one thread
+//   BM_EnvStepWorkers/N     N Envs stepping at once in N threads of one process (items/s = total steps/s)
 //   BM_PhysicsStep          RobotWorld::Act(move_forward / turn) alone
 //   BM_GeodesicField        one multi-source geodesic field over the house grid
 //   BM_NavGridBuild         the whole ground-truth grid (navigable, view points)
@@ -13,6 +14,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <thread>
+#include <chrono>
 
 #include "scenes/furnish/furnisher.h"
 #include "scenes/mesh/furniture_models.h"
@@ -109,7 +112,37 @@ void BM_EnvStep(benchmark::State& state) {
   }
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_EnvStep)->Threads(1)->Threads(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EnvStep)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// N workers in one process, each with its own Env on the shared SceneModel:
+// one iteration is 60 steps in every worker at once; wall time is measured.
+void BM_EnvStepWorkers(benchmark::State& state) {
+  const House& h = TheHouse();
+  const int workers = static_cast<int>(state.range(0));
+  sim::EnvConfig c;
+  c.max_steps = 1 << 30;
+  std::vector<std::unique_ptr<sim::Env>> envs;
+  sim::Episode e;
+  e.id = "bench";
+  e.start = h.view;
+  for (int w = 0; w < workers; ++w) envs.push_back(std::make_unique<sim::Env>(h.scene, c));
+  const api::Action cycle[] = {api::Action::kMoveForward, api::Action::kMoveForward, api::Action::kTurnLeft,
+                               api::Action::kMoveForward, api::Action::kTurnRight, api::Action::kMoveForward};
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::thread> threads;
+    for (int w = 0; w < workers; ++w) {
+      threads.emplace_back([&, w] {
+        envs[w]->Reset(e);
+        for (int i = 0; i < 60; ++i) benchmark::DoNotOptimize(envs[w]->Step(cycle[i % 6]).rgb.data.data());
+      });
+    }
+    for (auto& t : threads) t.join();
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  state.SetItemsProcessed(state.iterations() * 60 * workers);
+}
+BENCHMARK(BM_EnvStepWorkers)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 void BM_PhysicsStep(benchmark::State& state) {
   const House& h = TheHouse();

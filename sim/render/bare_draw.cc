@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 #include "sim/api/error.h"
@@ -36,6 +37,7 @@ std::unique_ptr<BareDraw> BareDraw::Make(const scenes::HouseMesh& mesh, const ap
   b->sensor = sensor;
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                          OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+  ::setenv("LP_NUM_THREADS", "0", 0);  // as the renderer's default, for a like-for-like limit
   b->context = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!b->context || !OSMesaMakeCurrent(b->context, b->dummy.data(), GL_UNSIGNED_BYTE, 1, 1)) {
     throw Error("bare draw: no GL 4.5 core context");

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -84,8 +85,6 @@ struct Renderer::Impl {
   GLsizei index_count = 0;
   size_t triangles = 0;
   std::vector<float> depth_buffer;
-  std::vector<uint8_t> rgba_buffer;
-  std::vector<uint32_t> instance_buffer;
 
   void MakeCurrent() {
     if (!OSMesaMakeCurrent(context, dummy.data(), GL_UNSIGNED_BYTE, 1, 1)) {
@@ -119,6 +118,9 @@ std::unique_ptr<Renderer> Renderer::Make(const scenes::HouseMesh& mesh, const Re
   const api::SensorSpec& s = config.sensor;
   if (s.width <= 0 || s.height <= 0 || s.width > 8192 || s.height > 8192) {
     throw Error("renderer: image size " + std::to_string(s.width) + "x" + std::to_string(s.height) + " is out of range");
+  }
+  if (config.rasterizer_threads >= 0) {
+    ::setenv("LP_NUM_THREADS", std::to_string(config.rasterizer_threads).c_str(), /*overwrite=*/0);
   }
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                          OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
@@ -245,32 +247,20 @@ void Renderer::Render(const api::Pose& pose, api::Observation* out) {
   const int w = s.width, h = s.height;
   const size_t n = static_cast<size_t>(w) * h;
   if (r.config.rgb) {
-    r.rgba_buffer.resize(n * 4);
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, r.rgba_buffer.data());
     out->rgb.width = w;
     out->rgb.height = h;
     out->rgb.channels = 3;
     out->rgb.data.resize(n * 3);
-    for (int y = 0; y < h; ++y) {
-      const uint8_t* src = r.rgba_buffer.data() + static_cast<size_t>(y) * w * 4;
-      uint8_t* dst = out->rgb.data.data() + static_cast<size_t>(y) * w * 3;
-      for (int x = 0; x < w; ++x) {
-        dst[3 * x] = src[4 * x];
-        dst[3 * x + 1] = src[4 * x + 1];
-        dst[3 * x + 2] = src[4 * x + 2];
-      }
-    }
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, out->rgb.data.data());
   }
   if (r.config.instance) {
-    r.instance_buffer.resize(n);
-    glReadBuffer(GL_COLOR_ATTACHMENT1);
-    glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, r.instance_buffer.data());
     out->instance.width = w;
     out->instance.height = h;
     out->instance.channels = 1;
     out->instance.data.resize(n);
-    std::copy_n(r.instance_buffer.data(), n, out->instance.data.data());
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, out->instance.data.data());
   }
   if (r.config.depth) {
     r.depth_buffer.resize(n);

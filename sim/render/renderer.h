@@ -20,6 +20,12 @@ struct RendererConfig {
   bool depth = true;      // read back depth
   bool instance = true;   // read back instance ids
   bool ceilings = true;   // draw ceiling parts
+  // llvmpipe's rasterizer threads (LP_NUM_THREADS), process-wide and read when
+  // the first context is made; an LP_NUM_THREADS already in the environment
+  // wins. 0 rasterizes in the calling thread: per worker that is about twice as
+  // fast for small frames on 2 cores (docs/performance.md), and workers scale.
+  // -1 leaves llvmpipe's default (one per core).
+  int rasterizer_threads = 0;
 };
 
 class Renderer {
