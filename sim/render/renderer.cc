@@ -85,6 +85,7 @@ struct Renderer::Impl {
   GLsizei index_count = 0;
   size_t triangles = 0;
   std::vector<float> depth_buffer;
+  std::vector<uint8_t> rgba_buffer;
 
   void MakeCurrent() {
     if (!OSMesaMakeCurrent(context, dummy.data(), GL_UNSIGNED_BYTE, 1, 1)) {
@@ -251,8 +252,17 @@ void Renderer::Render(const api::Pose& pose, api::Observation* out) {
     out->rgb.height = h;
     out->rgb.channels = 3;
     out->rgb.data.resize(n * 3);
+    // RGBA is the target's own format (llvmpipe's fast path); drop alpha here.
+    r.rgba_buffer.resize(n * 4);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, out->rgb.data.data());
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, r.rgba_buffer.data());
+    const uint8_t* src = r.rgba_buffer.data();
+    uint8_t* dst = out->rgb.data.data();
+    for (size_t i = 0; i < n; ++i) {
+      dst[3 * i] = src[4 * i];
+      dst[3 * i + 1] = src[4 * i + 1];
+      dst[3 * i + 2] = src[4 * i + 2];
+    }
   }
   if (r.config.instance) {
     out->instance.width = w;
