@@ -1,5 +1,7 @@
 #include "sim/render/bare_draw.h"
 
+#include "sim/render/camera.h"
+
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -94,23 +96,7 @@ void BareDraw::Draw(const api::Pose& pose) {
   Impl& b = *impl_;
   OSMesaMakeCurrent(b.context, b.dummy.data(), GL_UNSIGNED_BYTE, 1, 1);
   const api::SensorSpec& s = b.sensor;
-  const Eigen::Vector3d eye(pose.x, pose.y, s.camera_height), f(std::cos(pose.yaw), std::sin(pose.yaw), 0);
-  const Eigen::Vector3d side = f.cross(Eigen::Vector3d(0, 0, 1)).normalized(), u = side.cross(f);
-  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
-  view.block<1, 3>(0, 0) = side.transpose();
-  view.block<1, 3>(1, 0) = u.transpose();
-  view.block<1, 3>(2, 0) = -f.transpose();
-  view(0, 3) = -side.dot(eye);
-  view(1, 3) = -u.dot(eye);
-  view(2, 3) = f.dot(eye);
-  const double tx = std::tan(0.5 * s.hfov_deg * M_PI / 180.0), ty = tx * s.height / s.width, n = 0.05, fa = 60.0;
-  Eigen::Matrix4d proj = Eigen::Matrix4d::Zero();
-  proj(0, 0) = 1 / tx;
-  proj(1, 1) = 1 / ty;
-  proj(2, 2) = -(fa + n) / (fa - n);
-  proj(2, 3) = -2 * fa * n / (fa - n);
-  proj(3, 2) = -1;
-  const Eigen::Matrix4f mvp = (proj * view).cast<float>();
+  const Eigen::Matrix4f mvp = ViewProjection(pose, s);
   glBindFramebuffer(GL_FRAMEBUFFER, b.fbo);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glUseProgram(b.program);

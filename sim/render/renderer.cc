@@ -1,5 +1,7 @@
 #include "sim/render/renderer.h"
 
+#include "sim/render/camera.h"
+
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -209,29 +211,7 @@ void Renderer::Render(const api::Pose& pose, api::Observation* out) {
   Impl& r = *impl_;
   const api::SensorSpec& s = r.config.sensor;
   r.MakeCurrent();
-  constexpr double kNear = 0.05, kFar = 60.0;
-  // View: camera at the pose, looking level along yaw; z up.
-  const Eigen::Vector3d eye(pose.x, pose.y, s.camera_height);
-  const Eigen::Vector3d f(std::cos(pose.yaw), std::sin(pose.yaw), 0.0);
-  const Eigen::Vector3d up(0, 0, 1);
-  const Eigen::Vector3d side = f.cross(up).normalized();
-  const Eigen::Vector3d u = side.cross(f);
-  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
-  view.block<1, 3>(0, 0) = side.transpose();
-  view.block<1, 3>(1, 0) = u.transpose();
-  view.block<1, 3>(2, 0) = -f.transpose();
-  view(0, 3) = -side.dot(eye);
-  view(1, 3) = -u.dot(eye);
-  view(2, 3) = f.dot(eye);
-  const double tan_x = std::tan(0.5 * s.hfov_deg * M_PI / 180.0);
-  const double tan_y = tan_x * s.height / s.width;
-  Eigen::Matrix4d proj = Eigen::Matrix4d::Zero();
-  proj(0, 0) = 1.0 / tan_x;
-  proj(1, 1) = -1.0 / tan_y;  // flipped: glReadPixels then returns the top row first
-  proj(2, 2) = -(kFar + kNear) / (kFar - kNear);
-  proj(2, 3) = -2.0 * kFar * kNear / (kFar - kNear);
-  proj(3, 2) = -1.0;
-  const Eigen::Matrix4f vp = (proj * view).cast<float>();
+  const Eigen::Matrix4f vp = ViewProjection(pose, s);
 
   glBindFramebuffer(GL_FRAMEBUFFER, r.fbo);
   const float sky[4] = {0.75f, 0.8f, 0.85f, 1.0f};
@@ -280,7 +260,8 @@ void Renderer::Render(const api::Pose& pose, api::Observation* out) {
     out->depth.channels = 1;
     out->depth.data.resize(n);
     const float lo = static_cast<float>(s.min_depth), hi = static_cast<float>(s.max_depth);
-    const float a = static_cast<float>(kNear * kFar), b = static_cast<float>(kFar - kNear), c = static_cast<float>(kFar);
+    const float a = static_cast<float>(kNearPlane * kFarPlane), b = static_cast<float>(kFarPlane - kNearPlane),
+                c = static_cast<float>(kFarPlane);
     for (int y = 0; y < h; ++y) {
       const float* src = r.depth_buffer.data() + static_cast<size_t>(y) * w;
       float* dst = out->depth.data.data() + static_cast<size_t>(y) * w;
