@@ -1,2 +1,3 @@
+add_subdirectory(metrics)
 add_subdirectory(cli)
 add_subdirectory(micro)

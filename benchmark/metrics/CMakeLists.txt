@@ -1,0 +1,3 @@
+zsn_module(NAME benchmark_metrics
+  SOURCES metrics.cc
+  DEPS zsn::scenes::procgen)
