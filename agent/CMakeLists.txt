@@ -1,2 +1,1 @@
-# Agent modules (perception, mapping, sbert, diffusion, eam, reasoning, planning,
-# policies) are added here as their issues land.
+add_subdirectory(perception)

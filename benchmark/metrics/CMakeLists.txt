@@ -1,3 +1,3 @@
 zsn_module(NAME benchmark_metrics
   SOURCES metrics.cc
-  DEPS zsn::scenes::procgen)
+  DEPS zsn::sim::api)

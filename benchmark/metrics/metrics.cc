@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scenes/procgen/rng.h"
+#include "sim/api/rng.h"
 
 namespace zsn::bench {
 
@@ -26,7 +26,7 @@ MeanInterval BootstrapMean(const std::vector<double>& values, uint64_t seed, int
   double sum = 0.0;
   for (double v : values) sum += v;
   r.mean = sum / values.size();
-  scenes::Rng rng(seed);
+  Rng rng(seed);
   std::vector<double> means;
   means.reserve(resamples);
   const int n = static_cast<int>(values.size());

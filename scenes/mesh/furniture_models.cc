@@ -15,7 +15,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "scenes/procgen/rng.h"
+#include "sim/api/rng.h"
 #include "sim/api/error.h"
 #include "sim/api/log.h"
 

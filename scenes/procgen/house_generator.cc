@@ -6,7 +6,7 @@
 #include <set>
 
 #include "scenes/grid/floor_grid.h"
-#include "scenes/procgen/rng.h"
+#include "sim/api/rng.h"
 #include "sim/api/error.h"
 
 namespace zsn::scenes {

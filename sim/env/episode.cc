@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenes/layout/file_io.h"
-#include "scenes/procgen/rng.h"
+#include "sim/api/rng.h"
 #include "sim/api/error.h"
 #include "sim/env/scene_model.h"
 
@@ -153,7 +153,7 @@ std::vector<Episode> MakeEpisodes(const SceneModel& scene, const std::string& sc
   if (feasible.empty()) return out;
   uint64_t h = 14695981039346656037ULL;
   for (unsigned char c : scene.layout().name) h = (h ^ c) * 1099511628211ULL;
-  scenes::Rng rng(spec.seed ^ h);
+  Rng rng(spec.seed ^ h);
   for (int k = 0; k < spec.per_scene; ++k) {
     const size_t ti = static_cast<size_t>(rng.Int(0, static_cast<int>(feasible.size()) - 1));
     const api::ObjectCategory target = feasible[ti];

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "scenes/layout/layout_json.h"
-#include "scenes/procgen/rng.h"
+#include "sim/api/rng.h"
 
 namespace zsn::scenes {
 namespace {

@@ -9,7 +9,7 @@
 #include "scenes/furnish/furnisher.h"
 #include "scenes/grid/floor_grid.h"
 #include "scenes/procgen/house_generator.h"
-#include "scenes/procgen/rng.h"
+#include "sim/api/rng.h"
 #include "tests/scenes/fixtures.h"
 
 namespace zsn::sim {
@@ -105,7 +105,7 @@ TEST(RobotWorld, RandomDrivesNeverEndInsideAnObstacle) {
   std::vector<cv::Point> cells;
   cv::findNonZero(nav, cells);
   ASSERT_FALSE(cells.empty());
-  scenes::Rng rng(99);
+  Rng rng(99);
   int collisions = 0;
   for (int drive = 0; drive < 1000; ++drive) {
     if (drive % 50 == 0) {

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-namespace zsn::scenes {
+namespace zsn {
 
 class Rng {
  public:
@@ -34,4 +34,4 @@ class Rng {
   std::mt19937_64 engine_;
 };
 
-}  // namespace zsn::scenes
+}  // namespace zsn

@@ -1,0 +1,1 @@
+zsn_test(NAME detector_test SOURCES detector_test.cc DEPS zsn::agent::perception)
