@@ -1,1 +1,2 @@
 add_subdirectory(perception)
+add_subdirectory(mapping)

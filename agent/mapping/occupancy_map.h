@@ -1,0 +1,57 @@
+// The agent's own map, built only from what it observes: depth frames become a
+// strided point cloud (Eigen), inserted with ray casting into an OctoMap at
+// 0.1 m; the octree is projected onto one 2D map frame (0.1 m cells, fixed to
+// the plan axes, centred on the episode's start) as obstacle, explored-free and
+// unknown cells. OctoMap stays inside this module (pimpl).
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "sim/api/types.h"
+
+namespace zsn::agent {
+
+struct OccupancyMapConfig {
+  double resolution = 0.1;     // m, octree and 2D cells
+  double size = 48.0;          // m, side of the square 2D map
+  int stride = 4;              // depth pixels sampled every stride rows and columns
+  double robot_height = 0.88;  // obstacles are what lies between min_obstacle_z and this
+  double min_obstacle_z = 0.15;
+  double max_range = 4.9;      // depth beyond this (clamped far readings) only clears space
+};
+
+enum class Cell : uint8_t { kUnknown = 0, kFree = 1, kObstacle = 2 };
+
+class OccupancyMap {
+ public:
+  OccupancyMap(const api::Pose& origin, const OccupancyMapConfig& config = {});
+  ~OccupancyMap();
+  OccupancyMap(OccupancyMap&&) noexcept;
+  OccupancyMap& operator=(OccupancyMap&&) noexcept;
+
+  // Inserts one frame seen from observation.pose.
+  void Integrate(const api::Observation& observation, const api::SensorSpec& sensor);
+
+  const OccupancyMapConfig& config() const;
+  // CV_8U of Cell values; row = y, col = x, cell (0, 0) at origin().
+  const cv::Mat& grid() const;
+  Eigen::Vector2d origin() const;  // plan coordinates of cell (0, 0)'s corner
+  cv::Point ToCell(double x, double y) const;
+  Eigen::Vector2d Center(const cv::Point& cell) const;
+  bool InBounds(const cv::Point& cell) const;
+  size_t octree_leaves() const;
+
+  // The strided point cloud of a frame in the plan frame (for tests and for
+  // other maps): one point per sampled pixel with a depth reading.
+  static std::vector<Eigen::Vector3d> PointCloud(const api::Observation& observation, const api::SensorSpec& sensor,
+                                                 int stride);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace zsn::agent

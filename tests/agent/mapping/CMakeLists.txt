@@ -1,0 +1,2 @@
+zsn_test(NAME occupancy_map_test SOURCES occupancy_map_test.cc DEPS zsn::agent::mapping zsn::sim::env)
+zsn_test(NAME object_map_test SOURCES object_map_test.cc DEPS zsn::agent::mapping)

@@ -1,0 +1,81 @@
+#include "agent/mapping/occupancy_map.h"
+
+#include <gtest/gtest.h>
+
+#include "agent/mapping/frontiers.h"
+#include "sim/env/env.h"
+#include "tests/scenes/fixtures.h"
+
+namespace zsn::agent {
+namespace {
+
+// The two-room house, seen by the simulator: bedroom x 0..4, living room x 4..8,
+// a 1 m door in the partition wall at y 1..2.
+struct World {
+  std::shared_ptr<const sim::SceneModel> scene;
+  std::unique_ptr<sim::Env> env;
+  World() {
+    const scenes::Layout l = scenes::testing::TwoRooms();
+    scene = sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
+    env = std::make_unique<sim::Env>(scene, sim::EnvConfig{});
+  }
+};
+
+TEST(OccupancyMap, PointCloudLiesOnTheWall) {
+  World s;
+  sim::Episode e;
+  e.start = {6.0, 2.5, M_PI};  // facing west, the partition wall's face at x = 4.05, 1.95 m ahead
+  const api::Observation o = s.env->Reset(e);
+  const auto cloud = OccupancyMap::PointCloud(o, api::SensorSpec{}, 4);
+  ASSERT_GT(cloud.size(), 500u);
+  // Points at the camera's height straight ahead are on the wall face.
+  int on_wall = 0;
+  for (const auto& p : cloud) {
+    if (std::abs(p.z() - 0.88) < 0.1 && std::abs(p.y() - 2.5) < 0.3) on_wall += std::abs(p.x() - 4.05) < 0.03;
+  }
+  EXPECT_GT(on_wall, 3);
+}
+
+TEST(OccupancyMap, LooksAroundAndMapsTheRoom) {
+  World s;
+  sim::Episode e;
+  e.start = {6.0, 1.5, 0.0};
+  api::Observation o = s.env->Reset(e);
+  OccupancyMap map(o.pose);
+  const api::SensorSpec sensor;
+  for (int i = 0; i < 12; ++i) {  // a full turn
+    map.Integrate(o, sensor);
+    o = s.env->Step(api::Action::kTurnLeft);
+  }
+  const cv::Mat& g = map.grid();
+  auto at = [&](double x, double y) { return static_cast<Cell>(g.at<uint8_t>(map.ToCell(x, y))); };
+  EXPECT_EQ(at(6.0, 1.5), Cell::kFree);        // where it stands
+  EXPECT_EQ(at(7.0, 2.5), Cell::kFree);        // open floor of the living room
+  // (Cell centres: the map's cells are 0.1 m, edges on multiples of 0.1 m.)
+  EXPECT_EQ(at(4.05, 0.55), Cell::kObstacle);  // the partition wall (face at x = 4.05)
+  EXPECT_EQ(at(7.95, 1.55), Cell::kObstacle);  // the east wall (face at x = 7.95)
+  EXPECT_EQ(at(4.05, 1.55), Cell::kFree);      // the doorway
+  EXPECT_EQ(at(2.0, 0.3), Cell::kUnknown);     // behind the partition, out of sight
+  EXPECT_EQ(at(6.0, -1.0), Cell::kUnknown);    // outside
+  EXPECT_GT(map.octree_leaves(), 100u);
+
+  // The door is the way on: a frontier in the bedroom, seen through the door,
+  // with a waypoint the robot can reach.
+  const auto frontiers = FindFrontiers(map, o.pose);
+  ASSERT_FALSE(frontiers.empty());
+  bool through_door = false;
+  for (const Frontier& f : frontiers) {
+    EXPECT_GE(f.size(), 5u);
+    EXPECT_TRUE(Traversable(map, 0.18).at<uint8_t>(f.waypoint_cell));
+    EXPECT_GT(f.path_length, 0.0);
+    bool in_bedroom = true;
+    for (const cv::Point& c : f.cells) in_bedroom &= map.Center(c).x() < 4.0;  // wall cells start at 4.0
+    through_door |= in_bedroom;
+  }
+  EXPECT_TRUE(through_door);
+  // Nearest path first.
+  for (size_t i = 1; i < frontiers.size(); ++i) EXPECT_LE(frontiers[i - 1].path_length, frontiers[i].path_length);
+}
+
+}  // namespace
+}  // namespace zsn::agent
