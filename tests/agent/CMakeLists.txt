@@ -1,2 +1,3 @@
 add_subdirectory(perception)
 add_subdirectory(mapping)
+add_subdirectory(planning)

@@ -1,0 +1,2 @@
+zsn_test(NAME path_planner_test SOURCES path_planner_test.cc DEPS zsn::agent::planning)
+zsn_test(NAME path_follower_test SOURCES path_follower_test.cc DEPS zsn::agent::planning)

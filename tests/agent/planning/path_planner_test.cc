@@ -1,0 +1,64 @@
+#include "agent/planning/path_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace zsn::agent {
+namespace {
+
+// 10 m x 6 m at 0.1 m: a wall at x = 5 m from y = 0 to 4.5 m; the way round is
+// through the 1.5 m gap at the top.
+cv::Mat Walled() {
+  cv::Mat m(60, 100, CV_8U, cv::Scalar(255));
+  for (int y = 0; y < 45; ++y) {
+    for (int x = 48; x < 52; ++x) m.at<uint8_t>(y, x) = 0;
+  }
+  return m;
+}
+
+bool Clear(const cv::Mat& m, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  for (int k = 0; k <= 200; ++k) {
+    const Eigen::Vector2d p = a + (b - a) * (k / 200.0);
+    if (!m.at<uint8_t>(static_cast<int>(p.y() / 0.1), static_cast<int>(p.x() / 0.1))) return false;
+  }
+  return true;
+}
+
+TEST(PathPlanner, GoesAroundTheWall) {
+  const cv::Mat m = Walled();
+  const PlanResult r = PlanPath(m, {0, 0}, {2.0, 1.0}, {8.0, 1.0}, 7);
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_LT((r.path.front() - Eigen::Vector2d(2.0, 1.0)).norm(), 1e-9);
+  EXPECT_LT((r.path.back() - Eigen::Vector2d(8.0, 1.0)).norm(), 0.06);
+  for (size_t i = 1; i < r.path.size(); ++i) EXPECT_TRUE(Clear(m, r.path[i - 1], r.path[i]));
+  // The shortest way touches the wall's end (5, 4.5): 2 * hypot(3, 3.5) = 9.22 m.
+  EXPECT_GE(r.length, 9.2);
+  EXPECT_LE(r.length, 9.22 * 1.25);
+  bool over_the_top = false;
+  for (const auto& p : r.path) over_the_top |= p.y() > 4.5;
+  EXPECT_TRUE(over_the_top);
+}
+
+TEST(PathPlanner, SameSeedSamePath) {
+  const cv::Mat m = Walled();
+  const PlanResult a = PlanPath(m, {0, 0}, {2.0, 1.0}, {8.0, 1.0}, 3);
+  const PlanResult b = PlanPath(m, {0, 0}, {2.0, 1.0}, {8.0, 1.0}, 3);
+  ASSERT_TRUE(a.ok && b.ok);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i], b.path[i]);
+}
+
+TEST(PathPlanner, FailuresAreStatuses) {
+  cv::Mat m = Walled();
+  m.colRange(48, 52).setTo(0);  // the wall now closes the gap
+  const PlanResult shut = PlanPath(m, {0, 0}, {2.0, 1.0}, {8.0, 1.0}, 1, {.deadline = 0.2, .max_iterations = 3000});
+  EXPECT_FALSE(shut.ok);
+  EXPECT_NE(shut.reason.find("no path"), std::string::npos);
+  const PlanResult blocked = PlanPath(m, {0, 0}, {5.0, 1.0}, {8.0, 1.0}, 1);
+  EXPECT_FALSE(blocked.ok);
+  EXPECT_EQ(blocked.reason, "the start is not traversable on the map");
+}
+
+}  // namespace
+}  // namespace zsn::agent
