@@ -1,3 +1,4 @@
 add_subdirectory(perception)
 add_subdirectory(mapping)
 add_subdirectory(planning)
+add_subdirectory(policies)

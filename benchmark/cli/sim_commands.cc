@@ -1,6 +1,8 @@
 #include "benchmark/cli/sim_commands.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -18,6 +20,8 @@
 #include "sim/env/env.h"
 #include "sim/env/episode.h"
 #include "sim/env/scene_model.h"
+#include "agent/policies/policy.h"
+#include "benchmark/metrics/metrics.h"
 
 namespace zsn::cli {
 namespace fs = std::filesystem;
@@ -201,6 +205,72 @@ void RunEpisodes(const EpisodeArgs& a) {
   std::printf("\n");
 }
 
+struct RunArgs {
+  std::string dataset, episodes, policy = "frontier";
+  int limit = 0;
+  std::vector<std::string> params;
+  uint64_t seed = 0;
+};
+
+void RunEpisodesWithPolicy(const RunArgs& a) {
+  std::string folder = a.dataset;
+  if (!fs::exists(fs::path(folder) / "dataset.json")) folder = (fs::path(scenes::DefaultCacheDir()) / a.dataset).string();
+  const std::string file = a.episodes.empty() ? (fs::path(folder) / "episodes.jsonl.gz").string() : a.episodes;
+  std::vector<sim::Episode> eps = sim::ReadEpisodes(file);
+  if (a.limit > 0 && static_cast<int>(eps.size()) > a.limit) eps.resize(a.limit);
+  agent::Params params;
+  for (const std::string& kv : a.params) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos) throw Error("--param: expected NAME=VALUE, got '" + kv + "'");
+    try {
+      params[kv.substr(0, eq)] = std::stod(kv.substr(eq + 1));
+    } catch (const std::exception&) {
+      throw Error("--param " + kv + ": the value is not a number");
+    }
+  }
+  std::map<std::string, std::shared_ptr<const sim::SceneModel>> scenes_loaded;
+  std::vector<double> sr, spl, soft, dtg;
+  std::printf("%-28s %-12s %6s %6s %5s %6s %6s  %s\n", "episode", "target", "d0", "steps", "S", "SPL", "DTG", "stop");
+  for (const sim::Episode& e : eps) {
+    auto& scene = scenes_loaded[e.scene];
+    if (!scene) scene = sim::SceneModel::Load((fs::path(folder) / e.scene).string());
+    sim::Env env(scene, {});
+    api::Observation o = env.Reset(e);
+    auto policy = agent::PolicyRegistry::Default().Make(a.policy, params);
+    agent::Task task;
+    task.target = e.target;
+    task.seed = a.seed ^ scenes::Fnv1a64(e.id);
+    for (const scenes::ObjectInstance& obj : scene->layout().objects) task.semantics[obj.id] = obj.category;
+    policy->Reset(task, o);
+    while (!env.done()) o = env.Step(policy->Act(o));
+    bench::EpisodeOutcome out;
+    out.called_stop = env.called_stop();
+    out.d0 = e.d0;
+    out.final_distance = scene->nav().GeodesicToCategory(o.pose.x, o.pose.y, e.target);
+    out.path_length = env.path_length();
+    out.steps = env.steps();
+    out.collisions = env.collisions();
+    const bench::EpisodeMetrics m = bench::ComputeMetrics(out);
+    sr.push_back(m.success);
+    spl.push_back(m.spl);
+    soft.push_back(m.soft_spl);
+    dtg.push_back(std::isfinite(m.dtg) ? m.dtg : e.d0);
+    std::printf("%-28s %-12s %6.1f %6d %5d %6.3f %6.2f  %s\n", e.id.c_str(),
+                std::string(api::ObjectCategoryName(e.target)).c_str(), e.d0, out.steps, m.success ? 1 : 0, m.spl,
+                m.dtg, policy->stop_reason().c_str());
+  }
+  auto show = [&](const char* name, const std::vector<double>& v, double scale) {
+    const bench::MeanInterval mi = bench::BootstrapMean(v, 1);
+    std::printf("%s %.1f [%.1f, %.1f]  ", name, scale * mi.mean, scale * mi.lo, scale * mi.hi);
+  };
+  std::printf("\n%s on %zu episodes: ", a.policy.c_str(), eps.size());
+  show("SR%", sr, 100);
+  show("SPL%", spl, 100);
+  show("SoftSPL%", soft, 100);
+  show("DTG m", dtg, 1);
+  std::printf("(95%% bootstrap intervals)\n");
+}
+
 }  // namespace
 
 void WriteFirstPersonView(const std::string& scene_path, const std::string& png) {
@@ -249,6 +319,26 @@ void AddSimCommands(CLI::App& app) {
   make->add_option("--seed", ea->seed, "seed")->capture_default_str();
   make->add_option("--out", ea->out, "output file (default: <data set>/episodes.jsonl.gz)");
   make->callback([ea] { RunEpisodes(*ea); });
+
+  auto ra2 = std::make_shared<RunArgs>();
+  auto* run = eps->add_subcommand("run", "run a policy on an episode set, one episode after another, and print metrics");
+  run->add_option("DATASET", ra2->dataset, "the data set the episodes belong to")->required();
+  run->add_option("--episodes", ra2->episodes, "episode file (default: <data set>/episodes.jsonl.gz)");
+  run->add_option("--policy", ra2->policy, "a policy name (zsonbench policies)")->capture_default_str();
+  run->add_option("--param", ra2->params, "NAME=VALUE for a policy parameter (repeatable)");
+  run->add_option("--limit", ra2->limit, "only the first N episodes");
+  run->add_option("--seed", ra2->seed, "the agent's seed")->capture_default_str();
+  run->callback([ra2] { RunEpisodesWithPolicy(*ra2); });
+
+  auto* pol = app.add_subcommand("policies", "list the policies and their parameters with defaults");
+  pol->callback([] {
+    for (const agent::PolicyEntry& e : agent::PolicyRegistry::Default().entries()) {
+      std::printf("%s: %s\n", e.name.c_str(), e.summary.c_str());
+      for (const agent::ParamSpec& p : e.params) {
+        std::printf("  --param %s=%g    %s\n", p.name.c_str(), p.default_value, p.help.c_str());
+      }
+    }
+  });
 }
 
 }  // namespace zsn::cli

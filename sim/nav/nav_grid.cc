@@ -168,7 +168,23 @@ const cv::Mat& NavGrid::GeodesicField(api::ObjectCategory category) const {
 double NavGrid::GeodesicToCategory(double x, double y, api::ObjectCategory category) const {
   const cv::Point c = spec_.ToCell({x, y});
   if (!spec_.InBounds(c)) return std::numeric_limits<double>::infinity();
-  return GeodesicField(category).at<float>(c);
+  const cv::Mat& field = GeodesicField(category);
+  if (navigable_.at<uint8_t>(c)) return field.at<float>(c);
+  // Off the navigable cells (pressed against an obstacle within the contact
+  // slop): snap to the nearest navigable cell within kSnap, as Habitat snaps to
+  // its navmesh, adding the snap distance.
+  constexpr double kSnap = 0.3;
+  const int reach = static_cast<int>(std::ceil(kSnap / spec_.cell));
+  double best = std::numeric_limits<double>::infinity();
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const cv::Point q(c.x + dx, c.y + dy);
+      if (!spec_.InBounds(q) || !navigable_.at<uint8_t>(q)) continue;
+      const double snap = (spec_.Center(q.x, q.y) - scenes::Vec2(x, y)).norm();
+      if (snap <= kSnap) best = std::min(best, snap + field.at<float>(q));
+    }
+  }
+  return best;
 }
 
 }  // namespace zsn::sim

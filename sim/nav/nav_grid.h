@@ -44,7 +44,9 @@ class NavGrid {
   // Geodesic distance (metres, CV_32F, +inf unreachable) to the nearest view
   // point of any instance of the category; computed once and cached.
   const cv::Mat& GeodesicField(api::ObjectCategory category) const;
-  // Geodesic distance from a point to the category's nearest view point.
+  // Geodesic distance from a point to the category's nearest view point; a
+  // point just off the navigable cells is snapped to the nearest one within
+  // 0.3 m (the snap added); +inf further off.
   double GeodesicToCategory(double x, double y, api::ObjectCategory category) const;
   // Instance ids per category, from the layout.
   std::vector<int> Instances(api::ObjectCategory category) const;

@@ -1,0 +1,68 @@
+// The agent side of an episode: a Policy gets the task once (target category,
+// sensor, the semantic sensor's labels, a seed) and then one observation a step,
+// and answers with an action. It never sees the scene itself. Policies are made
+// by name from a registry that lists each one's parameters with defaults, so a
+// suite file picks a policy and sets its flags, and `zsonbench policies` prints
+// them.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/api/taxonomy.h"
+#include "sim/api/types.h"
+
+namespace zsn::agent {
+
+struct Task {
+  api::ObjectCategory target = api::ObjectCategory::kChair;
+  api::SensorSpec sensor;
+  std::map<int, api::ObjectCategory> semantics;  // the semantic sensor's labels
+  uint64_t seed = 0;
+};
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+  virtual void Reset(const Task& task, const api::Observation& first) = 0;
+  virtual api::Action Act(const api::Observation& observation) = 0;
+  // Why the last stop was called ("target reached", "no frontiers left"), for the results.
+  virtual std::string stop_reason() const { return ""; }
+};
+
+struct ParamSpec {
+  std::string name;
+  double default_value = 0.0;
+  std::string help;
+};
+
+using Params = std::map<std::string, double>;
+
+struct PolicyEntry {
+  std::string name;
+  std::string summary;
+  std::vector<ParamSpec> params;
+  std::function<std::unique_ptr<Policy>(const Params&)> make;
+};
+
+class PolicyRegistry {
+ public:
+  // The registry with every built-in policy, filled explicitly.
+  static const PolicyRegistry& Default();
+  void Add(PolicyEntry entry);
+  const PolicyEntry* Find(const std::string& name) const;
+  const std::vector<PolicyEntry>& entries() const { return entries_; }
+  // Makes a policy; unknown names and unknown parameters are errors naming them.
+  std::unique_ptr<Policy> Make(const std::string& name, const Params& params) const;
+
+ private:
+  std::vector<PolicyEntry> entries_;
+};
+
+// The value of a declared parameter: the given one or its default.
+double Param(const Params& given, const std::vector<ParamSpec>& specs, const std::string& name);
+
+}  // namespace zsn::agent

@@ -1,0 +1,2 @@
+zsn_test(NAME frontier_policy_test SOURCES frontier_policy_test.cc DEPS zsn::agent::policies zsn::sim::env zsn::benchmark::metrics
+         zsn::scenes::procgen zsn::scenes::furnish LABELS integration)
