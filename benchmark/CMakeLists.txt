@@ -1,3 +1,4 @@
 add_subdirectory(metrics)
+add_subdirectory(harness)
 add_subdirectory(cli)
 add_subdirectory(micro)

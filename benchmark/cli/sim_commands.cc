@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +23,8 @@
 #include "sim/env/scene_model.h"
 #include "agent/policies/policy.h"
 #include "benchmark/metrics/metrics.h"
+#include "benchmark/harness/runner.h"
+#include "benchmark/harness/suite.h"
 
 namespace zsn::cli {
 namespace fs = std::filesystem;
@@ -329,6 +332,25 @@ void AddSimCommands(CLI::App& app) {
   run->add_option("--limit", ra2->limit, "only the first N episodes");
   run->add_option("--seed", ra2->seed, "the agent's seed")->capture_default_str();
   run->callback([ra2] { RunEpisodesWithPolicy(*ra2); });
+
+  auto suite_path = std::make_shared<std::string>();
+  auto run_opts = std::make_shared<bench::RunOptions>();
+  auto* rs = app.add_subcommand("run", "run a benchmark suite (TOML): every configuration on every episode");
+  rs->add_option("SUITE", *suite_path, "a suite file (benchmark/suites/*.toml)")->required();
+  rs->add_option("-j,--workers", run_opts->workers, "worker threads")->capture_default_str();
+  rs->add_option("--out", run_opts->out_dir, "results folder (default results/<suite name>)");
+  rs->add_option("--cache", run_opts->cache_dir, "where data sets live (default $ZSN_CACHE or .cache/zsonbench)");
+  rs->callback([suite_path, run_opts] {
+    const bench::Suite suite = bench::ReadSuite(*suite_path);
+    const bench::RunReport r = bench::RunSuite(suite, *run_opts);
+    std::printf("%s: %d rows (%d run now, %d resumed, %d failed); episodes.csv, summary.csv, timing.csv, run.json\n",
+                r.out_dir.c_str(), r.rows, r.ran, r.resumed, r.failures);
+    std::ifstream in((fs::path(r.out_dir) / "summary.csv").string());
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.find(",all,") != std::string::npos || line.rfind("config,", 0) == 0) std::printf("%s\n", line.c_str());
+    }
+  });
 
   auto* pol = app.add_subcommand("policies", "list the policies and their parameters with defaults");
   pol->callback([] {

@@ -1,0 +1,90 @@
+#include "benchmark/harness/suite.h"
+
+#include <set>
+
+#include <toml++/toml.h>
+
+#include "agent/policies/policy.h"
+#include "sim/api/error.h"
+
+namespace zsn::bench {
+namespace {
+
+void CheckKeys(const toml::table& t, const std::string& where, const std::set<std::string>& allowed) {
+  for (const auto& [key, value] : t) {
+    (void)value;
+    if (!allowed.count(std::string(key.str()))) throw FormatError(where + ": unknown key '" + std::string(key.str()) + "'");
+  }
+}
+
+std::string String(const toml::table& t, const char* key, const std::string& where, bool required) {
+  const toml::node* n = t.get(key);
+  if (!n) {
+    if (required) throw FormatError(where + "." + key + ": required");
+    return "";
+  }
+  if (!n->is_string()) throw FormatError(where + "." + key + ": expected a string");
+  return n->as_string()->get();
+}
+
+double Number(const toml::table& t, const char* key, const std::string& where, double fallback) {
+  const toml::node* n = t.get(key);
+  if (!n) return fallback;
+  if (!n->is_number()) throw FormatError(where + "." + key + ": expected a number");
+  return n->value<double>().value();
+}
+
+}  // namespace
+
+Suite ReadSuite(const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw FormatError(path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+  CheckKeys(root, path, {"suite", "config"});
+  Suite s;
+  s.path = path;
+  const toml::table* t = root["suite"].as_table();
+  if (!t) throw FormatError(path + ": missing table [suite]");
+  const std::string w = path + ": suite";
+  CheckKeys(*t, w, {"name", "dataset", "episodes", "limit", "seed", "max_steps", "success_distance"});
+  s.name = String(*t, "name", w, true);
+  s.dataset = String(*t, "dataset", w, true);
+  if (const std::string e = String(*t, "episodes", w, false); !e.empty()) s.episodes = e;
+  s.limit = static_cast<int>(Number(*t, "limit", w, 0));
+  s.seed = static_cast<uint64_t>(Number(*t, "seed", w, 0));
+  s.max_steps = static_cast<int>(Number(*t, "max_steps", w, 500));
+  s.success_distance = Number(*t, "success_distance", w, 0.1);
+  if (s.max_steps <= 0) throw FormatError(w + ".max_steps: expected a positive number");
+  if (s.success_distance <= 0) throw FormatError(w + ".success_distance: expected a positive number");
+  const toml::array* configs = root["config"].as_array();
+  if (!configs || configs->empty()) throw FormatError(path + ": no [[config]] rows");
+  std::set<std::string> names;
+  for (size_t i = 0; i < configs->size(); ++i) {
+    const std::string cw = path + ": config[" + std::to_string(i) + "]";
+    const toml::table* c = configs->get(i)->as_table();
+    if (!c) throw FormatError(cw + ": expected a table");
+    CheckKeys(*c, cw, {"name", "policy", "params"});
+    SuiteConfig sc;
+    sc.name = String(*c, "name", cw, true);
+    sc.policy = String(*c, "policy", cw, true);
+    if (!names.insert(sc.name).second) throw FormatError(cw + ".name: duplicate configuration '" + sc.name + "'");
+    if (const toml::table* p = (*c)["params"].as_table()) {
+      for (const auto& [key, value] : *p) {
+        if (!value.is_number()) throw FormatError(cw + ".params." + std::string(key.str()) + ": expected a number");
+        sc.params[std::string(key.str())] = value.value<double>().value();
+      }
+    }
+    try {
+      agent::PolicyRegistry::Default().Make(sc.policy, sc.params);  // checks name and parameters
+    } catch (const Error& e) {
+      throw FormatError(cw + ": " + e.what());
+    }
+    s.configs.push_back(std::move(sc));
+  }
+  return s;
+}
+
+}  // namespace zsn::bench

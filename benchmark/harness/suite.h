@@ -1,0 +1,40 @@
+// A benchmark suite (TOML): which episodes, the limits, the seed, and a table of
+// configurations, one row per configuration and one column per flag (the policy
+// and its parameters). Unknown keys are errors naming the file and key.
+//
+//   [suite]   name, dataset (a data set name in the cache or a folder),
+//             episodes (file in the data set folder, default episodes.jsonl.gz),
+//             limit (0 = all), seed, max_steps (500), success_distance (0.1)
+//   [[config]] name, policy, and [config.params] NAME = number
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace zsn::bench {
+
+struct SuiteConfig {
+  std::string name;
+  std::string policy;
+  std::map<std::string, double> params;
+};
+
+struct Suite {
+  std::string path;
+  std::string name;
+  std::string dataset;
+  std::string episodes = "episodes.jsonl.gz";
+  int limit = 0;
+  uint64_t seed = 0;
+  int max_steps = 500;
+  double success_distance = 0.1;
+  std::vector<SuiteConfig> configs;
+};
+
+// Parses and checks the suite: unknown keys, unknown policies and their
+// parameters are errors before any work starts.
+Suite ReadSuite(const std::string& path);
+
+}  // namespace zsn::bench
