@@ -61,15 +61,15 @@ std::string ParamsText(const SuiteConfig& c) {
   return out;
 }
 
-// The first two fields of a CSV row (config, then policy ...) and the episode id (4th).
-std::pair<std::string, std::string> KeyOf(const std::string& row) {
+// The fields of one CSV line (quotes as Field writes them).
+std::vector<std::string> SplitCsvLine(const std::string& line) {
   std::vector<std::string> fields;
   std::string cur;
   bool quoted = false;
-  for (size_t i = 0; i < row.size() && fields.size() < 4; ++i) {
-    const char c = row[i];
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
     if (quoted) {
-      if (c == '"' && i + 1 < row.size() && row[i + 1] == '"') {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
         cur += '"';
         ++i;
       } else if (c == '"') {
@@ -86,8 +86,14 @@ std::pair<std::string, std::string> KeyOf(const std::string& row) {
       cur += c;
     }
   }
-  if (fields.size() < 4) fields.push_back(cur);
-  return {fields.size() > 0 ? fields[0] : "", fields.size() > 3 ? fields[3] : ""};
+  fields.push_back(cur);
+  return fields;
+}
+
+// (configuration, episode id): the 1st and 4th fields.
+std::pair<std::string, std::string> KeyOf(const std::string& row) {
+  const std::vector<std::string> f = SplitCsvLine(row);
+  return {f.size() > 0 ? f[0] : "", f.size() > 3 ? f[3] : ""};
 }
 
 struct Item {
@@ -266,33 +272,8 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
       auto t = done_timing.find({cfg.name, ep.id});
       if (t != done_timing.end()) tcsv += t->second + "\n";
       ++report.rows;
-      // Metrics back from the row: success, spl, soft_spl, dtg, failure (fields 13..16, 20).
-      std::vector<std::string> f;
-      {
-        std::string cur;
-        bool quoted = false;
-        for (size_t i = 0; i < it->second.size(); ++i) {
-          const char c = it->second[i];
-          if (quoted) {
-            if (c == '"' && i + 1 < it->second.size() && it->second[i + 1] == '"') {
-              cur += '"';
-              ++i;
-            } else if (c == '"') {
-              quoted = false;
-            } else {
-              cur += c;
-            }
-          } else if (c == '"') {
-            quoted = true;
-          } else if (c == ',') {
-            f.push_back(cur);
-            cur.clear();
-          } else {
-            cur += c;
-          }
-        }
-        f.push_back(cur);
-      }
+      // Metrics back from the row: success, spl, soft_spl, dtg (fields 13..16), failure (20).
+      const std::vector<std::string> f = SplitCsvLine(it->second);
       if (f.size() < 20) continue;
       if (!f[19].empty()) ++report.failures;
       const double dtg = f[15] == "inf" ? ep.d0 : std::stod(f[15]);
