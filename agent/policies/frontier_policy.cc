@@ -42,7 +42,7 @@ class FrontierPolicy final : public Policy {
   api::Action Act(const api::Observation& o) override {
     if (o.step > 0) Observe(o);
     // Target believed: head for it, stop within reach.
-    if (const ObjectHypothesis* t = objects_.Best(task_.target, config_.min_confidence)) {
+    if (const ObjectHypothesis* t = objects_.Best(task_.target, config_.min_confidence, config_.min_share)) {
       const Eigen::Vector2d here(o.pose.x, o.pose.y);
       if ((t->position.head<2>() - here).norm() < config_.stop_distance) {
         stop_reason_ = "target reached";
@@ -177,6 +177,7 @@ const std::vector<ParamSpec>& FrontierParams() {
   static const std::vector<ParamSpec> p = {
       {"stop_distance", 0.6, "m from the detected target's estimated position at which to stop"},
       {"min_confidence", 1.5, "summed detection scores before the target is believed"},
+      {"min_share", 0.5, "share of the detections around a hypothesis that must name the target"},
       {"replan_every", 10, "steps between replans"},
       {"initial_spin", 12, "30-degree turns in place at the start"},
       {"detector_recall", 0.95, "recall of the noisy instance detector"},
@@ -192,6 +193,7 @@ FrontierPolicyConfig ConfigFrom(const Params& params, FrontierChoice choice) {
   c.choice = choice;
   c.stop_distance = Param(params, spec, "stop_distance");
   c.min_confidence = Param(params, spec, "min_confidence");
+  c.min_share = Param(params, spec, "min_share");
   c.replan_every = static_cast<int>(Param(params, spec, "replan_every"));
   c.initial_spin = static_cast<int>(Param(params, spec, "initial_spin"));
   c.detector_recall = Param(params, spec, "detector_recall");

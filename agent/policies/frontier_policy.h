@@ -18,6 +18,7 @@ struct FrontierPolicyConfig {
   FrontierChoice choice = FrontierChoice::kNearest;
   double stop_distance = 0.6;       // m from the detected object's estimated position
   double min_confidence = 1.5;      // summed detection scores before a target is believed
+  double min_share = 0.5;           // of the detections around it that named the target
   int replan_every = 10;            // steps
   double detector_recall = 0.95;
   double detector_false_positives = 0.02;

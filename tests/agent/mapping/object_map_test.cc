@@ -29,5 +29,22 @@ TEST(ObjectMap, FusesNearbyDetectionsOfACategory) {
   EXPECT_EQ(m.Best(api::ObjectCategory::kToilet), nullptr);
 }
 
+TEST(ObjectMap, AConfusedLabelStaysASmallShare) {
+  ObjectMap m;
+  // A chair seen 9 times, once mislabelled as a sofa, at the same place.
+  for (int i = 0; i < 9; ++i) {
+    m.Add({At(i == 4 ? api::ObjectCategory::kSofa : api::ObjectCategory::kChair, 2.0, 2.0)}, i);
+  }
+  const ObjectHypothesis* sofa = m.Best(api::ObjectCategory::kSofa);
+  ASSERT_NE(sofa, nullptr);
+  EXPECT_EQ(sofa->observations, 1);
+  EXPECT_EQ(sofa->nearby, 9);  // 4 chair detections before it, itself, 4 after
+  EXPECT_NEAR(sofa->share(), 1.0 / 9.0, 1e-12);
+  EXPECT_EQ(m.Best(api::ObjectCategory::kSofa, 0.0, 0.5), nullptr);
+  const ObjectHypothesis* chair = m.Best(api::ObjectCategory::kChair, 0.0, 0.5);
+  ASSERT_NE(chair, nullptr);
+  EXPECT_NEAR(chair->share(), 8.0 / 9.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace zsn::agent
