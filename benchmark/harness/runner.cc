@@ -38,15 +38,7 @@ const char* kHeader =
     "config,policy,params,episode_id,scene,target,seed,max_steps,success_distance,d0,steps,called_stop,success,"
     "spl,soft_spl,dtg,path_length,collisions,stop_reason,failure_reason";
 
-std::string Field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
+std::string Field(const std::string& s) { return scenes::CsvField(s); }
 
 std::string Num(double v) {
   if (std::isinf(v)) return "inf";

@@ -5,21 +5,12 @@
 #include <sstream>
 
 #include "scenes/r2v/r2v_importer.h"
+#include "scenes/layout/file_io.h"
 #include "scenes/rplan/rplan_importer.h"
 #include "sim/api/error.h"
 
 namespace zsn::scenes {
 namespace {
-
-std::string CsvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
 
 }  // namespace
 

@@ -44,4 +44,14 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
   }
 }
 
+std::string CsvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
 }  // namespace zsn::scenes

@@ -9,4 +9,7 @@ namespace zsn::scenes {
 std::string ReadFile(const std::string& path);  // throws IoError naming the path
 void WriteFileAtomic(const std::string& path, const std::string& contents);
 
+// One CSV field: quoted (with doubled quotes) when it holds a comma, quote or newline.
+std::string CsvField(const std::string& field);
+
 }  // namespace zsn::scenes
