@@ -10,9 +10,6 @@
 #include "sim/api/error.h"
 
 namespace zsn::scenes {
-namespace {
-
-}  // namespace
 
 int ImportReport::imported() const {
   return static_cast<int>(std::count_if(rows.begin(), rows.end(), [](const ImportRow& r) { return r.status == "imported"; }));
