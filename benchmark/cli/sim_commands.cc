@@ -170,8 +170,7 @@ void RunDrive(const DriveArgs& a) {
 }
 
 void RunEpisodes(const EpisodeArgs& a) {
-  std::string folder = a.dataset;
-  if (!fs::exists(fs::path(folder) / "dataset.json")) folder = (fs::path(scenes::DefaultCacheDir()) / a.dataset).string();
+  const std::string folder = scenes::DatasetFolder(a.dataset);
   const std::string manifest_path = (fs::path(folder) / "dataset.json").string();
   if (!fs::exists(manifest_path)) {
     throw Error(a.dataset + ": no data set there (no dataset.json); make it with zsonbench scenes build " + a.dataset);
@@ -216,8 +215,7 @@ struct RunArgs {
 };
 
 void RunEpisodesWithPolicy(const RunArgs& a) {
-  std::string folder = a.dataset;
-  if (!fs::exists(fs::path(folder) / "dataset.json")) folder = (fs::path(scenes::DefaultCacheDir()) / a.dataset).string();
+  const std::string folder = scenes::DatasetFolder(a.dataset);
   const std::string file = a.episodes.empty() ? (fs::path(folder) / "episodes.jsonl.gz").string() : a.episodes;
   std::vector<sim::Episode> eps = sim::ReadEpisodes(file);
   if (a.limit > 0 && static_cast<int>(eps.size()) > a.limit) eps.resize(a.limit);

@@ -107,8 +107,7 @@ struct Result {
 RunReport RunSuite(const Suite& suite, const RunOptions& options) {
   auto log = Log("benchmark");
   const std::string cache = options.cache_dir.empty() ? scenes::DefaultCacheDir() : options.cache_dir;
-  std::string folder = suite.dataset;
-  if (!fs::exists(fs::path(folder) / "dataset.json")) folder = (fs::path(cache) / suite.dataset).string();
+  const std::string folder = scenes::DatasetFolder(suite.dataset, cache);
   if (!fs::exists(fs::path(folder) / "dataset.json")) {
     throw Error(suite.path + ": suite.dataset: no data set '" + suite.dataset + "' (looked in " + folder +
                 "); make it with zsonbench scenes build " + suite.dataset);

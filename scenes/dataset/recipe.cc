@@ -77,6 +77,11 @@ std::string DefaultCacheDir() {
   return ".cache/zsonbench";
 }
 
+std::string DatasetFolder(const std::string& name_or_folder, const std::string& cache_dir) {
+  if (fs::exists(fs::path(name_or_folder) / "dataset.json")) return name_or_folder;
+  return (fs::path(cache_dir.empty() ? DefaultCacheDir() : cache_dir) / name_or_folder).string();
+}
+
 Recipe ReadRecipe(const std::string& path) {
   toml::table root;
   try {

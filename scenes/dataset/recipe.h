@@ -59,6 +59,9 @@ struct BuildReport {
 BuildReport BuildDataset(const Recipe& recipe, const BuildOptions& options);
 
 std::string DefaultCacheDir();
+// The folder of a data set: `name_or_folder` itself when it holds a
+// dataset.json, else <cache_dir or DefaultCacheDir()>/<name>.
+std::string DatasetFolder(const std::string& name_or_folder, const std::string& cache_dir = "");
 uint64_t Fnv1a64(const std::string& bytes, uint64_t hash = 14695981039346656037ULL);
 
 }  // namespace zsn::scenes
