@@ -45,18 +45,35 @@ cv::Mat PathLengths(const cv::Mat& mask, cv::Point start, double cell) {
 }  // namespace
 
 cv::Mat Traversable(const OccupancyMap& map, double robot_radius) {
-  const cv::Mat& g = map.grid();
+  return Traversable(map.frame(), robot_radius);
+}
+
+cv::Mat Traversable(const MapFrame& map, double robot_radius) {
+  cv::Mat t = Traversable(map.grid, map.resolution, robot_radius);
+  if (!map.trail.empty()) t |= map.trail & (map.grid != static_cast<int>(Cell::kObstacle));
+  return t;
+}
+
+cv::Mat Traversable(const cv::Mat& g, double resolution, double robot_radius) {
   const cv::Mat free = g == static_cast<int>(Cell::kFree);
   const cv::Mat not_obstacle = g != static_cast<int>(Cell::kObstacle);
   cv::Mat dist;
   cv::distanceTransform(not_obstacle, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  // A cell is traversable when free and its centre is a radius from every obstacle cell's edge.
-  const cv::Mat clear = dist > (robot_radius / map.config().resolution + 0.5);
+  const cv::Mat clear = dist > robot_radius / resolution;
   return free & clear;
 }
 
 std::vector<Frontier> FindFrontiers(const OccupancyMap& map, const api::Pose& robot, const FrontierConfig& config) {
-  const cv::Mat& g = map.grid();
+  return FindFrontiers(map.frame(), robot, config);
+}
+
+std::vector<Frontier> FindFrontiers(const MapFrame& map, const api::Pose& robot, const FrontierConfig& config) {
+  return FindFrontiers(map, Traversable(map, config.robot_radius), robot, config);
+}
+
+std::vector<Frontier> FindFrontiers(const MapFrame& map, const cv::Mat& traversable, const api::Pose& robot,
+                                    const FrontierConfig& config) {
+  const cv::Mat& g = map.grid;
   const cv::Mat free = g == static_cast<int>(Cell::kFree);
   const cv::Mat unknown = g == static_cast<int>(Cell::kUnknown);
   cv::Mat unknown_near;
@@ -64,23 +81,23 @@ std::vector<Frontier> FindFrontiers(const OccupancyMap& map, const api::Pose& ro
   const cv::Mat edge = free & unknown_near;
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(edge, labels, stats, centroids, 8, CV_32S);
-  const cv::Mat traversable = Traversable(map, config.robot_radius);
   // Start from the robot's cell, or the nearest traversable cell to it.
-  cv::Point start = map.ToCell(robot.x, robot.y);
+  const cv::Point robot_cell = map.ToCell(robot.x, robot.y);
+  cv::Point start = robot_cell;
   if (!map.InBounds(start) || !traversable.at<uint8_t>(start)) {
     std::vector<cv::Point> cells;
     cv::findNonZero(traversable, cells);
     double best = std::numeric_limits<double>::infinity();
     for (const cv::Point& c : cells) {
-      const double d = std::hypot(c.x - start.x, c.y - start.y);
+      const double d = std::hypot(c.x - robot_cell.x, c.y - robot_cell.y);
       if (d < best) {
         best = d;
         start = c;
       }
     }
   }
-  const cv::Mat paths = PathLengths(traversable, start, map.config().resolution);
-  const int reach = static_cast<int>(std::ceil(config.waypoint_search / map.config().resolution));
+  const cv::Mat paths = PathLengths(traversable, start, map.resolution);
+  const int reach = static_cast<int>(std::ceil(config.waypoint_search / map.resolution));
   std::vector<std::vector<cv::Point>> members(n);
   for (int y = 0; y < labels.rows; ++y) {
     for (int x = 0; x < labels.cols; ++x) {

@@ -28,12 +28,23 @@ struct FrontierConfig {
   double waypoint_search = 1.0;  // m around the centroid for a reachable cell
 };
 
-// Cells the robot's centre may occupy on the agent's map: explored free and at
-// least the robot radius from obstacle cells (planning stays in known space).
+// Cells the robot's centre may occupy on the agent's map: explored free cells
+// whose centre is more than the robot radius from every obstacle cell's centre
+// (obstacle cells are whole cells around surfaces that lie anywhere inside
+// them, so this keeps about the radius from the surface), plus the robot's
+// trail where it is not an obstacle. Planning stays in known space.
 cv::Mat Traversable(const OccupancyMap& map, double robot_radius);
+cv::Mat Traversable(const MapFrame& map, double robot_radius);
+cv::Mat Traversable(const cv::Mat& grid, double resolution, double robot_radius);
 
 // Frontier segments with reachable waypoints, nearest path first; segments
 // without a reachable waypoint are left out.
+// The search starts at the robot's cell, or, when that is not traversable
+// (pressed against furniture), at the traversable cell nearest to it.
 std::vector<Frontier> FindFrontiers(const OccupancyMap& map, const api::Pose& robot, const FrontierConfig& config = {});
+std::vector<Frontier> FindFrontiers(const MapFrame& map, const api::Pose& robot, const FrontierConfig& config = {});
+// The same over a given traversable mask (config.robot_radius unused).
+std::vector<Frontier> FindFrontiers(const MapFrame& map, const cv::Mat& traversable, const api::Pose& robot,
+                                    const FrontierConfig& config = {});
 
 }  // namespace zsn::agent

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 #include "agent/perception/detector.h"
 
 namespace zsn::agent {
@@ -12,6 +14,9 @@ struct OccupancyMap::Impl {
   OccupancyMapConfig config;
   octomap::OcTree tree;
   cv::Mat grid;
+  cv::Mat trail;  // 255 where the robot's centre has been
+  cv::Point last_visited{-1, -1};
+  cv::Mat bumps;  // 255 where the robot was stopped by something: obstacles whatever the octree says
   Eigen::Vector2d origin;
   explicit Impl(const OccupancyMapConfig& c) : config(c), tree(c.resolution) {}
 };
@@ -20,6 +25,8 @@ OccupancyMap::OccupancyMap(const api::Pose& start, const OccupancyMapConfig& con
     : impl_(std::make_unique<Impl>(config)) {
   const int n = static_cast<int>(std::ceil(config.size / config.resolution));
   impl_->grid = cv::Mat(n, n, CV_8U, cv::Scalar(static_cast<int>(Cell::kUnknown)));
+  impl_->bumps = cv::Mat::zeros(n, n, CV_8U);
+  impl_->trail = cv::Mat::zeros(n, n, CV_8U);
   // Align cell edges with multiples of the resolution so the octree's voxels
   // fall on whole cells.
   const double r = config.resolution;
@@ -33,6 +40,20 @@ OccupancyMap& OccupancyMap::operator=(OccupancyMap&&) noexcept = default;
 
 const OccupancyMapConfig& OccupancyMap::config() const { return impl_->config; }
 const cv::Mat& OccupancyMap::grid() const { return impl_->grid; }
+MapFrame OccupancyMap::frame() const {
+  return MapFrame{impl_->grid, impl_->trail, impl_->origin, impl_->config.resolution};
+}
+
+void OccupancyMap::MarkVisited(const api::Pose& pose) {
+  Impl& m = *impl_;
+  const cv::Point c = ToCell(pose.x, pose.y);
+  if (!InBounds(c)) return;
+  if (m.last_visited.x >= 0) {
+    cv::line(m.trail, m.last_visited, c, cv::Scalar(255), 1, cv::LINE_8);
+  }
+  m.trail.at<uint8_t>(c) = 255;
+  m.last_visited = c;
+}
 Eigen::Vector2d OccupancyMap::origin() const { return impl_->origin; }
 size_t OccupancyMap::octree_leaves() const { return impl_->tree.getNumLeafNodes(); }
 
@@ -73,10 +94,12 @@ void OccupancyMap::Integrate(const api::Observation& o, const api::SensorSpec& s
   octomap::Pointcloud hits;
   octomap::KeySet free_cells;
   const int step = std::max(1, c.stride);
+  double reach = 0.0;  // how far from the eye (x or y) this frame's rays go
   for (int r = step / 2; r < o.depth.height; r += step) {
     for (int col = step / 2; col < o.depth.width; col += step) {
       const double z = o.depth.at(r, col);
       const Eigen::Vector3d p = BackProject(o.pose, s, r, col, z);
+      reach = std::max({reach, std::abs(p.x() - o.pose.x), std::abs(p.y() - o.pose.y)});
       const octomap::point3d end(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
       if (z < c.max_range) {
         hits.push_back(end);
@@ -91,14 +114,47 @@ void OccupancyMap::Integrate(const api::Observation& o, const api::SensorSpec& s
   for (const auto& k : free_cells) m.tree.updateNode(k, false, true);
   m.tree.insertPointCloud(hits, eye, -1.0, true, true);
   m.tree.updateInnerOccupancy();
+  if (c.project_window) {
+    // Only voxels within `reach` of the eye changed: re-project that square
+    // (with a margin of two voxels), clipped to the map.
+    const double margin = reach + 2.0 * c.resolution;
+    Project(cv::Rect(ToCell(o.pose.x - margin, o.pose.y - margin), ToCell(o.pose.x + margin, o.pose.y + margin) +
+                                                                        cv::Point(1, 1)));
+  } else {
+    Project(cv::Rect(0, 0, m.grid.cols, m.grid.rows));
+  }
+}
 
+void OccupancyMap::MarkBump(const api::Pose& pose, double robot_radius) {
+  Impl& m = *impl_;
+  const double r = robot_radius + 0.5 * m.config.resolution;
+  for (int i = -6; i <= 6; ++i) {  // every 5 degrees: about 2 cm apart, no cell skipped
+    const double a = pose.yaw + i * (M_PI / 36.0);
+    const cv::Point cell = ToCell(pose.x + r * std::cos(a), pose.y + r * std::sin(a));
+    if (!InBounds(cell)) continue;
+    m.bumps.at<uint8_t>(cell) = 255;
+    m.grid.at<uint8_t>(cell) = static_cast<uint8_t>(Cell::kObstacle);
+  }
+}
+
+void OccupancyMap::Project(cv::Rect window) {
+  Impl& m = *impl_;
+  const OccupancyMapConfig& c = m.config;
+  cv::Mat& g = m.grid;
+  window &= cv::Rect(0, 0, g.cols, g.rows);
+  if (window.empty()) return;
   // Project the octree's known voxels inside the robot's height band (and the
   // floor below it) onto the 2D map: an occupied voxel in the band makes an
   // obstacle; a free voxel, or a floor hit, makes a free cell unless an
-  // obstacle is there.
-  cv::Mat& g = m.grid;
-  cv::Mat obstacle = cv::Mat::zeros(g.size(), CV_8U), free = cv::Mat::zeros(g.size(), CV_8U);
-  for (auto it = m.tree.begin_leafs(), end = m.tree.end_leafs(); it != end; ++it) {
+  // obstacle is there. Only the leaves meeting the window are visited (an
+  // octree box query), and only the window's cells written: the same cells as
+  // projecting the whole tree, since nothing outside the window changed.
+  cv::Mat obstacle = cv::Mat::zeros(window.size(), CV_8U), free = cv::Mat::zeros(window.size(), CV_8U);
+  const Eigen::Vector2d lo_xy = Center(window.tl()), hi_xy = Center(window.br() - cv::Point(1, 1));
+  const octomap::point3d box_min(static_cast<float>(lo_xy.x()), static_cast<float>(lo_xy.y()), -0.05f);
+  const octomap::point3d box_max(static_cast<float>(hi_xy.x()), static_cast<float>(hi_xy.y()),
+                                 static_cast<float>(c.robot_height));
+  for (auto it = m.tree.begin_leafs_bbx(box_min, box_max), end = m.tree.end_leafs_bbx(); it != end; ++it) {
     const double z = it.getZ();
     const double half = 0.5 * it.getSize();
     if (z + half < -0.05 || z - half > c.robot_height) continue;
@@ -106,15 +162,17 @@ void OccupancyMap::Integrate(const api::Observation& o, const api::SensorSpec& s
     const bool floor = z < c.min_obstacle_z;
     const cv::Point lo = ToCell(it.getX() - half + 1e-6, it.getY() - half + 1e-6);
     const cv::Point hi = ToCell(it.getX() + half - 1e-6, it.getY() + half - 1e-6);
-    for (int y = std::max(0, lo.y); y <= std::min(g.rows - 1, hi.y); ++y) {
-      for (int x = std::max(0, lo.x); x <= std::min(g.cols - 1, hi.x); ++x) {
-        if (occupied && !floor) obstacle.at<uint8_t>(y, x) = 255;
-        else free.at<uint8_t>(y, x) = 255;  // free space, or the floor itself
+    for (int y = std::max(window.y, lo.y); y <= std::min(window.y + window.height - 1, hi.y); ++y) {
+      for (int x = std::max(window.x, lo.x); x <= std::min(window.x + window.width - 1, hi.x); ++x) {
+        if (occupied && !floor) obstacle.at<uint8_t>(y - window.y, x - window.x) = 255;
+        else free.at<uint8_t>(y - window.y, x - window.x) = 255;  // free space, or the floor itself
       }
     }
   }
-  g.setTo(static_cast<int>(Cell::kFree), free);
-  g.setTo(static_cast<int>(Cell::kObstacle), obstacle);
+  cv::Mat view = g(window);
+  view.setTo(static_cast<int>(Cell::kFree), free);
+  view.setTo(static_cast<int>(Cell::kObstacle), obstacle);
+  view.setTo(static_cast<int>(Cell::kObstacle), m.bumps(window));
 }
 
 }  // namespace zsn::agent

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -21,9 +22,29 @@ struct OccupancyMapConfig {
   double robot_height = 0.88;  // obstacles are what lies between min_obstacle_z and this
   double min_obstacle_z = 0.15;
   double max_range = 4.9;      // depth beyond this (clamped far readings) only clears space
+  bool project_window = true;  // re-project only the square a frame's rays reach (false: the whole octree)
 };
 
 enum class Cell : uint8_t { kUnknown = 0, kFree = 1, kObstacle = 2 };
+
+// A 2D grid of Cell values placed in the plan frame: row = y, col = x, cell
+// (0, 0)'s corner at `origin`. What the map algorithms (frontiers, planning)
+// read, so they can also run on grids made by hand.
+struct MapFrame {
+  cv::Mat grid;   // CV_8U of Cell values
+  cv::Mat trail;  // CV_8U, 255 where the robot's centre has been (may be empty)
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  double resolution = 0.1;
+
+  cv::Point ToCell(double x, double y) const {
+    return cv::Point(static_cast<int>(std::floor((x - origin.x()) / resolution)),
+                     static_cast<int>(std::floor((y - origin.y()) / resolution)));
+  }
+  Eigen::Vector2d Center(const cv::Point& c) const {
+    return origin + Eigen::Vector2d((c.x + 0.5) * resolution, (c.y + 0.5) * resolution);
+  }
+  bool InBounds(const cv::Point& c) const { return c.x >= 0 && c.y >= 0 && c.x < grid.cols && c.y < grid.rows; }
+};
 
 class OccupancyMap {
  public:
@@ -34,10 +55,19 @@ class OccupancyMap {
 
   // Inserts one frame seen from observation.pose.
   void Integrate(const api::Observation& observation, const api::SensorSpec& sensor);
+  // A bump: the robot at `pose` tried to move forward and was stopped, so
+  // something it cannot see (too low or too close for the camera) stands just
+  // ahead of its body. The cells on a 60-degree arc at the body's front become
+  // obstacles and stay so, whatever later frames show (a contact is certain).
+  void MarkBump(const api::Pose& pose, double robot_radius);
+  // The robot's centre is at `pose`: its cell, and the line from the last
+  // visited one, are on its trail (passable, whatever the clearance looks like).
+  void MarkVisited(const api::Pose& pose);
 
   const OccupancyMapConfig& config() const;
   // CV_8U of Cell values; row = y, col = x, cell (0, 0) at origin().
   const cv::Mat& grid() const;
+  MapFrame frame() const;
   Eigen::Vector2d origin() const;  // plan coordinates of cell (0, 0)'s corner
   cv::Point ToCell(double x, double y) const;
   Eigen::Vector2d Center(const cv::Point& cell) const;
@@ -50,6 +80,7 @@ class OccupancyMap {
                                                  int stride);
 
  private:
+  void Project(cv::Rect window);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -9,6 +9,7 @@
 #include <ompl/util/Console.h>
 
 #include <cmath>
+#include <opencv2/core.hpp>
 #include <memory>
 
 namespace zsn::agent {
@@ -17,11 +18,28 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-class SeededSampler : public ob::RealVectorStateSampler {
+// Uniform samples over the traversable cells only (a point anywhere inside a
+// random traversable cell): on a 48 m map of which a house's explored part is a
+// small share, uniform samples over the whole square would nearly all be
+// invalid and long paths through several doors would not be found in time.
+class TraversableSampler : public ob::RealVectorStateSampler {
  public:
-  SeededSampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::RealVectorStateSampler(space) {
+  TraversableSampler(const ob::StateSpace* space, std::uint_fast32_t seed,
+                     std::shared_ptr<const std::vector<cv::Point>> cells, Eigen::Vector2d origin, double resolution)
+      : ob::RealVectorStateSampler(space), cells_(std::move(cells)), origin_(origin), resolution_(resolution) {
     rng_.setLocalSeed(seed);
   }
+  void sampleUniform(ob::State* state) override {
+    const cv::Point& c = (*cells_)[rng_.uniformInt(0, static_cast<int>(cells_->size()) - 1)];
+    auto* v = state->as<ob::RealVectorStateSpace::StateType>();
+    v->values[0] = origin_.x() + (c.x + rng_.uniformReal(0.0, 1.0)) * resolution_;
+    v->values[1] = origin_.y() + (c.y + rng_.uniformReal(0.0, 1.0)) * resolution_;
+  }
+
+ private:
+  std::shared_ptr<const std::vector<cv::Point>> cells_;
+  Eigen::Vector2d origin_;
+  double resolution_;
 };
 
 class SeededRRTConnect : public og::RRTConnect {
@@ -71,8 +89,11 @@ PlanResult PlanPath(const cv::Mat& traversable, const Eigen::Vector2d& origin, c
   bounds.setHigh(1, origin.y() + traversable.rows * r);
   space->setBounds(bounds);
   const auto sampler_seed = static_cast<std::uint_fast32_t>(seed * 2654435761ULL + 1);
-  space->setStateSamplerAllocator(
-      [sampler_seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, sampler_seed); });
+  auto cells = std::make_shared<std::vector<cv::Point>>();
+  cv::findNonZero(traversable, *cells);
+  space->setStateSamplerAllocator([sampler_seed, cells, origin, r](const ob::StateSpace* s) {
+    return std::make_shared<TraversableSampler>(s, sampler_seed, cells, origin, r);
+  });
   og::SimpleSetup setup(space);
   setup.setStateValidityChecker([&](const ob::State* s) {
     const auto* v = s->as<ob::RealVectorStateSpace::StateType>();

@@ -1,7 +1,8 @@
 // Path planning on the agent's 2D map with OMPL: a 2D state space over the map,
 // states valid where the robot's centre may be (explored free cells clear of
 // obstacles by the robot radius), RRT-Connect with every random source seeded
-// (samplers, planner, simplifier; linear nearest neighbours), an iteration cap
+// (samplers, planner, simplifier; linear nearest neighbours), states sampled
+// uniformly over the traversable cells rather than the whole map, an iteration cap
 // and a wall-clock deadline, then path simplification. A failure is a status
 // with the reason, never a hang. OMPL stays inside this module.
 #pragma once

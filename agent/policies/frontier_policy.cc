@@ -1,7 +1,10 @@
 #include "agent/policies/frontier_policy.h"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
+
+#include <opencv2/imgproc.hpp>
 
 #include "agent/mapping/frontiers.h"
 #include "agent/mapping/object_map.h"
@@ -33,13 +36,35 @@ class FrontierPolicy final : public Policy {
     follower_ = PathFollower();
     goal_.reset();
     chasing_target_ = false;
+    spent_.clear();
+    plans_ = 0;
+    looked_again_ = 0;
     steps_since_plan_ = 0;
     spins_left_ = config_.initial_spin;
+    last_action_ = api::Action::kStop;
     stop_reason_.clear();
+    times_ = {};
     Observe(first);
   }
 
   api::Action Act(const api::Observation& o) override {
+    const auto t0 = Clock::now();
+    const double before = times_.perception + times_.mapping;
+    last_action_ = Decide(o);
+    times_.planning += Seconds(t0) - (times_.perception + times_.mapping - before);
+    return last_action_;
+  }
+
+  std::string stop_reason() const override { return stop_reason_; }
+  PartTimes part_times() const override { return times_; }
+
+ private:
+  static constexpr double kRobotRadius = 0.18;
+  static constexpr int kLookAgain = 3;
+  static constexpr double kSqueeze = 0.6;  // m
+  static constexpr double kSpentRadius = 0.5;  // m: frontiers with a waypoint this near a spent one are skipped
+
+  api::Action Decide(const api::Observation& o) {
     if (o.step > 0) Observe(o);
     // Target believed: head for it, stop within reach.
     if (const ObjectHypothesis* t = objects_.Best(task_.target, config_.min_confidence, config_.min_share)) {
@@ -59,45 +84,88 @@ class FrontierPolicy final : public Policy {
       return api::Action::kTurnLeft;
     }
     if (!goal_ || follower_.needs_replan() || ++steps_since_plan_ >= config_.replan_every) {
-      if (!PlanOrExplore(o.pose)) return api::Action::kStop;
+      if (!PlanOrExplore(o.pose)) return StopOrLookAgain();
     }
     std::optional<api::Action> a = follower_.Next(o.pose, o.collided);
     if (!a) {
-      // Reached the waypoint: pick the next goal now.
+      // Reached the waypoint: pick the next goal now. A frontier still there
+      // once its waypoint is reached cannot be seen from it: not chosen again.
+      if (!chasing_target_ && goal_) spent_.push_back(*goal_);
       goal_.reset();
-      if (!PlanOrExplore(o.pose)) return api::Action::kStop;
+      if (!PlanOrExplore(o.pose)) return StopOrLookAgain();
       a = follower_.Next(o.pose, false);
       if (!a) return api::Action::kTurnLeft;
     }
     return *a;
   }
 
-  std::string stop_reason() const override { return stop_reason_; }
+  using Clock = std::chrono::steady_clock;
+  static double Seconds(Clock::time_point since) {
+    return std::chrono::duration<double>(Clock::now() - since).count();
+  }
 
- private:
   void Observe(const api::Observation& o) {
+    auto t = Clock::now();
+    std::vector<Detection> detections = detector_->Detect(o, task_.sensor);
+    times_.perception += Seconds(t);
+    t = Clock::now();
     map_->Integrate(o, task_.sensor);
-    objects_.Add(detector_->Detect(o, task_.sensor), o.step);
+    map_->MarkVisited(o.pose);
+    if (o.collided && last_action_ == api::Action::kMoveForward) map_->MarkBump(o.pose, kRobotRadius);
+    objects_.Add(detections, o.step);
+    times_.mapping += Seconds(t);
+  }
+
+  // Nothing to go to: look around once more (a full turn in place can show
+  // the way out of a corner the map has closed), at most kLookAgain times an
+  // episode; then stop.
+  api::Action StopOrLookAgain() {
+    if (looked_again_ < kLookAgain) {
+      ++looked_again_;
+      spins_left_ = 11;
+      goal_.reset();
+      return api::Action::kTurnLeft;
+    }
+    return api::Action::kStop;
   }
 
   // A path to the target, or, when it cannot be reached on the map yet, to a
-  // frontier; false (with the reason) when neither is possible.
+  // frontier; false (with the reason) when neither is possible. Each is tried
+  // on the map inflated by the robot's radius, then, when the robot is boxed
+  // in on it (obstacle cells are coarse, bumps add more), with half the radius
+  // within kSqueeze of the robot: a way out of the corner, while collisions
+  // mark what really blocks.
   bool PlanOrExplore(const api::Pose& pose) {
-    if (Plan(pose)) return true;
+    for (bool squeeze : {false, true}) {
+      if (Plan(pose, squeeze)) return true;
+    }
     if (chasing_target_) {
       chasing_target_ = false;  // explore on; the target is chased again when it is believed next step
-      if (Plan(pose)) return true;
-      stop_reason_ = "target unreachable and no frontiers left";
+      for (bool squeeze : {false, true}) {
+        if (Plan(pose, squeeze)) return true;
+      }
+      stop_reason_ = "target unreachable and " + no_plan_reason_;
       return false;
     }
-    stop_reason_ = "no frontiers left";
+    stop_reason_ = no_plan_reason_;
     return false;
   }
 
+  cv::Mat TraversableMask(const api::Pose& pose, bool squeeze) const {
+    cv::Mat t = Traversable(*map_, kRobotRadius);
+    if (squeeze) {
+      cv::Mat near = cv::Mat::zeros(t.size(), CV_8U);
+      const double r = map_->config().resolution;
+      cv::circle(near, map_->ToCell(pose.x, pose.y), static_cast<int>(std::lround(kSqueeze / r)), cv::Scalar(255), -1);
+      t |= Traversable(*map_, 0.5 * kRobotRadius) & near;
+    }
+    return t;
+  }
+
   // A goal and a path to it: the target's nearest reachable cell, or a frontier.
-  bool Plan(const api::Pose& pose) {
+  bool Plan(const api::Pose& pose, bool squeeze) {
     steps_since_plan_ = 0;
-    const cv::Mat traversable = Traversable(*map_, 0.18);
+    const cv::Mat traversable = TraversableMask(pose, squeeze);
     const Eigen::Vector2d here(pose.x, pose.y);
     std::vector<Eigen::Vector2d> candidates;
     if (chasing_target_) {
@@ -118,9 +186,16 @@ class FrontierPolicy final : public Policy {
       if (candidates.empty()) chasing_target_ = false;  // not reachable from what is known: keep exploring
     }
     if (!chasing_target_) {
-      FrontierConfig fc;
-      std::vector<Frontier> frontiers = FindFrontiers(*map_, pose, fc);
-      if (frontiers.empty()) return false;
+      std::vector<Frontier> all = FindFrontiers(map_->frame(), traversable, pose), frontiers;
+      for (Frontier& f : all) {
+        bool spent = false;
+        for (const Eigen::Vector2d& p : spent_) spent |= (f.waypoint - p).norm() < kSpentRadius;
+        if (!spent) frontiers.push_back(std::move(f));
+      }
+      if (frontiers.empty()) {
+        no_plan_reason_ = all.empty() ? "no frontiers left" : "no frontier left that could be seen from its waypoint";
+        return false;
+      }
       if (config_.choice == FrontierChoice::kRandom) {
         const size_t k = static_cast<size_t>(rng_.Int(0, static_cast<int>(frontiers.size()) - 1));
         std::swap(frontiers[0], frontiers[k]);
@@ -147,13 +222,17 @@ class FrontierPolicy final : public Policy {
     }
     for (size_t i = 0; i < candidates.size() && i < 6; ++i) {
       const PlanResult r = PlanPath(traversable, map_->origin(), start, candidates[i], task_.seed + plans_++);
-      if (!r.ok) continue;
+      if (!r.ok) {
+        if (!chasing_target_ && squeeze) spent_.push_back(candidates[i]);  // not even squeezing out
+        continue;
+      }
       std::vector<Eigen::Vector2d> path = r.path;
       path.front() = here;
       follower_.SetPath(path);
       goal_ = candidates[i];
       return true;
     }
+    no_plan_reason_ = "no path to any frontier";
     return false;
   }
 
@@ -167,10 +246,14 @@ class FrontierPolicy final : public Policy {
   std::optional<Eigen::Vector2d> goal_;
   Eigen::Vector2d goal_target_ = Eigen::Vector2d::Zero();
   bool chasing_target_ = false;
+  api::Action last_action_ = api::Action::kStop;
   int steps_since_plan_ = 0;
   int spins_left_ = 0;
   uint64_t plans_ = 0;
-  std::string stop_reason_;
+  int looked_again_ = 0;
+  std::vector<Eigen::Vector2d> spent_;  // waypoints reached, or with no path to them
+  std::string stop_reason_, no_plan_reason_;
+  PartTimes times_;
 };
 
 const std::vector<ParamSpec>& FrontierParams() {

@@ -24,6 +24,13 @@ struct Task {
   uint64_t seed = 0;
 };
 
+// Seconds a policy spent in each part since Reset.
+struct PartTimes {
+  double perception = 0.0;  // detection
+  double mapping = 0.0;     // occupancy and object maps
+  double planning = 0.0;    // frontiers, paths, following, decisions
+};
+
 class Policy {
  public:
   virtual ~Policy() = default;
@@ -31,6 +38,9 @@ class Policy {
   virtual api::Action Act(const api::Observation& observation) = 0;
   // Why the last stop was called ("target reached", "no frontiers left"), for the results.
   virtual std::string stop_reason() const { return ""; }
+  // Where the time went; a policy that does not measure its parts reports it
+  // all as planning.
+  virtual PartTimes part_times() const { return {}; }
 };
 
 struct ParamSpec {

@@ -5,6 +5,7 @@
 #include <exception>
 #include <iostream>
 
+#include "benchmark/cli/bench_commands.h"
 #include "benchmark/cli/scenes_commands.h"
 #include "benchmark/cli/sim_commands.h"
 #include "sim/api/error.h"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("zsonbench ") + ZSN_VERSION + " (" + ZSN_GIT_REVISION + ")");
   zsn::cli::AddScenesCommands(app, zsn::cli::WriteFirstPersonView);
   zsn::cli::AddSimCommands(app);
+  zsn::cli::AddBenchCommands(app);
 
   try {
     app.parse(argc, argv);

@@ -23,8 +23,7 @@
 #include "sim/env/scene_model.h"
 #include "agent/policies/policy.h"
 #include "benchmark/metrics/metrics.h"
-#include "benchmark/harness/runner.h"
-#include "benchmark/harness/suite.h"
+#include "benchmark/harness/run_episode.h"
 
 namespace zsn::cli {
 namespace fs = std::filesystem;
@@ -219,46 +218,34 @@ void RunEpisodesWithPolicy(const RunArgs& a) {
   const std::string file = a.episodes.empty() ? (fs::path(folder) / "episodes.jsonl.gz").string() : a.episodes;
   std::vector<sim::Episode> eps = sim::ReadEpisodes(file);
   if (a.limit > 0 && static_cast<int>(eps.size()) > a.limit) eps.resize(a.limit);
-  agent::Params params;
+  bench::EpisodeSettings settings;
+  settings.policy = a.policy;
   for (const std::string& kv : a.params) {
     const size_t eq = kv.find('=');
     if (eq == std::string::npos) throw Error("--param: expected NAME=VALUE, got '" + kv + "'");
     try {
-      params[kv.substr(0, eq)] = std::stod(kv.substr(eq + 1));
+      settings.params[kv.substr(0, eq)] = std::stod(kv.substr(eq + 1));
     } catch (const std::exception&) {
       throw Error("--param " + kv + ": the value is not a number");
     }
   }
+  agent::PolicyRegistry::Default().Make(settings.policy, settings.params);  // bad names stop here, before any work
   std::map<std::string, std::shared_ptr<const sim::SceneModel>> scenes_loaded;
   std::vector<double> sr, spl, soft, dtg;
   std::printf("%-28s %-12s %6s %6s %5s %6s %6s  %s\n", "episode", "target", "d0", "steps", "S", "SPL", "DTG", "stop");
   for (const sim::Episode& e : eps) {
     auto& scene = scenes_loaded[e.scene];
     if (!scene) scene = sim::SceneModel::Load((fs::path(folder) / e.scene).string());
-    sim::Env env(scene, {});
-    api::Observation o = env.Reset(e);
-    auto policy = agent::PolicyRegistry::Default().Make(a.policy, params);
-    agent::Task task;
-    task.target = e.target;
-    task.seed = a.seed ^ scenes::Fnv1a64(e.id);
-    for (const scenes::ObjectInstance& obj : scene->layout().objects) task.semantics[obj.id] = obj.category;
-    policy->Reset(task, o);
-    while (!env.done()) o = env.Step(policy->Act(o));
-    bench::EpisodeOutcome out;
-    out.called_stop = env.called_stop();
-    out.d0 = e.d0;
-    out.final_distance = scene->nav().GeodesicToCategory(o.pose.x, o.pose.y, e.target);
-    out.path_length = env.path_length();
-    out.steps = env.steps();
-    out.collisions = env.collisions();
-    const bench::EpisodeMetrics m = bench::ComputeMetrics(out);
+    settings.seed = a.seed ^ scenes::Fnv1a64(e.id);
+    const bench::EpisodeResult r = bench::RunEpisode(scene, e, settings);
+    const bench::EpisodeMetrics& m = r.metrics;
     sr.push_back(m.success);
     spl.push_back(m.spl);
     soft.push_back(m.soft_spl);
     dtg.push_back(std::isfinite(m.dtg) ? m.dtg : e.d0);
     std::printf("%-28s %-12s %6.1f %6d %5d %6.3f %6.2f  %s\n", e.id.c_str(),
-                std::string(api::ObjectCategoryName(e.target)).c_str(), e.d0, out.steps, m.success ? 1 : 0, m.spl,
-                m.dtg, policy->stop_reason().c_str());
+                std::string(api::ObjectCategoryName(e.target)).c_str(), e.d0, r.outcome.steps, m.success ? 1 : 0, m.spl,
+                m.dtg, r.failure.empty() ? r.stop_reason.c_str() : ("error: " + r.failure).c_str());
   }
   auto show = [&](const char* name, const std::vector<double>& v, double scale) {
     const bench::MeanInterval mi = bench::BootstrapMean(v, 1);
@@ -330,35 +317,6 @@ void AddSimCommands(CLI::App& app) {
   run->add_option("--limit", ra2->limit, "only the first N episodes");
   run->add_option("--seed", ra2->seed, "the agent's seed")->capture_default_str();
   run->callback([ra2] { RunEpisodesWithPolicy(*ra2); });
-
-  auto suite_path = std::make_shared<std::string>();
-  auto run_opts = std::make_shared<bench::RunOptions>();
-  auto* rs = app.add_subcommand("run", "run a benchmark suite (TOML): every configuration on every episode");
-  rs->add_option("SUITE", *suite_path, "a suite file (benchmark/suites/*.toml)")->required();
-  rs->add_option("-j,--workers", run_opts->workers, "worker threads")->capture_default_str();
-  rs->add_option("--out", run_opts->out_dir, "results folder (default results/<suite name>)");
-  rs->add_option("--cache", run_opts->cache_dir, "where data sets live (default $ZSN_CACHE or .cache/zsonbench)");
-  rs->callback([suite_path, run_opts] {
-    const bench::Suite suite = bench::ReadSuite(*suite_path);
-    const bench::RunReport r = bench::RunSuite(suite, *run_opts);
-    std::printf("%s: %d rows (%d run now, %d resumed, %d failed); episodes.csv, summary.csv, timing.csv, run.json\n",
-                r.out_dir.c_str(), r.rows, r.ran, r.resumed, r.failures);
-    std::ifstream in((fs::path(r.out_dir) / "summary.csv").string());
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.find(",all,") != std::string::npos || line.rfind("config,", 0) == 0) std::printf("%s\n", line.c_str());
-    }
-  });
-
-  auto* pol = app.add_subcommand("policies", "list the policies and their parameters with defaults");
-  pol->callback([] {
-    for (const agent::PolicyEntry& e : agent::PolicyRegistry::Default().entries()) {
-      std::printf("%s: %s\n", e.name.c_str(), e.summary.c_str());
-      for (const agent::ParamSpec& p : e.params) {
-        std::printf("  --param %s=%g    %s\n", p.name.c_str(), p.default_value, p.help.c_str());
-      }
-    }
-  });
 }
 
 }  // namespace zsn::cli

@@ -1,16 +1,13 @@
 // Runs a suite: every (configuration, episode) pair, on N worker threads, each
 // episode in a fresh Env (so rows do not depend on which worker ran what). Rows
-// are appended to `rows.partial.csv` as they finish (flushed to disk each), so
-// a crash or kill -9 loses only the episodes in flight, and running again skips
-// the rows already there. At the end:
-//   episodes.csv  one row per episode and configuration, in suite order: the
-//                 flags, seed, limits in force, metrics, stop and failure reasons
-//                 (byte-identical whatever the number of workers);
-//   timing.csv    seconds per part per row (physics, render, agent), which vary;
-//   summary.csv   per configuration, and per configuration and target category:
-//                 means of SR, SPL, SoftSPL, DTG with 95% bootstrap intervals;
-//   run.json      the suite as read, git revision, versions, host, workers.
-// An exception inside an episode becomes that row's failure_reason.
+// are appended to the partial files as they finish, so a crash or kill -9 loses
+// only the episodes in flight, and running again skips the rows already there.
+// At the end the result files of results.h are written. An exception inside an
+// episode becomes that row's failure_reason.
+//
+// Shards: with shard_count N > 1, only the pairs whose index in suite order is
+// shard_index - 1 modulo N run (into results/<suite>/shard-K-of-N by
+// default); `zsonbench merge` joins the shard folders.
 #pragma once
 
 #include <string>
@@ -21,17 +18,24 @@ namespace zsn::bench {
 
 struct RunOptions {
   int workers = 1;
-  std::string out_dir;    // default results/<suite name>
+  std::string out_dir;    // default results/<suite name>[/shard-K-of-N]
   std::string cache_dir;  // where data sets live (default $ZSN_CACHE or .cache/zsonbench)
+  int shard_index = 1;    // 1..shard_count
+  int shard_count = 1;
+  bool progress = true;   // a progress line with rate and ETA on stderr
 };
 
 struct RunReport {
   std::string out_dir;
   int rows = 0;       // in episodes.csv
   int ran = 0;        // this time
-  int resumed = 0;    // found in rows.partial.csv
+  int resumed = 0;    // found in the partial files
   int failures = 0;   // rows with a failure_reason
+  int missing = 0;    // pairs of the suite not in this folder (other shards')
 };
+
+// "K/N" -> (K, N); errors name the text.
+std::pair<int, int> ParseShard(const std::string& text);
 
 RunReport RunSuite(const Suite& suite, const RunOptions& options);
 

@@ -198,14 +198,24 @@ StepResult RobotWorld::Act(api::Action action) {
     case api::Action::kStop:
       return {};
     case api::Action::kMoveForward: {
+      // Collided: contact moved the robot more than a tenth of the step off
+      // the straight line's end (stopped or slid along something).
+      const api::Pose before = pose();
       StepResult r = DriveTwist(c.forward_speed, 0.0, c.forward_step / c.forward_speed);
-      if (r.moved < 0.9 * c.forward_step) r.collided = true;
+      const api::Pose after = pose();
+      const double ex = before.x + c.forward_step * std::cos(before.yaw) - after.x;
+      const double ey = before.y + c.forward_step * std::sin(before.yaw) - after.y;
+      r.collided = std::hypot(ex, ey) > 0.1 * c.forward_step;
       return r;
     }
     case api::Action::kTurnLeft:
-      return DriveTwist(0.0, c.turn_speed, c.turn_step / c.turn_speed);
-    case api::Action::kTurnRight:
-      return DriveTwist(0.0, -c.turn_speed, c.turn_step / c.turn_speed);
+    case api::Action::kTurnRight: {
+      // Turning in place while touching a wall is no collision; a turn cut short is.
+      StepResult r = DriveTwist(0.0, action == api::Action::kTurnLeft ? c.turn_speed : -c.turn_speed,
+                                c.turn_step / c.turn_speed);
+      r.collided = std::abs(r.turned) < 0.9 * c.turn_step;
+      return r;
+    }
   }
   throw Error("unknown action " + std::to_string(static_cast<int>(action)));
 }

@@ -27,7 +27,11 @@ struct RobotConfig {
 };
 
 struct StepResult {
-  bool collided = false;     // touched an obstacle during the step
+  // DriveTwist: touched an obstacle during the step. Act: the action was cut
+  // short by contact (a move ended more than a tenth of its length away from
+  // where it would have in free space, stopped or slid; a turn fell short by
+  // more than a tenth); brushing a wall while turning is no collision.
+  bool collided = false;
   double moved = 0.0;        // metres actually travelled
   double turned = 0.0;       // radians actually turned
 };

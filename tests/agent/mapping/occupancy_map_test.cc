@@ -77,5 +77,55 @@ TEST(OccupancyMap, LooksAroundAndMapsTheRoom) {
   for (size_t i = 1; i < frontiers.size(); ++i) EXPECT_LE(frontiers[i - 1].path_length, frontiers[i].path_length);
 }
 
+TEST(OccupancyMap, WindowedProjectionEqualsProjectingTheWholeTree) {
+  // A drive through the door into the other room: after every frame the map
+  // re-projected around the robot is the map re-projected from the whole octree.
+  World s;
+  sim::Episode e;
+  e.start = {6.0, 1.5, M_PI};
+  api::Observation o = s.env->Reset(e);
+  OccupancyMapConfig whole_config;
+  whole_config.project_window = false;
+  OccupancyMap windowed(o.pose), whole(o.pose, whole_config);
+  const api::SensorSpec sensor;
+  const std::string actions = "LLLLLLLLLLLLFFFFFFFFRRFFFLLLLLLFFFFF";
+  for (size_t i = 0; i <= actions.size(); ++i) {
+    windowed.Integrate(o, sensor);
+    whole.Integrate(o, sensor);
+    if (i == 20) {
+      windowed.MarkBump(o.pose, 0.18);
+      whole.MarkBump(o.pose, 0.18);
+    }
+    ASSERT_EQ(cv::countNonZero(windowed.grid() != whole.grid()), 0) << "after frame " << i;
+    if (i < actions.size()) o = s.env->Step(*api::ActionFromLetter(actions[i]));
+  }
+  EXPECT_GT(cv::countNonZero(windowed.grid() == static_cast<int>(Cell::kFree)), 1000);
+}
+
+TEST(OccupancyMap, ABumpIsAnObstacleThatLaterFramesKeep) {
+  // Facing east at (6, 2.5): the floor just ahead is free after a look, the
+  // camera cannot see it from this close, and a bump marks it blocked.
+  World s;
+  sim::Episode e;
+  e.start = {6.0, 2.5, 0.0};
+  api::Observation o = s.env->Reset(e);
+  OccupancyMap map(o.pose);
+  const api::SensorSpec sensor;
+  for (int i = 0; i < 12; ++i) {
+    map.Integrate(o, sensor);
+    o = s.env->Step(api::Action::kTurnLeft);
+  }
+  auto at = [&](double x, double y) { return static_cast<Cell>(map.grid().at<uint8_t>(map.ToCell(x, y))); };
+  const api::Pose east{6.0, 2.5, 0.0};
+  ASSERT_EQ(at(6.23, 2.5), Cell::kFree);
+  map.MarkBump(east, 0.18);
+  EXPECT_EQ(at(6.23, 2.5), Cell::kObstacle);             // straight ahead, body radius + half a cell
+  EXPECT_EQ(at(6.0 + 0.23 * std::cos(M_PI / 6), 2.5 + 0.23 * std::sin(M_PI / 6)), Cell::kObstacle);  // 30 degrees aside
+  EXPECT_EQ(at(5.77, 2.5), Cell::kFree);                 // not behind
+  map.Integrate(o, sensor);                              // frames that see free space there do not clear it
+  EXPECT_EQ(at(6.23, 2.5), Cell::kObstacle);
+  EXPECT_FALSE(Traversable(map, 0.18).at<uint8_t>(map.ToCell(6.0, 2.5)));
+}
+
 }  // namespace
 }  // namespace zsn::agent

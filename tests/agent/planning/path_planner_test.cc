@@ -60,5 +60,34 @@ TEST(PathPlanner, FailuresAreStatuses) {
   EXPECT_EQ(blocked.reason, "the start is not traversable on the map");
 }
 
+// A 48 m map (as the agent's) of which only a 20 m x 20 m house is traversable:
+// five 3.6 m strips joined by 0.4 m gaps at alternate ends, so the way from the
+// first strip to the last winds about 80 m.
+cv::Mat Serpentine() {
+  cv::Mat m = cv::Mat::zeros(480, 480, CV_8U);
+  for (int strip = 0; strip < 5; ++strip) {
+    const int y0 = 100 + strip * 40;
+    m(cv::Rect(100, y0, 200, 36)).setTo(255);
+    if (strip < 4) {
+      const int gap_x = strip % 2 == 0 ? 290 : 100;  // east, then west, ...
+      m(cv::Rect(gap_x, y0 + 36, 4, 4)).setTo(255);
+    }
+  }
+  return m;
+}
+
+TEST(PathPlanner, FindsLongWindingPathsOnABigMostlyUnknownMap) {
+  const cv::Mat m = Serpentine();
+  const Eigen::Vector2d start(12.0, 12.0), goal(12.0, 27.8);  // first strip west, last strip west
+  PlannerConfig config;
+  config.deadline = 60.0;  // only the iteration cap may end the search here
+  for (uint64_t seed = 0; seed < 5; ++seed) {
+    const PlanResult r = PlanPath(m, {0, 0}, start, goal, seed, config);
+    ASSERT_TRUE(r.ok) << "seed " << seed << ": " << r.reason;
+    for (size_t i = 1; i < r.path.size(); ++i) EXPECT_TRUE(Clear(m, r.path[i - 1], r.path[i]));
+    EXPECT_GT(r.length, 4 * 18.0);  // at least the four strip crossings
+  }
+}
+
 }  // namespace
 }  // namespace zsn::agent

@@ -3,7 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "benchmark/harness/plots.h"
+#include "benchmark/harness/results.h"
+#include "benchmark/harness/show.h"
 #include "benchmark/harness/suite.h"
 #include "scenes/dataset/recipe.h"
 #include "scenes/layout/file_io.h"
@@ -40,6 +47,10 @@ class RunnerTest : public ::testing::Test {
       all.insert(all.end(), eps.begin(), eps.end());
     }
     sim::WriteEpisodes((dir_ / "cache" / "tiny" / "episodes.jsonl.gz").string(), all);
+    // The same with one episode that cannot start (off the floor): its row fails, the rest run.
+    std::vector<sim::Episode> bad = all;
+    bad[1].start.x = -50.0;
+    sim::WriteEpisodes((dir_ / "cache" / "tiny" / "bad.jsonl.gz").string(), bad);
     scenes::WriteFileAtomic((dir_ / "suite.toml").string(), R"([suite]
 name = "tiny"
 dataset = "tiny"
@@ -58,6 +69,15 @@ stop_distance = 0.5
 )");
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static std::string Read(const std::string& folder, const std::string& file) {
+    return scenes::ReadFile((dir_ / folder / file).string());
+  }
+  static std::vector<std::string> Lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+  }
   RunOptions Options(const std::string& out, int workers) {
     RunOptions o;
     o.workers = workers;
@@ -122,6 +142,145 @@ TEST_F(RunnerTest, BadSuitesStopBeforeAnyWork) {
   EXPECT_NE(error("[suite]\nname='x'\ndataset='nowhere'\n[[config]]\nname='a'\npolicy='frontier'\n").find("no data set 'nowhere'"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(dir_ / "bad" / "episodes.csv"));
+}
+
+TEST_F(RunnerTest, ShardsMergeIntoTheRowsOfOneRun) {
+  const Suite suite = ReadSuite((dir_ / "suite.toml").string());
+  const RunReport whole = RunSuite(suite, Options("whole", 2));
+  std::vector<std::string> dirs;
+  int rows = 0;
+  for (int k = 1; k <= 3; ++k) {
+    RunOptions o = Options("shard" + std::to_string(k), 1);
+    o.shard_index = k;
+    o.shard_count = 3;
+    const RunReport r = RunSuite(suite, o);
+    EXPECT_EQ(r.rows + r.missing, 8);
+    rows += r.rows;
+    dirs.push_back(r.out_dir);
+  }
+  EXPECT_EQ(rows, whole.rows);  // the shards split the rows, none twice
+  // Merged in any order: the same files as one run.
+  const MergeReport m = MergeResults(suite, {dirs[2], dirs[0], dirs[1]}, (dir_ / "merged").string());
+  EXPECT_EQ(m.written.rows, 8);
+  EXPECT_EQ(m.written.missing, 0);
+  for (const char* f : {"episodes.csv", "summary.csv", "trajectories.jsonl"}) EXPECT_EQ(Read("merged", f), Read("whole", f)) << f;
+  // Two shards of three: the rows there are, and how many are missing.
+  const MergeReport part = MergeResults(suite, {dirs[0], dirs[1]}, (dir_ / "part").string());
+  EXPECT_GT(part.written.missing, 0);
+  EXPECT_EQ(part.written.rows + part.written.missing, 8);
+  // A run into the partly merged folder fills in the rest.
+  const RunReport fill = RunSuite(suite, Options("part", 2));
+  EXPECT_EQ(fill.ran, part.written.missing);
+  EXPECT_EQ(Read("part", "episodes.csv"), Read("whole", "episodes.csv"));
+
+  // A shard of another suite is refused, naming the key.
+  std::string other = scenes::ReadFile((dir_ / "suite.toml").string());
+  other.replace(other.find("seed = 4"), 8, "seed = 5");
+  scenes::WriteFileAtomic((dir_ / "other.toml").string(), other);
+  try {
+    MergeResults(ReadSuite((dir_ / "other.toml").string()), dirs, (dir_ / "merged2").string());
+    ADD_FAILURE() << "merged shards of another suite";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("suite.seed"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(MergeResults(suite, {(dir_ / "nowhere").string()}, (dir_ / "merged3").string()), Error);
+  EXPECT_THROW(ParseShard("3/2"), Error);
+  EXPECT_THROW(ParseShard("1-2"), Error);
+  EXPECT_EQ(ParseShard("2/4"), std::make_pair(2, 4));
+}
+
+TEST_F(RunnerTest, TimingByPartAndTrajectoriesPerRow) {
+  const Suite suite = ReadSuite((dir_ / "suite.toml").string());
+  RunSuite(suite, Options("parts", 1));
+  const auto timing = Lines(Read("parts", "timing.csv"));
+  ASSERT_EQ(timing.size(), 9u);
+  EXPECT_EQ(timing[0], kTimingHeader);
+  const auto rows = Lines(Read("parts", "episodes.csv"));
+  const auto trajectories = Lines(Read("parts", "trajectories.jsonl"));
+  ASSERT_EQ(trajectories.size(), 8u);
+  for (size_t i = 1; i < timing.size(); ++i) {
+    const auto t = SplitCsvLine(timing[i]);
+    ASSERT_EQ(t.size(), 11u);
+    const double perception = std::stod(t[7]), mapping = std::stod(t[8]), planning = std::stod(t[9]);
+    const double agent = std::stod(t[10]);
+    EXPECT_GT(perception, 0.0);
+    EXPECT_GT(mapping, 0.0);
+    EXPECT_GT(planning, 0.0);
+    // The parts add up to the agent's time (planning is what is left of each step).
+    EXPECT_NEAR(perception + mapping + planning, agent, 0.05 * agent + 1e-3);
+    EXPECT_GT(std::stod(t[5]) + std::stod(t[6]), 0.0);  // physics, render
+    // One pose per step and the start; the first is the episode's start.
+    const auto row = SplitCsvLine(rows[i]);
+    const nlohmann::json j = nlohmann::json::parse(trajectories[i - 1]);
+    EXPECT_EQ(j.at("config"), row[0]);
+    EXPECT_EQ(j.at("episode_id"), row[3]);
+    EXPECT_EQ(j.at("poses").size(), static_cast<size_t>(std::stoi(row[10]) + 1));
+  }
+}
+
+TEST_F(RunnerTest, AFailingEpisodeIsARowAndTheSuiteGoesOn) {
+  std::string text = scenes::ReadFile((dir_ / "suite.toml").string());
+  text.replace(text.find("max_steps"), 0, "episodes = \"bad.jsonl.gz\"\n");
+  scenes::WriteFileAtomic((dir_ / "bad_episode.toml").string(), text);
+  const RunReport r = RunSuite(ReadSuite((dir_ / "bad_episode.toml").string()), Options("bad_episode", 2));
+  EXPECT_EQ(r.rows, 8);
+  EXPECT_EQ(r.failures, 2);  // the bad episode in each configuration
+  int failed = 0;
+  for (const std::string& line : Lines(Read("bad_episode", "episodes.csv"))) {
+    const auto f = SplitCsvLine(line);
+    if (f[19].empty() || f[0] == "config") continue;
+    ++failed;
+    EXPECT_NE(f[19].find("start"), std::string::npos) << f[19];
+    EXPECT_EQ(f[12], "0");
+    EXPECT_EQ(f[15], f[9]);  // DTG = d0: it went nowhere
+  }
+  EXPECT_EQ(failed, 2);
+}
+
+TEST_F(RunnerTest, PlotsAndEpisodePictures) {
+  const Suite suite = ReadSuite((dir_ / "suite.toml").string());
+  RunSuite(suite, Options("pictures", 2));
+  const PlotReport p = WritePlots((dir_ / "pictures").string());
+  // The data behind the bars: one line per configuration, in percent.
+  const auto bars = Lines(Read("pictures/plots", "sr_spl.dat"));
+  ASSERT_EQ(bars.size(), 3u);
+  EXPECT_EQ(bars[1].rfind("\"frontier\" ", 0), 0u);
+  EXPECT_EQ(bars[2].rfind("\"random-close\" ", 0), 0u);
+  EXPECT_TRUE(fs::exists(dir_ / "pictures" / "plots" / "spl_d0.gp"));
+  if (!p.note.empty()) {
+    GTEST_SKIP() << p.note;
+  }
+  ASSERT_EQ(p.files.size(), 4u);
+  for (const std::string& f : p.files) {
+    const std::string bytes = scenes::ReadFile(f);
+    if (f.size() > 4 && f.substr(f.size() - 4) == ".png") {
+      EXPECT_EQ(bytes.substr(1, 3), "PNG") << f;
+      EXPECT_EQ(cv::imread(f).cols, 960) << f;
+    } else {
+      EXPECT_NE(bytes.find("<svg"), std::string::npos) << f;
+    }
+  }
+
+  // An episode's picture: the trajectory's colour is in it.
+  ShowOptions so;
+  so.cache_dir = (dir_ / "cache").string();
+  so.config = "frontier";
+  const std::string id = SplitCsvLine(Lines(Read("pictures", "episodes.csv"))[1])[3];
+  const cv::Mat img = cv::imread(ShowEpisode((dir_ / "pictures").string(), id, so));
+  ASSERT_FALSE(img.empty());
+  int path_pixels = 0;
+  for (int y = 0; y < img.rows; ++y) {
+    for (int x = 0; x < img.cols; ++x) path_pixels += img.at<cv::Vec3b>(y, x) == cv::Vec3b(160, 60, 0);
+  }
+  EXPECT_GT(path_pixels, 20);
+  so.config.clear();  // two configurations ran it: which?
+  try {
+    ShowEpisode((dir_ / "pictures").string(), id, so);
+    ADD_FAILURE() << "no error without --config";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--config"), std::string::npos);
+  }
+  EXPECT_THROW(ShowEpisode((dir_ / "pictures").string(), "no-such-episode", so), Error);
 }
 
 }  // namespace

@@ -56,6 +56,21 @@ TEST(RobotWorld, SlidesAlongAWall) {
   EXPECT_GT(w->pose().x - 5.0, 0.05);  // it slid along x
 }
 
+TEST(RobotWorld, BrushingAWallIsNoCollision) {
+  const scenes::Layout l = scenes::testing::TwoRooms();
+  auto w = RobotWorld::Make(scenes::BuildHouseMesh(l), l);
+  // Pressed against the north wall (face y = 2.95): turning in place and then
+  // driving along the wall touch it but are not cut short.
+  w->Reset({5.0, 2.70, M_PI / 2});
+  w->Act(api::Action::kMoveForward);
+  ASSERT_GT(w->pose().y, 2.95 - 0.18 - 0.03);
+  for (int i = 0; i < 3; ++i) EXPECT_FALSE(w->Act(api::Action::kTurnRight).collided) << "turn " << i;
+  const double x0 = w->pose().x;
+  const StepResult r = w->Act(api::Action::kMoveForward);  // heading east, along the wall
+  EXPECT_FALSE(r.collided);
+  EXPECT_NEAR(w->pose().x - x0, 0.25, 0.025);
+}
+
 TEST(RobotWorld, FurnitureBlocks) {
   const scenes::Layout l = scenes::testing::TwoRooms();
   auto w = RobotWorld::Make(scenes::BuildHouseMesh(l), l);

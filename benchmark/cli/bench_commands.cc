@@ -1,0 +1,119 @@
+#include "benchmark/cli/bench_commands.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agent/policies/policy.h"
+#include "benchmark/harness/plots.h"
+#include "benchmark/harness/results.h"
+#include "benchmark/harness/runner.h"
+#include "benchmark/harness/show.h"
+#include "benchmark/harness/suite.h"
+
+namespace zsn::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The summary's "all" rows, and the plots.
+void Report(const std::string& dir) {
+  std::ifstream in((fs::path(dir) / "summary.csv").string());
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find(",all,") != std::string::npos || line.rfind("config,", 0) == 0) std::printf("%s\n", line.c_str());
+  }
+  const bench::PlotReport plots = bench::WritePlots(dir);
+  if (!plots.note.empty()) std::printf("%s\n", plots.note.c_str());
+  for (const std::string& f : plots.files) std::printf("plot: %s\n", f.c_str());
+}
+
+struct RunArgs {
+  std::string suite, shard;
+  bench::RunOptions options;
+};
+
+struct MergeArgs {
+  std::string suite, out;
+  std::vector<std::string> dirs;
+};
+
+struct ShowArgs {
+  std::string results, episode;
+  bench::ShowOptions options;
+};
+
+}  // namespace
+
+void AddBenchCommands(CLI::App& app) {
+  auto ra = std::make_shared<RunArgs>();
+  auto* rs = app.add_subcommand("run", "run a benchmark suite (TOML): every configuration on every episode");
+  rs->add_option("SUITE", ra->suite, "a suite file (benchmark/suites/*.toml)")->required();
+  rs->add_option("-j,--workers", ra->options.workers, "worker threads")->capture_default_str();
+  rs->add_option("--out", ra->options.out_dir, "results folder (default results/<suite name>)");
+  rs->add_option("--cache", ra->options.cache_dir, "where data sets live (default $ZSN_CACHE or .cache/zsonbench)");
+  rs->add_option("--shard", ra->shard, "K/N: run only the K-th of N shares of the rows (then zsonbench merge)");
+  rs->add_flag("!--no-progress", ra->options.progress, "no progress line");
+  rs->callback([ra] {
+    const bench::Suite suite = bench::ReadSuite(ra->suite);
+    bench::RunOptions o = ra->options;
+    if (!ra->shard.empty()) std::tie(o.shard_index, o.shard_count) = bench::ParseShard(ra->shard);
+    const bench::RunReport r = bench::RunSuite(suite, o);
+    std::printf("%s: %d rows (%d run now, %d resumed, %d failed%s); episodes.csv, summary.csv, timing.csv, "
+                "trajectories.jsonl, run.json\n",
+                r.out_dir.c_str(), r.rows, r.ran, r.resumed, r.failures,
+                r.missing ? (", " + std::to_string(r.missing) + " in other shards").c_str() : "");
+    Report(r.out_dir);
+  });
+
+  auto ma = std::make_shared<MergeArgs>();
+  auto* mg = app.add_subcommand("merge", "merge the result folders of zsonbench run --shard K/N into one");
+  mg->add_option("SUITE", ma->suite, "the suite file the shards ran")->required();
+  mg->add_option("SHARDS", ma->dirs, "the shard result folders")->required();
+  mg->add_option("--out", ma->out, "merged folder (default results/<suite name>)");
+  mg->callback([ma] {
+    const bench::Suite suite = bench::ReadSuite(ma->suite);
+    const std::string out = ma->out.empty() ? (fs::path("results") / suite.name).string() : ma->out;
+    const bench::MergeReport r = bench::MergeResults(suite, ma->dirs, out);
+    std::printf("%s: %d rows from %d shards (%d failed)\n", r.out_dir.c_str(), r.written.rows, r.shards,
+                r.written.failures);
+    if (r.written.missing > 0) {
+      std::printf("warning: %d rows of the suite are in none of the shards; zsonbench run %s --out %s runs them\n",
+                  r.written.missing, ma->suite.c_str(), out.c_str());
+    }
+    Report(r.out_dir);
+  });
+
+  auto plot_dir = std::make_shared<std::string>();
+  auto* pl = app.add_subcommand("plot", "redraw the plots of a results folder (gnuplot, PNG and SVG)");
+  pl->add_option("RESULTS", *plot_dir, "a results folder")->required();
+  pl->callback([plot_dir] {
+    const bench::PlotReport plots = bench::WritePlots(*plot_dir);
+    if (!plots.note.empty()) std::printf("%s\n", plots.note.c_str());
+    for (const std::string& f : plots.files) std::printf("plot: %s\n", f.c_str());
+  });
+
+  auto sa = std::make_shared<ShowArgs>();
+  auto* sh = app.add_subcommand("show", "draw one episode's trajectory on the house's top-down picture");
+  sh->add_option("RESULTS", sa->results, "a results folder")->required();
+  sh->add_option("EPISODE", sa->episode, "an episode id (episodes.csv, episode_id)")->required();
+  sh->add_option("--config", sa->options.config, "the configuration, when the folder has several");
+  sh->add_option("--out", sa->options.out, "PNG path (default RESULTS/show/<config>__<episode>.png)");
+  sh->add_option("--cache", sa->options.cache_dir, "where data sets live (default $ZSN_CACHE or .cache/zsonbench)");
+  sh->callback([sa] { std::printf("%s\n", bench::ShowEpisode(sa->results, sa->episode, sa->options).c_str()); });
+
+  auto* pol = app.add_subcommand("policies", "list the policies and their parameters with defaults");
+  pol->callback([] {
+    for (const agent::PolicyEntry& e : agent::PolicyRegistry::Default().entries()) {
+      std::printf("%s: %s\n", e.name.c_str(), e.summary.c_str());
+      for (const agent::ParamSpec& p : e.params) {
+        std::printf("  --param %s=%g    %s\n", p.name.c_str(), p.default_value, p.help.c_str());
+      }
+    }
+  });
+}
+
+}  // namespace zsn::cli

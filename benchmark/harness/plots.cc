@@ -1,0 +1,165 @@
+#include "benchmark/harness/plots.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "benchmark/harness/results.h"
+#include "scenes/layout/file_io.h"
+#include "sim/api/error.h"
+
+namespace zsn::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ShellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// A gnuplot string literal (double quotes, backslash escapes).
+std::string GpString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(scenes::ReadFile(path));
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    if (!line.empty()) rows.push_back(SplitCsvLine(line));
+  }
+  return rows;
+}
+
+std::string Pct(const std::string& v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", 100.0 * std::stod(v));
+  return buf;
+}
+
+// The lines every script starts with: what it draws, and its terminal and
+// output, which the caller may set (gnuplot -e "term='svg'; out='x.svg'").
+std::string ScriptHead(const std::string& name, const std::string& what) {
+  return "# " + what + ". Run: gnuplot -e \"term='svg'; out='" + name + ".svg'\" " + name + ".gp\n" +
+         "if (!exists('term')) term = 'pngcairo'\nif (!exists('out')) out = '" + name + ".png'\n" +
+         "eval \"set terminal \".term\nset output out\n";
+}
+
+bool HaveGnuplot() { return std::system("gnuplot --version >/dev/null 2>&1") == 0; }
+
+// Both terminals: the script is run once per picture with `term` and `out` set.
+const char* kTerminals[][2] = {{"png", "pngcairo size 960,540 font 'sans,11'"}, {"svg", "svg size 960,540 font 'sans,11'"}};
+
+}  // namespace
+
+PlotReport WritePlots(const std::string& results_dir) {
+  const fs::path dir(results_dir);
+  const fs::path plots = dir / "plots";
+  fs::create_directories(plots);
+  const auto summary = ReadCsv((dir / "summary.csv").string());
+  const auto rows = ReadCsv((dir / "episodes.csv").string());
+
+  // SR and SPL per configuration (the "all" rows), in percent.
+  std::string bars = "# config sr sr_lo sr_hi spl spl_lo spl_hi (percent; 95% bootstrap intervals)\n";
+  std::vector<std::string> configs;
+  for (const auto& f : summary) {
+    if (f.size() < 9 || f[1] != "all") continue;
+    configs.push_back(f[0]);
+    bars += GpString(f[0]) + " " + Pct(f[3]) + " " + Pct(f[4]) + " " + Pct(f[5]) + " " + Pct(f[6]) + " " + Pct(f[7]) +
+            " " + Pct(f[8]) + "\n";
+  }
+  if (configs.empty()) throw Error(results_dir + ": summary.csv has no rows to plot");
+  scenes::WriteFileAtomic((plots / "sr_spl.dat").string(), bars);
+  std::string gp = ScriptHead("sr_spl", "SR and SPL per configuration with 95% bootstrap intervals") +
+      "set title 'Success and SPL per configuration (95% bootstrap intervals)'\n"
+      "set ylabel 'percent'\nset yrange [0:100]\nset grid ytics\n"
+      "set style data histogram\nset style histogram errorbars gap 2 lw 1.5\n"
+      "set style fill solid 0.75 border -1\nset boxwidth 0.9\nset key top right\nset xtics noenhanced\n"
+      "plot 'sr_spl.dat' using 2:3:4:xtic(1) title 'SR' lc rgb '#3c78b4', \\\n"
+      "     '' using 5:6:7 title 'SPL' lc rgb '#e69632'\n";
+  scenes::WriteFileAtomic((plots / "sr_spl.gp").string(), gp);
+
+  // SPL against d0: points per configuration, and the means of 2 m bins.
+  std::map<std::string, std::vector<std::pair<double, double>>> points;
+  for (const auto& f : rows) {
+    if (f.size() < 20) continue;
+    points[f[0]].push_back({std::stod(f[9]), std::stod(f[13])});
+  }
+  std::string pts, bins;
+  std::string plot = "plot ";
+  const char* colours[] = {"#3c78b4", "#e69632", "#50a050", "#c83c3c", "#8c64b4", "#8c5a46", "#d278be", "#7f7f7f"};
+  int block = 0;
+  for (size_t c = 0; c < configs.size(); ++c) {
+    const auto it = points.find(configs[c]);
+    if (it == points.end()) continue;
+    pts += "# " + configs[c] + ": d0 spl\n";
+    std::map<int, std::pair<double, int>> bin;  // 2 m bin -> (sum, n)
+    for (const auto& [d0, spl] : it->second) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.4f %.4f\n", d0, spl);
+      pts += buf;
+      auto& b = bin[static_cast<int>(std::floor(d0 / 2.0))];
+      b.first += spl;
+      ++b.second;
+    }
+    pts += "\n\n";
+    bins += "# " + configs[c] + ": bin centre, mean spl, n\n";
+    for (const auto& [k, b] : bin) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.1f %.4f %d\n", 2.0 * k + 1.0, b.first / b.second, b.second);
+      bins += buf;
+    }
+    bins += "\n\n";
+    const std::string colour = colours[c % 8];
+    if (block > 0) plot += ", \\\n     ";
+    plot += "'spl_d0.dat' index " + std::to_string(block) + " using 1:2 with points pt 7 ps 0.5 lc rgb '" + colour +
+            "' notitle, \\\n     'spl_d0_bins.dat' index " + std::to_string(block) +
+            " using 1:2 with linespoints lw 2 pt 5 lc rgb '" + colour + "' title " + GpString(configs[c] + " (2 m bins)");
+    ++block;
+  }
+  scenes::WriteFileAtomic((plots / "spl_d0.dat").string(), pts);
+  scenes::WriteFileAtomic((plots / "spl_d0_bins.dat").string(), bins);
+  std::string gp2 = ScriptHead("spl_d0", "SPL against the start geodesic d0") +
+      "set title 'SPL against the start geodesic distance d0'\nset xlabel 'd0 (m)'\nset ylabel 'SPL'\n"
+      "set yrange [-0.02:1.02]\nset grid\nset key top right noenhanced\n" +
+      (block > 0 ? plot + "\n" : "plot NaN notitle\n");
+  scenes::WriteFileAtomic((plots / "spl_d0.gp").string(), gp2);
+
+  PlotReport report;
+  if (!HaveGnuplot()) {
+    report.note = "gnuplot not found: the data and scripts are in " + plots.string();
+    return report;
+  }
+  for (const char* name : {"sr_spl", "spl_d0"}) {
+    for (const auto& t : kTerminals) {
+      const fs::path out = plots / (std::string(name) + "." + t[0]);
+      const std::string tmp = out.string() + ".tmp." + t[0];
+      const std::string cmd = "cd " + ShellQuote(plots.string()) + " && gnuplot -e " +
+                              ShellQuote(std::string("term=\"") + t[1] + "\"; out=\"" + fs::path(tmp).filename().string() + "\"") +
+                              " " + ShellQuote(std::string(name) + ".gp") + " 2>" + ShellQuote(std::string(name) + ".log");
+      if (std::system(cmd.c_str()) != 0 || !fs::exists(tmp) || fs::file_size(tmp) == 0) {
+        fs::remove(tmp);
+        throw Error("gnuplot failed on " + (plots / (std::string(name) + ".gp")).string() + "; see " +
+                    (plots / (std::string(name) + ".log")).string());
+      }
+      fs::rename(tmp, out);
+      report.files.push_back(out.string());
+    }
+    fs::remove(plots / (std::string(name) + ".log"));
+  }
+  return report;
+}
+
+}  // namespace zsn::bench

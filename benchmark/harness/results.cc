@@ -1,0 +1,347 @@
+#include "benchmark/harness/results.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <opencv2/core/version.hpp>
+
+#include "scenes/layout/file_io.h"
+#include "sim/api/error.h"
+
+#ifndef ZSN_GIT_REVISION
+#define ZSN_GIT_REVISION "unknown"
+#endif
+#ifndef ZSN_VERSION
+#define ZSN_VERSION "unknown"
+#endif
+
+namespace zsn::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kRowsPartial = "rows.partial.csv";
+const char* const kTimingPartial = "timing.partial.csv";
+const char* const kTrajectoriesPartial = "trajectories.partial.jsonl";
+
+std::string Field(const std::string& s) { return scenes::CsvField(s); }
+
+std::string Num(double v) {
+  if (std::isinf(v)) return "inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  return buf;
+}
+
+double Mm(double v) { return std::round(v * 1000.0) / 1000.0; }
+
+// (configuration, episode id) of an episodes.csv or timing.csv line: fields 1 and 4.
+RowKey CsvKey(const std::string& line) {
+  const std::vector<std::string> f = SplitCsvLine(line);
+  return {f.size() > 0 ? f[0] : "", f.size() > 3 ? f[3] : ""};
+}
+
+RowKey JsonKey(const std::string& line) {
+  const nlohmann::json j = nlohmann::json::parse(line);
+  return {j.at("config").get<std::string>(), j.at("episode_id").get<std::string>()};
+}
+
+// Whole lines of `path` other than a header starting with `header_prefix`.
+template <typename KeyFn>
+void ReadLines(const std::string& path, const std::string& header_prefix, KeyFn key,
+               std::map<RowKey, std::string>& into) {
+  if (!fs::exists(path)) return;
+  const std::string text = scenes::ReadFile(path);
+  size_t begin = 0;
+  for (size_t end; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1) {
+    const std::string line = text.substr(begin, end - begin);
+    if (line.empty() || (!header_prefix.empty() && line.rfind(header_prefix, 0) == 0)) continue;
+    into[key(line)] = line;
+  }
+  if (begin < text.size()) {
+    // Make the file end with a newline again, so appended rows start on their own line.
+    FILE* f = std::fopen(path.c_str(), "a");
+    if (f) {
+      std::fputc('\n', f);
+      std::fclose(f);
+    }
+  }
+}
+
+FILE* OpenAppend(const std::string& path, const char* header) {
+  FILE* f = std::fopen(path.c_str(), "a");
+  if (!f) throw IoError(path + ": cannot open for appending");
+  if (header && std::ftell(f) == 0) std::fprintf(f, "%s\n", header);
+  std::fflush(f);
+  return f;
+}
+
+}  // namespace
+
+const char* const kEpisodesHeader =
+    "config,policy,params,episode_id,scene,target,seed,max_steps,success_distance,d0,steps,called_stop,success,"
+    "spl,soft_spl,dtg,path_length,collisions,stop_reason,failure_reason";
+const char* const kTimingHeader =
+    "config,policy,params,episode_id,steps,physics_s,render_s,perception_s,mapping_s,planning_s,agent_s";
+
+std::string ParamsText(const SuiteConfig& c) {
+  std::string out;
+  for (const auto& [k, v] : c.params) out += (out.empty() ? "" : ";") + k + "=" + Num(v);
+  return out;
+}
+
+std::string EpisodeRow(const Suite& suite, const SuiteConfig& cfg, const sim::Episode& ep, uint64_t seed,
+                       const EpisodeResult& r) {
+  const bool ok = r.failure.empty();
+  const EpisodeMetrics& m = r.metrics;
+  std::string row;
+  row += Field(cfg.name) + ',' + Field(cfg.policy) + ',' + Field(ParamsText(cfg)) + ',' + Field(ep.id) + ',';
+  row += Field(ep.scene) + ',' + std::string(api::ObjectCategoryName(ep.target)) + ',' + std::to_string(seed) + ',';
+  row += std::to_string(suite.max_steps) + ',' + Num(suite.success_distance) + ',' + Num(ep.d0) + ',';
+  row += std::to_string(r.outcome.steps) + ',' + (r.outcome.called_stop ? "1" : "0") + ',';
+  row += std::string(ok && m.success ? "1" : "0") + ',' + Num(ok ? m.spl : 0.0) + ',' + Num(ok ? m.soft_spl : 0.0) + ',';
+  row += Num(ok ? m.dtg : ep.d0) + ',' + Num(r.outcome.path_length) + ',' + std::to_string(r.outcome.collisions) + ',';
+  row += Field(r.stop_reason) + ',' + Field(r.failure);
+  return row;
+}
+
+std::string TimingRow(const SuiteConfig& cfg, const sim::Episode& ep, const EpisodeResult& r) {
+  return Field(cfg.name) + ',' + Field(cfg.policy) + ',' + Field(ParamsText(cfg)) + ',' + Field(ep.id) + ',' +
+         std::to_string(r.outcome.steps) + ',' + Num(r.physics_s) + ',' + Num(r.render_s) + ',' +
+         Num(r.parts.perception) + ',' + Num(r.parts.mapping) + ',' + Num(r.parts.planning) + ',' + Num(r.agent_s);
+}
+
+std::string TrajectoryLine(const SuiteConfig& cfg, const sim::Episode& ep, const EpisodeResult& r) {
+  nlohmann::json poses = nlohmann::json::array();
+  for (const api::Pose& p : r.trajectory) poses.push_back({Mm(p.x), Mm(p.y), Mm(p.yaw)});
+  return nlohmann::json{{"config", cfg.name}, {"episode_id", ep.id}, {"poses", poses}}.dump();
+}
+
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string cur;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  fields.push_back(cur);
+  return fields;
+}
+
+void ReadPartials(const std::string& dir, ResultSet& into) {
+  ReadLines((fs::path(dir) / kRowsPartial).string(), "config,", CsvKey, into.rows);
+  ReadLines((fs::path(dir) / kTimingPartial).string(), "config,", CsvKey, into.timing);
+  const std::string traj = (fs::path(dir) / kTrajectoriesPartial).string();
+  ReadLines(traj, "", [&traj](const std::string& line) {
+    try {
+      return JsonKey(line);
+    } catch (const std::exception& e) {
+      throw FormatError(traj + ": a line that is not a trajectory: " + e.what());
+    }
+  }, into.trajectories);
+}
+
+PartialWriter::PartialWriter(const std::string& dir) {
+  fs::create_directories(dir);
+  rows_ = OpenAppend((fs::path(dir) / kRowsPartial).string(), kEpisodesHeader);
+  timing_ = OpenAppend((fs::path(dir) / kTimingPartial).string(), kTimingHeader);
+  trajectories_ = OpenAppend((fs::path(dir) / kTrajectoriesPartial).string(), nullptr);
+}
+
+PartialWriter::~PartialWriter() {
+  for (FILE* f : {rows_, timing_, trajectories_}) {
+    if (f) std::fclose(f);
+  }
+}
+
+void PartialWriter::Append(const std::string& row, const std::string& timing, const std::string& trajectory) {
+  // Timing and trajectory first: a row is only counted done once its own line is on disk.
+  std::fprintf(timing_, "%s\n", timing.c_str());
+  std::fflush(timing_);
+  std::fprintf(trajectories_, "%s\n", trajectory.c_str());
+  std::fflush(trajectories_);
+  std::fprintf(rows_, "%s\n", row.c_str());
+  std::fflush(rows_);
+  ::fsync(fileno(rows_));
+}
+
+nlohmann::json SuiteJson(const Suite& suite) {
+  nlohmann::json configs = nlohmann::json::array();
+  for (const SuiteConfig& c : suite.configs) configs.push_back({{"name", c.name}, {"policy", c.policy}, {"params", c.params}});
+  return {{"file", suite.path},         {"name", suite.name},       {"dataset", suite.dataset},
+          {"episodes", suite.episodes}, {"limit", suite.limit},     {"seed", suite.seed},
+          {"max_steps", suite.max_steps}, {"success_distance", suite.success_distance}, {"configs", configs}};
+}
+
+nlohmann::json Provenance() {
+  char host[256] = "unknown";
+  ::gethostname(host, sizeof host - 1);
+  return {{"git_revision", ZSN_GIT_REVISION},
+          {"host", host},
+          {"versions",
+           {{"zsonbench", ZSN_VERSION}, {"compiler", __VERSION__}, {"opencv", CV_VERSION},
+            {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
+                                  std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
+                                  std::to_string(NLOHMANN_JSON_VERSION_PATCH)}}}};
+}
+
+WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& episode_ids, const ResultSet& set,
+                            const std::string& dir, const nlohmann::json& run_info) {
+  fs::create_directories(dir);
+  WrittenResults w;
+  std::string csv = std::string(kEpisodesHeader) + "\n", tcsv = std::string(kTimingHeader) + "\n", traj;
+  std::map<std::string, std::map<std::string, std::vector<double>>> per_config;  // config -> metric -> values
+  std::map<RowKey, std::map<std::string, std::vector<double>>> per_category;     // (config, target) -> ...
+  for (const SuiteConfig& cfg : suite.configs) {
+    for (const std::string& id : episode_ids) {
+      const RowKey key{cfg.name, id};
+      auto it = set.rows.find(key);
+      if (it == set.rows.end()) {
+        ++w.missing;
+        continue;
+      }
+      csv += it->second + "\n";
+      if (auto t = set.timing.find(key); t != set.timing.end()) tcsv += t->second + "\n";
+      if (auto t = set.trajectories.find(key); t != set.trajectories.end()) traj += t->second + "\n";
+      ++w.rows;
+      // Metrics back from the row: target (6), d0 (10), success, spl, soft_spl, dtg (13..16), failure (20).
+      const std::vector<std::string> f = SplitCsvLine(it->second);
+      if (f.size() < 20) throw FormatError(dir + ": a row with " + std::to_string(f.size()) + " fields: " + it->second);
+      if (!f[19].empty()) ++w.failures;
+      const double dtg = f[15] == "inf" ? std::stod(f[9]) : std::stod(f[15]);
+      for (auto* bucket : {&per_config[cfg.name], &per_category[{cfg.name, f[5]}]}) {
+        (*bucket)["sr"].push_back(std::stod(f[12]));
+        (*bucket)["spl"].push_back(std::stod(f[13]));
+        (*bucket)["soft_spl"].push_back(std::stod(f[14]));
+        (*bucket)["dtg"].push_back(dtg);
+      }
+    }
+  }
+  scenes::WriteFileAtomic((fs::path(dir) / "episodes.csv").string(), csv);
+  scenes::WriteFileAtomic((fs::path(dir) / "timing.csv").string(), tcsv);
+  scenes::WriteFileAtomic((fs::path(dir) / "trajectories.jsonl").string(), traj);
+
+  std::string summary = "config,target,n,sr,sr_lo,sr_hi,spl,spl_lo,spl_hi,soft_spl,soft_spl_lo,soft_spl_hi,dtg,dtg_lo,dtg_hi\n";
+  auto add = [&](const std::string& config, const std::string& target, std::map<std::string, std::vector<double>>& m) {
+    summary += Field(config) + "," + target + "," + std::to_string(m["sr"].size());
+    for (const char* k : {"sr", "spl", "soft_spl", "dtg"}) {
+      const MeanInterval mi = BootstrapMean(m[k], suite.seed + 7);
+      summary += "," + Num(mi.mean) + "," + Num(mi.lo) + "," + Num(mi.hi);
+    }
+    summary += "\n";
+  };
+  for (const SuiteConfig& cfg : suite.configs) {
+    if (per_config.count(cfg.name)) add(cfg.name, "all", per_config[cfg.name]);
+    for (auto& [key, m] : per_category) {
+      if (key.first == cfg.name) add(cfg.name, key.second, m);
+    }
+  }
+  scenes::WriteFileAtomic((fs::path(dir) / "summary.csv").string(), summary);
+
+  nlohmann::json run = Provenance();
+  run["suite"] = SuiteJson(suite);
+  run["episodes"] = episode_ids.size();
+  run["episode_ids"] = episode_ids;
+  run["rows"] = w.rows;
+  run["failures"] = w.failures;
+  run["missing"] = w.missing;
+  run.update(run_info);
+  scenes::WriteFileAtomic((fs::path(dir) / "run.json").string(), run.dump(1) + "\n");
+  return w;
+}
+
+MergeReport MergeResults(const Suite& suite, const std::vector<std::string>& dirs, const std::string& out_dir) {
+  if (dirs.empty()) throw Error("merge: no shard folders given");
+  for (const std::string& dir : dirs) {
+    if (fs::exists(out_dir) && fs::exists(dir) && fs::equivalent(dir, out_dir)) {
+      throw Error("merge: the output folder " + out_dir + " is one of the shards; merge into another folder");
+    }
+  }
+  const nlohmann::json want = SuiteJson(suite);
+  ResultSet merged;
+  std::vector<std::string> episode_ids;
+  std::vector<std::string> shards;
+  for (const std::string& dir : dirs) {
+    const std::string run_path = (fs::path(dir) / "run.json").string();
+    if (!fs::exists(run_path)) throw Error(dir + ": no run.json (not a results folder of zsonbench run)");
+    nlohmann::json run;
+    try {
+      run = nlohmann::json::parse(scenes::ReadFile(run_path));
+    } catch (const nlohmann::json::exception& e) {
+      throw FormatError(run_path + ": " + e.what());
+    }
+    nlohmann::json got = run.value("suite", nlohmann::json::object());
+    for (const char* key : {"name", "dataset", "episodes", "limit", "seed", "max_steps", "success_distance", "configs"}) {
+      if (got.value(key, nlohmann::json()) != want.at(key)) {
+        throw Error(run_path + ": suite." + key + " is " + got.value(key, nlohmann::json()).dump() + ", but " +
+                    suite.path + " has " + want.at(key).dump() + ": a shard of another suite");
+      }
+    }
+    const auto ids = run.value("episode_ids", std::vector<std::string>{});
+    if (episode_ids.empty()) {
+      episode_ids = ids;
+    } else if (ids != episode_ids) {
+      throw Error(run_path + ": its episode list differs from the other shards' (another episode file?)");
+    }
+    shards.push_back(run.value("shard", std::string("all")));
+    ResultSet one;
+    ReadPartials(dir, one);
+    using Lines = std::map<RowKey, std::string>;
+    const std::pair<Lines*, Lines*> parts[] = {
+        {&one.rows, &merged.rows}, {&one.timing, &merged.timing}, {&one.trajectories, &merged.trajectories}};
+    for (const auto& pair : parts) {
+      for (const auto& [key, line] : *pair.first) {
+        auto [it, inserted] = pair.second->emplace(key, line);
+        if (!inserted && it->second != line && pair.first == &one.rows) {
+          throw Error(dir + ": the row for configuration '" + key.first + "', episode '" + key.second +
+                      "' differs from another shard's: were they run from different revisions?");
+        }
+      }
+    }
+  }
+  MergeReport report;
+  report.out_dir = out_dir;
+  report.shards = static_cast<int>(dirs.size());
+  {
+    // The merged rows as partial files too, so that a run into out_dir resumes from them.
+    fs::create_directories(out_dir);
+    for (const char* name : {kRowsPartial, kTimingPartial, kTrajectoriesPartial}) fs::remove(fs::path(out_dir) / name);
+    PartialWriter writer(out_dir);
+    for (const SuiteConfig& cfg : suite.configs) {
+      for (const std::string& id : episode_ids) {
+        const RowKey key{cfg.name, id};
+        auto row = merged.rows.find(key);
+        if (row == merged.rows.end()) continue;
+        auto t = merged.timing.find(key);
+        auto j = merged.trajectories.find(key);
+        writer.Append(row->second, t != merged.timing.end() ? t->second : "",
+                      j != merged.trajectories.end() ? j->second : "");
+      }
+    }
+  }
+  // Blank lines from rows without timing or trajectory are skipped when read back.
+  ResultSet clean;
+  ReadPartials(out_dir, clean);
+  report.written = WriteResults(suite, episode_ids, clean, out_dir, {{"merged_from", dirs}, {"shards", shards}});
+  return report;
+}
+
+}  // namespace zsn::bench

@@ -1,0 +1,56 @@
+#include "benchmark/harness/run_episode.h"
+
+#include <chrono>
+#include <exception>
+
+#include "sim/env/env.h"
+
+namespace zsn::bench {
+
+EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, const sim::Episode& episode,
+                         const EpisodeSettings& settings) {
+  EpisodeResult r;
+  r.outcome.d0 = episode.d0;
+  try {
+    sim::EnvConfig ec;
+    ec.max_steps = settings.max_steps;
+    sim::Env env(scene, ec);
+    api::Observation o = env.Reset(episode);
+    auto policy = agent::PolicyRegistry::Default().Make(settings.policy, settings.params);
+    agent::Task task;
+    task.target = episode.target;
+    task.sensor = ec.sensor;
+    task.seed = settings.seed;
+    for (const scenes::ObjectInstance& obj : scene->layout().objects) task.semantics[obj.id] = obj.category;
+    r.trajectory.push_back(o.pose);
+    const auto t0 = std::chrono::steady_clock::now();
+    policy->Reset(task, o);
+    r.agent_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    while (!env.done()) {
+      const auto t = std::chrono::steady_clock::now();
+      const api::Action a = policy->Act(o);
+      r.agent_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+      o = env.Step(a);
+      r.trajectory.push_back(o.pose);
+    }
+    r.outcome.called_stop = env.called_stop();
+    r.outcome.final_distance = scene->nav().GeodesicToCategory(o.pose.x, o.pose.y, episode.target);
+    r.outcome.path_length = env.path_length();
+    r.outcome.steps = env.steps();
+    r.outcome.collisions = env.collisions();
+    r.stop_reason = policy->stop_reason();
+    r.physics_s = env.timing().physics;
+    r.render_s = env.timing().render;
+    r.parts = policy->part_times();
+    const double measured = r.parts.perception + r.parts.mapping + r.parts.planning;
+    if (measured == 0.0) r.parts.planning = r.agent_s;  // a policy that does not split its time
+    r.metrics = ComputeMetrics(r.outcome, settings.success_distance);
+  } catch (const std::exception& e) {
+    r.failure = e.what();
+    r.metrics = EpisodeMetrics{};
+    r.metrics.dtg = episode.d0;
+  }
+  return r;
+}
+
+}  // namespace zsn::bench

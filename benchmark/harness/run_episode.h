@@ -1,0 +1,42 @@
+// One episode of one policy, from reset to the end, with ground-truth metrics:
+// the single place an agent meets the simulator, used by the suite runner and
+// by `zsonbench episodes run`.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agent/policies/policy.h"
+#include "benchmark/metrics/metrics.h"
+#include "sim/api/types.h"
+#include "sim/env/episode.h"
+#include "sim/env/scene_model.h"
+
+namespace zsn::bench {
+
+struct EpisodeSettings {
+  std::string policy = "frontier";
+  agent::Params params;
+  uint64_t seed = 0;  // the agent's seed for this episode
+  int max_steps = 500;
+  double success_distance = kDefaultSuccessDistance;
+};
+
+struct EpisodeResult {
+  EpisodeOutcome outcome;
+  EpisodeMetrics metrics;
+  std::string stop_reason;        // the policy's
+  std::string failure;            // an exception's message; empty when the episode ran
+  double physics_s = 0.0, render_s = 0.0, agent_s = 0.0;
+  agent::PartTimes parts;         // the agent's time by part
+  std::vector<api::Pose> trajectory;  // the pose at each step, the start first
+};
+
+// Never throws for a failure inside the episode: it becomes `failure`, with
+// the metrics of an episode that went nowhere (DTG = d0).
+EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, const sim::Episode& episode,
+                         const EpisodeSettings& settings);
+
+}  // namespace zsn::bench
