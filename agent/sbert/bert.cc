@@ -242,6 +242,15 @@ std::unique_ptr<SentenceEncoder> SentenceEncoder::Load(const std::string& dir) {
   return e;
 }
 
+std::unique_ptr<SentenceEncoder> SentenceEncoder::Clone() const {
+  std::unique_ptr<SentenceEncoder> e(new SentenceEncoder(config_, tokenizer_));
+  torch::NoGradGuard no_grad;
+  auto mine = module_->NamedWeights();
+  auto theirs = e->module_->NamedWeights();
+  for (size_t i = 0; i < mine.size(); ++i) theirs[i].second.copy_(mine[i].second);
+  return e;
+}
+
 void SentenceEncoder::Save(const std::string& dir) const {
   fs::create_directories(dir);
   TensorMap tensors;
@@ -273,6 +282,8 @@ std::vector<std::vector<float>> SentenceEncoder::EmbedBatch(const std::vector<st
 }
 
 std::vector<float> SentenceEncoder::Embed(const std::string& text) const { return EmbedBatch({text}).front(); }
+
+void SetTorchThreads(int threads) { torch::set_num_threads(std::max(1, threads)); }
 
 float Dot(const std::vector<float>& a, const std::vector<float>& b) {
   float s = 0.0f;

@@ -50,6 +50,8 @@ class SentenceEncoder {
   static std::unique_ptr<SentenceEncoder> Create(const BertConfig& config, Tokenizer tokenizer, uint64_t seed);
   ~SentenceEncoder();
 
+  // A copy with its own weights.
+  std::unique_ptr<SentenceEncoder> Clone() const;
   // config.json, vocab.txt, model.safetensors (written atomically).
   void Save(const std::string& dir) const;
 
@@ -69,6 +71,9 @@ class SentenceEncoder {
   Tokenizer tokenizer_;
   std::shared_ptr<BertModule> module_;
 };
+
+// libtorch's intra-op threads (torch::set_num_threads) for every encoder in the process.
+void SetTorchThreads(int threads);
 
 // Cosine of two L2-normalised embeddings.
 float Dot(const std::vector<float>& a, const std::vector<float>& b);

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "benchmark/cli/bench_commands.h"
+#include "benchmark/cli/sbert_commands.h"
 #include "benchmark/cli/scenes_commands.h"
 #include "benchmark/cli/sim_commands.h"
 #include "sim/api/error.h"
@@ -21,6 +22,11 @@ int main(int argc, char** argv) {
   zsn::cli::AddScenesCommands(app, zsn::cli::WriteFirstPersonView);
   zsn::cli::AddSimCommands(app);
   zsn::cli::AddBenchCommands(app);
+  CLI::App* train = app.add_subcommand("train", "train the learned parts (reproduces the shipped weights)");
+  train->require_subcommand(1);
+  CLI::App* eval = app.add_subcommand("eval", "evaluate the learned parts on held-out data");
+  eval->require_subcommand(1);
+  zsn::cli::AddSbertCommands(*train, *eval);
 
   try {
     app.parse(argc, argv);

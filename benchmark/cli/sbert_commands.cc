@@ -1,0 +1,228 @@
+#include "benchmark/cli/sbert_commands.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "agent/sbert/classifier.h"
+#include "agent/sbert/train.h"
+#include "agent/sbert/wordnet.h"
+#include "scenes/layout/file_io.h"
+#include "sim/api/error.h"
+
+namespace zsn::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace agent::sbert;
+
+const char* kModels = "agent/sbert/models";
+
+std::vector<RoomSample> Read(const std::vector<std::string>& files) {
+  std::vector<RoomSample> all;
+  for (const std::string& f : files) {
+    RoomData d = ReadRoomSamples(f);
+    all.insert(all.end(), d.samples.begin(), d.samples.end());
+  }
+  return all;
+}
+
+struct TrainArgs {
+  std::string data = "../shared/data/mp3d-rooms", out = kModels;
+  int pretrain_steps = 4000;
+  uint64_t seed = 0;
+  bool skip_pretrain = false;
+};
+
+void Train(const TrainArgs& a) {
+  const std::vector<std::string> train_files = {(fs::path(a.data) / "mp3d_rooms_mpcat40_train.jsonl").string(),
+                                                (fs::path(a.data) / "mp3d_rooms_nyuClass_train.jsonl").string()};
+  const std::vector<std::string> val_files = {(fs::path(a.data) / "mp3d_rooms_mpcat40_val.jsonl").string(),
+                                              (fs::path(a.data) / "mp3d_rooms_nyuClass_val.jsonl").string()};
+  const std::vector<RoomSample> train = Read(train_files), val = Read(val_files);
+  fs::create_directories(a.out);
+  const std::string log_path = (fs::path(a.out) / "training_log.txt").string();
+  std::string log_text;
+  const auto start = std::chrono::steady_clock::now();
+  auto log = [&](const std::string& line) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    char stamp[32];
+    std::snprintf(stamp, sizeof stamp, "[%7.1f s] ", s);
+    std::printf("%s%s\n", stamp, line.c_str());
+    std::fflush(stdout);
+    log_text += stamp + line + "\n";
+    scenes::WriteFileAtomic(log_path, log_text);
+  };
+  log("zsonbench train sbert --seed " + std::to_string(a.seed) + " --pretrain-steps " + std::to_string(a.pretrain_steps));
+  log("rooms: " + std::to_string(train.size()) + " train, " + std::to_string(val.size()) + " validation");
+  std::unique_ptr<SentenceEncoder> base;
+  const std::string base_dir = (fs::path(a.out) / "base").string();
+  if (a.skip_pretrain) {
+    base = SentenceEncoder::Load(base_dir);
+    log("base model: loaded from " + base_dir);
+  } else {
+    const std::vector<Synset> synsets = ReadWordNet(DefaultWordNetDir());
+    const std::vector<TextPair> pairs = WordNetPairs(synsets);
+    log("WordNet: " + std::to_string(synsets.size()) + " synsets, " + std::to_string(pairs.size()) + " pairs");
+    // Object and room names join the vocabulary (train split only).
+    std::vector<std::string> extra;
+    for (const RoomSample& s : train) {
+      extra.push_back(s.label);
+      extra.push_back(Describe(s.objects));
+    }
+    for (api::RoomType r : api::AllRoomTypes()) extra.emplace_back(api::RoomTypeText(r));
+    PretrainOptions po;
+    po.config.hidden_size = 128;
+    po.config.num_hidden_layers = 2;
+    po.config.num_attention_heads = 4;
+    po.config.intermediate_size = 384;
+    po.config.max_position_embeddings = 48;
+    po.vocab.size = 6000;
+    po.steps = a.pretrain_steps;
+    po.seed = a.seed;
+    base = Pretrain(pairs, extra, po, log);
+    base->Save(base_dir);
+    log("base model saved to " + base_dir);
+  }
+  FinetuneOptions fo;
+  fo.seed = a.seed;
+  TripletStats st;
+  const std::vector<Triplet> triplets = MakeTriplets(*base, train, fo, &st);
+  log("triplets: " + std::to_string(st.kept) + " of " + std::to_string(st.rooms) + " train rooms (" +
+      std::to_string(st.not_positive) + " not positive for the base model, " + std::to_string(st.dropped_objects) +
+      " objects dropped by the greedy pass)");
+  std::unique_ptr<SentenceEncoder> tuned = Finetune(*base, triplets, val, fo, log);
+  const std::string tuned_dir = (fs::path(a.out) / "rooms").string();
+  tuned->Save(tuned_dir);
+  // The temperatures, fitted on validation.
+  for (const auto& [name, model] : {std::pair<std::string, const SentenceEncoder*>{"base", base.get()},
+                                    std::pair<std::string, const SentenceEncoder*>{"rooms", tuned.get()}}) {
+    EmbeddingClassifier c(std::shared_ptr<const SentenceEncoder>(model, [](const SentenceEncoder*) {}));
+    const double t = c.FitTemperature(val);
+    scenes::WriteFileAtomic((fs::path(a.out) / name / "classifier.json").string(),
+                            nlohmann::json{{"temperature", t}}.dump(1) + "\n");
+    log(name + ": temperature " + std::to_string(t) + ", validation top-1 " + std::to_string(Evaluate(c, val).top1));
+  }
+  log("fine-tuned model saved to " + tuned_dir);
+}
+
+double Temperature(const std::string& dir) {
+  const fs::path p = fs::path(dir) / "classifier.json";
+  if (!fs::exists(p)) return 0.05;
+  return nlohmann::json::parse(scenes::ReadFile(p.string())).value("temperature", 0.05);
+}
+
+struct EvalArgs {
+  std::string data, model;
+  std::vector<std::string> train;
+  bool json = false;
+};
+
+void Eval(const EvalArgs& a) {
+  const RoomData data = ReadRoomSamples(a.data);
+  std::vector<std::string> train_files = a.train;
+  if (train_files.empty()) {
+    std::string t = a.data;
+    const size_t at = t.rfind("_val");
+    if (at == std::string::npos) throw Error("eval sbert: give --train FILE (cannot guess the train split of " + a.data + ")");
+    t.replace(at, 4, "_train");
+    train_files.push_back(t);
+  }
+  const std::vector<RoomSample> train = Read(train_files);
+  std::vector<std::unique_ptr<SceneClassifier>> classifiers;
+  const std::vector<std::string> models =
+      a.model.empty() ? std::vector<std::string>{std::string(kModels) + "/base", std::string(kModels) + "/rooms"}
+                      : std::vector<std::string>{a.model};
+  for (const std::string& dir : models) {
+    std::shared_ptr<const SentenceEncoder> enc = SentenceEncoder::Load(dir);
+    const std::string name = a.model.empty() ? (fs::path(dir).filename() == "base" ? "sbert-base" : "sbert-finetuned")
+                                             : "sbert(" + dir + ")";
+    classifiers.push_back(std::make_unique<EmbeddingClassifier>(enc, Temperature(dir), name));
+  }
+  classifiers.push_back(std::make_unique<NaiveBayesClassifier>(train));
+  classifiers.push_back(std::make_unique<MajorityClassifier>(train));
+  const std::vector<api::RoomType> types = api::AllRoomTypes();
+  nlohmann::json out = {{"data", a.data}, {"train", train_files}, {"rooms", data.samples.size()},
+                        {"skipped_labels", data.unmapped}, {"classifiers", nlohmann::json::array()}};
+  std::vector<EvalReport> reports;
+  for (const auto& c : classifiers) {
+    reports.push_back(Evaluate(*c, data.samples));
+    const EvalReport& r = reports.back();
+    nlohmann::json per_class = nlohmann::json::object();
+    for (size_t k = 0; k < types.size(); ++k) {
+      if (r.support[k] == 0 && r.predicted[k] == 0) continue;
+      per_class[std::string(api::RoomTypeName(types[k]))] = {
+          {"support", r.support[k]},
+          {"recall", r.support[k] ? static_cast<double>(r.correct[k]) / r.support[k] : 0.0},
+          {"precision", r.predicted[k] ? static_cast<double>(r.correct[k]) / r.predicted[k] : 0.0}};
+    }
+    out["classifiers"].push_back({{"name", c->name()}, {"top1", r.top1}, {"top3", r.top3}, {"n", r.n},
+                                  {"per_class", per_class}, {"confusion", r.confusion}});
+  }
+  out["room_types"] = nlohmann::json::array();
+  for (api::RoomType t : types) out["room_types"].push_back(std::string(api::RoomTypeName(t)));
+  if (a.json) {
+    std::printf("%s\n", out.dump(1).c_str());
+    return;
+  }
+  std::printf("%s: %zu rooms", a.data.c_str(), data.samples.size());
+  int skipped = 0;
+  for (const auto& [label, n] : data.unmapped) skipped += n;
+  if (skipped) std::printf(" (%d with labels outside the taxonomy skipped)", skipped);
+  std::printf("\n\n%-40s %7s %7s\n", "classifier", "top-1", "top-3");
+  for (size_t i = 0; i < classifiers.size(); ++i) {
+    std::printf("%-40s %6.1f%% %6.1f%%\n", classifiers[i]->name().c_str(), 100 * reports[i].top1, 100 * reports[i].top3);
+  }
+  // Per class and the confusion matrix of the first (the fine-tuned or given) model... and each other.
+  for (size_t i = 0; i < classifiers.size(); ++i) {
+    const EvalReport& r = reports[i];
+    std::printf("\n%s: per class (true rooms)\n%-14s %7s %7s %9s\n", classifiers[i]->name().c_str(), "room", "n",
+                "recall", "precision");
+    for (size_t k = 0; k < types.size(); ++k) {
+      if (r.support[k] == 0 && r.predicted[k] == 0) continue;
+      std::printf("%-14s %7d %6.1f%% %8.1f%%\n", std::string(api::RoomTypeName(types[k])).c_str(), r.support[k],
+                  r.support[k] ? 100.0 * r.correct[k] / r.support[k] : 0.0,
+                  r.predicted[k] ? 100.0 * r.correct[k] / r.predicted[k] : 0.0);
+    }
+    std::printf("confusion (rows true, columns predicted):\n%-14s", "");
+    std::vector<size_t> shown;
+    for (size_t k = 0; k < types.size(); ++k) {
+      if (r.support[k] || r.predicted[k]) shown.push_back(k);
+    }
+    for (size_t k : shown) std::printf(" %5.5s", std::string(api::RoomTypeName(types[k])).c_str());
+    std::printf("\n");
+    for (size_t t : shown) {
+      std::printf("%-14s", std::string(api::RoomTypeName(types[t])).c_str());
+      for (size_t p : shown) std::printf(" %5d", r.confusion[t][p]);
+      std::printf("\n");
+    }
+  }
+}
+
+}  // namespace
+
+void AddSbertCommands(CLI::App& train, CLI::App& eval) {
+  auto ta = std::make_shared<TrainArgs>();
+  auto* t = train.add_subcommand("sbert", "pre-train the base sentence encoder on WordNet, fine-tune it on MP3D rooms");
+  t->add_option("--data", ta->data, "the mp3d-rooms folder (*_train.jsonl, *_val.jsonl)")->capture_default_str();
+  t->add_option("--out", ta->out, "where the models go (base/, rooms/, training_log.txt)")->capture_default_str();
+  t->add_option("--pretrain-steps", ta->pretrain_steps, "WordNet pre-training steps")->capture_default_str();
+  t->add_option("--seed", ta->seed, "seed")->capture_default_str();
+  t->add_flag("--skip-pretrain", ta->skip_pretrain, "fine-tune the base model already in --out");
+  t->callback([ta] { Train(*ta); });
+
+  auto ea = std::make_shared<EvalArgs>();
+  auto* e = eval.add_subcommand("sbert", "room classification from object lists: top-1/top-3, per class, confusion");
+  e->add_option("DATA", ea->data, "a JSON-lines file of rooms ({\"room\", \"objects\"})")->required();
+  e->add_option("--model", ea->model, "a checkpoint directory to evaluate (default: the shipped base and fine-tuned)");
+  e->add_option("--train", ea->train, "train split(s) for naive Bayes and majority (default: DATA with _val -> _train)");
+  e->add_flag("--json", ea->json, "the same figures as JSON");
+  e->callback([ea] { Eval(*ea); });
+}
+
+}  // namespace zsn::cli
