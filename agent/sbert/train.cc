@@ -145,14 +145,16 @@ std::vector<Triplet> MakeTriplets(const SentenceEncoder& base, const std::vector
   std::vector<Clean> cleaned;
   for (const RoomSample& s : train) {
     ++st.rooms;
-    std::vector<std::string> objs(std::set<std::string>(s.objects.begin(), s.objects.end()).begin(),
-                                  std::set<std::string>(s.objects.begin(), s.objects.end()).end());
+    const std::set<std::string> unique(s.objects.begin(), s.objects.end());
+    std::vector<std::string> objs(unique.begin(), unique.end());
     objs.erase(std::remove(objs.begin(), objs.end(), std::string()), objs.end());
     if (objs.empty()) continue;
     const size_t room = index(s.room);
     // Greedy pass: drop the object whose removal most raises P(room), while one does.
     double p = judge.Classify(objs)[room];
-    while (objs.size() > 1) {
+    const size_t may_drop = static_cast<size_t>(o.greedy_max_drop * objs.size());
+    size_t dropped = 0;
+    while (objs.size() > 1 && dropped < may_drop) {
       std::vector<std::vector<std::string>> fewer;
       for (size_t i = 0; i < objs.size(); ++i) {
         fewer.push_back(objs);
@@ -170,6 +172,7 @@ std::vector<Triplet> MakeTriplets(const SentenceEncoder& base, const std::vector
       if (best_i == objs.size()) break;
       objs.erase(objs.begin() + static_cast<long>(best_i));
       p = best_p;
+      ++dropped;
       ++st.dropped_objects;
     }
     Clean c{objs, room, std::vector<int>(types.size(), 0)};

@@ -48,6 +48,7 @@ struct FinetuneOptions {
   int patience = 5;             // epochs without a better validation top-1
   double positive_min = 0.8;    // share of a description's objects the base model assigns to its room
   double negative_max = 0.2;    // at most this share assigned to the anchor's room
+  double greedy_max_drop = 1.0; // share of a room's objects the greedy pass may drop (0: no pass)
   uint64_t seed = 0;
 };
 

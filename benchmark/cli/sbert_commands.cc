@@ -37,9 +37,21 @@ struct TrainArgs {
   int pretrain_steps = 4000;
   uint64_t seed = 0;
   bool skip_pretrain = false;
+  // The shipped model's settings: every train room a positive, no greedy pass,
+  // lr 1e-4 (docs/sbert.md: with the base model made here, the paper's filter
+  // keeps descriptions cut to one object and fine-tuning learns nothing).
+  agent::sbert::FinetuneOptions finetune = [] {
+    agent::sbert::FinetuneOptions f;
+    f.positive_min = 0.0;
+    f.greedy_max_drop = 0.0;
+    f.lr = 1e-4;
+    return f;
+  }();
+  int threads = 2;
 };
 
 void Train(const TrainArgs& a) {
+  SetTorchThreads(a.threads);
   const std::vector<std::string> train_files = {(fs::path(a.data) / "mp3d_rooms_mpcat40_train.jsonl").string(),
                                                 (fs::path(a.data) / "mp3d_rooms_nyuClass_train.jsonl").string()};
   const std::vector<std::string> val_files = {(fs::path(a.data) / "mp3d_rooms_mpcat40_val.jsonl").string(),
@@ -47,7 +59,8 @@ void Train(const TrainArgs& a) {
   const std::vector<RoomSample> train = Read(train_files), val = Read(val_files);
   fs::create_directories(a.out);
   const std::string log_path = (fs::path(a.out) / "training_log.txt").string();
-  std::string log_text;
+  // Fine-tuning an existing base model continues the log that made it.
+  std::string log_text = a.skip_pretrain && fs::exists(log_path) ? scenes::ReadFile(log_path) : std::string();
   const auto start = std::chrono::steady_clock::now();
   auto log = [&](const std::string& line) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -58,7 +71,8 @@ void Train(const TrainArgs& a) {
     log_text += stamp + line + "\n";
     scenes::WriteFileAtomic(log_path, log_text);
   };
-  log("zsonbench train sbert --seed " + std::to_string(a.seed) + " --pretrain-steps " + std::to_string(a.pretrain_steps));
+  log("zsonbench train sbert --seed " + std::to_string(a.seed) + " --pretrain-steps " + std::to_string(a.pretrain_steps) +
+      (a.skip_pretrain ? " --skip-pretrain" : ""));
   log("rooms: " + std::to_string(train.size()) + " train, " + std::to_string(val.size()) + " validation");
   std::unique_ptr<SentenceEncoder> base;
   const std::string base_dir = (fs::path(a.out) / "base").string();
@@ -89,8 +103,11 @@ void Train(const TrainArgs& a) {
     base->Save(base_dir);
     log("base model saved to " + base_dir);
   }
-  FinetuneOptions fo;
+  FinetuneOptions fo = a.finetune;
   fo.seed = a.seed;
+  log("fine-tuning: positive-min " + std::to_string(fo.positive_min) + ", negative-max " +
+      std::to_string(fo.negative_max) + ", greedy-max-drop " + std::to_string(fo.greedy_max_drop) + ", epochs " +
+      std::to_string(fo.epochs) + ", lr " + std::to_string(fo.lr));
   TripletStats st;
   const std::vector<Triplet> triplets = MakeTriplets(*base, train, fo, &st);
   log("triplets: " + std::to_string(st.kept) + " of " + std::to_string(st.rooms) + " train rooms (" +
@@ -214,6 +231,18 @@ void AddSbertCommands(CLI::App& train, CLI::App& eval) {
   t->add_option("--pretrain-steps", ta->pretrain_steps, "WordNet pre-training steps")->capture_default_str();
   t->add_option("--seed", ta->seed, "seed")->capture_default_str();
   t->add_flag("--skip-pretrain", ta->skip_pretrain, "fine-tune the base model already in --out");
+  t->add_option("--positive-min", ta->finetune.positive_min,
+                "a description is a positive when the base model assigns this share of its objects to its room")
+      ->capture_default_str();
+  t->add_option("--negative-max", ta->finetune.negative_max,
+                "a negative gives at most this share of its objects to the anchor's room")
+      ->capture_default_str();
+  t->add_option("--greedy-max-drop", ta->finetune.greedy_max_drop,
+                "share of a room's objects the greedy pass may drop (0: no pass)")
+      ->capture_default_str();
+  t->add_option("--epochs", ta->finetune.epochs, "fine-tuning epochs (early stopping on val)")->capture_default_str();
+  t->add_option("--lr", ta->finetune.lr, "fine-tuning learning rate")->capture_default_str();
+  t->add_option("--threads", ta->threads, "libtorch threads")->capture_default_str();
   t->callback([ta] { Train(*ta); });
 
   auto ea = std::make_shared<EvalArgs>();

@@ -10,3 +10,8 @@ target_compile_options(agent_bench PRIVATE -Wall -Wextra)
 target_include_directories(agent_bench PRIVATE ${ZSN_SOURCE_ROOT})
 target_link_libraries(agent_bench PRIVATE benchmark::benchmark zsn::agent::policies zsn::agent::mapping zsn::sim::env
                       zsn::scenes::furnish zsn::scenes::mesh zsn::scenes::procgen)
+
+add_executable(sbert_bench sbert_bench.cc)
+target_compile_options(sbert_bench PRIVATE -Wall -Wextra)
+target_include_directories(sbert_bench PRIVATE ${ZSN_SOURCE_ROOT})
+target_link_libraries(sbert_bench PRIVATE benchmark::benchmark zsn::agent::sbert)

@@ -3,3 +3,5 @@ zsn_test(NAME safetensors_test SOURCES safetensors_test.cc DEPS zsn::agent::sber
 zsn_test(NAME bert_test SOURCES bert_test.cc DEPS zsn::agent::sbert zsn::scenes::layout)
 zsn_test(NAME classifier_test SOURCES classifier_test.cc DEPS zsn::agent::sbert)
 zsn_test(NAME wordnet_test SOURCES wordnet_test.cc DEPS zsn::agent::sbert)
+zsn_test(NAME train_test SOURCES train_test.cc DEPS zsn::agent::sbert)
+zsn_test(NAME shipped_model_test SOURCES shipped_model_test.cc DEPS zsn::agent::sbert)

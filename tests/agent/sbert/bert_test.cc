@@ -13,6 +13,13 @@
 namespace zsn::agent::sbert {
 namespace {
 
+// One libtorch thread: tests run beside each other (ctest -j), and OpenMP
+// threads waiting for busy cores slow everything down.
+[[maybe_unused]] const bool kOneThread = [] {
+  SetTorchThreads(1);
+  return true;
+}();
+
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kVocab = {"[PAD]", "[UNK]", "[CLS]", "[SEP]", "[MASK]", "bed", "##room", "chair",

@@ -12,6 +12,13 @@
 namespace zsn::agent::sbert {
 namespace {
 
+// One libtorch thread: tests run beside each other (ctest -j), and OpenMP
+// threads waiting for busy cores slow everything down.
+[[maybe_unused]] const bool kOneThread = [] {
+  SetTorchThreads(1);
+  return true;
+}();
+
 using api::RoomType;
 
 size_t Index(RoomType r) {
