@@ -12,6 +12,8 @@
 #include "agent/sbert/classifier.h"
 #include "agent/sbert/train.h"
 #include "agent/sbert/wordnet.h"
+#include "scenes/furnish/furnisher.h"
+#include "scenes/procgen/house_generator.h"
 #include "scenes/layout/file_io.h"
 #include "sim/api/error.h"
 
@@ -32,6 +34,26 @@ std::vector<RoomSample> Read(const std::vector<std::string>& files) {
   return all;
 }
 
+// The rooms of the first `houses` procgen-train houses (the recipe's seeds),
+// furnished, as room samples: the furniture categories standing in each room.
+std::vector<RoomSample> ProcgenRooms(int houses) {
+  std::vector<RoomSample> out;
+  for (int i = 0; i < houses; ++i) {
+    scenes::Layout l = scenes::GenerateHouse(100000 + static_cast<uint64_t>(i));
+    scenes::Furnish(l, 100000ULL * 1000003ULL + static_cast<uint64_t>(i));
+    for (const scenes::Room& r : l.rooms) {
+      RoomSample s;
+      s.room = r.type;
+      s.label = "procgen";
+      for (const scenes::ObjectInstance& o : l.objects) {
+        if (o.room == r.id) s.objects.emplace_back(api::ObjectCategoryText(o.category));
+      }
+      if (!s.objects.empty()) out.push_back(std::move(s));
+    }
+  }
+  return out;
+}
+
 struct TrainArgs {
   std::string data = "../shared/data/mp3d-rooms", out = kModels;
   int pretrain_steps = 4000;
@@ -48,6 +70,7 @@ struct TrainArgs {
     return f;
   }();
   int threads = 2;
+  int procgen_houses = 100;  // the shipped model's setting
 };
 
 void Train(const TrainArgs& a) {
@@ -56,7 +79,13 @@ void Train(const TrainArgs& a) {
                                                 (fs::path(a.data) / "mp3d_rooms_nyuClass_train.jsonl").string()};
   const std::vector<std::string> val_files = {(fs::path(a.data) / "mp3d_rooms_mpcat40_val.jsonl").string(),
                                               (fs::path(a.data) / "mp3d_rooms_nyuClass_val.jsonl").string()};
-  const std::vector<RoomSample> train = Read(train_files), val = Read(val_files);
+  std::vector<RoomSample> train = Read(train_files);
+  const std::vector<RoomSample> val = Read(val_files);
+  const size_t mp3d_train = train.size();
+  if (a.procgen_houses > 0) {
+    const std::vector<RoomSample> extra = ProcgenRooms(a.procgen_houses);
+    train.insert(train.end(), extra.begin(), extra.end());
+  }
   fs::create_directories(a.out);
   const std::string log_path = (fs::path(a.out) / "training_log.txt").string();
   // Fine-tuning an existing base model continues the log that made it.
@@ -73,7 +102,9 @@ void Train(const TrainArgs& a) {
   };
   log("zsonbench train sbert --seed " + std::to_string(a.seed) + " --pretrain-steps " + std::to_string(a.pretrain_steps) +
       (a.skip_pretrain ? " --skip-pretrain" : ""));
-  log("rooms: " + std::to_string(train.size()) + " train, " + std::to_string(val.size()) + " validation");
+  log("rooms: " + std::to_string(mp3d_train) + " MP3D train + " + std::to_string(train.size() - mp3d_train) +
+      " from " + std::to_string(a.procgen_houses) + " procgen-train houses, " + std::to_string(val.size()) +
+      " validation");
   std::unique_ptr<SentenceEncoder> base;
   const std::string base_dir = (fs::path(a.out) / "base").string();
   if (a.skip_pretrain) {
@@ -243,6 +274,9 @@ void AddSbertCommands(CLI::App& train, CLI::App& eval) {
   t->add_option("--epochs", ta->finetune.epochs, "fine-tuning epochs (early stopping on val)")->capture_default_str();
   t->add_option("--lr", ta->finetune.lr, "fine-tuning learning rate")->capture_default_str();
   t->add_option("--threads", ta->threads, "libtorch threads")->capture_default_str();
+  t->add_option("--procgen-houses", ta->procgen_houses,
+                "add the furnished rooms of the first N procgen-train houses to the fine-tuning rooms")
+      ->capture_default_str();
   t->callback([ta] { Train(*ta); });
 
   auto ea = std::make_shared<EvalArgs>();
