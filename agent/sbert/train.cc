@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -59,15 +58,6 @@ void Shuffle(std::vector<T>& v, Rng& rng) {
   for (size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[static_cast<size_t>(rng.Int(0, static_cast<int>(i) - 1))]);
 }
 
-char Buf(char* b, size_t n, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
-char Buf(char* b, size_t n, const char* fmt, ...) {
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(b, n, fmt, args);
-  va_end(args);
-  return 0;
-}
-
 }  // namespace
 
 std::unique_ptr<SentenceEncoder> Pretrain(const std::vector<TextPair>& pairs, const std::vector<std::string>& extra_texts,
@@ -111,7 +101,7 @@ std::unique_ptr<SentenceEncoder> Pretrain(const std::vector<TextPair>& pairs, co
     ++window;
     if ((step + 1) % o.log_every == 0 || step + 1 == o.steps) {
       char line[160];
-      Buf(line, sizeof line, "pretrain step %d/%d loss %.4f in-batch accuracy %.3f lr %.2e", step + 1, o.steps,
+      std::snprintf(line, sizeof line, "pretrain step %d/%d loss %.4f in-batch accuracy %.3f lr %.2e", step + 1, o.steps,
           loss_sum / window, acc_sum / window, LearningRate(o.lr, step, o.steps));
       log(line);
       loss_sum = acc_sum = 0.0;
@@ -216,7 +206,7 @@ std::unique_ptr<SentenceEncoder> Finetune(const SentenceEncoder& base, const std
   std::unique_ptr<SentenceEncoder> best_model = enc->Clone();
   {
     char line[120];
-    Buf(line, sizeof line, "finetune: %zu triplets, validation top-1 before %.4f", triplets.size(), best);
+    std::snprintf(line, sizeof line, "finetune: %zu triplets, validation top-1 before %.4f", triplets.size(), best);
     log(line);
   }
   // Batches of distinct rooms (an anchor's in-batch negatives are other rooms' descriptions).
@@ -254,7 +244,7 @@ std::unique_ptr<SentenceEncoder> Finetune(const SentenceEncoder& base, const std
     }
     const double top1 = val_top1();
     char line[160];
-    Buf(line, sizeof line, "finetune epoch %d/%d loss %.4f validation top-1 %.4f%s", epoch + 1, o.epochs,
+    std::snprintf(line, sizeof line, "finetune epoch %d/%d loss %.4f validation top-1 %.4f%s", epoch + 1, o.epochs,
         loss_sum / std::max(1, batches), top1, top1 > best ? " (best)" : "");
     log(line);
     if (top1 > best) {

@@ -40,7 +40,9 @@ std::string DefaultWordNetDir() {
 
 std::vector<Synset> ReadWordNet(const std::string& dir) {
   std::vector<Synset> out;
-  for (const char* pos : {"noun", "verb", "adj", "adv"}) {
+  // File and the letter its synset ids start with (WordNet's pos letters).
+  const std::pair<const char*, char> files[] = {{"noun", 'n'}, {"verb", 'v'}, {"adj", 'a'}, {"adv", 'r'}};
+  for (const auto& [pos, letter] : files) {
     const std::string path = (std::filesystem::path(dir) / (std::string("data.") + pos)).string();
     std::ifstream in(path);
     if (!in) throw IoError(path + ": cannot read WordNet (install wordnet-base, or set ZSN_WORDNET)");
@@ -54,7 +56,7 @@ std::vector<Synset> ReadWordNet(const std::string& dir) {
       std::string offset, lex, type, count_hex;
       if (!(f >> offset >> lex >> type >> count_hex)) throw FormatError(path + ":" + std::to_string(number) + ": bad synset line");
       Synset s;
-      s.id = std::string(1, pos[0] == 'a' && std::string(pos) == "adv" ? 'r' : pos[0]) + offset;
+      s.id = letter + offset;
       const int words = std::stoi(count_hex, nullptr, 16);
       for (int i = 0; i < words; ++i) {
         std::string w, lex_id;
@@ -68,8 +70,7 @@ std::vector<Synset> ReadWordNet(const std::string& dir) {
         if (!(f >> symbol >> target >> target_pos >> source_target)) {
           throw FormatError(path + ":" + std::to_string(number) + ": bad pointer list");
         }
-        const char p = target_pos == "s" ? 'a' : target_pos[0];
-        const std::string id = std::string(1, p == 'r' ? 'r' : p) + target;
+        const std::string id = (target_pos == "s" ? 'a' : target_pos[0]) + target;  // satellites are adjectives
         if (symbol == "@" || symbol == "@i") s.hypernyms.push_back(id);
         if (symbol == "#m" || symbol == "#s" || symbol == "#p" || symbol == "%m" || symbol == "%s" || symbol == "%p") {
           s.related.push_back(id);

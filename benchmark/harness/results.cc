@@ -320,27 +320,17 @@ MergeReport MergeResults(const Suite& suite, const std::vector<std::string>& dir
   MergeReport report;
   report.out_dir = out_dir;
   report.shards = static_cast<int>(dirs.size());
-  {
-    // The merged rows as partial files too, so that a run into out_dir resumes from them.
-    fs::create_directories(out_dir);
-    for (const char* name : {kRowsPartial, kTimingPartial, kTrajectoriesPartial}) fs::remove(fs::path(out_dir) / name);
-    PartialWriter writer(out_dir);
-    for (const SuiteConfig& cfg : suite.configs) {
-      for (const std::string& id : episode_ids) {
-        const RowKey key{cfg.name, id};
-        auto row = merged.rows.find(key);
-        if (row == merged.rows.end()) continue;
-        auto t = merged.timing.find(key);
-        auto j = merged.trajectories.find(key);
-        writer.Append(row->second, t != merged.timing.end() ? t->second : "",
-                      j != merged.trajectories.end() ? j->second : "");
-      }
-    }
+  // The merged rows as partial files too, so that a run into out_dir resumes from them.
+  fs::create_directories(out_dir);
+  for (const char* name : {kRowsPartial, kTimingPartial, kTrajectoriesPartial}) fs::remove(fs::path(out_dir) / name);
+  PartialWriter writer(out_dir);
+  for (const auto& [key, row] : merged.rows) {
+    auto t = merged.timing.find(key);
+    auto j = merged.trajectories.find(key);
+    // A row without its timing or trajectory leaves a blank line there, which reading skips.
+    writer.Append(row, t != merged.timing.end() ? t->second : "", j != merged.trajectories.end() ? j->second : "");
   }
-  // Blank lines from rows without timing or trajectory are skipped when read back.
-  ResultSet clean;
-  ReadPartials(out_dir, clean);
-  report.written = WriteResults(suite, episode_ids, clean, out_dir, {{"merged_from", dirs}, {"shards", shards}});
+  report.written = WriteResults(suite, episode_ids, merged, out_dir, {{"merged_from", dirs}, {"shards", shards}});
   return report;
 }
 

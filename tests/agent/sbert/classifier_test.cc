@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/agent/sbert/one_thread.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,13 +13,6 @@
 
 namespace zsn::agent::sbert {
 namespace {
-
-// One libtorch thread: tests run beside each other (ctest -j), and OpenMP
-// threads waiting for busy cores slow everything down.
-[[maybe_unused]] const bool kOneThread = [] {
-  SetTorchThreads(1);
-  return true;
-}();
 
 using api::RoomType;
 

@@ -2,6 +2,8 @@
 // from `zsonbench eval sbert` (docs/sbert.md), not from here.
 #include <gtest/gtest.h>
 
+#include "tests/agent/sbert/one_thread.h"
+
 #include <algorithm>
 #include <filesystem>
 
@@ -9,11 +11,6 @@
 
 namespace zsn::agent::sbert {
 namespace {
-
-[[maybe_unused]] const bool kOneThread = [] {
-  SetTorchThreads(1);
-  return true;
-}();
 
 api::RoomType Top(const SceneClassifier& c, const std::vector<std::string>& objects) {
   const auto p = c.Classify(objects);
