@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "benchmark/cli/bench_commands.h"
+#include "benchmark/cli/diffusion_commands.h"
 #include "benchmark/cli/sbert_commands.h"
 #include "benchmark/cli/scenes_commands.h"
 #include "benchmark/cli/sim_commands.h"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   CLI::App* eval = app.add_subcommand("eval", "evaluate the learned parts on held-out data");
   eval->require_subcommand(1);
   zsn::cli::AddSbertCommands(*train, *eval);
+  zsn::cli::AddDiffusionCommands(*train, *eval);
 
   try {
     app.parse(argc, argv);

@@ -15,3 +15,8 @@ add_executable(sbert_bench sbert_bench.cc)
 target_compile_options(sbert_bench PRIVATE -Wall -Wextra)
 target_include_directories(sbert_bench PRIVATE ${ZSN_SOURCE_ROOT})
 target_link_libraries(sbert_bench PRIVATE benchmark::benchmark zsn::agent::sbert)
+
+add_executable(diffusion_bench diffusion_bench.cc)
+target_compile_options(diffusion_bench PRIVATE -Wall -Wextra)
+target_include_directories(diffusion_bench PRIVATE ${ZSN_SOURCE_ROOT})
+target_link_libraries(diffusion_bench PRIVATE benchmark::benchmark zsn::agent::diffusion zsn::scenes::procgen)
