@@ -34,8 +34,8 @@ struct ModelConfig {
 
 struct SamplerOptions {
   int steps = 10;     // DDIM steps (strided over the training noise levels)
-  int resample = 2;   // RePaint: passes over each step (1 = no resampling jump)
-  int samples = 4;    // plans sampled in one batch and averaged
+  int resample = 1;   // RePaint: passes over each step (1 = no resampling jump)
+  int samples = 16;   // plans sampled in one batch and averaged
   uint64_t seed = 0;
   bool condition = true;  // feed the observation to a conditional model (false: RePaint replacement only)
 };

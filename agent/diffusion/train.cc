@@ -112,7 +112,19 @@ TrainResult TrainDiffusion(const std::vector<PlanGrid>& plans, const std::vector
     SetLr(opt, lr);
     opt.zero_grad();
     const torch::Tensor cond = Condition(x0, mask, o.batch, config.classes, config.size);
-    const torch::Tensor loss = torch::nn::functional::cross_entropy(net->forward(xt, t, cond), target);
+    // known_weight < 1 gives the observed cells (copied through the
+    // conditioning) less of the loss; 1, the shipped setting, is plain mean
+    // cross-entropy (0.1 with a 15% procgen share gave 2-5 points less).
+    const torch::Tensor logits = net->forward(xt, t, cond);
+    torch::Tensor loss;
+    if (o.known_weight == 1.0) {
+      loss = torch::nn::functional::cross_entropy(logits, target);
+    } else {
+      const torch::Tensor per_cell = torch::nn::functional::cross_entropy(
+          logits, target, torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone));
+      const torch::Tensor weight = 1.0 - (1.0 - o.known_weight) * mask.squeeze(1);
+      loss = (per_cell * weight).sum() / weight.sum();
+    }
     loss.backward();
     torch::nn::utils::clip_grad_norm_(net->parameters(), o.clip);
     opt.step();

@@ -29,6 +29,7 @@ struct TrainOptions {
   // rest with nothing observed) and the observed share of the house drawn.
   double observed_share = 0.8;
   double min_observed = 0.1, max_observed = 0.7;
+  double known_weight = 1.0;  // loss weight of observed cells (unobserved: 1)
 };
 
 struct LossPoint {

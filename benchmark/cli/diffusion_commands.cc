@@ -114,7 +114,9 @@ void Train(const TrainArgs& a) {
   };
   log("zsonbench train diffusion --seed " + std::to_string(a.train.seed) + " --steps " + std::to_string(a.train.steps) +
       " --batch " + std::to_string(a.train.batch) + " --procgen-houses " + std::to_string(a.procgen_houses) +
-      " --threads " + std::to_string(a.threads));
+      " --procgen-share " + std::to_string(a.procgen_share) + " --known-weight " + std::to_string(a.train.known_weight) +
+      " --channels " + std::to_string(a.model.base_channels) + " --lr " + std::to_string(a.train.lr) + " --threads " +
+      std::to_string(a.threads));
   const TrainSet set = ReadTrainSet(a.data, a.procgen_houses, a.procgen_share);
   log("plans: " + std::to_string(set.r2v_houses) + " R2V train houses (" + std::to_string(set.r2v_grids) +
       " grids) + " + std::to_string(set.procgen_grids) + " procgen-train windows from " +
@@ -133,7 +135,7 @@ struct EvalArgs {
   std::string data = "../shared/data", model = kModel, plans, pictures;
   std::vector<std::string> sets = {"r2v-val", "procgen-val"};
   int limit = 0, picture_count = 3, prior_procgen_houses = 100, threads = 2;
-  bool json = false;
+  bool json = false, repaint_only = true;
   EvalOptions eval;
   SamplerOptions sampler;
 };
@@ -227,9 +229,15 @@ void Eval(const EvalArgs& a) {
   const PlanPriors priors = CountPriors(train.grids);
   const std::unique_ptr<Inpainter> nearest = MakeNearestRoomFill(), majority = MakeMajorityFill(priors),
                                    adjacency = MakeAdjacencyFill(priors),
-                                   diffusion = MakeDiffusionInpainter(model, a.sampler);
-  const std::vector<const Inpainter*> methods = {majority.get(), nearest.get(), adjacency.get(), diffusion.get()};
-  const int kDiffusion = 3;
+                                   diffusion = MakeDiffusionInpainter(model, a.sampler),
+                                   repaint_only = MakeRepaintOnlyInpainter(model, a.sampler);
+  // The fills first (the best of them is the bar), then the diffusion model
+  // without and with the observation fed to the U-Net.
+  std::vector<const Inpainter*> methods = {majority.get(), nearest.get(), adjacency.get()};
+  const int kFills = 3;
+  if (a.repaint_only) methods.push_back(repaint_only.get());
+  methods.push_back(diffusion.get());
+  const int kDiffusion = static_cast<int>(methods.size()) - 1;
 
   std::vector<NamedSet> sets;
   if (!a.plans.empty()) {
@@ -256,7 +264,7 @@ void Eval(const EvalArgs& a) {
       if (done == total) std::fprintf(stderr, "\n");
     });
     int best_fill = 0;
-    for (int m = 1; m < kDiffusion; ++m) {
+    for (int m = 1; m < kFills; ++m) {
       if (r.methods[m].accuracy > r.methods[best_fill].accuracy) best_fill = m;
     }
     const auto [dlo, dhi] = PairedDifference(r, kDiffusion, best_fill, a.eval.seed);
@@ -332,6 +340,8 @@ void AddDiffusionCommands(CLI::App& train, CLI::App& eval) {
   t->add_option("--procgen-houses", ta->procgen_houses, "procgen-train houses added to the R2V train plans")
       ->capture_default_str();
   t->add_option("--procgen-share", ta->procgen_share, "share of the draws that are procgen plans")->capture_default_str();
+  t->add_option("--known-weight", ta->train.known_weight, "loss weight of the observed cells (unobserved: 1)")
+      ->capture_default_str();
   t->add_option("--threads", ta->threads, "libtorch threads")->capture_default_str();
   t->add_option("--log-every", ta->train.log_every, "steps between log lines")->capture_default_str();
   t->callback([ta] { Train(*ta); });
@@ -354,6 +364,7 @@ void AddDiffusionCommands(CLI::App& train, CLI::App& eval) {
   e->add_option("--pictures", ea->pictures, "write observed / predicted / truth pictures to this folder");
   e->add_option("--picture-count", ea->picture_count, "pictures per set")->capture_default_str();
   e->add_flag("--json", ea->json, "the same figures as JSON");
+  e->add_flag("!--no-repaint-only", ea->repaint_only, "leave out the RePaint-only row (the U-Net without the observation)");
   e->callback([ea] { Eval(*ea); });
 }
 

@@ -1,5 +1,5 @@
 // Floor-plan inpainting speed: one RePaint inpainting of the full 64 x 64 grid
-// at the shipped sampler settings (2 threads, the budget is 1 s), the
+// at the shipped sampler settings (2 threads; the budget is 1 s), the
 // U-Net's forward pass, and the simple fills. Uses the shipped model when it is
 // there (agent/diffusion/models/floorplan), else an untrained one of the same
 // size (same cost).
@@ -34,29 +34,35 @@ const Observation& Case() {
   return o;
 }
 
+// Two libtorch threads for the whole run, set before any torch work (set again
+// between benchmarks, libtorch's pool did not use the second thread).
+[[maybe_unused]] const bool kTwoThreads = [] {
+  SetDiffusionThreads(2);
+  return true;
+}();
+
 void BM_DiffusionInpaint(benchmark::State& state) {
-  SetDiffusionThreads(static_cast<int>(state.range(0)));
   SamplerOptions s;
   s.steps = static_cast<int>(state.range(1));
   s.samples = static_cast<int>(state.range(2));
+  s.resample = static_cast<int>(state.range(3));
   const std::unique_ptr<Inpainter> inpainter = MakeDiffusionInpainter(Model(), s);
   for (auto _ : state) benchmark::DoNotOptimize(inpainter->Inpaint(Case().known));
   state.SetLabel(std::to_string(s.steps) + " steps x " + std::to_string(s.resample) + " passes, " +
                  std::to_string(s.samples) + " samples");
 }
-// threads, steps, samples; the first row is the shipped setting.
-BENCHMARK(BM_DiffusionInpaint)->Args({2, 10, 4})->Args({1, 10, 4})->Args({2, 5, 4})->Args({2, 20, 4})
-    ->Args({2, 10, 1})->Args({2, 10, 8})->Unit(benchmark::kMillisecond)->UseRealTime();
+// (unused), steps, samples, resample; the first row is the shipped setting.
+BENCHMARK(BM_DiffusionInpaint)->Args({2, 10, 16, 1})->Args({2, 10, 8, 2})->Args({2, 10, 4, 2})
+    ->Args({2, 20, 16, 1})->Args({2, 5, 16, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One U-Net forward pass on a batch of 4 plans: patch, base channels, levels.
 void BM_UNetForward(benchmark::State& state) {
-  SetDiffusionThreads(2);
   ModelConfig c;
   c.patch = static_cast<int>(state.range(0));
   c.base_channels = static_cast<int>(state.range(1));
   c.mults = state.range(2) == 3 ? std::vector<int>{1, 2, 2} : std::vector<int>{1, 2, 4, 4};
   std::shared_ptr<const DiffusionModel> m = DiffusionModel::Create(c, 0);
-  const std::unique_ptr<Inpainter> one = MakeDiffusionInpainter(std::move(m), SamplerOptions{1, 1, 4, 0});
+  const std::unique_ptr<Inpainter> one = MakeDiffusionInpainter(std::move(m), SamplerOptions{1, 1, 4, 0, true});
   for (auto _ : state) benchmark::DoNotOptimize(one->Inpaint(Case().known));
 }
 BENCHMARK(BM_UNetForward)->Args({2, 32, 3})->Args({2, 24, 3})->Args({1, 16, 4})->Args({2, 48, 3})

@@ -3,3 +3,4 @@ zsn_test(NAME observation_test SOURCES observation_test.cc DEPS zsn::agent::diff
 zsn_test(NAME fills_test SOURCES fills_test.cc DEPS zsn::agent::diffusion)
 zsn_test(NAME evaluate_test SOURCES evaluate_test.cc DEPS zsn::agent::diffusion)
 zsn_test(NAME diffusion_model_test SOURCES model_test.cc DEPS zsn::agent::diffusion zsn::agent::sbert zsn::scenes::layout)
+zsn_test(NAME diffusion_shipped_model_test SOURCES shipped_model_test.cc DEPS zsn::agent::diffusion)

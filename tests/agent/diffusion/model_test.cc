@@ -122,6 +122,10 @@ TEST(DiffusionInpainter, KeepsTheObservationAndGivesDistributions) {
     }
   }
   ExpectSame(p, inp->Inpaint(obs));  // seeded
+  // The observation reaches the U-Net: without it the answer differs.
+  const RoomPrediction blind = MakeRepaintOnlyInpainter(m, SamplerOptions{4, 2, 3, 9})->Inpaint(obs);
+  EXPECT_NE(blind.prob, p.prob);
+  EXPECT_EQ(MakeRepaintOnlyInpainter(m)->name(), "diffusion-repaint-only");
   // Nothing unknown: the observation; nothing known: still distributions.
   const RoomPrediction full = inp->Inpaint(Plan());
   EXPECT_EQ(full.Argmax(3 * 16 + 3), kBed);
