@@ -17,6 +17,7 @@
 #include "agent/diffusion/model.h"
 #include "agent/diffusion/plan_data.h"
 #include "agent/diffusion/train.h"
+#include "benchmark/cli/training_log.h"
 #include "scenes/layout/file_io.h"
 #include "sim/api/error.h"
 
@@ -101,17 +102,8 @@ void Train(const TrainArgs& a) {
   SetDiffusionThreads(a.threads);
   fs::create_directories(a.out);
   const std::string log_path = (fs::path(a.out) / "training_log.txt").string();
-  std::string log_text;
-  const auto start = std::chrono::steady_clock::now();
-  auto log = [&](const std::string& line) {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    char stamp[32];
-    std::snprintf(stamp, sizeof stamp, "[%7.1f s] ", s);
-    std::printf("%s%s\n", stamp, line.c_str());
-    std::fflush(stdout);
-    log_text += stamp + line + "\n";
-    scenes::WriteFileAtomic(log_path, log_text);
-  };
+  TrainingLog log_file(log_path);
+  auto log = [&](const std::string& line) { log_file(line); };
   log("zsonbench train diffusion --seed " + std::to_string(a.train.seed) + " --steps " + std::to_string(a.train.steps) +
       " --batch " + std::to_string(a.train.batch) + " --procgen-houses " + std::to_string(a.procgen_houses) +
       " --procgen-share " + std::to_string(a.procgen_share) + " --known-weight " + std::to_string(a.train.known_weight) +

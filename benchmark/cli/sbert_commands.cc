@@ -14,6 +14,7 @@
 #include "agent/sbert/wordnet.h"
 #include "scenes/furnish/furnisher.h"
 #include "scenes/procgen/house_generator.h"
+#include "benchmark/cli/training_log.h"
 #include "scenes/layout/file_io.h"
 #include "sim/api/error.h"
 
@@ -89,17 +90,8 @@ void Train(const TrainArgs& a) {
   fs::create_directories(a.out);
   const std::string log_path = (fs::path(a.out) / "training_log.txt").string();
   // Fine-tuning an existing base model continues the log that made it.
-  std::string log_text = a.skip_pretrain && fs::exists(log_path) ? scenes::ReadFile(log_path) : std::string();
-  const auto start = std::chrono::steady_clock::now();
-  auto log = [&](const std::string& line) {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    char stamp[32];
-    std::snprintf(stamp, sizeof stamp, "[%7.1f s] ", s);
-    std::printf("%s%s\n", stamp, line.c_str());
-    std::fflush(stdout);
-    log_text += stamp + line + "\n";
-    scenes::WriteFileAtomic(log_path, log_text);
-  };
+  TrainingLog log_file(log_path, a.skip_pretrain && fs::exists(log_path) ? scenes::ReadFile(log_path) : std::string());
+  auto log = [&](const std::string& line) { log_file(line); };
   log("zsonbench train sbert --seed " + std::to_string(a.seed) + " --pretrain-steps " + std::to_string(a.pretrain_steps) +
       (a.skip_pretrain ? " --skip-pretrain" : ""));
   log("rooms: " + std::to_string(mp3d_train) + " MP3D train + " + std::to_string(train.size() - mp3d_train) +
