@@ -1,10 +1,12 @@
 #include "agent/diffusion/model.h"
 
 #include <ATen/CPUGeneratorImpl.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <mutex>
 
 #include <nlohmann/json.hpp>
 
@@ -348,13 +350,27 @@ class DiffusionInpainter : public Inpainter {
 
 }  // namespace
 
+static void KeepLargeBuffers() {
+  // The sampler allocates and frees tensors of tens of MB at every step; with
+  // glibc's defaults each comes from a fresh mmap and is page-faulted in again
+  // (measured: one inpainting 1.00-1.06 s, 0.65-0.68 s with large blocks kept on
+  // the heap). Raised once per process.
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 512 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1024 << 20);
+  });
+}
+
 std::unique_ptr<Inpainter> MakeDiffusionInpainter(std::shared_ptr<const DiffusionModel> model,
                                                   const SamplerOptions& options) {
+  KeepLargeBuffers();
   return std::make_unique<DiffusionInpainter>(std::move(model), options, "diffusion");
 }
 
 std::unique_ptr<Inpainter> MakeRepaintOnlyInpainter(std::shared_ptr<const DiffusionModel> model,
                                                     const SamplerOptions& options) {
+  KeepLargeBuffers();
   SamplerOptions o = options;
   o.condition = false;
   return std::make_unique<DiffusionInpainter>(std::move(model), o, "diffusion-repaint-only");
