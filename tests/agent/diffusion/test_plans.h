@@ -46,8 +46,7 @@ inline scenes::Layout TwoRooms(bool door = true) {
   return l;
 }
 
-// A grid of `n` cells filled with `fill`, a rectangle [r0, r1) x [c0, c1) set to `c`.
-inline PlanGrid Box(int n, uint8_t fill) { return PlanGrid(n, fill); }
+// Sets the rectangle [r0, r1) x [c0, c1) of a grid to class `c`.
 inline void Paint(PlanGrid& g, int r0, int r1, int c0, int c1, uint8_t c) {
   for (int r = r0; r < r1; ++r) {
     for (int col = c0; col < c1; ++col) g.at(r, col) = c;
