@@ -3,46 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 
 #include <opencv2/imgproc.hpp>
 
+#include "sim/api/grid_search.h"
+
 namespace zsn::agent {
-namespace {
-
-// 8-connected Dijkstra over `mask` from one cell; metres.
-cv::Mat PathLengths(const cv::Mat& mask, cv::Point start, double cell) {
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  cv::Mat dist(mask.size(), CV_32F, cv::Scalar(kInf));
-  if (start.x < 0 || start.y < 0 || start.x >= mask.cols || start.y >= mask.rows) return dist;
-  using Item = std::pair<float, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
-  dist.at<float>(start) = 0.0f;
-  q.push({0.0f, start.y * mask.cols + start.x});
-  const float s = static_cast<float>(cell), d = static_cast<float>(cell * std::sqrt(2.0));
-  while (!q.empty()) {
-    auto [c, idx] = q.top();
-    q.pop();
-    const int y = idx / mask.cols, x = idx % mask.cols;
-    if (c > dist.at<float>(y, x)) continue;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (!dx && !dy) continue;
-        const int nx = x + dx, ny = y + dy;
-        if (nx < 0 || ny < 0 || nx >= mask.cols || ny >= mask.rows || !mask.at<uint8_t>(ny, nx)) continue;
-        if (dx && dy && (!mask.at<uint8_t>(y, nx) || !mask.at<uint8_t>(ny, x))) continue;
-        const float nc = c + ((dx && dy) ? d : s);
-        if (nc < dist.at<float>(ny, nx)) {
-          dist.at<float>(ny, nx) = nc;
-          q.push({nc, ny * mask.cols + nx});
-        }
-      }
-    }
-  }
-  return dist;
-}
-
-}  // namespace
 
 cv::Mat Traversable(const OccupancyMap& map, double robot_radius) {
   return Traversable(map.frame(), robot_radius);
@@ -73,14 +39,6 @@ std::vector<Frontier> FindFrontiers(const MapFrame& map, const api::Pose& robot,
 
 std::vector<Frontier> FindFrontiers(const MapFrame& map, const cv::Mat& traversable, const api::Pose& robot,
                                     const FrontierConfig& config) {
-  const cv::Mat& g = map.grid;
-  const cv::Mat free = g == static_cast<int>(Cell::kFree);
-  const cv::Mat unknown = g == static_cast<int>(Cell::kUnknown);
-  cv::Mat unknown_near;
-  cv::dilate(unknown, unknown_near, cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)));
-  const cv::Mat edge = free & unknown_near;
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(edge, labels, stats, centroids, 8, CV_32S);
   // Start from the robot's cell, or the nearest traversable cell to it.
   const cv::Point robot_cell = map.ToCell(robot.x, robot.y);
   cv::Point start = robot_cell;
@@ -96,15 +54,30 @@ std::vector<Frontier> FindFrontiers(const MapFrame& map, const cv::Mat& traversa
       }
     }
   }
-  const cv::Mat paths = PathLengths(traversable, start, map.resolution);
+  const api::DistanceField field = api::WeightedDistances(traversable, {start}, map.resolution);
+  return FindFrontiersOnField(map, field.cost, config);
+}
+
+std::vector<Frontier> FindFrontiersOnField(const MapFrame& map, const cv::Mat& paths, const FrontierConfig& config) {
+  const cv::Mat& g = map.grid;
+  const cv::Mat free = g == static_cast<int>(Cell::kFree);
+  const cv::Mat unknown = g == static_cast<int>(Cell::kUnknown);
+  cv::Mat unknown_near;
+  cv::dilate(unknown, unknown_near, cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)));
+  const cv::Mat edge = free & unknown_near;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(edge, labels, stats, centroids, 8, CV_32S);
   const int reach = static_cast<int>(std::ceil(config.waypoint_search / map.resolution));
+  const cv::Mat disc =
+      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * reach + 1, 2 * reach + 1));
   std::vector<std::vector<cv::Point>> members(n);
   for (int y = 0; y < labels.rows; ++y) {
+    const int* row = labels.ptr<int>(y);
     for (int x = 0; x < labels.cols; ++x) {
-      const int l = labels.at<int>(y, x);
-      if (l > 0) members[l].push_back({x, y});
+      if (row[x] > 0) members[row[x]].push_back({x, y});
     }
   }
+  const cv::Rect whole(0, 0, g.cols, g.rows);
   std::vector<Frontier> out;
   for (int l = 1; l < n; ++l) {
     if (stats.at<int>(l, cv::CC_STAT_AREA) < config.min_cells) continue;
@@ -112,19 +85,27 @@ std::vector<Frontier> FindFrontiers(const MapFrame& map, const cv::Mat& traversa
     f.cells = std::move(members[l]);
     const cv::Point2d c(centroids.at<double>(l, 0), centroids.at<double>(l, 1));
     f.centroid = map.Center({static_cast<int>(std::lround(c.x)), static_cast<int>(std::lround(c.y))});
-    // The reachable cell nearest the centroid, within the search radius of any frontier cell.
+    // The reachable cell nearest the centroid within the search radius of any
+    // frontier cell: the segment's cells dilated by a disc once, in its own
+    // bounding box, then one scan of that box.
+    const cv::Rect box(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
+                       stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
+    const cv::Rect grown = cv::Rect(box.x - reach, box.y - reach, box.width + 2 * reach, box.height + 2 * reach) & whole;
+    cv::Mat seeds = cv::Mat::zeros(grown.size(), CV_8U);
+    for (const cv::Point& m : f.cells) seeds.at<uint8_t>(m - grown.tl()) = 255;
+    cv::Mat near;
+    cv::dilate(seeds, near, disc, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
     double best = std::numeric_limits<double>::infinity();
-    for (const cv::Point& m : f.cells) {
-      for (int dy = -reach; dy <= reach; ++dy) {
-        for (int dx = -reach; dx <= reach; ++dx) {
-          const cv::Point q(m.x + dx, m.y + dy);
-          if (!map.InBounds(q) || !std::isfinite(paths.at<float>(q))) continue;
-          if (dx * dx + dy * dy > reach * reach) continue;
-          const double d = std::hypot(q.x - c.x, q.y - c.y);
-          if (d < best) {
-            best = d;
-            f.waypoint_cell = q;
-          }
+    for (int y = 0; y < near.rows; ++y) {
+      const uint8_t* nr = near.ptr<uint8_t>(y);
+      const float* pr = paths.ptr<float>(y + grown.y) + grown.x;
+      for (int x = 0; x < near.cols; ++x) {
+        if (!nr[x] || !std::isfinite(pr[x])) continue;
+        const cv::Point q(x + grown.x, y + grown.y);
+        const double d = std::hypot(q.x - c.x, q.y - c.y);
+        if (d < best) {
+          best = d;
+          f.waypoint_cell = q;
         }
       }
     }
@@ -134,7 +115,10 @@ std::vector<Frontier> FindFrontiers(const MapFrame& map, const cv::Mat& traversa
     out.push_back(std::move(f));
   }
   std::sort(out.begin(), out.end(), [](const Frontier& a, const Frontier& b) {
-    return a.path_length < b.path_length || (a.path_length == b.path_length && a.cells.size() > b.cells.size());
+    if (a.path_length != b.path_length) return a.path_length < b.path_length;
+    if (a.cells.size() != b.cells.size()) return a.cells.size() > b.cells.size();
+    return a.cells.front().y < b.cells.front().y ||
+           (a.cells.front().y == b.cells.front().y && a.cells.front().x < b.cells.front().x);
   });
   return out;
 }

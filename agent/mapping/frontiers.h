@@ -46,5 +46,9 @@ std::vector<Frontier> FindFrontiers(const MapFrame& map, const api::Pose& robot,
 // The same over a given traversable mask (config.robot_radius unused).
 std::vector<Frontier> FindFrontiers(const MapFrame& map, const cv::Mat& traversable, const api::Pose& robot,
                                     const FrontierConfig& config = {});
+// The same with the path costs from the robot already known (`paths`: CV_32F,
+// metres or weighted metres, +inf unreachable, as a planner's distance field):
+// waypoints are reachable cells and `path_length` is read off `paths`.
+std::vector<Frontier> FindFrontiersOnField(const MapFrame& map, const cv::Mat& paths, const FrontierConfig& config);
 
 }  // namespace zsn::agent

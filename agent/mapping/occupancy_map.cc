@@ -18,6 +18,8 @@ struct OccupancyMap::Impl {
   cv::Point last_visited{-1, -1};
   cv::Mat bumps;  // 255 where the robot was stopped by something: obstacles whatever the octree says
   Eigen::Vector2d origin;
+  cv::Rect known;  // bounding box of every cell written so far
+  void Touch(const cv::Rect& r) { known = known.empty() ? r : (known | r); }
   explicit Impl(const OccupancyMapConfig& c) : config(c), tree(c.resolution) {}
 };
 
@@ -52,9 +54,11 @@ void OccupancyMap::MarkVisited(const api::Pose& pose) {
     cv::line(m.trail, m.last_visited, c, cv::Scalar(255), 1, cv::LINE_8);
   }
   m.trail.at<uint8_t>(c) = 255;
+  m.Touch(cv::Rect(c, cv::Size(1, 1)));
   m.last_visited = c;
 }
 Eigen::Vector2d OccupancyMap::origin() const { return impl_->origin; }
+cv::Rect OccupancyMap::known_bounds() const { return impl_->known; }
 size_t OccupancyMap::octree_leaves() const { return impl_->tree.getNumLeafNodes(); }
 
 cv::Point OccupancyMap::ToCell(double x, double y) const {
@@ -78,7 +82,7 @@ std::vector<Eigen::Vector3d> OccupancyMap::PointCloud(const api::Observation& o,
   for (int r = step / 2; r < o.depth.height; r += step) {
     for (int c = step / 2; c < o.depth.width; c += step) {
       const double z = o.depth.at(r, c);
-      if (z <= 0.0) continue;
+      if (z <= s.min_depth + 1e-3 || z >= s.max_depth - 1e-3) continue;  // clamped: no surface at a known depth
       out.push_back(BackProject(o.pose, s, r, c, z));
     }
   }
@@ -90,7 +94,13 @@ void OccupancyMap::Integrate(const api::Observation& o, const api::SensorSpec& s
   const OccupancyMapConfig& c = m.config;
   const octomap::point3d eye(static_cast<float>(o.pose.x), static_cast<float>(o.pose.y),
                              static_cast<float>(s.camera_height));
-  // Far readings are clamped at the sensor's maximum: they only clear space.
+  // The depth contract (sim/api/types.h): readings are clamped to the sensor's
+  // range. A far reading (at max_range or beyond) says only that the ray is
+  // free that far: it clears space and marks no hit. A too-near reading (at
+  // min_depth) says something stands nearer than min_depth on that ray, at an
+  // unknown distance: it is skipped, neither clearing space nor marking a hit
+  // (collisions mark what blocks the robot there).
+  const double too_near = s.min_depth + 1e-3;
   octomap::Pointcloud hits;
   octomap::KeySet free_cells;
   const int step = std::max(1, c.stride);
@@ -98,6 +108,7 @@ void OccupancyMap::Integrate(const api::Observation& o, const api::SensorSpec& s
   for (int r = step / 2; r < o.depth.height; r += step) {
     for (int col = step / 2; col < o.depth.width; col += step) {
       const double z = o.depth.at(r, col);
+      if (z <= too_near) continue;
       const Eigen::Vector3d p = BackProject(o.pose, s, r, col, z);
       reach = std::max({reach, std::abs(p.x() - o.pose.x), std::abs(p.y() - o.pose.y)});
       const octomap::point3d end(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
@@ -111,9 +122,11 @@ void OccupancyMap::Integrate(const api::Observation& o, const api::SensorSpec& s
       }
     }
   }
+  // Lazy updates and no updateInnerOccupancy(): the projection reads only
+  // leaves (their own log-odds), so the inner nodes' summaries are never needed,
+  // and refreshing them walked the whole tree every frame.
   for (const auto& k : free_cells) m.tree.updateNode(k, false, true);
   m.tree.insertPointCloud(hits, eye, -1.0, true, true);
-  m.tree.updateInnerOccupancy();
   if (c.project_window) {
     // Only voxels within `reach` of the eye changed: re-project that square
     // (with a margin of two voxels), clipped to the map.
@@ -134,6 +147,7 @@ void OccupancyMap::MarkBump(const api::Pose& pose, double robot_radius) {
     if (!InBounds(cell)) continue;
     m.bumps.at<uint8_t>(cell) = 255;
     m.grid.at<uint8_t>(cell) = static_cast<uint8_t>(Cell::kObstacle);
+    m.Touch(cv::Rect(cell, cv::Size(1, 1)));
   }
 }
 
@@ -143,6 +157,7 @@ void OccupancyMap::Project(cv::Rect window) {
   cv::Mat& g = m.grid;
   window &= cv::Rect(0, 0, g.cols, g.rows);
   if (window.empty()) return;
+  m.Touch(window);
   // Project the octree's known voxels inside the robot's height band (and the
   // floor below it) onto the 2D map: an occupied voxel in the band makes an
   // obstacle; a free voxel, or a floor hit, makes a free cell unless an

@@ -44,6 +44,14 @@ struct MapFrame {
     return origin + Eigen::Vector2d((c.x + 0.5) * resolution, (c.y + 0.5) * resolution);
   }
   bool InBounds(const cv::Point& c) const { return c.x >= 0 && c.y >= 0 && c.x < grid.cols && c.y < grid.rows; }
+  // The part of the frame inside `cells` (clipped), sharing its memory, with
+  // the origin moved so plan coordinates stay the same.
+  MapFrame Crop(cv::Rect cells) const {
+    cells &= cv::Rect(0, 0, grid.cols, grid.rows);
+    MapFrame f{grid(cells), trail.empty() ? trail : trail(cells), origin + Eigen::Vector2d(cells.x, cells.y) * resolution,
+               resolution};
+    return f;
+  }
 };
 
 class OccupancyMap {
@@ -73,6 +81,9 @@ class OccupancyMap {
   Eigen::Vector2d Center(const cv::Point& cell) const;
   bool InBounds(const cv::Point& cell) const;
   size_t octree_leaves() const;
+  // The bounding box (cells) of everything written so far (frames, bumps, the
+  // trail): outside it every cell is unknown. Empty before the first write.
+  cv::Rect known_bounds() const;
 
   // The strided point cloud of a frame in the plan frame (for tests and for
   // other maps): one point per sampled pixel with a depth reading.

@@ -1,4 +1,5 @@
 find_package(Eigen3 REQUIRED NO_MODULE)
-zsn_module(NAME agent_perception
-  SOURCES detector.cc
-  DEPS zsn::sim::api Eigen3::Eigen)
+add_library(zsn_agent_perception INTERFACE)
+add_library(zsn::agent::perception ALIAS zsn_agent_perception)
+target_include_directories(zsn_agent_perception INTERFACE ${ZSN_SOURCE_ROOT})
+target_link_libraries(zsn_agent_perception INTERFACE zsn::sim::api Eigen3::Eigen)

@@ -27,6 +27,7 @@ class PathFollower {
   std::optional<api::Action> Next(const api::Pose& pose, bool collided);
   bool needs_replan() const { return needs_replan_; }
   bool recovering() const { return !recovery_.empty(); }
+  int recoveries() const { return recoveries_; }  // recoveries started since construction
   const std::vector<Eigen::Vector2d>& path() const { return path_; }
 
  private:

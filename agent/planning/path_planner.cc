@@ -112,9 +112,7 @@ PlanResult PlanPath(const cv::Mat& traversable, const Eigen::Vector2d& origin, c
   // RRT-Connect checks the condition once per iteration: count them.
   unsigned iterations = 0;
   const ob::PlannerTerminationCondition cap([&iterations, &config] { return ++iterations > config.max_iterations; });
-  const ob::PlannerTerminationCondition ptc =
-      ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(config.deadline), cap);
-  const ob::PlannerStatus status = setup.solve(ptc);
+  const ob::PlannerStatus status = setup.solve(cap);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     result.reason = std::string("no path found (") + status.asString() + ")";
     return result;

@@ -3,7 +3,8 @@
 // obstacles by the robot radius), RRT-Connect with every random source seeded
 // (samplers, planner, simplifier; linear nearest neighbours), states sampled
 // uniformly over the traversable cells rather than the whole map, an iteration cap
-// and a wall-clock deadline, then path simplification. A failure is a status
+// (no wall-clock deadline: nothing an episode decides may depend on the
+// machine's load), then path simplification. A failure is a status
 // with the reason, never a hang. OMPL stays inside this module.
 #pragma once
 
@@ -16,7 +17,6 @@
 namespace zsn::agent {
 
 struct PlannerConfig {
-  double deadline = 0.5;          // seconds, a safety net; the iteration cap ends searches first
   unsigned max_iterations = 20000;
   double resolution = 0.1;        // map cell, m (validity checked every half cell along motions)
   bool simplify = true;

@@ -1,3 +1,3 @@
 zsn_module(NAME agent_policies
-  SOURCES policy.cc frontier_policy.cc
+  SOURCES policy.cc navigation_loop.cc frontier_policy.cc
   DEPS zsn::sim::api zsn::agent::perception zsn::agent::mapping zsn::agent::planning)

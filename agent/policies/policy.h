@@ -1,5 +1,6 @@
 // The agent side of an episode: a Policy gets the task once (target category,
-// sensor, the semantic sensor's labels, a seed) and then one observation a step,
+// sensor, a seed) and then one observation a step (with the simulator's
+// detections),
 // and answers with an action. It never sees the scene itself. Policies are made
 // by name from a registry that lists each one's parameters with defaults, so a
 // suite file picks a policy and sets its flags, and `zsonbench policies` prints
@@ -20,7 +21,6 @@ namespace zsn::agent {
 struct Task {
   api::ObjectCategory target = api::ObjectCategory::kChair;
   api::SensorSpec sensor;
-  std::map<int, api::ObjectCategory> semantics;  // the semantic sensor's labels
   uint64_t seed = 0;
 };
 
@@ -29,6 +29,15 @@ struct PartTimes {
   double perception = 0.0;  // detection
   double mapping = 0.0;     // occupancy and object maps
   double planning = 0.0;    // frontiers, paths, following, decisions
+};
+
+// What a policy did, for the results (episodes.csv): counts over the episode.
+struct PolicyStats {
+  int look_around_steps = 0;        // turns in place to look (the start's spin, looks again, facing a frontier)
+  int replans = 0;                  // global paths planned
+  int recoveries = 0;               // stuck recoveries started by the follower
+  int frontiers_chosen = 0;         // exploration goals chosen (a new frontier each)
+  int target_first_seen_step = -1;  // first step a detection named the target; -1: never
 };
 
 class Policy {
@@ -41,6 +50,7 @@ class Policy {
   // Where the time went; a policy that does not measure its parts reports it
   // all as planning.
   virtual PartTimes part_times() const { return {}; }
+  virtual PolicyStats stats() const { return {}; }
 };
 
 struct ParamSpec {

@@ -81,9 +81,10 @@ FILE* OpenAppend(const std::string& path, const char* header) {
 
 const char* const kEpisodesHeader =
     "config,policy,params,episode_id,scene,target,seed,max_steps,success_distance,d0,steps,called_stop,success,"
-    "spl,soft_spl,dtg,path_length,collisions,stop_reason,failure_reason";
+    "spl,soft_spl,dtg,path_length,collisions,stop_reason,failure_reason,forward_steps,turn_steps,look_around_steps,"
+    "replans,recoveries,frontiers_chosen,target_seen_step,path_after_seen,observed_share";
 const char* const kTimingHeader =
-    "config,policy,params,episode_id,steps,physics_s,render_s,perception_s,mapping_s,planning_s,agent_s";
+    "config,policy,params,episode_id,steps,physics_s,render_s,detect_s,perception_s,mapping_s,planning_s,agent_s";
 
 std::string ParamsText(const SuiteConfig& c) {
   std::string out;
@@ -103,12 +104,18 @@ std::string EpisodeRow(const Suite& suite, const SuiteConfig& cfg, const sim::Ep
   row += std::string(ok && m.success ? "1" : "0") + ',' + Num(ok ? m.spl : 0.0) + ',' + Num(ok ? m.soft_spl : 0.0) + ',';
   row += Num(ok ? m.dtg : ep.d0) + ',' + Num(r.outcome.path_length) + ',' + std::to_string(r.outcome.collisions) + ',';
   row += Field(r.stop_reason) + ',' + Field(r.failure);
+  const EpisodeTelemetry& t = r.telemetry;
+  for (int v : {t.forward_steps, t.turn_steps, t.policy.look_around_steps, t.policy.replans, t.policy.recoveries,
+                t.policy.frontiers_chosen, t.policy.target_first_seen_step}) {
+    row += ',' + std::to_string(v);
+  }
+  row += ',' + Num(t.path_after_seen) + ',' + Num(t.observed_share);
   return row;
 }
 
 std::string TimingRow(const SuiteConfig& cfg, const sim::Episode& ep, const EpisodeResult& r) {
   return Field(cfg.name) + ',' + Field(cfg.policy) + ',' + Field(ParamsText(cfg)) + ',' + Field(ep.id) + ',' +
-         std::to_string(r.outcome.steps) + ',' + Num(r.physics_s) + ',' + Num(r.render_s) + ',' +
+         std::to_string(r.outcome.steps) + ',' + Num(r.physics_s) + ',' + Num(r.render_s) + ',' + Num(r.detect_s) + ',' +
          Num(r.parts.perception) + ',' + Num(r.parts.mapping) + ',' + Num(r.parts.planning) + ',' + Num(r.agent_s);
 }
 
@@ -188,7 +195,10 @@ nlohmann::json SuiteJson(const Suite& suite) {
   for (const SuiteConfig& c : suite.configs) configs.push_back({{"name", c.name}, {"policy", c.policy}, {"params", c.params}});
   return {{"file", suite.path},         {"name", suite.name},       {"dataset", suite.dataset},
           {"episodes", suite.episodes}, {"limit", suite.limit},     {"seed", suite.seed},
-          {"max_steps", suite.max_steps}, {"success_distance", suite.success_distance}, {"configs", configs}};
+          {"max_steps", suite.max_steps}, {"success_distance", suite.success_distance},
+          {"detector", {{"recall", suite.detector.recall}, {"false_positives", suite.detector.false_positive_rate},
+                        {"confusion", suite.detector.confusion}}},
+          {"configs", configs}};
 }
 
 nlohmann::json Provenance() {
@@ -224,7 +234,7 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
       ++w.rows;
       // Metrics back from the row: target (6), d0 (10), success, spl, soft_spl, dtg (13..16), failure (20).
       const std::vector<std::string> f = SplitCsvLine(it->second);
-      if (f.size() < 20) throw FormatError(dir + ": a row with " + std::to_string(f.size()) + " fields: " + it->second);
+      if (f.size() < 29) throw FormatError(dir + ": a row with " + std::to_string(f.size()) + " fields: " + it->second);
       if (!f[19].empty()) ++w.failures;
       const double dtg = f[15] == "inf" ? std::stod(f[9]) : std::stod(f[15]);
       for (auto* bucket : {&per_config[cfg.name], &per_category[{cfg.name, f[5]}]}) {
@@ -232,6 +242,15 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
         (*bucket)["spl"].push_back(std::stod(f[13]));
         (*bucket)["soft_spl"].push_back(std::stod(f[14]));
         (*bucket)["dtg"].push_back(dtg);
+        const double steps = std::max(1.0, std::stod(f[10]));
+        (*bucket)["forward_share"].push_back(std::stod(f[20]) / steps);
+        (*bucket)["look_around_share"].push_back(std::stod(f[22]) / steps);
+        (*bucket)["replans"].push_back(std::stod(f[23]));
+        (*bucket)["recoveries"].push_back(std::stod(f[24]));
+        (*bucket)["frontiers_chosen"].push_back(std::stod(f[25]));
+        if (std::stod(f[27]) >= 0.0) (*bucket)["path_after_seen"].push_back(std::stod(f[27]));
+        (*bucket)["observed_share"].push_back(std::stod(f[28]));
+        (*bucket)["max_steps"].push_back(f[11] == "0" ? 1.0 : 0.0);
       }
     }
   }
@@ -239,12 +258,26 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
   scenes::WriteFileAtomic((fs::path(dir) / "timing.csv").string(), tcsv);
   scenes::WriteFileAtomic((fs::path(dir) / "trajectories.jsonl").string(), traj);
 
-  std::string summary = "config,target,n,sr,sr_lo,sr_hi,spl,spl_lo,spl_hi,soft_spl,soft_spl_lo,soft_spl_hi,dtg,dtg_lo,dtg_hi\n";
+  // Telemetry means: forward_share and look_around_share of all steps, replans,
+  // recoveries and frontiers chosen per episode, path_after_seen over the
+  // episodes that detected the target, observed_share of the navigable area,
+  // out_of_steps: the share of episodes that never called stop.
+  const char* const telemetry[] = {"forward_share", "look_around_share", "replans", "recoveries", "frontiers_chosen",
+                                   "path_after_seen", "observed_share", "max_steps"};
+  std::string summary = "config,target,n,sr,sr_lo,sr_hi,spl,spl_lo,spl_hi,soft_spl,soft_spl_lo,soft_spl_hi,dtg,dtg_lo,dtg_hi,"
+                        "forward_share,look_around_share,replans,recoveries,frontiers_chosen,path_after_seen,"
+                        "observed_share,out_of_steps\n";
   auto add = [&](const std::string& config, const std::string& target, std::map<std::string, std::vector<double>>& m) {
     summary += Field(config) + "," + target + "," + std::to_string(m["sr"].size());
     for (const char* k : {"sr", "spl", "soft_spl", "dtg"}) {
       const MeanInterval mi = BootstrapMean(m[k], suite.seed + 7);
       summary += "," + Num(mi.mean) + "," + Num(mi.lo) + "," + Num(mi.hi);
+    }
+    for (const char* k : telemetry) {
+      const std::vector<double>& v = m[k];
+      double sum = 0.0;
+      for (double x : v) sum += x;
+      summary += "," + Num(v.empty() ? 0.0 : sum / v.size());
     }
     summary += "\n";
   };

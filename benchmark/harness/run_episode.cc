@@ -1,8 +1,10 @@
 #include "benchmark/harness/run_episode.h"
 
 #include <chrono>
+#include <cmath>
 #include <exception>
 
+#include "benchmark/harness/coverage.h"
 #include "sim/env/env.h"
 
 namespace zsn::bench {
@@ -14,14 +16,16 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
   try {
     sim::EnvConfig ec;
     ec.max_steps = settings.max_steps;
+    ec.detector = settings.detector;
     sim::Env env(scene, ec);
-    api::Observation o = env.Reset(episode);
+    api::Observation o = env.Reset(episode, settings.seed ^ 0x6a09e667f3bcc909ULL);
     auto policy = agent::PolicyRegistry::Default().Make(settings.policy, settings.params);
     agent::Task task;
     task.target = episode.target;
     task.sensor = ec.sensor;
     task.seed = settings.seed;
-    for (const scenes::ObjectInstance& obj : scene->layout().objects) task.semantics[obj.id] = obj.category;
+    CoverageTracker coverage(scene->nav());
+    coverage.Add(o, ec.sensor);
     r.trajectory.push_back(o.pose);
     const auto t0 = std::chrono::steady_clock::now();
     policy->Reset(task, o);
@@ -30,8 +34,20 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
       const auto t = std::chrono::steady_clock::now();
       const api::Action a = policy->Act(o);
       r.agent_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+      r.telemetry.forward_steps += a == api::Action::kMoveForward;
+      r.telemetry.turn_steps += a == api::Action::kTurnLeft || a == api::Action::kTurnRight;
       o = env.Step(a);
+      coverage.Add(o, ec.sensor);
       r.trajectory.push_back(o.pose);
+    }
+    r.telemetry.policy = policy->stats();
+    r.telemetry.observed_share = coverage.observed_share();
+    if (const int seen = r.telemetry.policy.target_first_seen_step; seen >= 0) {
+      double after = 0.0;
+      for (size_t i = static_cast<size_t>(seen) + 1; i < r.trajectory.size(); ++i) {
+        after += std::hypot(r.trajectory[i].x - r.trajectory[i - 1].x, r.trajectory[i].y - r.trajectory[i - 1].y);
+      }
+      r.telemetry.path_after_seen = after;
     }
     r.outcome.called_stop = env.called_stop();
     r.outcome.final_distance = scene->nav().GeodesicToCategory(o.pose.x, o.pose.y, episode.target);
@@ -41,6 +57,7 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
     r.stop_reason = policy->stop_reason();
     r.physics_s = env.timing().physics;
     r.render_s = env.timing().render;
+    r.detect_s = env.timing().detect;
     r.parts = policy->part_times();
     const double measured = r.parts.perception + r.parts.mapping + r.parts.planning;
     if (measured == 0.0) r.parts.planning = r.agent_s;  // a policy that does not split its time

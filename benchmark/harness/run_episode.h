@@ -13,6 +13,7 @@
 #include "sim/api/types.h"
 #include "sim/env/episode.h"
 #include "sim/env/scene_model.h"
+#include "sim/perception/instance_detector.h"
 
 namespace zsn::bench {
 
@@ -22,6 +23,15 @@ struct EpisodeSettings {
   uint64_t seed = 0;  // the agent's seed for this episode
   int max_steps = 500;
   double success_distance = kDefaultSuccessDistance;
+  sim::InstanceDetectorConfig detector;  // the simulated semantic sensor's noise
+};
+
+// Where the steps went (issue: navigation stack), per episode.
+struct EpisodeTelemetry {
+  int forward_steps = 0, turn_steps = 0;  // actions taken
+  agent::PolicyStats policy;              // look-arounds, replans, recoveries, frontiers chosen, first sighting
+  double observed_share = 0.0;            // of the house's navigable area seen (ground truth, harness only)
+  double path_after_seen = -1.0;          // m walked after the target was first detected; -1: never detected
 };
 
 struct EpisodeResult {
@@ -29,7 +39,8 @@ struct EpisodeResult {
   EpisodeMetrics metrics;
   std::string stop_reason;        // the policy's
   std::string failure;            // an exception's message; empty when the episode ran
-  double physics_s = 0.0, render_s = 0.0, agent_s = 0.0;
+  EpisodeTelemetry telemetry;
+  double physics_s = 0.0, render_s = 0.0, detect_s = 0.0, agent_s = 0.0;
   agent::PartTimes parts;         // the agent's time by part
   std::vector<api::Pose> trajectory;  // the pose at each step, the start first
 };

@@ -135,6 +135,7 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
       settings.seed = suite.seed ^ scenes::Fnv1a64(ep.id) ^ (scenes::Fnv1a64(cfg.name) << 1);
       settings.max_steps = suite.max_steps;
       settings.success_distance = suite.success_distance;
+      settings.detector = suite.detector;
       EpisodeResult result;
       try {
         std::shared_ptr<const sim::SceneModel> scene;

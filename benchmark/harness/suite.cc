@@ -49,7 +49,8 @@ Suite ReadSuite(const std::string& path) {
   const toml::table* t = root["suite"].as_table();
   if (!t) throw FormatError(path + ": missing table [suite]");
   const std::string w = path + ": suite";
-  CheckKeys(*t, w, {"name", "dataset", "episodes", "limit", "seed", "max_steps", "success_distance"});
+  CheckKeys(*t, w, {"name", "dataset", "episodes", "limit", "seed", "max_steps", "success_distance",
+                    "detector_recall", "detector_false_positives", "detector_confusion"});
   s.name = String(*t, "name", w, true);
   s.dataset = String(*t, "dataset", w, true);
   if (const std::string e = String(*t, "episodes", w, false); !e.empty()) s.episodes = e;
@@ -57,6 +58,12 @@ Suite ReadSuite(const std::string& path) {
   s.seed = static_cast<uint64_t>(Number(*t, "seed", w, 0));
   s.max_steps = static_cast<int>(Number(*t, "max_steps", w, 500));
   s.success_distance = Number(*t, "success_distance", w, 0.1);
+  s.detector.recall = Number(*t, "detector_recall", w, s.detector.recall);
+  s.detector.false_positive_rate = Number(*t, "detector_false_positives", w, s.detector.false_positive_rate);
+  s.detector.confusion = Number(*t, "detector_confusion", w, s.detector.confusion);
+  for (const double v : {s.detector.recall, s.detector.false_positive_rate, s.detector.confusion}) {
+    if (v < 0.0 || v > 1.0) throw FormatError(w + ".detector_*: expected a probability in [0, 1]");
+  }
   if (s.max_steps <= 0) throw FormatError(w + ".max_steps: expected a positive number");
   if (s.success_distance <= 0) throw FormatError(w + ".success_distance: expected a positive number");
   const toml::array* configs = root["config"].as_array();

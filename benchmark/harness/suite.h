@@ -4,7 +4,9 @@
 //
 //   [suite]   name, dataset (a data set name in the cache or a folder),
 //             episodes (file in the data set folder, default episodes.jsonl.gz),
-//             limit (0 = all), seed, max_steps (500), success_distance (0.1)
+//             limit (0 = all), seed, max_steps (500), success_distance (0.1),
+//             detector_recall (0.95), detector_false_positives (0.02),
+//             detector_confusion (0.05): the simulated semantic sensor
 //   [[config]] name, policy, and [config.params] NAME = number
 #pragma once
 
@@ -12,6 +14,8 @@
 #include <map>
 #include <string>
 #include <vector>
+
+#include "sim/perception/instance_detector.h"
 
 namespace zsn::bench {
 
@@ -30,6 +34,7 @@ struct Suite {
   uint64_t seed = 0;
   int max_steps = 500;
   double success_distance = 0.1;
+  sim::InstanceDetectorConfig detector;
   std::vector<SuiteConfig> configs;
 };
 

@@ -112,45 +112,6 @@ cv::Mat FloorGrid::Navigable(double radius) const {
   return nav;
 }
 
-cv::Mat GeodesicDistances(const cv::Mat& mask, const std::vector<cv::Point>& sources, double cell) {
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  cv::Mat dist(mask.rows, mask.cols, CV_32F, cv::Scalar(kInf));
-  using Item = std::pair<float, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  for (const cv::Point& p : sources) {
-    if (p.x < 0 || p.y < 0 || p.x >= mask.cols || p.y >= mask.rows) continue;
-    if (!mask.at<uint8_t>(p)) continue;
-    dist.at<float>(p) = 0.0f;
-    queue.push({0.0f, p.y * mask.cols + p.x});
-  }
-  const float straight = static_cast<float>(cell);
-  const float diagonal = static_cast<float>(cell * std::sqrt(2.0));
-  while (!queue.empty()) {
-    auto [d, index] = queue.top();
-    queue.pop();
-    const int y = index / mask.cols;
-    const int x = index % mask.cols;
-    if (d > dist.at<float>(y, x)) continue;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (!dx && !dy) continue;
-        const int nx = x + dx;
-        const int ny = y + dy;
-        if (nx < 0 || ny < 0 || nx >= mask.cols || ny >= mask.rows) continue;
-        if (!mask.at<uint8_t>(ny, nx)) continue;
-        if (dx && dy && (!mask.at<uint8_t>(y, nx) || !mask.at<uint8_t>(ny, x))) continue;
-        const float nd = d + ((dx && dy) ? diagonal : straight);
-        float& cur = dist.at<float>(ny, nx);
-        if (nd < cur) {
-          cur = nd;
-          queue.push({nd, ny * mask.cols + nx});
-        }
-      }
-    }
-  }
-  return dist;
-}
-
 Reachability CheckReachability(const Layout& layout, const FloorGrid& grid, double radius) {
   Reachability out;
   const cv::Mat nav = grid.Navigable(radius);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "scenes/layout/layout.h"
+#include "sim/api/grid_search.h"
 
 namespace zsn::scenes {
 
@@ -57,10 +58,9 @@ class FloorGrid {
   cv::Mat wall_;
 };
 
-// Shortest 8-connected path lengths in metres over `mask` (CV_8U, nonzero =
-// passable) from every source cell; diagonal steps may not cut a blocked corner.
-// CV_32F, +inf where unreachable.
-cv::Mat GeodesicDistances(const cv::Mat& mask, const std::vector<cv::Point>& sources, double cell);
+// Shortest 8-connected path lengths in metres (sim/api/grid_search.h: the one
+// Dijkstra of zsonbench).
+using api::GeodesicDistances;
 
 struct Reachability {
   std::vector<int> unreachable_rooms;  // room ids with no navigable cell joined to the main part

@@ -4,6 +4,15 @@
 
 namespace zsn::api {
 
+Eigen::Vector3d BackProject(const Pose& pose, const SensorSpec& s, int row, int col, double z) {
+  const double f = s.focal();
+  const double right = (col + 0.5 - 0.5 * s.width) / f * z;
+  const double up = -(row + 0.5 - 0.5 * s.height) / f * z;
+  const double c = std::cos(pose.yaw), sn = std::sin(pose.yaw);
+  // forward (c, sn), right (sn, -c)
+  return {pose.x + c * z + sn * right, pose.y + sn * z - c * right, s.camera_height + up};
+}
+
 std::string_view ActionName(Action a) {
   switch (a) {
     case Action::kStop: return "stop";

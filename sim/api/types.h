@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/api/taxonomy.h"
+
 namespace zsn::api {
 
 // Planar pose: x, y in metres on the floor, yaw about +z from +x (radians).
@@ -52,13 +54,34 @@ struct Image {
   }
 };
 
+// One object the simulator's detector reports in a frame (the noisy
+// semantic sensor, sim/perception): what an agent knows of objects. Never the
+// scene's label map.
+struct Detection {
+  ObjectCategory category = ObjectCategory::kChair;
+  float score = 1.0f;
+  std::vector<int> pixels;               // row * width + col
+  int min_row = 0, min_col = 0, max_row = 0, max_col = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // plan frame, the median of the mask's points
+  double distance = 0.0;                 // median depth of the mask, m
+};
+
+// The plan-frame point seen at pixel (row, col) with depth z (metres along the axis).
+Eigen::Vector3d BackProject(const Pose& pose, const SensorSpec& sensor, int row, int col, double z);
+
 struct Observation {
   Image<uint8_t> rgb;        // 3 channels
-  Image<float> depth;        // metres; 0 where nothing is within [min_depth, max_depth]
+  // Metres along the optical axis, clamped to [min_depth, max_depth] as
+  // Habitat's depth sensor does: a reading of min_depth means "a surface at
+  // min_depth or nearer" (too near to tell), one of max_depth "nothing nearer
+  // than max_depth" (too far, or nothing at all). Neither is a surface at
+  // that distance.
+  Image<float> depth;
   Image<uint32_t> instance;  // instance id per pixel (0 = structure or nothing)
   Pose pose;                 // noiseless GPS + compass
   int step = 0;
   bool collided = false;     // the last action met an obstacle
+  std::vector<Detection> detections;  // the detector's, this frame (empty when the Env runs none)
 };
 
 }  // namespace zsn::api

@@ -1,6 +1,7 @@
 #include "sim/env/env.h"
 
 #include <cmath>
+#include <map>
 
 #include "sim/api/error.h"
 
@@ -20,9 +21,10 @@ Env::Env(std::shared_ptr<const SceneModel> scene, const EnvConfig& config)
   rc.sensor = config.sensor;
   renderer_ = Renderer::Make(scene_->mesh(), rc);
   world_ = RobotWorld::Make(scene_->mesh(), scene_->layout(), config.robot);
+  if (config.detect) detector_ = InstanceDetector::Make(config.detector);
 }
 
-api::Observation Env::Reset(const Episode& episode) {
+api::Observation Env::Reset(const Episode& episode, uint64_t sensor_seed) {
   if (!scene_->nav().Navigable(episode.start.x, episode.start.y)) {
     throw Error(scene_->path() + ": episode " + episode.id + ": start (" + std::to_string(episode.start.x) + ", " +
                 std::to_string(episode.start.y) + ") is not on the navigable area");
@@ -36,6 +38,11 @@ api::Observation Env::Reset(const Episode& episode) {
   path_length_ = 0.0;
   timing_ = {};
   trajectory_ = {world_->pose()};
+  if (detector_) {
+    std::map<int, api::ObjectCategory> semantics;
+    for (const scenes::ObjectInstance& obj : scene_->layout().objects) semantics[obj.id] = obj.category;
+    detector_->Reset(semantics, sensor_seed);
+  }
   return Observe(false);
 }
 
@@ -73,6 +80,11 @@ api::Observation Env::Observe(bool collided) {
   obs.pose = world_->pose();
   obs.step = steps_;
   obs.collided = collided;
+  if (detector_) {
+    const auto t1 = std::chrono::steady_clock::now();
+    obs.detections = detector_->Detect(obs, config_.sensor);
+    timing_.detect += Seconds(t1);
+  }
   return obs;
 }
 

@@ -12,6 +12,7 @@
 #include "sim/api/types.h"
 #include "sim/env/episode.h"
 #include "sim/env/scene_model.h"
+#include "sim/perception/instance_detector.h"
 #include "sim/physics/robot_world.h"
 #include "sim/render/renderer.h"
 
@@ -21,12 +22,15 @@ struct EnvConfig {
   api::SensorSpec sensor;
   RobotConfig robot;
   int max_steps = 500;
+  bool detect = true;               // run the semantic sensor (Observation::detections)
+  InstanceDetectorConfig detector;  // its noise model
 };
 
 // Where the time goes, summed over the episode (seconds).
 struct EnvTiming {
   double physics = 0.0;
   double render = 0.0;
+  double detect = 0.0;  // the simulated semantic sensor
 };
 
 class Env {
@@ -34,7 +38,8 @@ class Env {
   Env(std::shared_ptr<const SceneModel> scene, const EnvConfig& config);
 
   // Throws zsn::Error when the start is not on the navigable area.
-  api::Observation Reset(const Episode& episode);
+  // `sensor_seed` seeds the detector's noise for this episode.
+  api::Observation Reset(const Episode& episode, uint64_t sensor_seed = 0);
   // Throws zsn::Error for an action outside the enum, or after the episode ended.
   api::Observation Step(api::Action action);
 
@@ -54,6 +59,7 @@ class Env {
   EnvConfig config_;
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<RobotWorld> world_;
+  std::unique_ptr<InstanceDetector> detector_;
   Episode episode_;
   bool done_ = true, called_stop_ = false;
   int steps_ = 0, collisions_ = 0;

@@ -1,4 +1,5 @@
 add_subdirectory(api)
+add_subdirectory(perception)
 add_subdirectory(render)
 add_subdirectory(physics)
 add_subdirectory(nav)

@@ -36,6 +36,29 @@ TEST(OccupancyMap, PointCloudLiesOnTheWall) {
   EXPECT_GT(on_wall, 3);
 }
 
+// The depth contract: a wall nearer than min_depth reads as min_depth
+// (clamped). Taken as a hit 0.5 m away it would carve free space through the
+// wall and mark an obstacle in the room behind it; a too-near reading is no
+// surface at a known distance, so the frame adds nothing there.
+TEST(OccupancyMap, TooNearReadingsCarveNothingThroughTheWall) {
+  World s;
+  sim::Episode e;
+  e.start = {4.35, 2.5, M_PI};  // facing west, the partition wall's face (x = 4.05) 0.3 m ahead
+  const api::Observation o = s.env->Reset(e);
+  const api::SensorSpec sensor;
+  int clamped = 0;
+  for (float z : o.depth.data) clamped += z <= sensor.min_depth + 1e-4;
+  ASSERT_GT(clamped, static_cast<int>(o.depth.data.size() * 9 / 10));  // nearly the whole frame
+  OccupancyMap map(o.pose);
+  map.Integrate(o, sensor);
+  const cv::Mat& g = map.grid();
+  auto at = [&](double x, double y) { return static_cast<Cell>(g.at<uint8_t>(map.ToCell(x, y))); };
+  EXPECT_NE(at(4.05, 2.55), Cell::kFree);      // the wall itself
+  EXPECT_EQ(at(3.85, 2.55), Cell::kUnknown);   // 0.5 m ahead: behind the wall, in the bedroom
+  EXPECT_EQ(at(3.75, 2.45), Cell::kUnknown);
+  EXPECT_TRUE(OccupancyMap::PointCloud(o, sensor, 4).size() < 100u);  // clamped readings are no points
+}
+
 TEST(OccupancyMap, LooksAroundAndMapsTheRoom) {
   World s;
   sim::Episode e;

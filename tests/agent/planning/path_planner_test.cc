@@ -52,7 +52,7 @@ TEST(PathPlanner, SameSeedSamePath) {
 TEST(PathPlanner, FailuresAreStatuses) {
   cv::Mat m = Walled();
   m.colRange(48, 52).setTo(0);  // the wall now closes the gap
-  const PlanResult shut = PlanPath(m, {0, 0}, {2.0, 1.0}, {8.0, 1.0}, 1, {.deadline = 0.2, .max_iterations = 3000});
+  const PlanResult shut = PlanPath(m, {0, 0}, {2.0, 1.0}, {8.0, 1.0}, 1, {.max_iterations = 3000});
   EXPECT_FALSE(shut.ok);
   EXPECT_NE(shut.reason.find("no path"), std::string::npos);
   const PlanResult blocked = PlanPath(m, {0, 0}, {5.0, 1.0}, {8.0, 1.0}, 1);
@@ -79,8 +79,7 @@ cv::Mat Serpentine() {
 TEST(PathPlanner, FindsLongWindingPathsOnABigMostlyUnknownMap) {
   const cv::Mat m = Serpentine();
   const Eigen::Vector2d start(12.0, 12.0), goal(12.0, 27.8);  // first strip west, last strip west
-  PlannerConfig config;
-  config.deadline = 60.0;  // only the iteration cap may end the search here
+  PlannerConfig config;  // only the iteration cap ends a search
   for (uint64_t seed = 0; seed < 5; ++seed) {
     const PlanResult r = PlanPath(m, {0, 0}, start, goal, seed, config);
     ASSERT_TRUE(r.ok) << "seed " << seed << ": " << r.reason;

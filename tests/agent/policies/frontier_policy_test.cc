@@ -30,7 +30,6 @@ EpisodeRun Episode(const std::shared_ptr<const sim::SceneModel>& scene, const st
   Task task;
   task.target = target;
   task.seed = seed;
-  for (const scenes::ObjectInstance& obj : scene->layout().objects) task.semantics[obj.id] = obj.category;
   p->Reset(task, o);
   while (!env.done()) o = env.Step(p->Act(o));
   bench::EpisodeOutcome out;

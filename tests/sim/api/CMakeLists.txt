@@ -1,1 +1,2 @@
 zsn_test(NAME taxonomy_test SOURCES taxonomy_test.cc DEPS zsn::sim::api)
+zsn_test(NAME grid_search_test SOURCES grid_search_test.cc DEPS zsn::sim::api)

@@ -1,12 +1,13 @@
-#include "agent/perception/detector.h"
+#include "sim/perception/instance_detector.h"
 
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
 #include "sim/api/rng.h"
+#include "sim/api/types.h"
 
-namespace zsn::agent {
+namespace zsn::sim {
 namespace {
 
 using O = api::ObjectCategory;
@@ -47,15 +48,6 @@ const std::vector<api::ObjectCategory>& SimilarCategories(api::ObjectCategory c)
   return it == table.end() ? none : it->second;
 }
 
-Eigen::Vector3d BackProject(const api::Pose& pose, const api::SensorSpec& s, int row, int col, double z) {
-  const double f = s.focal();
-  const double right = (col + 0.5 - 0.5 * s.width) / f * z;
-  const double up = -(row + 0.5 - 0.5 * s.height) / f * z;
-  const double c = std::cos(pose.yaw), sn = std::sin(pose.yaw);
-  // forward (c, sn), right (sn, -c)
-  return {pose.x + c * z + sn * right, pose.y + sn * z - c * right, s.camera_height + up};
-}
-
 std::unique_ptr<InstanceDetector> InstanceDetector::Make(const InstanceDetectorConfig& config) {
   return std::unique_ptr<InstanceDetector>(new InstanceDetector(config));
 }
@@ -65,11 +57,11 @@ void InstanceDetector::Reset(const std::map<int, api::ObjectCategory>& semantics
   seed_ = seed;
 }
 
-std::vector<Detection> InstanceDetector::Detect(const api::Observation& o, const api::SensorSpec& s) {
+std::vector<api::Detection> InstanceDetector::Detect(const api::Observation& o, const api::SensorSpec& s) const {
   // One random stream per (episode seed, step): the same run gives the same detections.
   Rng rng(seed_ ^ (0x9e3779b97f4a7c15ULL * static_cast<uint64_t>(o.step + 1)));
   const int w = o.instance.width, h = o.instance.height;
-  std::unordered_map<uint32_t, Detection> by_instance;
+  std::unordered_map<uint32_t, api::Detection> by_instance;
   std::vector<int> structure;  // pixels of no object, for false positives
   for (int r = 0; r < h; ++r) {
     for (int c = 0; c < w; ++c) {
@@ -78,7 +70,7 @@ std::vector<Detection> InstanceDetector::Detect(const api::Observation& o, const
         if ((r % 8 == 0) && (c % 8 == 0)) structure.push_back(r * w + c);
         continue;
       }
-      Detection& d = by_instance[id];
+      api::Detection& d = by_instance[id];
       if (d.pixels.empty()) {
         d.min_row = d.max_row = r;
         d.min_col = d.max_col = c;
@@ -93,9 +85,9 @@ std::vector<Detection> InstanceDetector::Detect(const api::Observation& o, const
   std::vector<uint32_t> ids;
   for (const auto& [id, d] : by_instance) ids.push_back(id);
   std::sort(ids.begin(), ids.end());  // a fixed order for the random draws
-  std::vector<Detection> out;
+  std::vector<api::Detection> out;
   for (uint32_t id : ids) {
-    Detection& d = by_instance[id];
+    api::Detection& d = by_instance[id];
     auto sem = semantics_.find(static_cast<int>(id));
     if (sem == semantics_.end()) continue;
     // Position and distance from the mask's depth.
@@ -103,7 +95,7 @@ std::vector<Detection> InstanceDetector::Detect(const api::Observation& o, const
     for (size_t k = 0; k < d.pixels.size(); k += static_cast<size_t>(std::max(1, config_.stride))) {
       const int p = d.pixels[k];
       const double z = o.depth.data[static_cast<size_t>(p)];
-      const Eigen::Vector3d q = BackProject(o.pose, s, p / w, p % w, z);
+      const Eigen::Vector3d q = api::BackProject(o.pose, s, p / w, p % w, z);
       xs.push_back(q.x());
       ys.push_back(q.y());
       zs.push_back(q.z());
@@ -131,7 +123,7 @@ std::vector<Detection> InstanceDetector::Detect(const api::Observation& o, const
   // False positives: a small patch of structure labelled as a random category.
   if (!structure.empty() && rng.Uniform() < config_.false_positive_rate) {
     const int p = structure[static_cast<size_t>(rng.Int(0, static_cast<int>(structure.size()) - 1))];
-    Detection d;
+    api::Detection d;
     d.category = static_cast<api::ObjectCategory>(rng.Int(0, api::kNumObjectCategories - 1));
     d.score = static_cast<float>(rng.Uniform(0.3, 0.6));
     const int r0 = p / w, c0 = p % w;
@@ -143,10 +135,10 @@ std::vector<Detection> InstanceDetector::Detect(const api::Observation& o, const
       for (int c = d.min_col; c <= d.max_col; ++c) d.pixels.push_back(r * w + c);
     }
     d.distance = o.depth.data[static_cast<size_t>(p)];
-    d.position = BackProject(o.pose, s, r0, c0, d.distance);
+    d.position = api::BackProject(o.pose, s, r0, c0, d.distance);
     out.push_back(std::move(d));
   }
   return out;
 }
 
-}  // namespace zsn::agent
+}  // namespace zsn::sim

@@ -1,0 +1,54 @@
+// Goal selection: the one part in which ObjectNav strategies differ. The
+// shared loop (agent/policies/navigation_loop.h) observes, maps, finds the
+// frontiers reachable on the agent's map with their path costs, and asks a
+// GoalSelector which one to explore next; it then plans, follows, recognises
+// the target and stops. Nearest frontier, random frontier, ESC-style scoring
+// and MHR are each one GoalSelector. Every input is the agent's own belief
+// (map, frontiers, object hypotheses); nothing comes from the scene.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "agent/mapping/frontiers.h"
+#include "agent/mapping/object_map.h"
+#include "agent/mapping/occupancy_map.h"
+#include "sim/api/rng.h"
+#include "sim/api/taxonomy.h"
+#include "sim/api/types.h"
+
+namespace zsn::agent {
+
+struct GoalContext {
+  api::ObjectCategory target = api::ObjectCategory::kChair;
+  api::Pose pose;
+  int step = 0;
+  const MapFrame* map = nullptr;                 // the agent's map (possibly cropped to what is known)
+  const std::vector<Frontier>* frontiers = nullptr;  // candidates: reachable, not spent; cheapest path first
+  std::optional<size_t> current;                 // the frontier now being explored, if still a candidate
+  const ObjectMap* objects = nullptr;
+  Rng* rng = nullptr;                            // the episode's seeded generator
+};
+
+class GoalSelector {
+ public:
+  virtual ~GoalSelector() = default;
+  virtual void Reset(api::ObjectCategory /*target*/) {}
+  // The index of the frontier to explore next; nullopt: none is worth it (the
+  // loop then looks around or stops).
+  virtual std::optional<size_t> Choose(const GoalContext& context) = 0;
+};
+
+// Scripted fake for tests: calls a function.
+class ScriptedSelector final : public GoalSelector {
+ public:
+  using Script = std::function<std::optional<size_t>(const GoalContext&)>;
+  explicit ScriptedSelector(Script script) : script_(std::move(script)) {}
+  std::optional<size_t> Choose(const GoalContext& c) override { return script_(c); }
+
+ private:
+  Script script_;
+};
+
+}  // namespace zsn::agent

@@ -1,0 +1,409 @@
+#include "agent/policies/navigation_loop.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <opencv2/imgproc.hpp>
+
+#include "agent/mapping/frontiers.h"
+#include "agent/mapping/object_map.h"
+#include "agent/mapping/occupancy_map.h"
+#include "agent/planning/grid_planner.h"
+#include "agent/planning/path_follower.h"
+#include "sim/api/grid_search.h"
+#include "sim/api/rng.h"
+
+namespace zsn::agent {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+// What one plan step knows: the map cropped to what is known, its traversable
+// cells and the grid search from the robot.
+struct PlanView {
+  MapFrame frame;
+  cv::Mat traversable;
+  std::unique_ptr<GridPlanner> planner;
+};
+
+class NavigationLoop final : public Policy {
+ public:
+  NavigationLoop(const LoopConfig& c, std::unique_ptr<GoalSelector> selector, std::unique_ptr<Detector> detector)
+      : config_(c), selector_(std::move(selector)), detector_(std::move(detector)), rng_(0) {
+    if (!detector_) detector_ = std::make_unique<ObservationDetector>();
+  }
+
+  void Reset(const Task& task, const api::Observation& first) override {
+    task_ = task;
+    rng_ = Rng(task.seed ^ 0x51ed270b27f4a1c3ULL);
+    detector_->Reset(task.seed);
+    selector_->Reset(task.target);
+    map_ = std::make_unique<OccupancyMap>(first.pose);
+    objects_ = ObjectMap();
+    follower_ = PathFollower();
+    goal_.reset();
+    chasing_ = false;
+    spent_.clear();
+    steps_since_plan_ = 0;
+    spins_left_ = config_.initial_spin;
+    looked_again_ = 0;
+    region_visits_ = 0;
+    last_action_ = api::Action::kStop;
+    stop_reason_.clear();
+    times_ = {};
+    stats_ = {};
+    Observe(first);
+  }
+
+  api::Action Act(const api::Observation& o) override {
+    const auto t0 = Clock::now();
+    const double before = times_.perception + times_.mapping;
+    last_action_ = Decide(o);
+    times_.planning += Seconds(t0) - (times_.perception + times_.mapping - before);
+    return last_action_;
+  }
+
+  std::string stop_reason() const override { return stop_reason_; }
+  PartTimes part_times() const override { return times_; }
+  PolicyStats stats() const override {
+    PolicyStats s = stats_;
+    s.recoveries = follower_.recoveries();
+    return s;
+  }
+
+ private:
+  // The goal being followed: a frontier (its centroid names it across
+  // replans) or a cell near the target.
+  struct Goal {
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+    Eigen::Vector2d waypoint = Eigen::Vector2d::Zero();
+  };
+
+  api::Action Decide(const api::Observation& o) {
+    if (o.step > 0) Observe(o);
+    const Eigen::Vector2d here(o.pose.x, o.pose.y);
+    // Target believed: head for it, stop within reach.
+    if (const ObjectHypothesis* t = objects_.Best(task_.target, config_.min_confidence, config_.min_share)) {
+      const Eigen::Vector2d target = t->position.head<2>();
+      if ((target - here).norm() < config_.stop_distance) return Stop("target reached");
+      if (!chasing_ || (target - target_).norm() > 0.3) {
+        chasing_ = true;
+        target_ = target;
+        goal_.reset();
+      }
+    }
+    if (spins_left_ > 0 && !chasing_) {
+      --spins_left_;
+      ++stats_.look_around_steps;
+      return api::Action::kTurnLeft;
+    }
+    const bool due = ++steps_since_plan_ >= config_.replan_every;
+    if (!goal_ || follower_.needs_replan() || due) {
+      if (!Plan(o.pose)) return StopOrLookAgain();
+    }
+    std::optional<api::Action> a = follower_.Next(o.pose, o.collided);
+    if (!a) {
+      // At the goal. Near the target: stop if it is within reach. At a
+      // frontier's waypoint while the frontier is still there: it cannot be
+      // seen from here; not chosen again.
+      if (chasing_ && (target_ - here).norm() < config_.reach_distance) return Stop("target reached");
+      if (goal_) spent_.push_back(goal_->waypoint);
+      goal_.reset();
+      if (!Plan(o.pose)) return StopOrLookAgain();
+      a = follower_.Next(o.pose, false);
+      if (!a) {
+        ++stats_.look_around_steps;
+        return api::Action::kTurnLeft;
+      }
+    }
+    return *a;
+  }
+
+  api::Action Stop(const std::string& reason) {
+    stop_reason_ = reason;
+    return api::Action::kStop;
+  }
+
+  void Observe(const api::Observation& o) {
+    auto t = Clock::now();
+    std::vector<Detection> detections = detector_->Detect(o, task_.sensor);
+    if (stats_.target_first_seen_step < 0) {
+      for (const Detection& d : detections) {
+        if (d.category == task_.target) stats_.target_first_seen_step = o.step;
+      }
+    }
+    times_.perception += Seconds(t);
+    t = Clock::now();
+    map_->Integrate(o, task_.sensor);
+    map_->MarkVisited(o.pose);
+    if (o.collided && last_action_ == api::Action::kMoveForward) map_->MarkBump(o.pose, config_.robot_radius);
+    objects_.Add(detections, o.step);
+    times_.mapping += Seconds(t);
+  }
+
+  // Nothing to go to: look around once more (a full turn in place can show
+  // the way out of a corner the map has closed), at most look_again times an
+  // episode; then stop with the reason of the last plan.
+  api::Action StopOrLookAgain() {
+    if (looked_again_ < config_.look_again) {
+      ++looked_again_;
+      spins_left_ = 11;
+      goal_.reset();
+      --spins_left_;
+      ++stats_.look_around_steps;
+      return api::Action::kTurnLeft;
+    }
+    return Stop(no_plan_reason_);
+  }
+
+  // The map cropped to the known part (plus a margin), its traversable cells
+  // (`squeeze`: half the robot radius within 0.6 m of the robot, a way out of
+  // a corner the coarse cells have closed) and the search from the robot.
+  PlanView View(const api::Pose& pose, bool squeeze) const {
+    PlanView v;
+    const int margin = 3;
+    cv::Rect known = map_->known_bounds();
+    known = cv::Rect(known.x - margin, known.y - margin, known.width + 2 * margin, known.height + 2 * margin);
+    v.frame = map_->frame().Crop(known);
+    const cv::Mat not_obstacle = v.frame.grid != static_cast<int>(Cell::kObstacle);
+    cv::Mat dist;
+    cv::distanceTransform(not_obstacle, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    const double r = v.frame.resolution;
+    const cv::Mat free = v.frame.grid == static_cast<int>(Cell::kFree);
+    v.traversable = free & (dist > config_.robot_radius / r);
+    if (!v.frame.trail.empty()) v.traversable |= v.frame.trail & not_obstacle;
+    if (squeeze) {
+      cv::Mat near = cv::Mat::zeros(v.traversable.size(), CV_8U);
+      cv::circle(near, v.frame.ToCell(pose.x, pose.y), static_cast<int>(std::lround(0.6 / r)), cv::Scalar(255), -1);
+      v.traversable |= free & (dist > 0.5 * config_.robot_radius / r) & near;
+    }
+    GridPlannerConfig gc;
+    gc.resolution = r;
+    gc.robot_radius = config_.robot_radius;
+    gc.clearance_cost = config_.clearance_cost;
+    gc.max_settled = config_.max_planner_cells;
+    // The robot's own cell may be just off the traversable set (near a wall): start from the nearest.
+    Eigen::Vector2d start(pose.x, pose.y);
+    if (const auto s = api::NearestPassable(v.traversable, v.frame.ToCell(pose.x, pose.y), 5)) {
+      start = v.frame.Center(*s);
+    }
+    v.planner = std::make_unique<GridPlanner>(v.traversable, ClearanceWeight(dist, gc), v.frame.origin, start, gc);
+    return v;
+  }
+
+  bool Plan(const api::Pose& pose) {
+    steps_since_plan_ = 0;
+    ++stats_.replans;
+    for (bool squeeze : {false, true}) {
+      const PlanView v = View(pose, squeeze);
+      if (!v.planner->start_ok()) {
+        no_plan_reason_ = "boxed in on the map";
+        continue;
+      }
+      if (chasing_ && PlanToTarget(v, pose)) return true;
+      if (PlanToFrontier(v, pose)) return true;
+    }
+    return false;
+  }
+
+  // The reached cell within stop_distance of the target with the cheapest
+  // path; else the reached cell nearest the target within 1.2 m.
+  bool PlanToTarget(const PlanView& v, const api::Pose& pose) {
+    const cv::Point c = v.frame.ToCell(target_.x(), target_.y());
+    const double r = v.frame.resolution;
+    const int reach = static_cast<int>(std::ceil(1.2 / r));
+    std::optional<cv::Point> best_in, best_near;
+    double best_cost = std::numeric_limits<double>::infinity(), best_dist = best_cost;
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const cv::Point q(c.x + dx, c.y + dy);
+        if (!v.planner->Reached(q)) continue;
+        const double d = (v.frame.Center(q) - target_).norm();
+        if (d > 1.2) continue;
+        const double cost = v.planner->Cost(q);
+        if (d < config_.stop_distance - 0.1 && cost < best_cost) {
+          best_cost = cost;
+          best_in = q;
+        }
+        if (d < best_dist) {
+          best_dist = d;
+          best_near = q;
+        }
+      }
+    }
+    const std::optional<cv::Point> goal = best_in ? best_in : best_near;
+    if (!goal) {
+      chasing_ = false;  // not reachable on the map yet: explore on; chased again when believed next step
+      return false;
+    }
+    return Follow(v, pose, *goal, Goal{target_, v.frame.Center(*goal)});
+  }
+
+  bool PlanToFrontier(const PlanView& v, const api::Pose& pose) {
+    FrontierConfig fc;
+    fc.min_cells = config_.min_frontier_cells;
+    fc.robot_radius = config_.robot_radius;
+    std::vector<Frontier> all = FindFrontiersOnField(v.frame, v.planner->field().cost, fc), frontiers;
+    for (Frontier& f : all) {
+      bool spent = false;
+      for (const Eigen::Vector2d& p : spent_) spent |= (f.waypoint - p).norm() < config_.spent_radius;
+      if (!spent) frontiers.push_back(std::move(f));
+    }
+    if (frontiers.empty()) {
+      no_plan_reason_ = all.empty() ? "no frontiers left" : "no frontier left that could be seen from its waypoint";
+      const std::optional<cv::Point> cell =
+          region_visits_ < kMaxRegionVisits ? UnexploredRegionWaypoint(v) : std::nullopt;
+      if (cell) {
+        // A big unknown region still borders reachable space: go and look.
+        ++region_visits_;
+        ++stats_.frontiers_chosen;
+        return Follow(v, pose, *cell, Goal{v.frame.Center(*cell), v.frame.Center(*cell)});
+      }
+      return false;
+    }
+    GoalContext ctx;
+    ctx.target = task_.target;
+    ctx.pose = pose;
+    ctx.map = &v.frame;
+    ctx.frontiers = &frontiers;
+    ctx.objects = &objects_;
+    ctx.rng = &rng_;
+    if (goal_ && !chasing_) {
+      double best = config_.keep_goal_distance;
+      for (size_t i = 0; i < frontiers.size(); ++i) {
+        const double d = (frontiers[i].centroid - goal_->centroid).norm();
+        if (d < best) {
+          best = d;
+          ctx.current = i;
+        }
+      }
+    }
+    const std::optional<size_t> pick = selector_->Choose(ctx);
+    if (!pick || *pick >= frontiers.size()) {
+      no_plan_reason_ = "the strategy chose no frontier";
+      return false;
+    }
+    if (!ctx.current || *ctx.current != *pick) ++stats_.frontiers_chosen;
+    const Frontier& f = frontiers[*pick];
+    return Follow(v, pose, f.waypoint_cell, Goal{f.centroid, f.waypoint});
+  }
+
+  // A reached cell bordering an unknown region larger than
+  // min_unexplored_area, away from the spent waypoints; nullopt when none.
+  std::optional<cv::Point> UnexploredRegionWaypoint(const PlanView& v) const {
+    const double r = v.frame.resolution;
+    const cv::Mat unknown = v.frame.grid == static_cast<int>(Cell::kUnknown);
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(unknown, labels, stats, centroids, 4, CV_32S);
+    const int min_cells = static_cast<int>(std::ceil(config_.min_unexplored_area / (r * r)));
+    std::vector<char> big(n, 0);
+    for (int l = 1; l < n; ++l) {
+      const cv::Rect b(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
+                       stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
+      const bool at_edge = b.x == 0 || b.y == 0 || b.br().x >= unknown.cols || b.br().y >= unknown.rows;
+      // Regions reaching the crop's edge are the outside of what is known (no room seen from inside).
+      big[l] = stats.at<int>(l, cv::CC_STAT_AREA) >= min_cells && !at_edge;
+    }
+    std::optional<cv::Point> best;
+    double best_cost = std::numeric_limits<double>::infinity();
+    const int reach = static_cast<int>(std::ceil(1.0 / r));
+    for (int y = 0; y < labels.rows; ++y) {
+      for (int x = 0; x < labels.cols; ++x) {
+        const int l = labels.at<int>(y, x);
+        if (l <= 0 || !big[l]) continue;
+        // A reached cell within a metre of this unknown cell.
+        for (int dy = -reach; dy <= reach; dy += 2) {
+          for (int dx = -reach; dx <= reach; dx += 2) {
+            const cv::Point q(x + dx, y + dy);
+            if (!v.planner->Reached(q)) continue;
+            const Eigen::Vector2d p = v.frame.Center(q);
+            bool spent = false;
+            for (const Eigen::Vector2d& s : spent_) spent |= (p - s).norm() < config_.spent_radius;
+            const double cost = v.planner->Cost(q);
+            if (!spent && cost < best_cost) {
+              best_cost = cost;
+              best = q;
+            }
+          }
+        }
+      }
+    }
+    return best;
+  }
+
+  bool Follow(const PlanView& v, const api::Pose& pose, const cv::Point& cell, const Goal& goal) {
+    PlanResult r = v.planner->PathToCell(cell);
+    if (!r.ok) {
+      no_plan_reason_ = "no path to any frontier: " + r.reason;
+      return false;
+    }
+    r.path.front() = Eigen::Vector2d(pose.x, pose.y);
+    follower_.SetPath(r.path);
+    goal_ = goal;
+    return true;
+  }
+
+  LoopConfig config_;
+  std::unique_ptr<GoalSelector> selector_;
+  std::unique_ptr<Detector> detector_;
+  Task task_;
+  Rng rng_;
+  std::unique_ptr<OccupancyMap> map_;
+  ObjectMap objects_;
+  PathFollower follower_;
+  std::optional<Goal> goal_;
+  Eigen::Vector2d target_ = Eigen::Vector2d::Zero();
+  bool chasing_ = false;
+  api::Action last_action_ = api::Action::kStop;
+  int steps_since_plan_ = 0;
+  int spins_left_ = 0;
+  int looked_again_ = 0;
+  int region_visits_ = 0;
+  static constexpr int kMaxRegionVisits = 4;  // goals at unknown regions without a frontier, an episode
+  std::vector<Eigen::Vector2d> spent_;  // waypoints reached while their frontier stayed
+  std::string stop_reason_, no_plan_reason_;
+  PartTimes times_;
+  PolicyStats stats_;
+};
+
+}  // namespace
+
+std::unique_ptr<Policy> MakeNavigationLoop(const LoopConfig& config, std::unique_ptr<GoalSelector> selector,
+                                           std::unique_ptr<Detector> detector) {
+  return std::make_unique<NavigationLoop>(config, std::move(selector), std::move(detector));
+}
+
+const std::vector<ParamSpec>& LoopParams() {
+  static const std::vector<ParamSpec> p = {
+      {"stop_distance", 0.6, "m from the detected target's estimated position at which to stop"},
+      {"min_confidence", 1.5, "summed detection scores before the target is believed"},
+      {"min_share", 0.5, "share of the detections around a hypothesis that must name the target"},
+      {"replan_every", 5, "steps between replans on the way to a goal"},
+      {"initial_spin", 12, "30-degree turns in place at the start"},
+      {"look_again", 3, "full looks around when nothing is left to go to, before stopping"},
+      {"min_frontier_cells", 5, "smallest frontier segment (0.1 m cells)"},
+      {"clearance_cost", 2.0, "grid planner: extra step weight at the traversable edge"},
+      {"min_unexplored_area", 2.0, "m^2: an unknown region this big next to reachable space forbids a stop"},
+  };
+  return p;
+}
+
+LoopConfig LoopConfigFrom(const Params& params) {
+  const auto& spec = LoopParams();
+  LoopConfig c;
+  c.stop_distance = Param(params, spec, "stop_distance");
+  c.min_confidence = Param(params, spec, "min_confidence");
+  c.min_share = Param(params, spec, "min_share");
+  c.replan_every = static_cast<int>(Param(params, spec, "replan_every"));
+  c.initial_spin = static_cast<int>(Param(params, spec, "initial_spin"));
+  c.look_again = static_cast<int>(Param(params, spec, "look_again"));
+  c.min_frontier_cells = static_cast<int>(Param(params, spec, "min_frontier_cells"));
+  c.clearance_cost = Param(params, spec, "clearance_cost");
+  c.min_unexplored_area = Param(params, spec, "min_unexplored_area");
+  return c;
+}
+
+}  // namespace zsn::agent

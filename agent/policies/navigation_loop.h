@@ -1,0 +1,54 @@
+// The one ObjectNav loop every navigation policy runs (VLFM's
+// base_objectnav_policy): observe (detections, the OctoMap occupancy map, the
+// object map) -> when the target is believed, go to it and stop within reach
+// -> otherwise ask the GoalSelector for a frontier -> plan on the agent's map
+// (one weighted grid search from the robot: agent/planning/grid_planner.h) ->
+// follow the path -> replan on collisions, every few steps and when the goal
+// frontier is seen or gone. A frontier whose waypoint is reached while it is
+// still there is spent (it cannot be seen from there). The loop stops only
+// when no frontier is left and no unexplored region larger than
+// `min_unexplored_area` borders the reachable part of the map, after looking
+// around up to `look_again` times.
+//
+// Every decision depends on the observations and the episode's seed only,
+// never on time; the time spent is measured for the results only.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agent/perception/detector.h"
+#include "agent/policies/goal_selector.h"
+#include "agent/policies/policy.h"
+
+namespace zsn::agent {
+
+struct LoopConfig {
+  double stop_distance = 0.6;      // m from the target's estimated position at which to stop
+  double reach_distance = 1.0;     // m: at the planned cell near the target, stop if this near it
+  double min_confidence = 1.5;     // summed detection scores before the target is believed
+  double min_share = 0.5;          // of the detections around it that named the target
+  int replan_every = 5;            // steps between replans on the way to a goal
+  int initial_spin = 12;           // 30-degree turns in place at the start (a full look around)
+  int look_again = 3;              // full looks around when nothing is left to go to, before stopping
+  int min_frontier_cells = 5;      // frontier segments smaller than this (cells of 0.1 m) are ignored
+  double keep_goal_distance = 1.0; // m: a frontier this near the goal's centroid is still the goal
+  double spent_radius = 0.5;       // m: frontiers with a waypoint this near a spent one are skipped
+  double min_unexplored_area = 2.0;  // m^2: a bigger unknown region next to reachable space forbids a stop
+  double clearance_cost = 2.0;     // grid planner: extra step weight at the traversable edge
+  double robot_radius = 0.18;      // m
+  size_t max_planner_cells = 250000;  // work cap of one grid search
+};
+
+// Makes the shared loop with a strategy. `detector` null: the loop reads the
+// detections the observation carries (the simulator's detector).
+std::unique_ptr<Policy> MakeNavigationLoop(const LoopConfig& config, std::unique_ptr<GoalSelector> selector,
+                                           std::unique_ptr<Detector> detector = nullptr);
+
+// The loop's declared parameters, with defaults, for a registry entry; and
+// the config they give.
+const std::vector<ParamSpec>& LoopParams();
+LoopConfig LoopConfigFrom(const Params& params);
+
+}  // namespace zsn::agent

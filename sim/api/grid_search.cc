@@ -1,0 +1,143 @@
+#include "sim/api/grid_search.h"
+
+#include <cmath>
+#include <algorithm>
+#include <cstdlib>
+#include <queue>
+#include <utility>
+
+namespace zsn::api {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+bool Inside(const cv::Mat& m, int x, int y) { return x >= 0 && y >= 0 && x < m.cols && y < m.rows; }
+
+// The one Dijkstra: `parent` may be null (not recorded).
+size_t Dijkstra(const cv::Mat& mask, const std::vector<cv::Point>& sources, double cell, const cv::Mat& weight,
+                size_t max_settled, cv::Mat& dist, cv::Mat* parent, bool* capped) {
+  dist = cv::Mat(mask.rows, mask.cols, CV_32F, cv::Scalar(kInf));
+  if (parent) *parent = cv::Mat(mask.rows, mask.cols, CV_32S, cv::Scalar(-1));
+  using Item = std::pair<float, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (const cv::Point& p : sources) {
+    if (!Inside(mask, p.x, p.y) || !mask.at<uint8_t>(p)) continue;
+    dist.at<float>(p) = 0.0f;
+    queue.push({0.0f, p.y * mask.cols + p.x});
+  }
+  const float straight = static_cast<float>(cell);
+  const float diagonal = static_cast<float>(cell * std::sqrt(2.0));
+  const bool weighted = !weight.empty();
+  size_t settled = 0;
+  if (capped) *capped = false;
+  while (!queue.empty()) {
+    const auto [d, index] = queue.top();
+    queue.pop();
+    const int y = index / mask.cols;
+    const int x = index % mask.cols;
+    if (d > dist.at<float>(y, x)) continue;
+    if (max_settled > 0 && settled >= max_settled) {
+      if (capped) *capped = true;
+      break;
+    }
+    ++settled;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!dx && !dy) continue;
+        const int nx = x + dx;
+        const int ny = y + dy;
+        if (!Inside(mask, nx, ny) || !mask.at<uint8_t>(ny, nx)) continue;
+        if (dx && dy && (!mask.at<uint8_t>(y, nx) || !mask.at<uint8_t>(ny, x))) continue;
+        float step = (dx && dy) ? diagonal : straight;
+        if (weighted) step *= weight.at<float>(ny, nx);
+        const float nd = d + step;
+        float& cur = dist.at<float>(ny, nx);
+        if (nd < cur) {
+          cur = nd;
+          if (parent) parent->at<int>(ny, nx) = index;
+          queue.push({nd, ny * mask.cols + nx});
+        }
+      }
+    }
+  }
+  return settled;
+}
+
+}  // namespace
+
+cv::Mat GeodesicDistances(const cv::Mat& mask, const std::vector<cv::Point>& sources, double cell) {
+  cv::Mat dist;
+  Dijkstra(mask, sources, cell, cv::Mat(), 0, dist, nullptr, nullptr);
+  return dist;
+}
+
+DistanceField WeightedDistances(const cv::Mat& mask, const std::vector<cv::Point>& sources, double cell,
+                                const cv::Mat& weight, size_t max_settled) {
+  DistanceField f;
+  f.settled = Dijkstra(mask, sources, cell, weight, max_settled, f.cost, &f.parent, &f.capped);
+  return f;
+}
+
+std::vector<cv::Point> DistanceField::PathTo(const cv::Point& goal) const {
+  std::vector<cv::Point> path;
+  if (!Reached(goal)) return path;
+  int index = goal.y * cost.cols + goal.x;
+  const size_t limit = static_cast<size_t>(cost.rows) * cost.cols;
+  while (index >= 0 && path.size() <= limit) {
+    path.emplace_back(index % cost.cols, index / cost.cols);
+    index = parent.at<int>(index / cost.cols, index % cost.cols);
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+std::optional<cv::Point> NearestPassable(const cv::Mat& mask, const cv::Point& c, int radius) {
+  if (Inside(mask, c.x, c.y) && mask.at<uint8_t>(c)) return c;
+  std::optional<cv::Point> best;
+  int best_d2 = radius * radius + 1;
+  for (int dy = -radius; dy <= radius; ++dy) {
+    for (int dx = -radius; dx <= radius; ++dx) {
+      const int d2 = dx * dx + dy * dy;
+      if (d2 >= best_d2) continue;  // scanned row by row: an equal one found earlier wins
+      const int x = c.x + dx, y = c.y + dy;
+      if (!Inside(mask, x, y) || !mask.at<uint8_t>(y, x)) continue;
+      best_d2 = d2;
+      best = cv::Point(x, y);
+    }
+  }
+  return best;
+}
+
+bool LineOfSight(const cv::Mat& mask, const cv::Point& a, const cv::Point& b) {
+  auto ok = [&](int x, int y) { return Inside(mask, x, y) && mask.at<uint8_t>(y, x) != 0; };
+  // Amanatides-Woo traversal from the centre of a to the centre of b; where the
+  // segment passes exactly through a corner both side cells must be passable.
+  int x = a.x, y = a.y;
+  const int dx = b.x - a.x, dy = b.y - a.y;
+  const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+  const int nx = std::abs(dx), ny = std::abs(dy);
+  if (!ok(x, y)) return false;
+  // Parametrise by 2*n steps so every crossing lies on integers: crossing i of x at (2i+1)*ny.
+  int ix = 0, iy = 0;
+  while (ix < nx || iy < ny) {
+    const long tx = static_cast<long>(2 * ix + 1) * ny;  // compared scaled by nx*ny
+    const long ty = static_cast<long>(2 * iy + 1) * nx;
+    if (ix < nx && (iy >= ny || tx < ty)) {
+      x += sx;
+      ++ix;
+    } else if (iy < ny && (ix >= nx || ty < tx)) {
+      y += sy;
+      ++iy;
+    } else {  // through a corner
+      if (!ok(x + sx, y) || !ok(x, y + sy)) return false;
+      x += sx;
+      y += sy;
+      ++ix;
+      ++iy;
+    }
+    if (!ok(x, y)) return false;
+  }
+  return true;
+}
+
+}  // namespace zsn::api

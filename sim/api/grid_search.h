@@ -1,0 +1,53 @@
+// Searches on 2D occupancy-style rasters, shared by the house library
+// (scenes/grid: reachability, house statistics), the simulator's ground truth
+// (sim/nav: geodesic fields) and the agent (agent/mapping, agent/planning: its
+// own map). One implementation of each:
+//   - GeodesicDistances: multi-source 8-connected Dijkstra in metres over a
+//     passable mask; a diagonal step may not cut a blocked corner;
+//   - WeightedDistances: the same with a per-cell step-cost multiplier (>= 1),
+//     a work cap, and the parent of every reached cell, so a shortest path can
+//     be read back (PathTo);
+//   - NearestPassable: the passable cell nearest a point, within a radius.
+// Every result depends only on the inputs (ties broken by cell index), never on
+// time: the work cap counts cells settled.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace zsn::api {
+
+// CV_32F, metres, +inf where unreachable. `mask`: CV_8U, nonzero = passable.
+cv::Mat GeodesicDistances(const cv::Mat& mask, const std::vector<cv::Point>& sources, double cell);
+
+struct DistanceField {
+  cv::Mat cost;    // CV_32F: weighted path cost in metres, +inf unreached
+  cv::Mat parent;  // CV_32S: index (row * cols + col) of the previous cell, -1 at sources and unreached
+  size_t settled = 0;        // cells taken off the queue
+  bool capped = false;       // the work cap ended the search before the queue emptied
+  // The cells from the nearest source to `goal`, source first; empty when unreached.
+  std::vector<cv::Point> PathTo(const cv::Point& goal) const;
+  bool Reached(const cv::Point& c) const {
+    return c.x >= 0 && c.y >= 0 && c.x < cost.cols && c.y < cost.rows &&
+           cost.at<float>(c) < std::numeric_limits<float>::infinity();
+  }
+};
+
+// `weight`: CV_32F multiplier of each step's length by the cost of the cell
+// stepped into (empty: all 1). `max_settled`: at most this many cells settled
+// (0: no cap).
+DistanceField WeightedDistances(const cv::Mat& mask, const std::vector<cv::Point>& sources, double cell,
+                                const cv::Mat& weight = cv::Mat(), size_t max_settled = 0);
+
+// The passable cell nearest `c` (Euclidean, ties to the lower row, then column)
+// within `radius` cells; `c` itself when passable; nullopt when none.
+std::optional<cv::Point> NearestPassable(const cv::Mat& mask, const cv::Point& c, int radius);
+
+// True when every cell the segment a-b passes through (a supercover line) is passable.
+bool LineOfSight(const cv::Mat& mask, const cv::Point& a, const cv::Point& b);
+
+}  // namespace zsn::api

@@ -1,0 +1,48 @@
+// The simulated semantic sensor: detections from the rendered instance-id
+// image and the scene's labels (instance id -> category, as Habitat's semantic
+// sensor gives), through a seeded noise model: recall that falls with pixel
+// count and distance, false positives, and confusion between similar
+// categories. It runs on the simulator's side (Env), so an agent gets only the
+// detections in its Observation, never the scene's label map.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "sim/api/taxonomy.h"
+#include "sim/api/types.h"
+
+namespace zsn::sim {
+
+struct InstanceDetectorConfig {
+  double recall = 0.95;           // at full size and close range
+  int min_pixels = 20;            // smaller masks are detected with recall * pixels / min_pixels
+  double full_recall_range = 2.5; // m: recall falls linearly beyond this ...
+  double max_range = 5.0;         // ... to far_recall at max_range
+  double far_recall = 0.4;
+  double false_positive_rate = 0.02;  // hallucinated detections per frame
+  double confusion = 0.05;        // probability a detection takes a similar category
+  int stride = 2;                 // pixels sampled for positions (every stride-th row and column)
+};
+
+class InstanceDetector {
+ public:
+  static std::unique_ptr<InstanceDetector> Make(const InstanceDetectorConfig& config = {});
+  // A new episode: the scene's labels and the episode's noise seed.
+  void Reset(const std::map<int, api::ObjectCategory>& semantics, uint64_t seed);
+  std::vector<api::Detection> Detect(const api::Observation& observation, const api::SensorSpec& sensor) const;
+  const InstanceDetectorConfig& config() const { return config_; }
+
+ private:
+  explicit InstanceDetector(const InstanceDetectorConfig& config) : config_(config) {}
+  InstanceDetectorConfig config_;
+  std::map<int, api::ObjectCategory> semantics_;
+  uint64_t seed_ = 0;
+};
+
+// Categories the detector may mistake a category for.
+const std::vector<api::ObjectCategory>& SimilarCategories(api::ObjectCategory category);
+
+}  // namespace zsn::sim

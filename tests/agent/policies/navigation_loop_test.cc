@@ -1,0 +1,108 @@
+#include "agent/policies/navigation_loop.h"
+
+#include <gtest/gtest.h>
+
+#include "agent/policies/frontier_policy.h"
+#include "sim/env/env.h"
+#include "tests/scenes/fixtures.h"
+
+namespace zsn::agent {
+namespace {
+
+// The two-room house: bedroom x 0..4 (a bed at (1.1, 1.5)), living room x 4..8,
+// a 1 m door at y 1..2 between them.
+std::shared_ptr<const sim::SceneModel> TwoRooms() {
+  const scenes::Layout l = scenes::testing::TwoRooms();
+  return sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
+}
+
+struct LoopRun {
+  int steps = 0;
+  std::string reason;
+  api::Pose end;
+  PolicyStats stats;
+};
+
+LoopRun Drive(const std::shared_ptr<const sim::SceneModel>& scene, Policy& policy, api::Pose start,
+          api::ObjectCategory target, bool detect = true) {
+  sim::EnvConfig ec;
+  ec.detect = detect;
+  sim::Env env(scene, ec);
+  sim::Episode e;
+  e.id = "t";
+  e.start = start;
+  e.target = target;
+  api::Observation o = env.Reset(e, 1);
+  Task task;
+  task.target = target;
+  task.seed = 3;
+  policy.Reset(task, o);
+  while (!env.done()) o = env.Step(policy.Act(o));
+  return {env.steps(), policy.stop_reason(), o.pose, policy.stats()};
+}
+
+// A scripted detector drives the loop to a target the simulator never shows
+// (its own detections are off): the loop believes what its detector says.
+TEST(NavigationLoop, GoesToWhatAScriptedDetectorReports) {
+  const auto scene = TwoRooms();
+  const Eigen::Vector3d fake_toilet(7.0, 2.3, 0.4);  // in the living room; no toilet in the house
+  auto detector = std::make_unique<ScriptedDetector>([&](int step) {
+    std::vector<Detection> v;
+    if (step < 3) {
+      Detection d;
+      d.category = api::ObjectCategory::kToilet;
+      d.score = 0.9f;
+      d.position = fake_toilet;
+      v.push_back(d);
+    }
+    return v;
+  });
+  auto policy = MakeNavigationLoop(LoopConfig{}, MakeNearestFrontierSelector(), std::move(detector));
+  const LoopRun r = Drive(scene, *policy, {5.0, 1.0, 0.0}, api::ObjectCategory::kToilet, /*detect=*/false);
+  EXPECT_EQ(r.reason, "target reached");
+  EXPECT_LT(std::hypot(r.end.x - fake_toilet.x(), r.end.y - fake_toilet.y()), 1.0);
+  EXPECT_EQ(r.stats.target_first_seen_step, 0);
+  EXPECT_LT(r.steps, 40);
+}
+
+// A scripted strategy drives the loop: it always picks the frontier with the
+// most cells; the loop asks it when it plans, and counts the new goals.
+TEST(NavigationLoop, AScriptedSelectorChoosesTheGoals) {
+  const auto scene = TwoRooms();
+  int asked = 0;
+  auto selector = std::make_unique<ScriptedSelector>([&](const GoalContext& c) -> std::optional<size_t> {
+    ++asked;
+    EXPECT_FALSE(c.frontiers->empty());
+    size_t best = 0;
+    for (size_t i = 1; i < c.frontiers->size(); ++i) {
+      if ((*c.frontiers)[i].size() > (*c.frontiers)[best].size()) best = i;
+    }
+    return best;
+  });
+  auto policy = MakeNavigationLoop(LoopConfig{}, std::move(selector));
+  // No toilet in the house: it explores until nothing is left.
+  const LoopRun r = Drive(scene, *policy, {6.5, 2.0, 0.0}, api::ObjectCategory::kToilet);
+  EXPECT_NE(r.reason.find("frontier"), std::string::npos) << r.reason;
+  EXPECT_LT(r.steps, 500);
+  EXPECT_GT(asked, 0);
+  EXPECT_GT(r.stats.frontiers_chosen, 0);
+  EXPECT_LE(r.stats.frontiers_chosen, asked);
+  EXPECT_GE(r.stats.look_around_steps, 12);  // the start's full turn
+}
+
+// A strategy that declines every frontier: the loop looks around look_again
+// times, then stops with the reason.
+TEST(NavigationLoop, StopsWhenTheStrategyChoosesNothing) {
+  const auto scene = TwoRooms();
+  LoopConfig c;
+  c.look_again = 1;
+  auto policy = MakeNavigationLoop(c, std::make_unique<ScriptedSelector>([](const GoalContext&) {
+    return std::optional<size_t>();
+  }));
+  const LoopRun r = Drive(scene, *policy, {6.5, 2.0, 0.0}, api::ObjectCategory::kToilet);
+  EXPECT_EQ(r.reason, "the strategy chose no frontier");
+  EXPECT_EQ(r.steps, 12 + 11 + 1);  // the start's turn, one more look, the stop
+}
+
+}  // namespace
+}  // namespace zsn::agent
