@@ -11,7 +11,7 @@
 #include "agent/mapping/object_map.h"
 #include "agent/mapping/occupancy_map.h"
 #include "agent/planning/grid_planner.h"
-#include "agent/planning/path_follower.h"
+#include "agent/planning/field_follower.h"
 #include "sim/api/grid_search.h"
 #include "sim/api/rng.h"
 
@@ -26,6 +26,8 @@ double Seconds(Clock::time_point since) { return std::chrono::duration<double>(C
 struct PlanView {
   MapFrame frame;
   cv::Mat traversable;
+  cv::Mat weight;
+  size_t max_settled = 0;
   std::unique_ptr<GridPlanner> planner;
 };
 
@@ -43,7 +45,7 @@ class NavigationLoop final : public Policy {
     selector_->Reset(task.target);
     map_ = std::make_unique<OccupancyMap>(first.pose);
     objects_ = ObjectMap();
-    follower_ = PathFollower();
+    follower_ = FieldFollower();
     goal_.reset();
     chasing_ = false;
     spent_.clear();
@@ -190,7 +192,9 @@ class NavigationLoop final : public Policy {
     if (const auto s = api::NearestPassable(v.traversable, v.frame.ToCell(pose.x, pose.y), 5)) {
       start = v.frame.Center(*s);
     }
-    v.planner = std::make_unique<GridPlanner>(v.traversable, ClearanceWeight(dist, gc), v.frame.origin, start, gc);
+    v.weight = ClearanceWeight(dist, gc);
+    v.max_settled = gc.max_settled;
+    v.planner = std::make_unique<GridPlanner>(v.traversable, v.weight, v.frame.origin, start, gc);
     return v;
   }
 
@@ -334,14 +338,14 @@ class NavigationLoop final : public Policy {
     return best;
   }
 
-  bool Follow(const PlanView& v, const api::Pose& pose, const cv::Point& cell, const Goal& goal) {
-    PlanResult r = v.planner->PathToCell(cell);
-    if (!r.ok) {
-      no_plan_reason_ = "no path to any frontier: " + r.reason;
+  // Follows the cost-to-go field of a reached cell: one more grid search, from the goal.
+  bool Follow(const PlanView& v, const api::Pose&, const cv::Point& cell, const Goal& goal) {
+    if (!v.planner->Reached(cell)) {
+      no_plan_reason_ = "no path to any frontier";
       return false;
     }
-    r.path.front() = Eigen::Vector2d(pose.x, pose.y);
-    follower_.SetPath(r.path);
+    api::DistanceField to_goal = api::WeightedDistances(v.traversable, {cell}, v.frame.resolution, v.weight, v.max_settled);
+    follower_.SetField(std::move(to_goal.cost), v.traversable, v.frame.origin);
     goal_ = goal;
     return true;
   }
@@ -353,7 +357,7 @@ class NavigationLoop final : public Policy {
   Rng rng_;
   std::unique_ptr<OccupancyMap> map_;
   ObjectMap objects_;
-  PathFollower follower_;
+  FieldFollower follower_;
   std::optional<Goal> goal_;
   Eigen::Vector2d target_ = Eigen::Vector2d::Zero();
   bool chasing_ = false;

@@ -200,10 +200,11 @@ TEST_F(RunnerTest, TimingByPartAndTrajectoriesPerRow) {
   ASSERT_EQ(trajectories.size(), 8u);
   for (size_t i = 1; i < timing.size(); ++i) {
     const auto t = SplitCsvLine(timing[i]);
-    ASSERT_EQ(t.size(), 11u);
-    const double perception = std::stod(t[7]), mapping = std::stod(t[8]), planning = std::stod(t[9]);
-    const double agent = std::stod(t[10]);
-    EXPECT_GT(perception, 0.0);
+    ASSERT_EQ(t.size(), 12u);
+    const double perception = std::stod(t[8]), mapping = std::stod(t[9]), planning = std::stod(t[10]);
+    const double agent = std::stod(t[11]);
+    EXPECT_GT(std::stod(t[7]), 0.0);  // the simulator's detector
+    EXPECT_GE(perception, 0.0);       // the agent's: passing the observation's detections on
     EXPECT_GT(mapping, 0.0);
     EXPECT_GT(planning, 0.0);
     // The parts add up to the agent's time (planning is what is left of each step).

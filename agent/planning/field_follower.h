@@ -1,0 +1,59 @@
+// Follows a cost-to-go field with the discrete actions (Habitat's greedy
+// geodesic follower, on the agent's own map): the field is a grid search from
+// the goal over the traversable cells (sim/api/grid_search.h), and each step
+// compares going on, turning left and turning right by where the robot would
+// be `lookahead` forward steps later on each heading: the cost-to-go there,
+// plus `turn_penalty` for a turn. So the robot turns only when that saves more
+// than a step's worth of path, instead of correcting toward each waypoint
+// (which zigzags with 30-degree turns). A collision asks for a replan; three in
+// a row start a recovery (a quarter turn, alternating sides, then a step).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "sim/api/types.h"
+
+namespace zsn::agent {
+
+struct FieldFollowerConfig {
+  double resolution = 0.1;       // m per cell
+  double step = 0.25;            // the simulator's forward step
+  double turn_step = M_PI / 6;   // the simulator's turn
+  int lookahead = 3;             // forward steps to look ahead on each heading
+  double turn_penalty = 0.15;    // m of cost-to-go a turn must save
+  double goal_tolerance = 0.2;   // m of cost-to-go at which the goal is reached
+  int stuck_collisions = 3;
+};
+
+class FieldFollower {
+ public:
+  explicit FieldFollower(const FieldFollowerConfig& config = {}) : config_(config) {}
+  // `cost_to_go`: CV_32F, metres (weighted) to the goal, +inf where not
+  // reached; `traversable`: CV_8U; `origin`: plan coordinates of cell (0, 0)'s corner.
+  void SetField(cv::Mat cost_to_go, cv::Mat traversable, const Eigen::Vector2d& origin);
+  void Clear();
+  bool has_field() const { return !cost_.empty(); }
+  // The next action; nullopt when the goal is reached (or there is no field).
+  std::optional<api::Action> Next(const api::Pose& pose, bool collided);
+  bool needs_replan() const { return needs_replan_; }
+  int recoveries() const { return recoveries_; }
+  // Cost-to-go at a point (the nearest reached cell within two cells); +inf off the field.
+  double CostAt(const Eigen::Vector2d& p) const;
+
+ private:
+  bool Passable(const Eigen::Vector2d& p) const;
+  double Value(const api::Pose& pose, double heading) const;
+  FieldFollowerConfig config_;
+  cv::Mat cost_, traversable_;
+  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+  int collisions_in_a_row_ = 0;
+  int recoveries_ = 0;
+  bool needs_replan_ = false;
+  std::vector<api::Action> recovery_;
+};
+
+}  // namespace zsn::agent

@@ -1,0 +1,106 @@
+#include "benchmark/harness/run_episode.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "benchmark/harness/coverage.h"
+#include "scenes/layout/layout_json.h"
+#include "scenes/mesh/house_mesh.h"
+#include "sim/env/env.h"
+
+namespace zsn::bench {
+namespace {
+
+// A living room (x 0..4), an 8 m hallway 1.2 m wide (x 4..12, y 1.4..2.6)
+// and a far bedroom (x 12..16): the bedroom can only be seen from the
+// hallway's far half, so a stop before walking down it leaves a 16 m^2 room
+// unexplored.
+const char* kFarRoom = R"({
+ "format": "zsonbench-layout", "version": 1,
+ "name": "far_room", "source": "test", "source_id": "inline", "wall_height": 2.5,
+ "rooms": [
+  {"id": 0, "type": "living_room", "source_label": "living",
+   "polygon": [[0.05, 0.05], [3.95, 0.05], [3.95, 3.95], [0.05, 3.95]]},
+  {"id": 1, "type": "hallway", "source_label": "hall",
+   "polygon": [[4.05, 1.45], [11.95, 1.45], [11.95, 2.55], [4.05, 2.55]]},
+  {"id": 2, "type": "bedroom", "source_label": "bedroom",
+   "polygon": [[12.05, 0.05], [15.95, 0.05], [15.95, 3.95], [12.05, 3.95]]}
+ ],
+ "walls": [
+  {"id": 0, "a": [0, 0], "b": [4, 0], "thickness": 0.1, "exterior": true},
+  {"id": 1, "a": [4, 0], "b": [4, 4], "thickness": 0.1, "exterior": true},
+  {"id": 2, "a": [4, 4], "b": [0, 4], "thickness": 0.1, "exterior": true},
+  {"id": 3, "a": [0, 4], "b": [0, 0], "thickness": 0.1, "exterior": true},
+  {"id": 4, "a": [4, 1.4], "b": [12, 1.4], "thickness": 0.1, "exterior": true},
+  {"id": 5, "a": [12, 2.6], "b": [4, 2.6], "thickness": 0.1, "exterior": true},
+  {"id": 6, "a": [12, 0], "b": [16, 0], "thickness": 0.1, "exterior": true},
+  {"id": 7, "a": [16, 0], "b": [16, 4], "thickness": 0.1, "exterior": true},
+  {"id": 8, "a": [16, 4], "b": [12, 4], "thickness": 0.1, "exterior": true},
+  {"id": 9, "a": [12, 4], "b": [12, 0], "thickness": 0.1, "exterior": true}
+ ],
+ "doors": [
+  {"id": 0, "a": [4, 1.5], "b": [4, 2.5], "wall": 1, "rooms": [0, 1], "exterior": false, "height": 2.1},
+  {"id": 1, "a": [12, 2.5], "b": [12, 1.5], "wall": 9, "rooms": [1, 2], "exterior": false, "height": 2.1},
+  {"id": 2, "a": [1, 0], "b": [2, 0], "wall": 0, "rooms": [0], "exterior": true, "height": 2.1}
+ ],
+ "windows": [],
+ "exterior_door": 2,
+ "objects": []
+})";
+
+// With no target in the house the frontier agent explores until nothing is
+// left: it must not stop while the far room (a reachable unexplored region far
+// larger than 2 m^2) is unseen, and must then stop by itself.
+TEST(RunEpisode, ExploresTheFarRoomBeforeStopping) {
+  const scenes::Layout l = scenes::LayoutFromJson(nlohmann::json::parse(kFarRoom), "far_room");
+  const auto scene = sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
+  sim::Episode e;
+  e.id = "far";
+  e.start = {1.5, 2.0, M_PI};  // facing away from the hallway
+  e.target = api::ObjectCategory::kToilet;
+  e.d0 = 10.0;
+  EpisodeSettings s;
+  s.policy = "frontier";
+  const EpisodeResult r = RunEpisode(scene, e, s);
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_TRUE(r.outcome.called_stop) << "ran out of steps";
+  EXPECT_NE(r.stop_reason.find("frontier"), std::string::npos) << r.stop_reason;
+  // It walked into the far room, and had seen nearly the whole house.
+  double farthest = 0.0;
+  for (const api::Pose& p : r.trajectory) farthest = std::max(farthest, p.x);
+  EXPECT_GT(farthest, 12.0);
+  EXPECT_GT(r.telemetry.observed_share, 0.9);
+  // Telemetry adds up: every step is a forward move, a turn or the stop.
+  EXPECT_EQ(r.telemetry.forward_steps + r.telemetry.turn_steps + 1, r.outcome.steps);
+  EXPECT_GE(r.telemetry.policy.look_around_steps, 12);
+  EXPECT_GT(r.telemetry.policy.frontiers_chosen, 0);
+  EXPECT_GT(r.telemetry.policy.replans, 0);
+  EXPECT_EQ(r.telemetry.policy.target_first_seen_step, -1);
+  EXPECT_EQ(r.telemetry.path_after_seen, -1.0);
+}
+
+// Coverage: one frame facing down the hallway from its west end sees the
+// hallway's near part and nothing of the living room behind the camera.
+TEST(CoverageTracker, CountsWhatOneFrameSees) {
+  const scenes::Layout l = scenes::LayoutFromJson(nlohmann::json::parse(kFarRoom), "far_room");
+  const auto scene = sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
+  sim::Env env(scene, {});
+  sim::Episode e;
+  e.start = {4.5, 2.0, 0.0};  // in the hallway, facing east
+  const api::Observation o = env.Reset(e);
+  CoverageTracker c(scene->nav());
+  EXPECT_EQ(c.observed_share(), 0.0);
+  c.Add(o, api::SensorSpec{});
+  const scenes::GridSpec& g = scene->nav().spec();
+  auto seen = [&](double x, double y) { return c.seen().at<uint8_t>(g.ToCell(scenes::Vec2(x, y))) != 0; };
+  EXPECT_TRUE(seen(6.0, 2.0));   // 1.5 m ahead
+  EXPECT_TRUE(seen(9.0, 2.0));   // 4.5 m ahead
+  EXPECT_FALSE(seen(2.0, 2.0));  // behind, in the living room
+  EXPECT_FALSE(seen(14.0, 3.5)); // the far room
+  EXPECT_GT(c.observed_share(), 0.05);
+  EXPECT_LT(c.observed_share(), 0.3);
+}
+
+}  // namespace
+}  // namespace zsn::bench
