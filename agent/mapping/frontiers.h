@@ -19,6 +19,7 @@ struct Frontier {
   cv::Point waypoint_cell{-1, -1};
   Eigen::Vector2d waypoint = Eigen::Vector2d::Zero();   // plan frame
   double path_length = 0.0;  // from the robot, on the inflated map, m
+  double initial_turn = 0.0; // rad the robot must turn to set off on its path (filled by the caller that knows the path)
   size_t size() const { return cells.size(); }
 };
 

@@ -19,6 +19,7 @@ struct OccupancyMap::Impl {
   cv::Mat bumps;  // 255 where the robot was stopped by something: obstacles whatever the octree says
   Eigen::Vector2d origin;
   cv::Rect known;  // bounding box of every cell written so far
+  cv::Rect dirty;  // cells whose voxels changed since the 2D grid was last projected
   void Touch(const cv::Rect& r) { known = known.empty() ? r : (known | r); }
   explicit Impl(const OccupancyMapConfig& c) : config(c), tree(c.resolution) {}
 };
@@ -41,8 +42,12 @@ OccupancyMap::OccupancyMap(OccupancyMap&&) noexcept = default;
 OccupancyMap& OccupancyMap::operator=(OccupancyMap&&) noexcept = default;
 
 const OccupancyMapConfig& OccupancyMap::config() const { return impl_->config; }
-const cv::Mat& OccupancyMap::grid() const { return impl_->grid; }
+const cv::Mat& OccupancyMap::grid() const {
+  Flush();
+  return impl_->grid;
+}
 MapFrame OccupancyMap::frame() const {
+  Flush();
   return MapFrame{impl_->grid, impl_->trail, impl_->origin, impl_->config.resolution};
 }
 
@@ -58,7 +63,10 @@ void OccupancyMap::MarkVisited(const api::Pose& pose) {
   m.last_visited = c;
 }
 Eigen::Vector2d OccupancyMap::origin() const { return impl_->origin; }
-cv::Rect OccupancyMap::known_bounds() const { return impl_->known; }
+cv::Rect OccupancyMap::known_bounds() const {
+  Flush();
+  return impl_->known;
+}
 size_t OccupancyMap::octree_leaves() const { return impl_->tree.getNumLeafNodes(); }
 
 cv::Point OccupancyMap::ToCell(double x, double y) const {
@@ -101,6 +109,10 @@ void OccupancyMap::Integrate(const api::Observation& o, const api::SensorSpec& s
   // unknown distance: it is skipped, neither clearing space nor marking a hit
   // (collisions mark what blocks the robot there).
   const double too_near = s.min_depth + 1e-3;
+  // A ray that rises from an eye at the top of the height band stays above it:
+  // nothing it shows reaches the 2D map, so it is not cast (half the frame).
+  const double band_top = c.robot_height - 0.5 * c.resolution;
+  const bool eye_at_top = s.camera_height >= band_top;
   octomap::Pointcloud hits;
   octomap::KeySet free_cells;
   const int step = std::max(1, c.stride);
@@ -110,6 +122,7 @@ void OccupancyMap::Integrate(const api::Observation& o, const api::SensorSpec& s
       const double z = o.depth.at(r, col);
       if (z <= too_near) continue;
       const Eigen::Vector3d p = BackProject(o.pose, s, r, col, z);
+      if (eye_at_top && p.z() > s.camera_height) continue;
       reach = std::max({reach, std::abs(p.x() - o.pose.x), std::abs(p.y() - o.pose.y)});
       const octomap::point3d end(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
       if (z < c.max_range) {
@@ -131,10 +144,11 @@ void OccupancyMap::Integrate(const api::Observation& o, const api::SensorSpec& s
     // Only voxels within `reach` of the eye changed: re-project that square
     // (with a margin of two voxels), clipped to the map.
     const double margin = reach + 2.0 * c.resolution;
-    Project(cv::Rect(ToCell(o.pose.x - margin, o.pose.y - margin), ToCell(o.pose.x + margin, o.pose.y + margin) +
-                                                                        cv::Point(1, 1)));
+    const cv::Rect window(ToCell(o.pose.x - margin, o.pose.y - margin),
+                          ToCell(o.pose.x + margin, o.pose.y + margin) + cv::Point(1, 1));
+    m.dirty = m.dirty.empty() ? window : (m.dirty | window);
   } else {
-    Project(cv::Rect(0, 0, m.grid.cols, m.grid.rows));
+    m.dirty = cv::Rect(0, 0, m.grid.cols, m.grid.rows);
   }
 }
 
@@ -151,7 +165,14 @@ void OccupancyMap::MarkBump(const api::Pose& pose, double robot_radius) {
   }
 }
 
-void OccupancyMap::Project(cv::Rect window) {
+void OccupancyMap::Flush() const {
+  if (impl_->dirty.empty()) return;
+  const cv::Rect window = impl_->dirty;
+  impl_->dirty = cv::Rect();
+  Project(window);
+}
+
+void OccupancyMap::Project(cv::Rect window) const {
   Impl& m = *impl_;
   const OccupancyMapConfig& c = m.config;
   cv::Mat& g = m.grid;

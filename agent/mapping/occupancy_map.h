@@ -91,7 +91,11 @@ class OccupancyMap {
                                                  int stride);
 
  private:
-  void Project(cv::Rect window);
+  // The 2D grid is projected lazily: frames only mark the square their rays
+  // reached, and the union of those squares is re-projected when the grid is
+  // next read (a planner reads it every few steps, not every frame).
+  void Flush() const;
+  void Project(cv::Rect window) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -46,9 +46,10 @@ bool FieldFollower::Passable(const Eigen::Vector2d& p) const {
   return cx >= 0 && cy >= 0 && cx < traversable_.cols && cy < traversable_.rows && traversable_.at<uint8_t>(cy, cx);
 }
 
-// The cost-to-go `lookahead` steps ahead on `heading`, or at the last
-// passable point before it (plus what was not walked, so blocked headings
-// lose); +inf when even the first step is blocked.
+// The best cost-to-go within `lookahead` forward steps on `heading` (each
+// point up to the first blocked one), plus the steps not walked, so that a
+// heading that runs into a wall, or past the goal, loses; +inf when even the
+// first step is blocked.
 double FieldFollower::Value(const api::Pose& pose, double heading) const {
   const Eigen::Vector2d here(pose.x, pose.y), dir(std::cos(heading), std::sin(heading));
   double value = kInf;
@@ -57,9 +58,7 @@ double FieldFollower::Value(const api::Pose& pose, double heading) const {
     if (!Passable(p)) break;
     const double c = CostAt(p);
     if (!std::isfinite(c)) break;
-    value = c + (config_.lookahead - i) * config_.step;
-    // Reaching the goal on the way is as good as it gets.
-    if (c < config_.goal_tolerance) return c;
+    value = std::min(value, c + (config_.lookahead - i) * config_.step);
   }
   return value;
 }
@@ -84,21 +83,35 @@ std::optional<api::Action> FieldFollower::Next(const api::Pose& pose, bool colli
   const Eigen::Vector2d here(pose.x, pose.y);
   if (CostAt(here) < config_.goal_tolerance) return std::nullopt;
   const double now = CostAt(here);
-  const double forward = Value(pose, pose.yaw);
-  const double left = Value(pose, pose.yaw + config_.turn_step) + config_.turn_penalty;
-  const double right = Value(pose, pose.yaw - config_.turn_step) + config_.turn_penalty;
-  // Forward only while it gets nearer the goal and no turn saves more.
-  if (std::isfinite(forward) && forward < now && forward <= left && forward <= right) return api::Action::kMoveForward;
-  // Else turn toward the side with the better heading, one or two turns away
-  // (facing away from the goal, both near headings may lose ground).
-  const double l = std::min(left, Value(pose, pose.yaw + 2 * config_.turn_step) + 2 * config_.turn_penalty);
-  const double r = std::min(right, Value(pose, pose.yaw - 2 * config_.turn_step) + 2 * config_.turn_penalty);
-  if (!std::isfinite(l) && !std::isfinite(r)) {
-    // Boxed in on every heading within 60 degrees: the far sides.
-    const double l3 = Value(pose, pose.yaw + 3 * config_.turn_step), r3 = Value(pose, pose.yaw - 3 * config_.turn_step);
-    return l3 <= r3 ? api::Action::kTurnLeft : api::Action::kTurnRight;
+  // Every heading the robot can turn to: k turns left (k > 0) or right
+  // (k < 0), worth its look-ahead value plus k turn penalties, if its first
+  // step gets nearer the goal. Turn toward the best one (forward when it is
+  // the current heading). After a turn the same heading stays best (every
+  // candidate on that side lost one penalty), so the robot does not swing.
+  std::optional<int> best;
+  double best_value = kInf;
+  for (int m = 0; m <= 6; ++m) {
+    for (int k : {m, -m}) {
+      if (m == 0 && k != 0) continue;
+      if (m == 6 && k < 0) continue;  // +180 and -180 are one heading
+      const double h = pose.yaw + k * config_.turn_step;
+      const Eigen::Vector2d first = here + config_.step * Eigen::Vector2d(std::cos(h), std::sin(h));
+      if (!Passable(first) || !(CostAt(first) < now)) continue;
+      const double v = Value(pose, h) + std::abs(k) * config_.turn_penalty;
+      if (v < best_value) {
+        best_value = v;
+        best = k;
+      }
+      if (m == 0) break;
+    }
   }
-  return l <= r ? api::Action::kTurnLeft : api::Action::kTurnRight;
+  if (!best) {
+    // No heading gets nearer: the map changed under the field; ask for a new one.
+    needs_replan_ = true;
+    return std::nullopt;
+  }
+  if (*best == 0) return api::Action::kMoveForward;
+  return *best > 0 ? api::Action::kTurnLeft : api::Action::kTurnRight;
 }
 
 }  // namespace zsn::agent

@@ -1,11 +1,13 @@
 // Follows a cost-to-go field with the discrete actions (Habitat's greedy
 // geodesic follower, on the agent's own map): the field is a grid search from
 // the goal over the traversable cells (sim/api/grid_search.h), and each step
-// compares going on, turning left and turning right by where the robot would
-// be `lookahead` forward steps later on each heading: the cost-to-go there,
-// plus `turn_penalty` for a turn. So the robot turns only when that saves more
-// than a step's worth of path, instead of correcting toward each waypoint
-// (which zigzags with 30-degree turns). A collision asks for a replan; three in
+// rates every heading the robot can turn to by the best cost-to-go within
+// `lookahead` forward steps on it, plus `turn_penalty` per turn needed, among
+// the headings whose first step gets nearer the goal; it moves forward when
+// the current heading is best, else turns toward the best one. So the robot
+// turns only when that saves more than the turns cost, instead of correcting
+// toward each waypoint (which zigzags with 30-degree turns). No heading gets
+// nearer: the path ends with a replan request. A collision asks for a replan; three in
 // a row start a recovery (a quarter turn, alternating sides, then a step).
 #pragma once
 
@@ -33,7 +35,9 @@ class FieldFollower {
  public:
   explicit FieldFollower(const FieldFollowerConfig& config = {}) : config_(config) {}
   // `cost_to_go`: CV_32F, metres (weighted) to the goal, +inf where not
-  // reached; `traversable`: CV_8U; `origin`: plan coordinates of cell (0, 0)'s corner.
+  // reached; `traversable`: CV_8U, where a step may end (looser than the
+  // cells the field was searched over: the robot may stand off them, near a
+  // wall, and must be able to step back on); `origin`: plan coordinates of cell (0, 0)'s corner.
   void SetField(cv::Mat cost_to_go, cv::Mat traversable, const Eigen::Vector2d& origin);
   void Clear();
   bool has_field() const { return !cost_.empty(); }

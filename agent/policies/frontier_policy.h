@@ -1,7 +1,8 @@
 // Frontier exploration baselines (Yamauchi 1997) as goal-selection strategies
 // of the shared loop (navigation_loop.h): "frontier" goes to the frontier
-// with the cheapest path, keeping the current one unless another is cheaper by
-// more than `switch_margin`; "random" picks a random frontier whenever it needs
+// with the cheapest path (its length plus `turn_cost` per 30-degree turn needed
+// to set off on it), keeping the current one unless another is cheaper by more
+// than `switch_margin`; "random" picks a random frontier whenever it needs
 // a new one. Both go to the target once it is detected.
 #pragma once
 
@@ -12,7 +13,7 @@
 
 namespace zsn::agent {
 
-std::unique_ptr<GoalSelector> MakeNearestFrontierSelector(double switch_margin = 1.0);
+std::unique_ptr<GoalSelector> MakeNearestFrontierSelector(double switch_margin = 3.0, double turn_cost = 0.25);
 std::unique_ptr<GoalSelector> MakeRandomFrontierSelector();
 void RegisterFrontierPolicies(class PolicyRegistry& registry);
 

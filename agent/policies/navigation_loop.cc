@@ -13,6 +13,7 @@
 #include "agent/planning/grid_planner.h"
 #include "agent/planning/field_follower.h"
 #include "sim/api/grid_search.h"
+#include "sim/api/log.h"
 #include "sim/api/rng.h"
 
 namespace zsn::agent {
@@ -26,6 +27,7 @@ double Seconds(Clock::time_point since) { return std::chrono::duration<double>(C
 struct PlanView {
   MapFrame frame;
   cv::Mat traversable;
+  cv::Mat steppable;  // where a step may end: free or trail, half the robot radius from obstacles
   cv::Mat weight;
   size_t max_settled = 0;
   std::unique_ptr<GridPlanner> planner;
@@ -45,14 +47,21 @@ class NavigationLoop final : public Policy {
     selector_->Reset(task.target);
     map_ = std::make_unique<OccupancyMap>(first.pose);
     objects_ = ObjectMap();
-    follower_ = FieldFollower();
+    FieldFollowerConfig fc;
+    fc.turn_penalty = config_.turn_penalty;
+    fc.lookahead = config_.lookahead;
+    follower_ = FieldFollower(fc);
     goal_.reset();
     chasing_ = false;
+    candidate_ = false;
+    checked_.clear();
+    given_up_.clear();
     spent_.clear();
     steps_since_plan_ = 0;
     spins_left_ = config_.initial_spin;
     looked_again_ = 0;
     region_visits_ = 0;
+    facing_turns_ = 0;
     last_action_ = api::Action::kStop;
     stop_reason_.clear();
     times_ = {};
@@ -64,6 +73,8 @@ class NavigationLoop final : public Policy {
     const auto t0 = Clock::now();
     const double before = times_.perception + times_.mapping;
     last_action_ = Decide(o);
+    Log("agent")->debug("step {} at ({:.2f}, {:.2f}, {:.0f} deg){}: {}", o.step, o.pose.x, o.pose.y,
+                        o.pose.yaw * 180.0 / M_PI, o.collided ? " collided" : "", api::ActionName(last_action_));
     times_.planning += Seconds(t0) - (times_.perception + times_.mapping - before);
     return last_action_;
   }
@@ -87,16 +98,34 @@ class NavigationLoop final : public Policy {
   api::Action Decide(const api::Observation& o) {
     if (o.step > 0) Observe(o);
     const Eigen::Vector2d here(o.pose.x, o.pose.y);
-    // Target believed: head for it, stop within reach.
-    if (const ObjectHypothesis* t = objects_.Best(task_.target, config_.min_confidence, config_.min_share)) {
+    // Target believed: head for it, stop within reach. Not yet believed but
+    // detected: go and look closer (a candidate), stopping only once believed.
+    const ObjectHypothesis* t = objects_.Best(task_.target, config_.min_confidence, config_.min_share);
+    if (t && Checked(t->position.head<2>(), given_up_)) t = nullptr;
+    if (t) {
       const Eigen::Vector2d target = t->position.head<2>();
       if ((target - here).norm() < config_.stop_distance) return Stop("target reached");
-      if (!chasing_ || (target - target_).norm() > 0.3) {
+      if (!chasing_ || candidate_ || (target - target_).norm() > 0.3) {
         chasing_ = true;
+        candidate_ = false;
         target_ = target;
         goal_.reset();
       }
+    } else if (!chasing_ && config_.candidate_confidence > 0.0) {
+      const ObjectHypothesis* best = nullptr;
+      for (const ObjectHypothesis& h : objects_.objects()) {
+        if (h.category != task_.target || h.confidence < config_.candidate_confidence) continue;
+        if (Checked(h.position.head<2>(), checked_) || Checked(h.position.head<2>(), given_up_)) continue;
+        if (!best || (h.position.head<2>() - here).norm() < (best->position.head<2>() - here).norm()) best = &h;
+      }
+      if (best) {
+        chasing_ = true;
+        candidate_ = true;
+        target_ = best->position.head<2>();
+        goal_.reset();
+      }
     }
+    if (chasing_ && candidate_ && (target_ - here).norm() < config_.stop_distance) DropTarget(checked_);
     if (spins_left_ > 0 && !chasing_) {
       --spins_left_;
       ++stats_.look_around_steps;
@@ -111,8 +140,24 @@ class NavigationLoop final : public Policy {
       // At the goal. Near the target: stop if it is within reach. At a
       // frontier's waypoint while the frontier is still there: it cannot be
       // seen from here; not chosen again.
-      if (chasing_ && (target_ - here).norm() < config_.reach_distance) return Stop("target reached");
-      if (goal_) spent_.push_back(goal_->waypoint);
+      if (chasing_) {
+        if (!candidate_ && (target_ - here).norm() < config_.reach_distance) return Stop("target reached");
+        // As near as the map allows, and not believed (a candidate) or not
+        // within reach: not chased again.
+        DropTarget(candidate_ ? checked_ : given_up_);
+      } else if (goal_) {
+        // At a frontier's waypoint: face the frontier first (it may lie to
+        // the side or behind); it is spent if it is still there once faced.
+        const Eigen::Vector2d d = goal_->centroid - here;
+        const double error = std::remainder(std::atan2(d.y(), d.x()) - o.pose.yaw, 2.0 * M_PI);
+        if (d.norm() > 0.3 && std::abs(error) > kFaceTolerance && facing_turns_ < 6) {
+          ++facing_turns_;
+          ++stats_.look_around_steps;
+          return error > 0 ? api::Action::kTurnLeft : api::Action::kTurnRight;
+        }
+        spent_.push_back(goal_->waypoint);
+      }
+      facing_turns_ = 0;
       goal_.reset();
       if (!Plan(o.pose)) return StopOrLookAgain();
       a = follower_.Next(o.pose, false);
@@ -122,6 +167,20 @@ class NavigationLoop final : public Policy {
       }
     }
     return *a;
+  }
+
+  bool Checked(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& list) const {
+    for (const Eigen::Vector2d& q : list) {
+      if ((p - q).norm() < 1.0) return true;
+    }
+    return false;
+  }
+
+  void DropTarget(std::vector<Eigen::Vector2d>& list) {
+    list.push_back(target_);
+    chasing_ = false;
+    candidate_ = false;
+    goal_.reset();
   }
 
   api::Action Stop(const std::string& reason) {
@@ -177,6 +236,7 @@ class NavigationLoop final : public Policy {
     const cv::Mat free = v.frame.grid == static_cast<int>(Cell::kFree);
     v.traversable = free & (dist > config_.robot_radius / r);
     if (!v.frame.trail.empty()) v.traversable |= v.frame.trail & not_obstacle;
+    v.steppable = v.traversable | (free & (dist > 0.5 * config_.robot_radius / r));
     if (squeeze) {
       cv::Mat near = cv::Mat::zeros(v.traversable.size(), CV_8U);
       cv::circle(near, v.frame.ToCell(pose.x, pose.y), static_cast<int>(std::lround(0.6 / r)), cv::Scalar(255), -1);
@@ -240,7 +300,13 @@ class NavigationLoop final : public Policy {
     }
     const std::optional<cv::Point> goal = best_in ? best_in : best_near;
     if (!goal) {
-      chasing_ = false;  // not reachable on the map yet: explore on; chased again when believed next step
+      // Not reachable on the map yet: explore on. A believed target is chased
+      // again when believed next step; a candidate is dropped.
+      if (candidate_) {
+        DropTarget(checked_);
+      } else {
+        chasing_ = false;
+      }
       return false;
     }
     return Follow(v, pose, *goal, Goal{target_, v.frame.Center(*goal)});
@@ -250,11 +316,28 @@ class NavigationLoop final : public Policy {
     FrontierConfig fc;
     fc.min_cells = config_.min_frontier_cells;
     fc.robot_radius = config_.robot_radius;
-    std::vector<Frontier> all = FindFrontiersOnField(v.frame, v.planner->field().cost, fc), frontiers;
+    // Small segments (a doorway seen at an angle, a gap behind furniture) are
+    // candidates only when no big one is left.
+    fc.min_cells = std::min(config_.min_frontier_cells, kSmallestFrontier);
+    std::vector<Frontier> all = FindFrontiersOnField(v.frame, v.planner->field().cost, fc), frontiers, small;
     for (Frontier& f : all) {
       bool spent = false;
       for (const Eigen::Vector2d& p : spent_) spent |= (f.waypoint - p).norm() < config_.spent_radius;
-      if (!spent) frontiers.push_back(std::move(f));
+      if (spent) continue;
+      if (static_cast<int>(f.size()) >= config_.min_frontier_cells) {
+        frontiers.push_back(std::move(f));
+      } else {
+        small.push_back(std::move(f));
+      }
+    }
+    if (frontiers.empty()) frontiers = std::move(small);
+    // The turn each one needs to set off: toward its path's point a metre on.
+    for (Frontier& f : frontiers) {
+      const std::vector<cv::Point> path = v.planner->field().PathTo(f.waypoint_cell);
+      if (path.size() < 2) continue;
+      const Eigen::Vector2d ahead = v.frame.Center(path[std::min<size_t>(path.size() - 1, 10)]);
+      const Eigen::Vector2d d = ahead - Eigen::Vector2d(pose.x, pose.y);
+      if (d.norm() > 1e-6) f.initial_turn = std::remainder(std::atan2(d.y(), d.x()) - pose.yaw, 2.0 * M_PI);
     }
     if (frontiers.empty()) {
       no_plan_reason_ = all.empty() ? "no frontiers left" : "no frontier left that could be seen from its waypoint";
@@ -276,12 +359,17 @@ class NavigationLoop final : public Policy {
     ctx.objects = &objects_;
     ctx.rng = &rng_;
     if (goal_ && !chasing_) {
+      // The goal's frontier, if still there: the segment with a cell nearest
+      // the goal's centroid, within keep_goal_distance (a segment grows and
+      // splits as the robot nears it, so its centroid moves).
       double best = config_.keep_goal_distance;
       for (size_t i = 0; i < frontiers.size(); ++i) {
-        const double d = (frontiers[i].centroid - goal_->centroid).norm();
-        if (d < best) {
-          best = d;
-          ctx.current = i;
+        for (const cv::Point& cell : frontiers[i].cells) {
+          const double d = (v.frame.Center(cell) - goal_->centroid).norm();
+          if (d < best) {
+            best = d;
+            ctx.current = i;
+          }
         }
       }
     }
@@ -339,13 +427,16 @@ class NavigationLoop final : public Policy {
   }
 
   // Follows the cost-to-go field of a reached cell: one more grid search, from the goal.
-  bool Follow(const PlanView& v, const api::Pose&, const cv::Point& cell, const Goal& goal) {
+  bool Follow(const PlanView& v, const api::Pose& pose, const cv::Point& cell, const Goal& goal) {
+    Log("agent")->debug("plan at ({:.2f}, {:.2f}, {:.0f} deg): {} goal ({:.2f}, {:.2f}) waypoint ({:.2f}, {:.2f}) cost {:.2f}",
+                        pose.x, pose.y, pose.yaw * 180.0 / M_PI, chasing_ ? "target" : "frontier", goal.centroid.x(),
+                        goal.centroid.y(), goal.waypoint.x(), goal.waypoint.y(), v.planner->Cost(cell));
     if (!v.planner->Reached(cell)) {
       no_plan_reason_ = "no path to any frontier";
       return false;
     }
     api::DistanceField to_goal = api::WeightedDistances(v.traversable, {cell}, v.frame.resolution, v.weight, v.max_settled);
-    follower_.SetField(std::move(to_goal.cost), v.traversable, v.frame.origin);
+    follower_.SetField(std::move(to_goal.cost), v.steppable, v.frame.origin);
     goal_ = goal;
     return true;
   }
@@ -361,11 +452,17 @@ class NavigationLoop final : public Policy {
   std::optional<Goal> goal_;
   Eigen::Vector2d target_ = Eigen::Vector2d::Zero();
   bool chasing_ = false;
+  bool candidate_ = false;                  // chasing a detection not yet believed
+  std::vector<Eigen::Vector2d> checked_;    // candidates looked at closely and not believed
+  std::vector<Eigen::Vector2d> given_up_;   // believed targets that could not be come near
   api::Action last_action_ = api::Action::kStop;
   int steps_since_plan_ = 0;
   int spins_left_ = 0;
   int looked_again_ = 0;
   int region_visits_ = 0;
+  int facing_turns_ = 0;                      // turns made to face the frontier reached
+  static constexpr double kFaceTolerance = M_PI / 4;  // a frontier within 45 degrees of the heading is in view
+  static constexpr int kSmallestFrontier = 3;  // cells: a frontier segment smaller than this is noise
   static constexpr int kMaxRegionVisits = 4;  // goals at unknown regions without a frontier, an episode
   std::vector<Eigen::Vector2d> spent_;  // waypoints reached while their frontier stayed
   std::string stop_reason_, no_plan_reason_;
@@ -385,10 +482,13 @@ const std::vector<ParamSpec>& LoopParams() {
       {"stop_distance", 0.6, "m from the detected target's estimated position at which to stop"},
       {"min_confidence", 1.5, "summed detection scores before the target is believed"},
       {"min_share", 0.5, "share of the detections around a hypothesis that must name the target"},
+      {"candidate_confidence", 0.5, "summed scores at which a detected, not yet believed target is approached (0: never)"},
       {"replan_every", 5, "steps between replans on the way to a goal"},
       {"initial_spin", 12, "30-degree turns in place at the start"},
       {"look_again", 3, "full looks around when nothing is left to go to, before stopping"},
-      {"min_frontier_cells", 5, "smallest frontier segment (0.1 m cells)"},
+      {"min_frontier_cells", 15, "frontier segments smaller than this (0.1 m cells) are goals only when no bigger one is left"},
+      {"turn_penalty", 0.15, "m of cost-to-go a turn must save (the follower)"},
+      {"lookahead", 3, "forward steps the follower looks ahead on each heading"},
       {"clearance_cost", 2.0, "grid planner: extra step weight at the traversable edge"},
       {"min_unexplored_area", 2.0, "m^2: an unknown region this big next to reachable space forbids a stop"},
   };
@@ -401,11 +501,14 @@ LoopConfig LoopConfigFrom(const Params& params) {
   c.stop_distance = Param(params, spec, "stop_distance");
   c.min_confidence = Param(params, spec, "min_confidence");
   c.min_share = Param(params, spec, "min_share");
+  c.candidate_confidence = Param(params, spec, "candidate_confidence");
   c.replan_every = static_cast<int>(Param(params, spec, "replan_every"));
   c.initial_spin = static_cast<int>(Param(params, spec, "initial_spin"));
   c.look_again = static_cast<int>(Param(params, spec, "look_again"));
   c.min_frontier_cells = static_cast<int>(Param(params, spec, "min_frontier_cells"));
   c.clearance_cost = Param(params, spec, "clearance_cost");
+  c.turn_penalty = Param(params, spec, "turn_penalty");
+  c.lookahead = static_cast<int>(Param(params, spec, "lookahead"));
   c.min_unexplored_area = Param(params, spec, "min_unexplored_area");
   return c;
 }

@@ -29,14 +29,17 @@ struct LoopConfig {
   double reach_distance = 1.0;     // m: at the planned cell near the target, stop if this near it
   double min_confidence = 1.5;     // summed detection scores before the target is believed
   double min_share = 0.5;          // of the detections around it that named the target
+  double candidate_confidence = 0.5;  // a target detection this confident, not yet believed, is approached (0: never)
   int replan_every = 5;            // steps between replans on the way to a goal
   int initial_spin = 12;           // 30-degree turns in place at the start (a full look around)
   int look_again = 3;              // full looks around when nothing is left to go to, before stopping
-  int min_frontier_cells = 5;      // frontier segments smaller than this (cells of 0.1 m) are ignored
+  int min_frontier_cells = 15;     // smaller frontier segments (cells of 0.1 m) are goals only when no bigger one is left
   double keep_goal_distance = 1.0; // m: a frontier this near the goal's centroid is still the goal
   double spent_radius = 0.5;       // m: frontiers with a waypoint this near a spent one are skipped
   double min_unexplored_area = 2.0;  // m^2: a bigger unknown region next to reachable space forbids a stop
   double clearance_cost = 2.0;     // grid planner: extra step weight at the traversable edge
+  double turn_penalty = 0.15;      // follower: m of cost-to-go a turn must save
+  int lookahead = 3;               // follower: forward steps looked ahead on each heading
   double robot_radius = 0.18;      // m
   size_t max_planner_cells = 250000;  // work cap of one grid search
 };

@@ -1,9 +1,10 @@
 // Speed of the agent's mapping (issue: navigation stack, section 7), on the
 // frames of a real drive: the frontier policy's first 200 steps of an episode
 // in a furnished procedural house (Sweet Home 3D models), at 160x120.
-//   BM_MapIntegrate/1   OccupancyMap::Integrate per frame, re-projecting only
-//                       the square the frame's rays reach (the default)
-//   BM_MapIntegrate/0   the same, re-projecting the whole octree each frame
+//   BM_MapIntegrate/1/1 OccupancyMap::Integrate per frame, the 2D grid read
+//                       (re-projecting only the squares the rays reached) every frame
+//   BM_MapIntegrate/1/5 the same, the grid read every 5 frames (as the loop plans)
+//   BM_MapIntegrate/0/1 re-projecting the whole octree at every read
 //   BM_Frontiers        FindFrontiers on the map after the drive
 // Items are frames; the map is rebuilt from empty in every iteration, so a
 // figure is the mean over a drive whose map grows from nothing.
@@ -74,13 +75,19 @@ void BM_MapIntegrate(benchmark::State& state) {
   c.project_window = state.range(0) != 0;
   for (auto _ : state) {
     agent::OccupancyMap map(d.frames.front().pose, c);
-    for (const api::Observation& o : d.frames) map.Integrate(o, d.sensor);
+    const int read_every = static_cast<int>(state.range(1));
+    for (size_t i = 0; i < d.frames.size(); ++i) {
+      map.Integrate(d.frames[i], d.sensor);
+      if ((i + 1) % read_every == 0) benchmark::DoNotOptimize(map.grid().data);  // the planner reads the grid
+    }
     benchmark::DoNotOptimize(map.grid().data);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(d.frames.size()));
   state.counters["frames"] = static_cast<double>(d.frames.size());
 }
-BENCHMARK(BM_MapIntegrate)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+// {window projection, frames between reads of the 2D grid}: the loop reads it
+// when it plans (every 5 steps by default).
+BENCHMARK(BM_MapIntegrate)->Args({1, 1})->Args({1, 5})->Args({0, 1})->Unit(benchmark::kMillisecond);
 
 void BM_Frontiers(benchmark::State& state) {
   const Drive& d = TheDrive();
