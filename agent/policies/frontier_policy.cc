@@ -30,13 +30,19 @@ class NearestFrontier final : public GoalSelector {
   double margin_, turn_cost_;
 };
 
+// A random frontier each time the loop plans (every replan_every steps and
+// at each goal), or, with `keep`, only when the current one is gone.
 class RandomFrontier final : public GoalSelector {
  public:
+  explicit RandomFrontier(bool keep) : keep_(keep) {}
   std::optional<size_t> Choose(const GoalContext& c) override {
     if (c.frontiers->empty()) return std::nullopt;
-    if (c.current) return c.current;
+    if (keep_ && c.current) return c.current;
     return static_cast<size_t>(c.rng->Int(0, static_cast<int>(c.frontiers->size()) - 1));
   }
+
+ private:
+  bool keep_;
 };
 
 std::vector<ParamSpec> NearestParams() {
@@ -46,12 +52,20 @@ std::vector<ParamSpec> NearestParams() {
   return p;
 }
 
+std::vector<ParamSpec> RandomParams() {
+  std::vector<ParamSpec> p = LoopParams();
+  p.push_back({"keep_goal", 0, "1: keep the current frontier while it lasts; 0: a new random one at every plan"});
+  return p;
+}
+
 }  // namespace
 
 std::unique_ptr<GoalSelector> MakeNearestFrontierSelector(double switch_margin, double turn_cost) {
   return std::make_unique<NearestFrontier>(switch_margin, turn_cost);
 }
-std::unique_ptr<GoalSelector> MakeRandomFrontierSelector() { return std::make_unique<RandomFrontier>(); }
+std::unique_ptr<GoalSelector> MakeRandomFrontierSelector(bool keep_goal) {
+  return std::make_unique<RandomFrontier>(keep_goal);
+}
 
 void RegisterFrontierPolicies(PolicyRegistry& registry) {
   registry.Add({"frontier", "nearest frontier by path cost (Yamauchi 1997); go to the target once detected",
@@ -60,9 +74,11 @@ void RegisterFrontierPolicies(PolicyRegistry& registry) {
                                             MakeNearestFrontierSelector(Param(p, NearestParams(), "switch_margin"),
                                                                         Param(p, NearestParams(), "turn_cost")));
                 }});
-  registry.Add({"random", "a random frontier each time a new goal is needed; go to the target once detected",
-                LoopParams(),
-                [](const Params& p) { return MakeNavigationLoop(LoopConfigFrom(p), MakeRandomFrontierSelector()); }});
+  registry.Add({"random", "a random frontier each time it plans; go to the target once detected", RandomParams(),
+                [](const Params& p) {
+                  return MakeNavigationLoop(LoopConfigFrom(p),
+                                            MakeRandomFrontierSelector(Param(p, RandomParams(), "keep_goal") != 0.0));
+                }});
 }
 
 }  // namespace zsn::agent

@@ -221,9 +221,11 @@ class NavigationLoop final : public Policy {
   }
 
   // The map cropped to the known part (plus a margin), its traversable cells
-  // (`squeeze`: half the robot radius within 0.6 m of the robot, a way out of
-  // a corner the coarse cells have closed) and the search from the robot.
-  PlanView View(const api::Pose& pose, bool squeeze) const {
+  // and the search from the robot. `squeeze` 1: half the robot radius within
+  // 0.6 m of the robot (a way out of a corner the coarse cells have closed);
+  // 2: half the radius everywhere (a passage that bumps or coarse cells have
+  // closed on the map, tried before giving up: collisions mark what really blocks).
+  PlanView View(const api::Pose& pose, int squeeze) const {
     PlanView v;
     const int margin = 3;
     cv::Rect known = map_->known_bounds();
@@ -237,7 +239,9 @@ class NavigationLoop final : public Policy {
     v.traversable = free & (dist > config_.robot_radius / r);
     if (!v.frame.trail.empty()) v.traversable |= v.frame.trail & not_obstacle;
     v.steppable = v.traversable | (free & (dist > 0.5 * config_.robot_radius / r));
-    if (squeeze) {
+    if (squeeze == 2) {
+      v.traversable |= free & (dist > 0.5 * config_.robot_radius / r);
+    } else if (squeeze == 1) {
       cv::Mat near = cv::Mat::zeros(v.traversable.size(), CV_8U);
       cv::circle(near, v.frame.ToCell(pose.x, pose.y), static_cast<int>(std::lround(0.6 / r)), cv::Scalar(255), -1);
       v.traversable |= free & (dist > 0.5 * config_.robot_radius / r) & near;
@@ -261,7 +265,7 @@ class NavigationLoop final : public Policy {
   bool Plan(const api::Pose& pose) {
     steps_since_plan_ = 0;
     ++stats_.replans;
-    for (bool squeeze : {false, true}) {
+    for (int squeeze : {0, 1, 2}) {
       const PlanView v = View(pose, squeeze);
       if (!v.planner->start_ok()) {
         no_plan_reason_ = "boxed in on the map";
@@ -487,7 +491,7 @@ const std::vector<ParamSpec>& LoopParams() {
       {"initial_spin", 12, "30-degree turns in place at the start"},
       {"look_again", 3, "full looks around when nothing is left to go to, before stopping"},
       {"min_frontier_cells", 15, "frontier segments smaller than this (0.1 m cells) are goals only when no bigger one is left"},
-      {"turn_penalty", 0.15, "m of cost-to-go a turn must save (the follower)"},
+      {"turn_penalty", 0.3, "m of cost-to-go a turn must save (the follower)"},
       {"lookahead", 3, "forward steps the follower looks ahead on each heading"},
       {"clearance_cost", 2.0, "grid planner: extra step weight at the traversable edge"},
       {"min_unexplored_area", 2.0, "m^2: an unknown region this big next to reachable space forbids a stop"},

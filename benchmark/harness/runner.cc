@@ -118,8 +118,17 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
   report.resumed = static_cast<int>(done.rows.size());
 
   PartialWriter writer(report.out_dir);
-  std::mutex mutex;  // guards the writer, `done`, the scene cache and the counters
-  std::map<std::string, std::shared_ptr<const sim::SceneModel>> scenes_loaded;
+  std::mutex mutex;  // guards the writer, `done` and the counters
+  // Scenes: each loaded once, under its own lock (not the results lock: other
+  // workers go on writing rows meanwhile), and dropped when no row left to run
+  // needs it.
+  struct SceneSlot {
+    std::mutex mutex;
+    std::shared_ptr<const sim::SceneModel> scene;
+    int remaining = 0;
+  };
+  std::map<std::string, SceneSlot> slots;
+  for (const Item& item : todo) ++slots[episodes[item.episode].scene].remaining;
   std::atomic<size_t> next{0};
   size_t finished = 0;
   Progress progress(suite.name + (sharded ? " " + shard_text : ""), todo.size(), options.progress);
@@ -137,18 +146,22 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
       settings.success_distance = suite.success_distance;
       settings.detector = suite.detector;
       EpisodeResult result;
+      SceneSlot& slot = slots.at(ep.scene);
       try {
         std::shared_ptr<const sim::SceneModel> scene;
         {
-          std::lock_guard<std::mutex> lock(mutex);
-          auto& s = scenes_loaded[ep.scene];
-          if (!s) s = sim::SceneModel::Load((fs::path(folder) / ep.scene).string());
-          scene = s;
+          std::lock_guard<std::mutex> lock(slot.mutex);
+          if (!slot.scene) slot.scene = sim::SceneModel::Load((fs::path(folder) / ep.scene).string());
+          scene = slot.scene;
         }
         result = RunEpisode(scene, ep, settings);
       } catch (const std::exception& e) {  // the scene would not load
         result.failure = e.what();
         result.metrics.dtg = ep.d0;
+      }
+      {
+        std::lock_guard<std::mutex> lock(slot.mutex);
+        if (--slot.remaining == 0) slot.scene.reset();
       }
       const std::string row = EpisodeRow(suite, cfg, ep, settings.seed, result);
       const std::string timing = TimingRow(cfg, ep, result);

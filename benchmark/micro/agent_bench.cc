@@ -15,6 +15,10 @@
 
 #include "agent/mapping/frontiers.h"
 #include "agent/mapping/occupancy_map.h"
+#include "agent/planning/grid_planner.h"
+#include "sim/api/grid_search.h"
+
+#include <opencv2/imgproc.hpp>
 #include "agent/policies/policy.h"
 #include "scenes/furnish/furnisher.h"
 #include "scenes/mesh/furniture_models.h"
@@ -96,6 +100,56 @@ void BM_Frontiers(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(agent::FindFrontiers(map, d.frames.back().pose));
 }
 BENCHMARK(BM_Frontiers)->Unit(benchmark::kMillisecond);
+
+// One plan step of the loop on the worst house shape seen: a long, narrow,
+// many-door house (a 44 m corridor 1 m wide with 22 rooms of 3 m x 2 m off it
+// through 0.8 m doors), the corridor and every other room explored, the rest
+// unknown, on the full 48 m map. The step: clearance transform, traversable
+// cells, the weighted search from the robot at one end, the frontiers priced
+// on it, and the search from the farthest frontier's waypoint (what the
+// follower then follows). Work is capped by cells settled, never by time.
+agent::MapFrame LongNarrowHouse() {
+  agent::MapFrame f;
+  f.resolution = 0.1;
+  f.grid = cv::Mat(480, 480, CV_8U, cv::Scalar(static_cast<int>(agent::Cell::kUnknown)));
+  const auto free = static_cast<int>(agent::Cell::kFree), wall = static_cast<int>(agent::Cell::kObstacle);
+  const cv::Rect corridor(20, 230, 440, 10);
+  f.grid(cv::Rect(corridor.x - 1, corridor.y - 1, corridor.width + 2, corridor.height + 2)).setTo(wall);
+  f.grid(corridor).setTo(free);
+  for (int i = 0; i < 22; ++i) {
+    const int x = 20 + i * 20;
+    const bool north = i % 2 == 0;
+    const cv::Rect room(x, north ? 200 : 241, 20, 29);
+    f.grid(cv::Rect(room.x - 1, room.y - 1, room.width + 2, room.height + 2)).setTo(wall);
+    f.grid(room).setTo(i % 4 < 2 ? free : static_cast<int>(agent::Cell::kUnknown));
+    f.grid(cv::Rect(x + 6, north ? 229 : 240, 8, 1)).setTo(free);  // the door
+  }
+  f.grid(corridor).setTo(free);
+  return f;
+}
+
+void BM_PlanStepLongNarrowHouse(benchmark::State& state) {
+  const agent::MapFrame f = LongNarrowHouse();
+  const api::Pose robot{f.Center({25, 235}).x(), f.Center({25, 235}).y(), 0.0};
+  size_t frontiers = 0;
+  for (auto _ : state) {
+    const cv::Mat not_obstacle = f.grid != static_cast<int>(agent::Cell::kObstacle);
+    cv::Mat dist;
+    cv::distanceTransform(not_obstacle, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    const cv::Mat traversable = (f.grid == static_cast<int>(agent::Cell::kFree)) & (dist > 1.8);
+    agent::GridPlannerConfig gc;
+    const cv::Mat w = agent::ClearanceWeight(dist, gc);
+    agent::GridPlanner planner(traversable, w, f.origin, {robot.x, robot.y}, gc);
+    const auto found = agent::FindFrontiersOnField(f, planner.field().cost, {});
+    frontiers = found.size();
+    if (!found.empty()) {
+      benchmark::DoNotOptimize(
+          api::WeightedDistances(traversable, {found.back().waypoint_cell}, 0.1, w, gc.max_settled).cost.data);
+    }
+  }
+  state.counters["frontiers"] = static_cast<double>(frontiers);
+}
+BENCHMARK(BM_PlanStepLongNarrowHouse)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

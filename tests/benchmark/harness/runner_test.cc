@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <sstream>
 
@@ -102,6 +106,49 @@ TEST_F(RunnerTest, OneAndTwoWorkersGiveIdenticalRows) {
   EXPECT_NE(ca.find("random-close,random,stop_distance=0.500000,"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir_ / "j1" / "run.json"));
   EXPECT_TRUE(fs::exists(dir_ / "j1" / "timing.csv"));
+}
+
+// No decision depends on time: with two other processes burning both cores,
+// one and two workers still give the same rows as an unloaded run (longer
+// episodes than the other tests, so the agents plan and replan many times).
+TEST_F(RunnerTest, RowsDoNotDependOnTheMachinesLoad) {
+  scenes::WriteFileAtomic((dir_ / "long.toml").string(), R"([suite]
+name = "tiny-long"
+dataset = "tiny"
+seed = 4
+max_steps = 150
+
+[[config]]
+name = "frontier"
+policy = "frontier"
+
+[[config]]
+name = "random"
+policy = "random"
+)");
+  const Suite suite = ReadSuite((dir_ / "long.toml").string());
+  RunSuite(suite, Options("quiet", 1));
+  std::vector<pid_t> burners;
+  for (int i = 0; i < 2; ++i) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      volatile unsigned long x = 0;
+      for (;;) x = x + 1;  // burn a core until killed
+    }
+    burners.push_back(pid);
+  }
+  RunSuite(suite, Options("loaded-j1", 1));
+  RunSuite(suite, Options("loaded-j2", 2));
+  for (pid_t pid : burners) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+  }
+  const std::string quiet = Read("quiet", "episodes.csv");
+  EXPECT_EQ(Lines(quiet).size(), 9u);
+  EXPECT_EQ(quiet, Read("loaded-j1", "episodes.csv"));
+  EXPECT_EQ(quiet, Read("loaded-j2", "episodes.csv"));
+  EXPECT_EQ(Read("quiet", "trajectories.jsonl"), Read("loaded-j2", "trajectories.jsonl"));
 }
 
 TEST_F(RunnerTest, ResumesWithoutRedoingRows) {
