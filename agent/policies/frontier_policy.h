@@ -13,7 +13,7 @@
 
 namespace zsn::agent {
 
-std::unique_ptr<GoalSelector> MakeNearestFrontierSelector(double switch_margin = 3.0, double turn_cost = 0.25);
+std::unique_ptr<GoalSelector> MakeNearestFrontierSelector(double switch_margin = 6.0, double turn_cost = 0.5);
 std::unique_ptr<GoalSelector> MakeRandomFrontierSelector(bool keep_goal = false);
 void RegisterFrontierPolicies(class PolicyRegistry& registry);
 
