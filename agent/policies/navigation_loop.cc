@@ -36,7 +36,7 @@ struct PlanView {
 class NavigationLoop final : public Policy {
  public:
   NavigationLoop(const LoopConfig& c, std::unique_ptr<GoalSelector> selector, std::unique_ptr<Detector> detector)
-      : config_(c), selector_(std::move(selector)), detector_(std::move(detector)), rng_(0) {
+      : config_(c), selector_(std::move(selector)), detector_(std::move(detector)), rng_(0), log_(Log("agent")) {
     if (!detector_) detector_ = std::make_unique<ObservationDetector>();
   }
 
@@ -73,7 +73,7 @@ class NavigationLoop final : public Policy {
     const auto t0 = Clock::now();
     const double before = times_.perception + times_.mapping;
     last_action_ = Decide(o);
-    Log("agent")->debug("step {} at ({:.2f}, {:.2f}, {:.0f} deg){}: {}", o.step, o.pose.x, o.pose.y,
+    log_->debug("step {} at ({:.2f}, {:.2f}, {:.0f} deg){}: {}", o.step, o.pose.x, o.pose.y,
                         o.pose.yaw * 180.0 / M_PI, o.collided ? " collided" : "", api::ActionName(last_action_));
     times_.planning += Seconds(t0) - (times_.perception + times_.mapping - before);
     return last_action_;
@@ -432,7 +432,7 @@ class NavigationLoop final : public Policy {
 
   // Follows the cost-to-go field of a reached cell: one more grid search, from the goal.
   bool Follow(const PlanView& v, const api::Pose& pose, const cv::Point& cell, const Goal& goal) {
-    Log("agent")->debug("plan at ({:.2f}, {:.2f}, {:.0f} deg): {} goal ({:.2f}, {:.2f}) waypoint ({:.2f}, {:.2f}) cost {:.2f}",
+    log_->debug("plan at ({:.2f}, {:.2f}, {:.0f} deg): {} goal ({:.2f}, {:.2f}) waypoint ({:.2f}, {:.2f}) cost {:.2f}",
                         pose.x, pose.y, pose.yaw * 180.0 / M_PI, chasing_ ? "target" : "frontier", goal.centroid.x(),
                         goal.centroid.y(), goal.waypoint.x(), goal.waypoint.y(), v.planner->Cost(cell));
     if (!v.planner->Reached(cell)) {
@@ -472,6 +472,7 @@ class NavigationLoop final : public Policy {
   std::string stop_reason_, no_plan_reason_;
   PartTimes times_;
   PolicyStats stats_;
+  std::shared_ptr<spdlog::logger> log_;  // per-step messages at debug level (ZSN_LOG=debug)
 };
 
 }  // namespace

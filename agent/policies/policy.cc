@@ -3,6 +3,8 @@
 #include "agent/policies/frontier_policy.h"
 #include "sim/api/error.h"
 
+#include <cstdio>
+
 namespace zsn::agent {
 
 void PolicyRegistry::Add(PolicyEntry entry) { entries_.push_back(std::move(entry)); }
@@ -22,21 +24,57 @@ std::unique_ptr<Policy> PolicyRegistry::Make(const std::string& name, const Para
     throw Error("unknown policy '" + name + "' (known: " + known + ")");
   }
   for (const auto& [key, value] : params) {
-    (void)value;
-    bool declared = false;
-    for (const ParamSpec& p : e->params) declared |= p.name == key;
-    if (!declared) throw Error("policy '" + name + "' has no parameter '" + key + "'");
+    const ParamSpec* spec = nullptr;
+    for (const ParamSpec& p : e->params) {
+      if (p.name == key) spec = &p;
+    }
+    if (!spec) throw Error("policy '" + name + "' has no parameter '" + key + "'");
+    if (spec->default_value.is_text() != value.is_text()) {
+      throw Error("policy '" + name + "' parameter '" + key + "': expected " +
+                  (spec->default_value.is_text() ? "a text" : "a number") + ", got '" + value.ToString() + "'");
+    }
   }
   return e->make(params);
 }
 
-double Param(const Params& given, const std::vector<ParamSpec>& specs, const std::string& name) {
+std::string ParamValue::ToString() const {
+  if (is_text_) return text_;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6f", number_);
+  return buf;
+}
+
+ParamValue ParamValue::Parse(const std::string& s) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(s, &used);
+    if (used == s.size()) return ParamValue(v);
+  } catch (const std::exception&) {
+  }
+  return ParamValue(s);
+}
+
+namespace {
+const ParamValue& Lookup(const Params& given, const std::vector<ParamSpec>& specs, const std::string& name) {
   auto it = given.find(name);
   if (it != given.end()) return it->second;
   for (const ParamSpec& p : specs) {
     if (p.name == name) return p.default_value;
   }
   throw Error("undeclared parameter '" + name + "'");
+}
+}  // namespace
+
+double Param(const Params& given, const std::vector<ParamSpec>& specs, const std::string& name) {
+  const ParamValue& v = Lookup(given, specs, name);
+  ZSN_CHECK(!v.is_text());
+  return v.number();
+}
+
+std::string TextParam(const Params& given, const std::vector<ParamSpec>& specs, const std::string& name) {
+  const ParamValue& v = Lookup(given, specs, name);
+  ZSN_CHECK(v.is_text());
+  return v.text();
 }
 
 const PolicyRegistry& PolicyRegistry::Default() {

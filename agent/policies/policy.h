@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "sim/api/taxonomy.h"
@@ -53,13 +54,40 @@ class Policy {
   virtual PolicyStats stats() const { return {}; }
 };
 
+// A policy parameter's value: a number, or a text (a model folder, a backend
+// name). A parameter's kind is its default's; a value of the other kind is an
+// error naming the parameter.
+class ParamValue {
+ public:
+  ParamValue() = default;
+  template <typename T, typename = std::enable_if_t<std::is_arithmetic_v<T>>>
+  ParamValue(T number) : number_(static_cast<double>(number)) {}  // NOLINT: implicit by design
+  ParamValue(const char* text) : text_(text), is_text_(true) {}   // NOLINT
+  ParamValue(std::string text) : text_(std::move(text)), is_text_(true) {}  // NOLINT
+  bool is_text() const { return is_text_; }
+  double number() const { return number_; }
+  const std::string& text() const { return text_; }
+  // "%.6f" for a number (as results files write numbers), the text as it is.
+  std::string ToString() const;
+  // A number when `s` reads wholly as one, else a text.
+  static ParamValue Parse(const std::string& s);
+  bool operator==(const ParamValue& o) const {
+    return is_text_ == o.is_text_ && (is_text_ ? text_ == o.text_ : number_ == o.number_);
+  }
+
+ private:
+  double number_ = 0.0;
+  std::string text_;
+  bool is_text_ = false;
+};
+
 struct ParamSpec {
   std::string name;
-  double default_value = 0.0;
+  ParamValue default_value;
   std::string help;
 };
 
-using Params = std::map<std::string, double>;
+using Params = std::map<std::string, ParamValue>;
 
 struct PolicyEntry {
   std::string name;
@@ -82,7 +110,9 @@ class PolicyRegistry {
   std::vector<PolicyEntry> entries_;
 };
 
-// The value of a declared parameter: the given one or its default.
+// The value of a declared parameter: the given one or its default (numbers
+// and texts; Make has checked the kinds).
 double Param(const Params& given, const std::vector<ParamSpec>& specs, const std::string& name);
+std::string TextParam(const Params& given, const std::vector<ParamSpec>& specs, const std::string& name);
 
 }  // namespace zsn::agent

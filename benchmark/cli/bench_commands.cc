@@ -1,3 +1,5 @@
+#include <fmt/format.h>
+
 #include "benchmark/cli/bench_commands.h"
 
 #include <cstdio>
@@ -110,7 +112,9 @@ void AddBenchCommands(CLI::App& app) {
     for (const agent::PolicyEntry& e : agent::PolicyRegistry::Default().entries()) {
       std::printf("%s: %s\n", e.name.c_str(), e.summary.c_str());
       for (const agent::ParamSpec& p : e.params) {
-        std::printf("  --param %s=%g    %s\n", p.name.c_str(), p.default_value, p.help.c_str());
+        const std::string d = p.default_value.is_text() ? "\"" + p.default_value.text() + "\""
+                                                        : fmt::format("{:g}", p.default_value.number());
+        std::printf("  --param %s=%s    %s\n", p.name.c_str(), d.c_str(), p.help.c_str());
       }
     }
   });

@@ -223,11 +223,7 @@ void RunEpisodesWithPolicy(const RunArgs& a) {
   for (const std::string& kv : a.params) {
     const size_t eq = kv.find('=');
     if (eq == std::string::npos) throw Error("--param: expected NAME=VALUE, got '" + kv + "'");
-    try {
-      settings.params[kv.substr(0, eq)] = std::stod(kv.substr(eq + 1));
-    } catch (const std::exception&) {
-      throw Error("--param " + kv + ": the value is not a number");
-    }
+    settings.params[kv.substr(0, eq)] = agent::ParamValue::Parse(kv.substr(eq + 1));
   }
   agent::PolicyRegistry::Default().Make(settings.policy, settings.params);  // bad names stop here, before any work
   std::map<std::string, std::shared_ptr<const sim::SceneModel>> scenes_loaded;

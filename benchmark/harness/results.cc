@@ -88,7 +88,7 @@ const char* const kTimingHeader =
 
 std::string ParamsText(const SuiteConfig& c) {
   std::string out;
-  for (const auto& [k, v] : c.params) out += (out.empty() ? "" : ";") + k + "=" + Num(v);
+  for (const auto& [k, v] : c.params) out += (out.empty() ? "" : ";") + k + "=" + v.ToString();
   return out;
 }
 
@@ -192,7 +192,17 @@ void PartialWriter::Append(const std::string& row, const std::string& timing, co
 
 nlohmann::json SuiteJson(const Suite& suite) {
   nlohmann::json configs = nlohmann::json::array();
-  for (const SuiteConfig& c : suite.configs) configs.push_back({{"name", c.name}, {"policy", c.policy}, {"params", c.params}});
+  for (const SuiteConfig& c : suite.configs) {
+    nlohmann::json params = nlohmann::json::object();
+    for (const auto& [k, v] : c.params) {
+      if (v.is_text()) {
+        params[k] = v.text();
+      } else {
+        params[k] = v.number();
+      }
+    }
+    configs.push_back({{"name", c.name}, {"policy", c.policy}, {"params", params}});
+  }
   return {{"file", suite.path},         {"name", suite.name},       {"dataset", suite.dataset},
           {"episodes", suite.episodes}, {"limit", suite.limit},     {"seed", suite.seed},
           {"max_steps", suite.max_steps}, {"success_distance", suite.success_distance},

@@ -80,8 +80,13 @@ Suite ReadSuite(const std::string& path) {
     if (!names.insert(sc.name).second) throw FormatError(cw + ".name: duplicate configuration '" + sc.name + "'");
     if (const toml::table* p = (*c)["params"].as_table()) {
       for (const auto& [key, value] : *p) {
-        if (!value.is_number()) throw FormatError(cw + ".params." + std::string(key.str()) + ": expected a number");
-        sc.params[std::string(key.str())] = value.value<double>().value();
+        if (value.is_number()) {
+          sc.params[std::string(key.str())] = value.value<double>().value();
+        } else if (value.is_string()) {
+          sc.params[std::string(key.str())] = value.as_string()->get();
+        } else {
+          throw FormatError(cw + ".params." + std::string(key.str()) + ": expected a number or a string");
+        }
       }
     }
     try {

@@ -7,7 +7,7 @@
 //             limit (0 = all), seed, max_steps (500), success_distance (0.1),
 //             detector_recall (0.95), detector_false_positives (0.02),
 //             detector_confusion (0.05): the simulated semantic sensor
-//   [[config]] name, policy, and [config.params] NAME = number
+//   [[config]] name, policy, and [config.params] NAME = number or "text"
 #pragma once
 
 #include <cstdint>
@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "agent/policies/policy.h"
 #include "sim/perception/instance_detector.h"
 
 namespace zsn::bench {
@@ -22,7 +23,7 @@ namespace zsn::bench {
 struct SuiteConfig {
   std::string name;
   std::string policy;
-  std::map<std::string, double> params;
+  agent::Params params;
 };
 
 struct Suite {

@@ -78,6 +78,34 @@ TEST(PolicyRegistry, ListsAndChecksParameters) {
     EXPECT_NE(std::string(e.what()).find("policy 'frontier' has no parameter 'warp_speed'"), std::string::npos);
   }
   EXPECT_NE(r.Make("random", {{"stop_distance", 0.4}}), nullptr);
+  EXPECT_THROW(r.Make("frontier", {{"stop_distance", "near"}}), Error);  // a text for a number
+}
+
+// Parameters may be texts (model folders, backend names): the kind is the
+// default's, checked by Make; TextParam reads them.
+TEST(PolicyRegistry, TextParameters) {
+  PolicyRegistry r;
+  std::string seen;
+  const std::vector<ParamSpec> specs = {{"model", "agent/sbert/models/finetuned", "a model folder"},
+                                        {"alpha", 0.5, "a number"}};
+  r.Add({"texty", "a test policy", specs, [&](const Params& p) -> std::unique_ptr<Policy> {
+           seen = TextParam(p, specs, "model") + "|" + std::to_string(Param(p, specs, "alpha"));
+           return nullptr;
+         }});
+  r.Make("texty", {});
+  EXPECT_EQ(seen, "agent/sbert/models/finetuned|0.500000");
+  r.Make("texty", {{"model", "elsewhere"}, {"alpha", 2}});
+  EXPECT_EQ(seen, "elsewhere|2.000000");
+  try {
+    r.Make("texty", {{"model", 3}});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("parameter 'model': expected a text"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(ParamValue::Parse("0.25"), ParamValue(0.25));
+  EXPECT_EQ(ParamValue::Parse("sbert-base"), ParamValue("sbert-base"));
+  EXPECT_EQ(ParamValue::Parse("1e3x"), ParamValue("1e3x"));
+  EXPECT_EQ(ParamValue(2).ToString(), "2.000000");
 }
 
 }  // namespace
