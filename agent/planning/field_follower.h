@@ -17,6 +17,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "agent/planning/stuck_recovery.h"
 #include "sim/api/types.h"
 
 namespace zsn::agent {
@@ -33,7 +34,8 @@ struct FieldFollowerConfig {
 
 class FieldFollower {
  public:
-  explicit FieldFollower(const FieldFollowerConfig& config = {}) : config_(config) {}
+  explicit FieldFollower(const FieldFollowerConfig& config = {})
+      : config_(config), recovery_(config.stuck_collisions) {}
   // `cost_to_go`: CV_32F, metres (weighted) to the goal, +inf where not
   // reached; `traversable`: CV_8U, where a step may end (looser than the
   // cells the field was searched over: the robot may stand off them, near a
@@ -44,7 +46,7 @@ class FieldFollower {
   // The next action; nullopt when the goal is reached (or there is no field).
   std::optional<api::Action> Next(const api::Pose& pose, bool collided);
   bool needs_replan() const { return needs_replan_; }
-  int recoveries() const { return recoveries_; }
+  int recoveries() const { return recovery_.started(); }
   // Cost-to-go at a point (the nearest reached cell within two cells); +inf off the field.
   double CostAt(const Eigen::Vector2d& p) const;
 
@@ -54,10 +56,8 @@ class FieldFollower {
   FieldFollowerConfig config_;
   cv::Mat cost_, traversable_;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
-  int collisions_in_a_row_ = 0;
-  int recoveries_ = 0;
+  StuckRecovery recovery_;
   bool needs_replan_ = false;
-  std::vector<api::Action> recovery_;
 };
 
 }  // namespace zsn::agent

@@ -11,21 +11,8 @@ void PathFollower::SetPath(const std::vector<Eigen::Vector2d>& path) {
 }
 
 std::optional<api::Action> PathFollower::Next(const api::Pose& pose, bool collided) {
-  if (collided) {
-    needs_replan_ = true;
-    if (++collisions_in_a_row_ >= config_.stuck_collisions && recovery_.empty()) {
-      const api::Action turn = (recoveries_++ % 2 == 0) ? api::Action::kTurnLeft : api::Action::kTurnRight;
-      recovery_ = {api::Action::kMoveForward, turn, turn, turn};  // played back to front
-      collisions_in_a_row_ = 0;
-    }
-  } else {
-    collisions_in_a_row_ = 0;
-  }
-  if (!recovery_.empty()) {
-    const api::Action a = recovery_.back();
-    recovery_.pop_back();
-    return a;
-  }
+  if (collided) needs_replan_ = true;
+  if (const std::optional<api::Action> a = recovery_.Next(collided)) return a;
   if (path_.empty()) return std::nullopt;
   const Eigen::Vector2d here(pose.x, pose.y);
   if ((path_.back() - here).norm() < config_.goal_tolerance) return std::nullopt;

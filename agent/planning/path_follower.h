@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "agent/planning/stuck_recovery.h"
 #include "sim/api/types.h"
 
 namespace zsn::agent {
@@ -21,23 +22,21 @@ struct FollowerConfig {
 
 class PathFollower {
  public:
-  explicit PathFollower(const FollowerConfig& config = {}) : config_(config) {}
+  explicit PathFollower(const FollowerConfig& config = {}) : config_(config), recovery_(config.stuck_collisions) {}
   void SetPath(const std::vector<Eigen::Vector2d>& path);
   // The next action; nullopt when the path is done (or empty).
   std::optional<api::Action> Next(const api::Pose& pose, bool collided);
   bool needs_replan() const { return needs_replan_; }
-  bool recovering() const { return !recovery_.empty(); }
-  int recoveries() const { return recoveries_; }  // recoveries started since construction
+  bool recovering() const { return recovery_.active(); }
+  int recoveries() const { return recovery_.started(); }  // recoveries started since construction
   const std::vector<Eigen::Vector2d>& path() const { return path_; }
 
  private:
   FollowerConfig config_;
   std::vector<Eigen::Vector2d> path_;
   size_t next_ = 0;
-  int collisions_in_a_row_ = 0;
-  int recoveries_ = 0;
+  StuckRecovery recovery_;
   bool needs_replan_ = false;
-  std::vector<api::Action> recovery_;
 };
 
 }  // namespace zsn::agent

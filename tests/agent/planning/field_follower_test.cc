@@ -5,22 +5,12 @@
 #include <cmath>
 
 #include "sim/api/grid_search.h"
+#include "tests/agent/planning/fixtures.h"
 
 namespace zsn::agent {
 namespace {
 
-// The simulator's actions on a perfect robot: 0.25 m forward, 30-degree turns.
-api::Pose Apply(api::Pose p, api::Action a) {
-  if (a == api::Action::kMoveForward) {
-    p.x += 0.25 * std::cos(p.yaw);
-    p.y += 0.25 * std::sin(p.yaw);
-  } else if (a == api::Action::kTurnLeft) {
-    p.yaw += M_PI / 6;
-  } else if (a == api::Action::kTurnRight) {
-    p.yaw -= M_PI / 6;
-  }
-  return p;
-}
+using testing::Apply;
 
 struct Walk {
   int forward = 0, turns = 0;

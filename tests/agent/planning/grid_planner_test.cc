@@ -6,24 +6,13 @@
 
 #include <cmath>
 
+#include "tests/agent/planning/fixtures.h"
+
 namespace zsn::agent {
 namespace {
 
-// 10 m x 6 m at 0.1 m: a wall at x = 5 m from y = 0 to 4.5 m; the way round is
-// through the 1.5 m gap at the top.
-cv::Mat Walled() {
-  cv::Mat m(60, 100, CV_8U, cv::Scalar(255));
-  m(cv::Rect(48, 0, 4, 45)).setTo(0);
-  return m;
-}
-
-bool Clear(const cv::Mat& m, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  for (int k = 0; k <= 200; ++k) {
-    const Eigen::Vector2d p = a + (b - a) * (k / 200.0);
-    if (!m.at<uint8_t>(static_cast<int>(p.y() / 0.1), static_cast<int>(p.x() / 0.1))) return false;
-  }
-  return true;
-}
+using testing::Clear;
+using testing::Walled;
 
 TEST(GridPlanner, GoesAroundTheWallOnAShortPulledPath) {
   const cv::Mat m = Walled();

@@ -4,21 +4,12 @@
 
 #include <cmath>
 
+#include "tests/agent/planning/fixtures.h"
+
 namespace zsn::agent {
 namespace {
 
-// A point robot with the simulator's steps: 0.25 m forward, 30-degree turns.
-api::Pose Apply(api::Pose p, api::Action a) {
-  if (a == api::Action::kMoveForward) {
-    p.x += 0.25 * std::cos(p.yaw);
-    p.y += 0.25 * std::sin(p.yaw);
-  } else if (a == api::Action::kTurnLeft) {
-    p.yaw += M_PI / 6;
-  } else if (a == api::Action::kTurnRight) {
-    p.yaw -= M_PI / 6;
-  }
-  return p;
-}
+using testing::Apply;
 
 TEST(PathFollower, FollowsAnL) {
   PathFollower f;
