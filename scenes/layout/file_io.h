@@ -1,15 +1,13 @@
-// Whole-file reads and crash-safe writes: a write goes to a temporary file in the
-// same folder and is renamed over the target, so a reader never sees half a file.
+// File I/O lives in the leaf module (sim/api/file_io.h); the house library
+// uses it under its own namespace.
 #pragma once
 
-#include <string>
+#include "sim/api/file_io.h"
 
 namespace zsn::scenes {
 
-std::string ReadFile(const std::string& path);  // throws IoError naming the path
-void WriteFileAtomic(const std::string& path, const std::string& contents);
-
-// One CSV field: quoted (with doubled quotes) when it holds a comma, quote or newline.
-std::string CsvField(const std::string& field);
+using api::CsvField;
+using api::ReadFile;
+using api::WriteFileAtomic;
 
 }  // namespace zsn::scenes

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenes/layout/file_io.h"
+#include "sim/api/file_io.h"
 #include "sim/api/rng.h"
 #include "sim/api/error.h"
 #include "sim/env/scene_model.h"
@@ -86,7 +86,7 @@ void WriteEpisodes(const std::string& path, const std::vector<Episode>& episodes
   out.resize(zs.total_out);
   deflateEnd(&zs);
   if (rc != Z_STREAM_END) throw IoError(path + ": gzip compression failed");
-  scenes::WriteFileAtomic(path, out);
+  api::WriteFileAtomic(path, out);
 }
 
 std::vector<Episode> ReadEpisodes(const std::string& path) {

@@ -1,4 +1,4 @@
-#include "scenes/layout/file_io.h"
+#include "sim/api/file_io.h"
 
 #include <unistd.h>
 
@@ -11,7 +11,7 @@
 
 #include "sim/api/error.h"
 
-namespace zsn::scenes {
+namespace zsn::api {
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -54,4 +54,4 @@ std::string CsvField(const std::string& s) {
   return out + "\"";
 }
 
-}  // namespace zsn::scenes
+}  // namespace zsn::api
