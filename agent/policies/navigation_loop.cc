@@ -41,6 +41,8 @@ class NavigationLoop final : public Policy {
   }
 
   void Reset(const Task& task, const api::Observation& first) override {
+    const auto t0 = Clock::now();
+    times_ = {};
     task_ = task;
     rng_ = Rng(task.seed ^ 0x51ed270b27f4a1c3ULL);
     detector_->Reset(task.seed);
@@ -64,9 +66,10 @@ class NavigationLoop final : public Policy {
     facing_turns_ = 0;
     last_action_ = api::Action::kStop;
     stop_reason_.clear();
-    times_ = {};
     stats_ = {};
     Observe(first);
+    // What is not perception or mapping (making the maps, resetting the parts) counts as planning.
+    times_.planning += Seconds(t0) - times_.perception - times_.mapping;
   }
 
   api::Action Act(const api::Observation& o) override {
@@ -74,7 +77,7 @@ class NavigationLoop final : public Policy {
     const double before = times_.perception + times_.mapping;
     last_action_ = Decide(o);
     log_->debug("step {} at ({:.2f}, {:.2f}, {:.0f} deg){}: {}", o.step, o.pose.x, o.pose.y,
-                        o.pose.yaw * 180.0 / M_PI, o.collided ? " collided" : "", api::ActionName(last_action_));
+                o.pose.yaw * 180.0 / M_PI, o.collided ? " collided" : "", api::ActionName(last_action_));
     times_.planning += Seconds(t0) - (times_.perception + times_.mapping - before);
     return last_action_;
   }
