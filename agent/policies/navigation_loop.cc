@@ -153,7 +153,7 @@ class NavigationLoop final : public Policy {
         // the side or behind); it is spent if it is still there once faced.
         const Eigen::Vector2d d = goal_->centroid - here;
         const double error = std::remainder(std::atan2(d.y(), d.x()) - o.pose.yaw, 2.0 * M_PI);
-        if (d.norm() > 0.3 && std::abs(error) > kFaceTolerance && facing_turns_ < 6) {
+        if (d.norm() > 0.3 && std::abs(error) > kFaceTolerance && facing_turns_ < config_.face_turns) {
           ++facing_turns_;
           ++stats_.look_around_steps;
           return error > 0 ? api::Action::kTurnLeft : api::Action::kTurnRight;
@@ -493,6 +493,7 @@ const std::vector<ParamSpec>& LoopParams() {
       {"candidate_confidence", 0.5, "summed scores at which a detected, not yet believed target is approached (0: never)"},
       {"replan_every", 5, "steps between replans on the way to a goal"},
       {"initial_spin", 12, "30-degree turns in place at the start"},
+      {"face_turns", 6, "turns at most to face a frontier whose waypoint was reached, before it is spent"},
       {"look_again", 3, "full looks around when nothing is left to go to, before stopping"},
       {"min_frontier_cells", 15, "frontier segments smaller than this (0.1 m cells) are goals only when no bigger one is left"},
       {"turn_penalty", 0.3, "m of cost-to-go a turn must save (the follower)"},
@@ -513,6 +514,7 @@ LoopConfig LoopConfigFrom(const Params& params) {
   c.replan_every = static_cast<int>(Param(params, spec, "replan_every"));
   c.initial_spin = static_cast<int>(Param(params, spec, "initial_spin"));
   c.look_again = static_cast<int>(Param(params, spec, "look_again"));
+  c.face_turns = static_cast<int>(Param(params, spec, "face_turns"));
   c.min_frontier_cells = static_cast<int>(Param(params, spec, "min_frontier_cells"));
   c.clearance_cost = Param(params, spec, "clearance_cost");
   c.turn_penalty = Param(params, spec, "turn_penalty");

@@ -33,6 +33,7 @@ struct LoopConfig {
   int replan_every = 5;            // steps between replans on the way to a goal
   int initial_spin = 12;           // 30-degree turns in place at the start (a full look around)
   int look_again = 3;              // full looks around when nothing is left to go to, before stopping
+  int face_turns = 6;              // turns at most to face a frontier whose waypoint was reached
   int min_frontier_cells = 15;     // smaller frontier segments (cells of 0.1 m) are goals only when no bigger one is left
   double keep_goal_distance = 1.0; // m: a frontier this near the goal's centroid is still the goal
   double spent_radius = 0.5;       // m: frontiers with a waypoint this near a spent one are skipped
