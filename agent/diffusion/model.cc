@@ -12,7 +12,7 @@
 
 #include "agent/diffusion/unet.h"
 #include "agent/sbert/safetensors.h"
-#include "scenes/layout/file_io.h"
+#include "sim/api/file_io.h"
 #include "sim/api/error.h"
 
 namespace zsn::agent::diffusion {
@@ -205,7 +205,7 @@ std::unique_ptr<DiffusionModel> DiffusionModel::Load(const std::string& dir) {
   const std::string config_path = (d / "config.json").string();
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(scenes::ReadFile(config_path));
+    j = nlohmann::json::parse(api::ReadFile(config_path));
   } catch (const nlohmann::json::parse_error& e) {
     throw FormatError(config_path + ": " + e.what());
   }
@@ -254,7 +254,7 @@ void DiffusionModel::Save(const std::string& dir, const std::map<std::string, st
   std::map<std::string, std::string> meta = metadata;
   meta["format"] = "pt";
   sbert::WriteSafetensors((fs::path(dir) / "model.safetensors").string(), tensors, meta);
-  scenes::WriteFileAtomic((fs::path(dir) / "config.json").string(), ConfigJson(config()).dump(1) + "\n");
+  api::WriteFileAtomic((fs::path(dir) / "config.json").string(), ConfigJson(config()).dump(1) + "\n");
 }
 
 void SetDiffusionThreads(int threads) { torch::set_num_threads(std::max(1, threads)); }

@@ -214,9 +214,8 @@ class NavigationLoop final : public Policy {
   api::Action StopOrLookAgain() {
     if (looked_again_ < config_.look_again) {
       ++looked_again_;
-      spins_left_ = 11;
+      spins_left_ = 10;  // this turn and ten more: eleven turns in place
       goal_.reset();
-      --spins_left_;
       ++stats_.look_around_steps;
       return api::Action::kTurnLeft;
     }

@@ -7,7 +7,7 @@
 
 #include "agent/sbert/bert_module.h"
 #include "agent/sbert/safetensors.h"
-#include "scenes/layout/file_io.h"
+#include "sim/api/file_io.h"
 #include "sim/api/error.h"
 
 namespace zsn::agent::sbert {
@@ -24,7 +24,7 @@ torch::nn::LayerNorm Norm(const BertConfig& c) {
 BertConfig BertConfig::FromJsonFile(const std::string& path) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(scenes::ReadFile(path));
+    j = nlohmann::json::parse(api::ReadFile(path));
   } catch (const nlohmann::json::exception& e) {
     throw FormatError(path + ": not JSON: " + e.what());
   }
@@ -262,10 +262,10 @@ void SentenceEncoder::Save(const std::string& dir) const {
     tensors.emplace(name, std::move(h));
   }
   WriteSafetensors((fs::path(dir) / "model.safetensors").string(), tensors, {{"format", "pt"}});
-  scenes::WriteFileAtomic((fs::path(dir) / "config.json").string(), config_.ToJson());
+  api::WriteFileAtomic((fs::path(dir) / "config.json").string(), config_.ToJson());
   std::string vocab;
   for (const std::string& t : tokenizer_.vocab()) vocab += t + "\n";
-  scenes::WriteFileAtomic((fs::path(dir) / "vocab.txt").string(), vocab);
+  api::WriteFileAtomic((fs::path(dir) / "vocab.txt").string(), vocab);
 }
 
 std::vector<std::vector<float>> SentenceEncoder::EmbedBatch(const std::vector<std::string>& texts) const {
