@@ -1,7 +1,10 @@
 find_package(Torch REQUIRED)
 
+# The runtime (what an agent links): grids, fills, the model and its sampler.
+# It depends on sim/api only; reading floor plans and training live in training/.
 zsn_module(NAME agent_diffusion
-  SOURCES plan_grid.cc observation.cc fills.cc plan_data.cc evaluate.cc model.cc train.cc
-  DEPS zsn::sim::api zsn::scenes::layout OpenCV::core
-  PRIVATE_DEPS zsn::agent::sbert zsn::scenes::dataset zsn::scenes::procgen nlohmann_json::nlohmann_json OpenCV::imgproc
-               ${TORCH_LIBRARIES})
+  SOURCES plan_grid.cc observation.cc fills.cc model.cc
+  DEPS zsn::sim::api OpenCV::core
+  PRIVATE_DEPS zsn::agent::sbert nlohmann_json::nlohmann_json OpenCV::imgproc ${TORCH_LIBRARIES})
+
+add_subdirectory(training)

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenes/layout/file_io.h"
+#include "sim/api/file_io.h"
 #include "sim/api/error.h"
 
 namespace zsn::agent::sbert {
@@ -50,7 +50,7 @@ int64_t HostTensor::numel() const {
 }
 
 TensorMap ReadSafetensors(const std::string& path) {
-  const std::string bytes = scenes::ReadFile(path);
+  const std::string bytes = api::ReadFile(path);
   if (bytes.size() < 8) throw FormatError(path + ": too short for a safetensors file");
   uint64_t header_len = 0;
   for (int i = 7; i >= 0; --i) header_len = (header_len << 8) | static_cast<unsigned char>(bytes[i]);
@@ -134,7 +134,7 @@ void WriteSafetensors(const std::string& path, const TensorMap& tensors, const s
       for (int k = 0; k < 4; ++k) out += static_cast<char>((v >> (8 * k)) & 0xFF);
     }
   }
-  scenes::WriteFileAtomic(path, out);
+  api::WriteFileAtomic(path, out);
 }
 
 }  // namespace zsn::agent::sbert

@@ -13,10 +13,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "agent/diffusion/evaluate.h"
+#include "agent/diffusion/training/evaluate.h"
 #include "agent/diffusion/model.h"
-#include "agent/diffusion/plan_data.h"
-#include "agent/diffusion/train.h"
+#include "agent/diffusion/training/plan_data.h"
+#include "agent/diffusion/training/train.h"
 #include "benchmark/cli/training_log.h"
 #include "scenes/layout/file_io.h"
 #include "sim/api/error.h"

@@ -19,4 +19,4 @@ target_link_libraries(sbert_bench PRIVATE benchmark::benchmark zsn::agent::sbert
 add_executable(diffusion_bench diffusion_bench.cc)
 target_compile_options(diffusion_bench PRIVATE -Wall -Wextra)
 target_include_directories(diffusion_bench PRIVATE ${ZSN_SOURCE_ROOT})
-target_link_libraries(diffusion_bench PRIVATE benchmark::benchmark zsn::agent::diffusion zsn::scenes::procgen)
+target_link_libraries(diffusion_bench PRIVATE benchmark::benchmark zsn::agent::diffusion_training zsn::scenes::procgen)

@@ -10,7 +10,7 @@
 #include "agent/diffusion/inpainter.h"
 #include "agent/diffusion/model.h"
 #include "agent/diffusion/observation.h"
-#include "agent/diffusion/plan_grid.h"
+#include "agent/diffusion/training/rasterize.h"
 #include "scenes/procgen/house_generator.h"
 
 namespace {

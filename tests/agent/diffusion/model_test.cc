@@ -8,7 +8,7 @@
 #include <unistd.h>
 
 #include "agent/diffusion/observation.h"
-#include "agent/diffusion/train.h"
+#include "agent/diffusion/training/train.h"
 #include "agent/sbert/safetensors.h"
 #include "scenes/layout/file_io.h"
 #include "sim/api/error.h"

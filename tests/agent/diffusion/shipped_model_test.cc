@@ -5,9 +5,9 @@
 
 #include <filesystem>
 
-#include "agent/diffusion/evaluate.h"
+#include "agent/diffusion/training/evaluate.h"
 #include "agent/diffusion/model.h"
-#include "agent/diffusion/plan_data.h"
+#include "agent/diffusion/training/plan_data.h"
 #include "tests/scenes/data_dir.h"
 
 namespace zsn::agent::diffusion {

@@ -1,7 +1,7 @@
 // Small hand-made plans shared by the diffusion tests.
 #pragma once
 
-#include "agent/diffusion/plan_grid.h"
+#include "agent/diffusion/training/rasterize.h"
 #include "scenes/layout/layout.h"
 
 namespace zsn::agent::diffusion::testing {

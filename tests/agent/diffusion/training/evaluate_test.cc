@@ -1,4 +1,4 @@
-#include "agent/diffusion/evaluate.h"
+#include "agent/diffusion/training/evaluate.h"
 
 #include <gtest/gtest.h>
 

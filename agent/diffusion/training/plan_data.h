@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "agent/diffusion/plan_grid.h"
+#include "agent/diffusion/training/rasterize.h"
 #include "scenes/layout/layout.h"
 
 namespace zsn::agent::diffusion {

@@ -1,4 +1,4 @@
-#include "agent/diffusion/train.h"
+#include "agent/diffusion/training/train.h"
 
 #include <algorithm>
 #include <chrono>

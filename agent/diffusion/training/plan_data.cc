@@ -1,4 +1,4 @@
-#include "agent/diffusion/plan_data.h"
+#include "agent/diffusion/training/plan_data.h"
 
 #include <algorithm>
 #include <filesystem>
