@@ -17,6 +17,9 @@ struct RoomPrediction {
   int size = 0;
   std::vector<float> prob;        // size * size * kNumRooms, row-major cells, each row sums to 1
   std::vector<float> confidence;  // per cell in [0, 1]; 1 on observed room cells
+  // Per cell, the probability that it is a room at all (not wall, door or
+  // outside); empty from inpainters that only fill room types.
+  std::vector<float> floor;
   const float* at(int cell) const { return prob.data() + static_cast<size_t>(cell) * kNumRooms; }
   float* at(int cell) { return prob.data() + static_cast<size_t>(cell) * kNumRooms; }
   int Argmax(int cell) const;

@@ -331,9 +331,13 @@ class DiffusionInpainter : public Inpainter {
     const torch::Tensor probs = RunSampler(*model_, known, mask, options_);
     // Average the samples, keep the room types, renormalise.
     const torch::Tensor room = probs.mean(0).slice(0, 0, kNumRooms).permute({1, 2, 0}).contiguous();
+    const torch::Tensor floor = room.sum(2).contiguous();
     const torch::Tensor norm = room / room.sum(2, true).clamp_min(1e-12);
     const float* p = norm.data_ptr<float>();
+    const float* f = floor.data_ptr<float>();
+    out.floor.assign(obs.cells.size(), 0.0f);
     for (size_t i = 0; i < obs.cells.size(); ++i) {
+      out.floor[i] = IsRoom(obs.cells[i]) ? 1.0f : obs.cells[i] == kUnknown ? f[i] : 0.0f;
       if (obs.cells[i] != kUnknown) continue;
       float* q = out.at(static_cast<int>(i));
       std::copy(p + i * kNumRooms, p + (i + 1) * kNumRooms, q);

@@ -20,6 +20,10 @@
 
 namespace zsn::agent {
 
+namespace eam {
+class EnvironmentalAttributesMap;
+}
+
 struct GoalContext {
   api::ObjectCategory target = api::ObjectCategory::kChair;
   api::Pose pose;
@@ -29,6 +33,7 @@ struct GoalContext {
   std::optional<size_t> current;                 // the frontier now being explored, if still a candidate
   const ObjectMap* objects = nullptr;
   Rng* rng = nullptr;                            // the episode's seeded generator
+  const eam::EnvironmentalAttributesMap* eam = nullptr;  // the agent's EAM, when the policy keeps one
 };
 
 class GoalSelector {

@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "agent/eam/eam.h"
 #include "agent/mapping/frontiers.h"
 #include "agent/mapping/object_map.h"
 #include "agent/mapping/occupancy_map.h"
@@ -35,8 +36,10 @@ struct PlanView {
 
 class NavigationLoop final : public Policy {
  public:
-  NavigationLoop(const LoopConfig& c, std::unique_ptr<GoalSelector> selector, std::unique_ptr<Detector> detector)
-      : config_(c), selector_(std::move(selector)), detector_(std::move(detector)), rng_(0), log_(Log("agent")) {
+  NavigationLoop(const LoopConfig& c, std::unique_ptr<GoalSelector> selector, std::unique_ptr<Detector> detector,
+                 EamFactory make_eam)
+      : config_(c), selector_(std::move(selector)), detector_(std::move(detector)), make_eam_(std::move(make_eam)),
+        rng_(0), log_(Log("agent")) {
     if (!detector_) detector_ = std::make_unique<ObservationDetector>();
   }
 
@@ -48,6 +51,7 @@ class NavigationLoop final : public Policy {
     detector_->Reset(task.seed);
     selector_->Reset(task.target);
     map_ = std::make_unique<OccupancyMap>(first.pose);
+    eam_ = make_eam_ ? make_eam_(*map_) : nullptr;
     objects_ = ObjectMap();
     FieldFollowerConfig fc;
     fc.turn_penalty = config_.turn_penalty;
@@ -69,24 +73,33 @@ class NavigationLoop final : public Policy {
     stats_ = {};
     Observe(first);
     // What is not perception or mapping (making the maps, resetting the parts) counts as planning.
-    times_.planning += Seconds(t0) - times_.perception - times_.mapping;
+    times_.planning += Seconds(t0) - times_.perception - times_.mapping - times_.eam;
   }
 
   api::Action Act(const api::Observation& o) override {
     const auto t0 = Clock::now();
-    const double before = times_.perception + times_.mapping;
+    const double before = times_.perception + times_.mapping + times_.eam;
     last_action_ = Decide(o);
     log_->debug("step {} at ({:.2f}, {:.2f}, {:.0f} deg){}: {}", o.step, o.pose.x, o.pose.y,
                 o.pose.yaw * 180.0 / M_PI, o.collided ? " collided" : "", api::ActionName(last_action_));
-    times_.planning += Seconds(t0) - (times_.perception + times_.mapping - before);
+    times_.planning += Seconds(t0) - (times_.perception + times_.mapping + times_.eam - before);
     return last_action_;
   }
 
   std::string stop_reason() const override { return stop_reason_; }
   PartTimes part_times() const override { return times_; }
+  bool room_map(RoomTypeMap* out) const override {
+    if (!eam_) return false;
+    *out = eam_->Export();
+    return true;
+  }
   PolicyStats stats() const override {
     PolicyStats s = stats_;
     s.recoveries = follower_.recoveries();
+    if (eam_) {
+      s.eam_predictions = eam_->stats().predictions;
+      s.eam_predict_seconds = eam_->stats().predict_seconds;
+    }
     return s;
   }
 
@@ -103,7 +116,8 @@ class NavigationLoop final : public Policy {
     const Eigen::Vector2d here(o.pose.x, o.pose.y);
     // Target believed: head for it, stop within reach. Not yet believed but
     // detected: go and look closer (a candidate), stopping only once believed.
-    const ObjectHypothesis* t = objects_.Best(task_.target, config_.min_confidence, config_.min_share);
+    const ObjectHypothesis* t =
+        config_.explore_only ? nullptr : objects_.Best(task_.target, config_.min_confidence, config_.min_share);
     if (t && Checked(t->position.head<2>(), given_up_)) t = nullptr;
     if (t) {
       const Eigen::Vector2d target = t->position.head<2>();
@@ -114,7 +128,7 @@ class NavigationLoop final : public Policy {
         target_ = target;
         goal_.reset();
       }
-    } else if (!chasing_ && config_.candidate_confidence > 0.0) {
+    } else if (!chasing_ && config_.candidate_confidence > 0.0 && !config_.explore_only) {
       const ObjectHypothesis* best = nullptr;
       for (const ObjectHypothesis& h : objects_.objects()) {
         if (h.category != task_.target || h.confidence < config_.candidate_confidence) continue;
@@ -206,6 +220,11 @@ class NavigationLoop final : public Policy {
     if (o.collided && last_action_ == api::Action::kMoveForward) map_->MarkBump(o.pose, config_.robot_radius);
     objects_.Add(detections, o.step);
     times_.mapping += Seconds(t);
+    if (eam_) {
+      t = Clock::now();
+      eam_->Update(o, task_.sensor, detections, [this] { return map_->frame(); });
+      times_.eam += Seconds(t);
+    }
   }
 
   // Nothing to go to: look around once more (a full turn in place can show
@@ -364,6 +383,7 @@ class NavigationLoop final : public Policy {
     ctx.frontiers = &frontiers;
     ctx.objects = &objects_;
     ctx.rng = &rng_;
+    ctx.eam = eam_.get();
     if (goal_ && !chasing_) {
       // The goal's frontier, if still there: the segment with a cell nearest
       // the goal's centroid, within keep_goal_distance (a segment grows and
@@ -450,6 +470,8 @@ class NavigationLoop final : public Policy {
   LoopConfig config_;
   std::unique_ptr<GoalSelector> selector_;
   std::unique_ptr<Detector> detector_;
+  EamFactory make_eam_;
+  std::unique_ptr<eam::EnvironmentalAttributesMap> eam_;
   Task task_;
   Rng rng_;
   std::unique_ptr<OccupancyMap> map_;
@@ -480,8 +502,8 @@ class NavigationLoop final : public Policy {
 }  // namespace
 
 std::unique_ptr<Policy> MakeNavigationLoop(const LoopConfig& config, std::unique_ptr<GoalSelector> selector,
-                                           std::unique_ptr<Detector> detector) {
-  return std::make_unique<NavigationLoop>(config, std::move(selector), std::move(detector));
+                                           std::unique_ptr<Detector> detector, EamFactory make_eam) {
+  return std::make_unique<NavigationLoop>(config, std::move(selector), std::move(detector), std::move(make_eam));
 }
 
 const std::vector<ParamSpec>& LoopParams() {
@@ -499,6 +521,7 @@ const std::vector<ParamSpec>& LoopParams() {
       {"lookahead", 3, "forward steps the follower looks ahead on each heading"},
       {"clearance_cost", 2.0, "grid planner: extra step weight at the traversable edge"},
       {"min_unexplored_area", 2.0, "m^2: an unknown region this big next to reachable space forbids a stop"},
+      {"explore_only", 0, "1: never go to the target, explore until nothing is left (the EAM's validation)"},
   };
   return p;
 }
@@ -519,6 +542,7 @@ LoopConfig LoopConfigFrom(const Params& params) {
   c.turn_penalty = Param(params, spec, "turn_penalty");
   c.lookahead = static_cast<int>(Param(params, spec, "lookahead"));
   c.min_unexplored_area = Param(params, spec, "min_unexplored_area");
+  c.explore_only = Param(params, spec, "explore_only") != 0.0;
   return c;
 }
 

@@ -14,6 +14,7 @@
 // never on time; the time spent is measured for the results only.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,12 +44,22 @@ struct LoopConfig {
   int lookahead = 3;               // follower: forward steps looked ahead on each heading
   double robot_radius = 0.18;      // m
   size_t max_planner_cells = 250000;  // work cap of one grid search
+  bool explore_only = false;       // never go to the target: explore until nothing is left (EAM validation)
 };
+
+namespace eam {
+class EnvironmentalAttributesMap;
+}
+// Makes the episode's EAM on the episode's occupancy map (null: none).
+using EamFactory = std::function<std::unique_ptr<eam::EnvironmentalAttributesMap>(const OccupancyMap&)>;
 
 // Makes the shared loop with a strategy. `detector` null: the loop reads the
 // detections the observation carries (the simulator's detector).
+// With `make_eam`, the loop keeps an EAM, updated every frame after the
+// occupancy map (timed as the `eam` part), handed to the selector in
+// GoalContext::eam and exposed through Policy::room_map.
 std::unique_ptr<Policy> MakeNavigationLoop(const LoopConfig& config, std::unique_ptr<GoalSelector> selector,
-                                           std::unique_ptr<Detector> detector = nullptr);
+                                           std::unique_ptr<Detector> detector = nullptr, EamFactory make_eam = nullptr);
 
 // The loop's declared parameters, with defaults, for a registry entry; and
 // the config they give.

@@ -1,5 +1,6 @@
 #include "agent/policies/policy.h"
 
+#include "agent/policies/eam_policy.h"
 #include "agent/policies/frontier_policy.h"
 #include "sim/api/error.h"
 
@@ -81,6 +82,7 @@ const PolicyRegistry& PolicyRegistry::Default() {
   static const PolicyRegistry registry = [] {
     PolicyRegistry r;
     RegisterFrontierPolicies(r);
+    RegisterEamPolicies(r);
     return r;
   }();
   return registry;

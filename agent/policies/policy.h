@@ -14,6 +14,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "agent/eam/room_type_map.h"
 #include "sim/api/taxonomy.h"
 #include "sim/api/types.h"
 
@@ -30,6 +31,7 @@ struct PartTimes {
   double perception = 0.0;  // detection
   double mapping = 0.0;     // occupancy and object maps
   double planning = 0.0;    // frontiers, paths, following, decisions
+  double eam = 0.0;         // the Environmental Attributes Map (its classifier and inpainter included)
 };
 
 // What a policy did, for the results (episodes.csv): counts over the episode.
@@ -39,6 +41,8 @@ struct PolicyStats {
   int recoveries = 0;               // stuck recoveries started by the follower
   int frontiers_chosen = 0;         // exploration goals chosen (a new frontier each)
   int target_first_seen_step = -1;  // first step a detection named the target; -1: never
+  int eam_predictions = 0;          // inpainter calls of the EAM
+  double eam_predict_seconds = 0.0; // their time (for timing reports only, never in rows)
 };
 
 class Policy {
@@ -52,6 +56,9 @@ class Policy {
   // all as planning.
   virtual PartTimes part_times() const { return {}; }
   virtual PolicyStats stats() const { return {}; }
+  // A policy that keeps a room-type map (an EAM) exposes it, for the harness
+  // to score SUC and EPP and to draw; others return false.
+  virtual bool room_map(RoomTypeMap* /*out*/) const { return false; }
 };
 
 // A policy parameter's value: a number, or a text (a model folder, a backend

@@ -6,7 +6,10 @@
 #include <numeric>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "sim/api/error.h"
+#include "sim/api/file_io.h"
 
 namespace zsn::agent::sbert {
 namespace {
@@ -129,9 +132,59 @@ NaiveBayesClassifier::NaiveBayesClassifier(const std::vector<RoomSample>& train,
       ++v[c];
     }
   }
+  SetPriors(train.size());
+}
+
+void NaiveBayesClassifier::SetPriors(size_t rooms) {
+  log_prior_.assign(Types().size(), 0.0);
   for (size_t c = 0; c < Types().size(); ++c) {
-    log_prior_[c] = std::log((rooms_per_class_[c] + alpha_) / (train.size() + alpha_ * Types().size()));
+    log_prior_[c] = std::log((rooms_per_class_[c] + alpha_) / (rooms + alpha_ * Types().size()));
   }
+}
+
+void NaiveBayesClassifier::Save(const std::string& path) const {
+  nlohmann::ordered_json j;
+  j["classifier"] = "naive-bayes";
+  j["alpha"] = alpha_;
+  nlohmann::ordered_json classes = nlohmann::ordered_json::array();
+  for (api::RoomType t : Types()) classes.push_back(std::string(api::RoomTypeName(t)));
+  j["classes"] = classes;
+  j["rooms_per_class"] = rooms_per_class_;
+  nlohmann::ordered_json present = nlohmann::ordered_json::object();
+  for (const auto& [object, counts] : present_) present[object] = counts;
+  j["present"] = present;
+  api::WriteFileAtomic(path, j.dump(1) + "\n");
+}
+
+NaiveBayesClassifier NaiveBayesClassifier::Load(const std::string& path) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(api::ReadFile(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw FormatError(path + ": not JSON: " + e.what());
+  }
+  NaiveBayesClassifier c{Empty{}};
+  try {
+    c.alpha_ = j.at("alpha").get<double>();
+    const auto classes = j.at("classes").get<std::vector<std::string>>();
+    if (classes.size() != Types().size()) throw FormatError(path + ": \"classes\" must list the " + std::to_string(Types().size()) + " room types");
+    for (size_t i = 0; i < classes.size(); ++i) {
+      if (classes[i] != api::RoomTypeName(Types()[i])) throw FormatError(path + ": \"classes\"[" + std::to_string(i) + "] is " + classes[i] + ", expected " + std::string(api::RoomTypeName(Types()[i])));
+    }
+    c.rooms_per_class_ = j.at("rooms_per_class").get<std::vector<int>>();
+    if (c.rooms_per_class_.size() != Types().size()) throw FormatError(path + ": \"rooms_per_class\" has the wrong length");
+    for (const auto& [object, counts] : j.at("present").items()) {
+      c.present_[object] = counts.get<std::vector<int>>();
+      if (c.present_[object].size() != Types().size()) throw FormatError(path + ": \"present\"." + object + " has the wrong length");
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw FormatError(path + ": " + e.what());
+  }
+  size_t rooms = 0;
+  for (int n : c.rooms_per_class_) rooms += static_cast<size_t>(n);
+  if (rooms == 0) throw FormatError(path + ": no training rooms");
+  c.SetPriors(rooms);
+  return c;
 }
 
 std::vector<double> NaiveBayesClassifier::Classify(const std::vector<std::string>& objects) const {

@@ -54,8 +54,16 @@ class NaiveBayesClassifier final : public SceneClassifier {
   explicit NaiveBayesClassifier(const std::vector<RoomSample>& train, double alpha = 1.0);
   std::vector<double> Classify(const std::vector<std::string>& objects) const override;
   std::string name() const override { return "naive-bayes"; }
+  // The counts as JSON (rooms per class, rooms of each class holding each
+  // object, alpha), written atomically; Load reads them back (errors name the
+  // file and the field).
+  void Save(const std::string& path) const;
+  static NaiveBayesClassifier Load(const std::string& path);
 
  private:
+  struct Empty {};
+  explicit NaiveBayesClassifier(Empty) {}
+  void SetPriors(size_t rooms);
   std::vector<double> log_prior_;
   std::vector<int> rooms_per_class_;
   std::map<std::string, std::vector<int>> present_;  // object -> rooms of each class containing it

@@ -1,4 +1,4 @@
-add_executable(zsonbench main.cc scenes_commands.cc sim_commands.cc bench_commands.cc sbert_commands.cc diffusion_commands.cc)
+add_executable(zsonbench main.cc scenes_commands.cc sim_commands.cc bench_commands.cc sbert_commands.cc diffusion_commands.cc eam_commands.cc)
 target_compile_options(zsonbench PRIVATE -Wall -Wextra)
 target_compile_definitions(zsonbench PRIVATE
   ZSN_VERSION="${PROJECT_VERSION}" ZSN_GIT_REVISION="${ZSN_GIT_REVISION}" ZSN_SOURCE_DIR="${ZSN_SOURCE_ROOT}")

@@ -7,6 +7,7 @@
 
 #include "benchmark/cli/bench_commands.h"
 #include "benchmark/cli/diffusion_commands.h"
+#include "benchmark/cli/eam_commands.h"
 #include "benchmark/cli/sbert_commands.h"
 #include "benchmark/cli/scenes_commands.h"
 #include "benchmark/cli/sim_commands.h"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   eval->require_subcommand(1);
   zsn::cli::AddSbertCommands(*train, *eval);
   zsn::cli::AddDiffusionCommands(*train, *eval);
+  zsn::cli::AddEamCommands(*eval);
 
   try {
     app.parse(argc, argv);

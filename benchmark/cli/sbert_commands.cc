@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -246,7 +247,51 @@ void Eval(const EvalArgs& a) {
 
 }  // namespace
 
+// The naive Bayes room classifier the EAM can use (room_classifier =
+// naive-bayes), counted on the rooms the fine-tuned encoder was trained on;
+// object names are put in the taxonomy's words where the taxonomy knows them
+// ("tv" -> "tv monitor"), as the EAM's scene descriptions use them.
+struct NaiveBayesArgs {
+  std::string data = "../shared/data/mp3d-rooms";
+  std::string out = std::string(kModels) + "/naive_bayes.json";
+  int procgen_houses = 100;
+  double alpha = 1.0;
+};
+
+void TrainNaiveBayes(const NaiveBayesArgs& a) {
+  std::vector<RoomSample> train = Read({(fs::path(a.data) / "mp3d_rooms_mpcat40_train.jsonl").string(),
+                                        (fs::path(a.data) / "mp3d_rooms_nyuClass_train.jsonl").string()});
+  const size_t mp3d = train.size();
+  const std::vector<RoomSample> extra = ProcgenRooms(a.procgen_houses);
+  train.insert(train.end(), extra.begin(), extra.end());
+  int renamed = 0;
+  for (RoomSample& s : train) {
+    for (std::string& o : s.objects) {
+      std::optional<api::ObjectCategory> c = api::ObjectFromMpcat40(api::NormalizeLabel(o));
+      if (!c) c = api::ObjectCategoryFromName(api::NormalizeLabel(o));
+      if (c && o != api::ObjectCategoryText(*c)) {
+        o = std::string(api::ObjectCategoryText(*c));
+        ++renamed;
+      }
+    }
+  }
+  const NaiveBayesClassifier nb(train, a.alpha);
+  nb.Save(a.out);
+  std::printf("naive Bayes: %zu MP3D train rooms + %zu from %d procgen-train houses (%d object names put in the "
+              "taxonomy's words), alpha %.2f -> %s\n",
+              mp3d, extra.size(), a.procgen_houses, renamed, a.alpha, a.out.c_str());
+}
+
 void AddSbertCommands(CLI::App& train, CLI::App& eval) {
+  auto na = std::make_shared<NaiveBayesArgs>();
+  auto* nbc = train.add_subcommand("naive-bayes", "count the naive Bayes room classifier the EAM can use");
+  nbc->add_option("--data", na->data, "the mp3d-rooms folder (*_train.jsonl)")->capture_default_str();
+  nbc->add_option("--out", na->out, "the counts file")->capture_default_str();
+  nbc->add_option("--procgen-houses", na->procgen_houses, "furnished rooms of the first N procgen-train houses added")
+      ->capture_default_str();
+  nbc->add_option("--alpha", na->alpha, "Laplace smoothing")->capture_default_str();
+  nbc->callback([na] { TrainNaiveBayes(*na); });
+
   auto ta = std::make_shared<TrainArgs>();
   auto* t = train.add_subcommand("sbert", "pre-train the base sentence encoder on WordNet, fine-tune it on MP3D rooms");
   t->add_option("--data", ta->data, "the mp3d-rooms folder (*_train.jsonl, *_val.jsonl)")->capture_default_str();

@@ -82,9 +82,10 @@ FILE* OpenAppend(const std::string& path, const char* header) {
 const char* const kEpisodesHeader =
     "config,policy,params,episode_id,scene,target,seed,max_steps,success_distance,d0,steps,called_stop,success,"
     "spl,soft_spl,dtg,path_length,collisions,stop_reason,failure_reason,forward_steps,turn_steps,look_around_steps,"
-    "replans,recoveries,frontiers_chosen,target_seen_step,path_after_seen,observed_share";
+    "replans,recoveries,frontiers_chosen,target_seen_step,path_after_seen,observed_share,suc,epp,suc_no_living,"
+    "predicted_precision";
 const char* const kTimingHeader =
-    "config,policy,params,episode_id,steps,physics_s,render_s,detect_s,perception_s,mapping_s,planning_s,agent_s";
+    "config,policy,params,episode_id,steps,physics_s,render_s,detect_s,perception_s,mapping_s,planning_s,eam_s,agent_s";
 
 std::string ParamsText(const SuiteConfig& c) {
   std::string out;
@@ -110,13 +111,17 @@ std::string EpisodeRow(const Suite& suite, const SuiteConfig& cfg, const sim::Ep
     row += ',' + std::to_string(v);
   }
   row += ',' + Num(t.path_after_seen) + ',' + Num(t.observed_share);
+  // Room-map scores: empty for a policy without one (or nothing observed in a room).
+  auto opt = [&](double v) { return t.has_room_map && std::isfinite(v) ? Num(v) : std::string(); };
+  row += ',' + opt(t.room.suc) + ',' + opt(t.room.epp) + ',' + opt(t.room.suc_no_living) + ',' +
+         opt(t.room.predicted_precision);
   return row;
 }
 
 std::string TimingRow(const SuiteConfig& cfg, const sim::Episode& ep, const EpisodeResult& r) {
   return Field(cfg.name) + ',' + Field(cfg.policy) + ',' + Field(ParamsText(cfg)) + ',' + Field(ep.id) + ',' +
          std::to_string(r.outcome.steps) + ',' + Num(r.physics_s) + ',' + Num(r.render_s) + ',' + Num(r.detect_s) + ',' +
-         Num(r.parts.perception) + ',' + Num(r.parts.mapping) + ',' + Num(r.parts.planning) + ',' + Num(r.agent_s);
+         Num(r.parts.perception) + ',' + Num(r.parts.mapping) + ',' + Num(r.parts.planning) + ',' + Num(r.parts.eam) + ',' + Num(r.agent_s);
 }
 
 std::string TrajectoryLine(const SuiteConfig& cfg, const sim::Episode& ep, const EpisodeResult& r) {
@@ -244,7 +249,7 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
       ++w.rows;
       // Metrics back from the row: target (6), d0 (10), success, spl, soft_spl, dtg (13..16), failure (20).
       const std::vector<std::string> f = SplitCsvLine(it->second);
-      if (f.size() < 29) throw FormatError(dir + ": a row with " + std::to_string(f.size()) + " fields: " + it->second);
+      if (f.size() < 33) throw FormatError(dir + ": a row with " + std::to_string(f.size()) + " fields: " + it->second);
       if (!f[19].empty()) ++w.failures;
       const double dtg = f[15] == "inf" ? std::stod(f[9]) : std::stod(f[15]);
       for (auto* bucket : {&per_config[cfg.name], &per_category[{cfg.name, f[5]}]}) {
@@ -261,6 +266,9 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
         if (std::stod(f[27]) >= 0.0) (*bucket)["path_after_seen"].push_back(std::stod(f[27]));
         (*bucket)["observed_share"].push_back(std::stod(f[28]));
         (*bucket)["max_steps"].push_back(f[11] == "0" ? 1.0 : 0.0);
+        for (auto [k, col] : {std::pair<const char*, int>{"suc", 29}, {"epp", 30}, {"suc_no_living", 31}}) {
+          if (!f[col].empty()) (*bucket)[k].push_back(std::stod(f[col]));
+        }
       }
     }
   }
@@ -271,12 +279,13 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
   // Telemetry means: forward_share and look_around_share of all steps, replans,
   // recoveries and frontiers chosen per episode, path_after_seen over the
   // episodes that detected the target, observed_share of the navigable area,
-  // out_of_steps: the share of episodes that never called stop.
+  // out_of_steps: the share of episodes that never called stop; suc, epp and
+  // suc_no_living over the episodes of policies with a room map (empty without).
   const char* const telemetry[] = {"forward_share", "look_around_share", "replans", "recoveries", "frontiers_chosen",
-                                   "path_after_seen", "observed_share", "max_steps"};
+                                   "path_after_seen", "observed_share", "max_steps", "suc", "epp", "suc_no_living"};
   std::string summary = "config,target,n,sr,sr_lo,sr_hi,spl,spl_lo,spl_hi,soft_spl,soft_spl_lo,soft_spl_hi,dtg,dtg_lo,dtg_hi,"
                         "forward_share,look_around_share,replans,recoveries,frontiers_chosen,path_after_seen,"
-                        "observed_share,out_of_steps\n";
+                        "observed_share,out_of_steps,suc,epp,suc_no_living\n";
   auto add = [&](const std::string& config, const std::string& target, std::map<std::string, std::vector<double>>& m) {
     summary += Field(config) + "," + target + "," + std::to_string(m["sr"].size());
     for (const char* k : {"sr", "spl", "soft_spl", "dtg"}) {
@@ -287,7 +296,8 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
       const std::vector<double>& v = m[k];
       double sum = 0.0;
       for (double x : v) sum += x;
-      summary += "," + Num(v.empty() ? 0.0 : sum / v.size());
+      const bool room = std::string(k).rfind("suc", 0) == 0 || std::string(k) == "epp";
+      summary += "," + (v.empty() ? (room ? std::string() : Num(0.0)) : Num(sum / v.size()));
     }
     summary += "\n";
   };

@@ -25,6 +25,9 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
     task.sensor = ec.sensor;
     task.seed = settings.seed;
     CoverageTracker coverage(scene->nav());
+    const sim::NavGrid& nav = scene->nav();
+    const RoomTruth truth{nav.room_type(), Eigen::Vector2d(nav.spec().origin.x(), nav.spec().origin.y()), nav.spec().cell};
+    agent::RoomTypeMap room_map;
     coverage.Add(o, ec.sensor);
     r.trajectory.push_back(o.pose);
     const auto t0 = std::chrono::steady_clock::now();
@@ -39,6 +42,13 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
       o = env.Step(a);
       coverage.Add(o, ec.sensor);
       r.trajectory.push_back(o.pose);
+      if (settings.room_score_every > 0 && env.steps() % settings.room_score_every == 0 && policy->room_map(&room_map)) {
+        r.telemetry.room_curve.push_back({env.steps(), ScoreRoomMap(room_map, truth)});
+      }
+    }
+    if (policy->room_map(&room_map)) {
+      r.telemetry.has_room_map = true;
+      r.telemetry.room = ScoreRoomMap(room_map, truth, &r.telemetry.confusion);
     }
     r.telemetry.policy = policy->stats();
     r.telemetry.observed_share = coverage.observed_share();
@@ -59,7 +69,7 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
     r.render_s = env.timing().render;
     r.detect_s = env.timing().detect;
     r.parts = policy->part_times();
-    const double measured = r.parts.perception + r.parts.mapping + r.parts.planning;
+    const double measured = r.parts.perception + r.parts.mapping + r.parts.planning + r.parts.eam;
     if (measured == 0.0) r.parts.planning = r.agent_s;  // a policy that does not split its time
     r.metrics = ComputeMetrics(r.outcome, settings.success_distance);
   } catch (const std::exception& e) {

@@ -10,6 +10,7 @@
 
 #include "agent/policies/policy.h"
 #include "benchmark/metrics/metrics.h"
+#include "benchmark/metrics/room_map_metrics.h"
 #include "sim/api/types.h"
 #include "sim/env/episode.h"
 #include "sim/env/scene_model.h"
@@ -24,6 +25,13 @@ struct EpisodeSettings {
   int max_steps = 500;
   double success_distance = kDefaultSuccessDistance;
   sim::InstanceDetectorConfig detector;  // the simulated semantic sensor's noise
+  int room_score_every = 0;  // > 0: also score the policy's room map every this many steps (room_curve)
+};
+
+// A policy's room-type map scored at one step (SUC / EPP against the truth).
+struct RoomScoreAt {
+  int step = 0;
+  RoomMapScore score;
 };
 
 // Where the steps went (issue: navigation stack), per episode.
@@ -32,6 +40,10 @@ struct EpisodeTelemetry {
   agent::PolicyStats policy;              // look-arounds, replans, recoveries, frontiers chosen, first sighting
   double observed_share = 0.0;            // of the house's navigable area seen (ground truth, harness only)
   double path_after_seen = -1.0;          // m walked after the target was first detected; -1: never detected
+  bool has_room_map = false;              // the policy keeps a room-type map (an EAM): `room` is its final score
+  RoomMapScore room;
+  std::vector<std::vector<int>> confusion;  // observed cells [true type][believed type + 1] at the end
+  std::vector<RoomScoreAt> room_curve;    // with EpisodeSettings::room_score_every
 };
 
 struct EpisodeResult {

@@ -75,7 +75,7 @@ TEST(NaiveBayes, HandComputedPosterior) {
   EXPECT_NEAR(u[Index(RoomType::kBedroom)], 3.0 / 18, 1e-12);
   // No objects: uniform.
   for (double v : nb.Classify({})) EXPECT_NEAR(v, 1.0 / 15, 1e-12);
-  EXPECT_THROW(NaiveBayesClassifier({}), Error);
+  EXPECT_THROW(NaiveBayesClassifier(std::vector<RoomSample>{}), Error);
 }
 
 TEST(Majority, FrequenciesAndEvaluation) {

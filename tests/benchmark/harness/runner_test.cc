@@ -247,15 +247,16 @@ TEST_F(RunnerTest, TimingByPartAndTrajectoriesPerRow) {
   ASSERT_EQ(trajectories.size(), 8u);
   for (size_t i = 1; i < timing.size(); ++i) {
     const auto t = SplitCsvLine(timing[i]);
-    ASSERT_EQ(t.size(), 12u);
+    ASSERT_EQ(t.size(), 13u);
     const double perception = std::stod(t[8]), mapping = std::stod(t[9]), planning = std::stod(t[10]);
-    const double agent = std::stod(t[11]);
+    const double eam = std::stod(t[11]), agent = std::stod(t[12]);
+    EXPECT_EQ(eam, 0.0);  // frontier keeps no EAM
     EXPECT_GT(std::stod(t[7]), 0.0);  // the simulator's detector
     EXPECT_GE(perception, 0.0);       // the agent's: passing the observation's detections on
     EXPECT_GT(mapping, 0.0);
     EXPECT_GT(planning, 0.0);
     // The parts add up to the agent's time (planning is what is left of each step).
-    EXPECT_NEAR(perception + mapping + planning, agent, 0.05 * agent + 1e-3);
+    EXPECT_NEAR(perception + mapping + planning + eam, agent, 0.05 * agent + 1e-3);
     EXPECT_GT(std::stod(t[5]) + std::stod(t[6]), 0.0);  // physics, render
     // One pose per step and the start; the first is the episode's start.
     const auto row = SplitCsvLine(rows[i]);

@@ -1,0 +1,4 @@
+zsn_module(NAME agent_eam
+  SOURCES eam.cc plan_window.cc room_classifiers.cc
+  DEPS zsn::sim::api zsn::agent::perception zsn::agent::mapping zsn::agent::sbert zsn::agent::diffusion OpenCV::core
+  PRIVATE_DEPS OpenCV::imgproc nlohmann_json::nlohmann_json)

@@ -1,0 +1,484 @@
+#include "agent/eam/eam.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include <opencv2/imgproc.hpp>
+
+#include "agent/eam/plan_window.h"
+#include "agent/sbert/rooms.h"
+#include "sim/api/error.h"
+
+namespace zsn::agent::eam {
+namespace {
+
+float Sum(const float* v) { return std::accumulate(v, v + kRooms, 0.0f); }
+
+int Argmax(const float* v) {
+  if (Sum(v) <= 0.0f) return -1;
+  return static_cast<int>(std::max_element(v, v + kRooms) - v);
+}
+
+// How sure a room vector is: 1 - H(p) / log R, in [0, 1].
+double Sureness(const std::vector<double>& p) {
+  double h = 0.0;
+  for (double x : p) {
+    if (x > 0.0) h -= x * std::log(x);
+  }
+  return std::max(0.0, 1.0 - h / std::log(static_cast<double>(kRooms)));
+}
+
+}  // namespace
+
+EnvironmentalAttributesMap::EnvironmentalAttributesMap(const OccupancyMap& occupancy, const EamConfig& config,
+                                                       std::shared_ptr<const sbert::SceneClassifier> classifier,
+                                                       std::shared_ptr<const diffusion::Inpainter> inpainter)
+    : EnvironmentalAttributesMap(occupancy.origin(), occupancy.config().size, config, std::move(classifier),
+                                 std::move(inpainter)) {}
+
+EnvironmentalAttributesMap::EnvironmentalAttributesMap(const Eigen::Vector2d& origin, double map_size,
+                                                       const EamConfig& config,
+                                                       std::shared_ptr<const sbert::SceneClassifier> classifier,
+                                                       std::shared_ptr<const diffusion::Inpainter> inpainter)
+    : config_(config), classifier_(std::move(classifier)), inpainter_(std::move(inpainter)), origin_(origin) {
+  if (config_.cell <= 0.0 || map_size <= 0.0) throw Error("EAM: cell and map size must be > 0");
+  if (config_.stride < 1 || config_.classify_every < 1 || config_.propagate_every < 1 || config_.iterations < 0) {
+    throw Error("EAM: stride, classify_every and propagate_every must be >= 1, iterations >= 0");
+  }
+  rows_ = cols_ = static_cast<int>(std::ceil(map_size / config_.cell - 1e-9));
+  const size_t n = static_cast<size_t>(rows_) * cols_;
+  seen_.assign(n, 0);
+  state_.assign(n, 0);
+  narrow_.assign(n, 0);
+  evidence_.assign(n * kRooms, 0.0f);
+  room_.assign(n * kRooms, 0.0f);
+  pred_.assign(n * kRooms, 0.0f);
+  pred_conf_.assign(n, 0.0f);
+  pred_floor_.assign(n, 0.0f);
+  objects_.assign(n * kObjects, 0.0f);
+}
+
+cv::Point EnvironmentalAttributesMap::ToCell(const Eigen::Vector2d& p) const {
+  return cv::Point(static_cast<int>(std::floor((p.x() - origin_.x()) / config_.cell)),
+                   static_cast<int>(std::floor((p.y() - origin_.y()) / config_.cell)));
+}
+
+std::vector<double> EnvironmentalAttributesMap::Classify(const std::vector<std::string>& objects) {
+  const std::string key = sbert::Describe(objects);
+  auto it = cache_.find(key);
+  if (it == cache_.end()) {
+    ++stats_.classifications;
+    std::vector<double> p = classifier_->Classify(objects);
+    if (p.size() != static_cast<size_t>(kRooms)) throw Error("EAM: room classifier " + classifier_->name() + " gave a vector of the wrong size");
+    it = cache_.emplace(key, std::move(p)).first;
+  }
+  last_description_ = key;
+  return it->second;
+}
+
+void EnvironmentalAttributesMap::Update(const api::Observation& o, const api::SensorSpec& sensor,
+                                        const std::vector<Detection>& detections,
+                                        const std::function<MapFrame()>& occupancy) {
+  Observe(o, sensor, detections);
+  const Eigen::Vector2d robot(o.pose.x, o.pose.y);
+  const bool propagate = stats_.frames % config_.propagate_every == 0;
+  bool predict = false;
+  if (config_.diffusion && inpainter_ && stats_.frames - last_predict_frame_ >= config_.diffusion_min_gap) {
+    const cv::Point rc = ToCell(robot);
+    const int here = InBounds(rc) && seen_[Index(rc)] ? Argmax(Observed(Index(rc))) : -1;
+    const bool periodic = config_.diffusion_every > 0 && stats_.frames - last_predict_frame_ >= config_.diffusion_every;
+    predict = periodic || (here >= 0 && here != last_robot_room_);
+    if (predict) last_robot_room_ = here;
+  }
+  if (!propagate && !predict) return;
+  SetOccupancy(occupancy());
+  if (propagate) Propagate(config_.iterations);
+  if (predict) Predict(robot);
+}
+
+void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::SensorSpec& s,
+                                         const std::vector<Detection>& detections) {
+  ++stats_.frames;
+  const Eigen::Vector2d eye(o.pose.x, o.pose.y);
+  const cv::Point ec = ToCell(eye);
+  const int reach = static_cast<int>(std::ceil(s.max_depth / config_.cell)) + 2;
+  const cv::Rect local = cv::Rect(ec.x - reach, ec.y - reach, 2 * reach + 1, 2 * reach + 1) & cv::Rect(0, 0, cols_, rows_);
+  if (local.empty()) return;
+  // The view fan (as the harness's coverage): the eye, then each sampled
+  // column's farthest floor-plane point; and the same clipped to write_range.
+  auto local_point = [&](const Eigen::Vector2d& p) {
+    const cv::Point c = ToCell(p);
+    return cv::Point(c.x - local.x, c.y - local.y);
+  };
+  std::vector<cv::Point> fan{local_point(eye)}, near{local_point(eye)};
+  const int stride = config_.stride;
+  for (int col = stride / 2; col < o.depth.width; col += stride) {
+    double best = 0.0;
+    Eigen::Vector2d far = eye;
+    for (int row = stride / 2; row < o.depth.height; row += stride) {
+      const double z = o.depth.at(row, col);
+      if (z <= s.min_depth + 1e-3) continue;
+      const Eigen::Vector3d p = api::BackProject(o.pose, s, row, col, z);
+      const double d = std::hypot(p.x() - eye.x(), p.y() - eye.y());
+      if (d > best) {
+        best = d;
+        far = p.head<2>();
+      }
+    }
+    fan.push_back(local_point(far));
+    near.push_back(local_point(best > config_.write_range ? eye + (far - eye) * (config_.write_range / best) : far));
+  }
+  cv::Mat fan_mask = cv::Mat::zeros(local.size(), CV_8U), near_mask = cv::Mat::zeros(local.size(), CV_8U);
+  if (fan.size() >= 3) {
+    cv::fillPoly(fan_mask, std::vector<std::vector<cv::Point>>{fan}, cv::Scalar(1), cv::LINE_8);
+    cv::fillPoly(near_mask, std::vector<std::vector<cv::Point>>{near}, cv::Scalar(1), cv::LINE_8);
+  }
+  std::vector<size_t> view, write;
+  for (int r = 0; r < local.height; ++r) {
+    const uint8_t* f = fan_mask.ptr<uint8_t>(r);
+    const uint8_t* w = near_mask.ptr<uint8_t>(r);
+    for (int c = 0; c < local.width; ++c) {
+      if (!f[c] && !w[c]) continue;
+      const size_t i = static_cast<size_t>(local.y + r) * cols_ + local.x + c;
+      view.push_back(i);
+      if (w[c] && state_[i] != 2) write.push_back(i);
+      if (!seen_[i]) {
+        seen_[i] = 1;
+        known_ = known_.empty() ? cv::Rect(local.x + c, local.y + r, 1, 1) : known_ | cv::Rect(local.x + c, local.y + r, 1, 1);
+      }
+    }
+  }
+
+  // Object layer: misses on every seen cell, then hits under the masks.
+  const float miss = static_cast<float>(config_.miss);
+  for (size_t i : view) {
+    float* v = objects_.data() + i * kObjects;
+    for (int k = 0; k < kObjects; ++k) v[k] = std::max(0.0f, v[k] - miss);
+  }
+  const float top = static_cast<float>(config_.max_logodds);
+  std::vector<size_t> hit;
+  for (const Detection& d : detections) {
+    if (d.pixels.empty()) continue;
+    hit.clear();
+    const size_t step = std::max<size_t>(1, d.pixels.size() / static_cast<size_t>(std::max(1, config_.mask_samples)));
+    for (size_t j = 0; j < d.pixels.size(); j += step) {
+      const int row = d.pixels[j] / o.depth.width, col = d.pixels[j] % o.depth.width;
+      const double z = o.depth.at(row, col);
+      if (z <= s.min_depth + 1e-3 || z >= s.max_depth - 1e-3) continue;
+      const cv::Point c = ToCell(api::BackProject(o.pose, s, row, col, z).head<2>());
+      if (InBounds(c)) hit.push_back(Index(c));
+    }
+    std::sort(hit.begin(), hit.end());
+    hit.erase(std::unique(hit.begin(), hit.end()), hit.end());
+    const float gain = static_cast<float>(config_.hit * d.score);
+    for (size_t i : hit) {
+      float& v = objects_[i * kObjects + static_cast<int>(d.category)];
+      v = std::min(top, v + gain);
+    }
+  }
+
+  // Room-type layer: C_t, classified, written on the near floor.
+  if (!classifier_ || (stats_.frames - 1) % config_.classify_every != 0) return;
+  std::vector<std::string> names;
+  for (const Detection& d : detections) {
+    if (d.score >= config_.min_score) names.emplace_back(api::ObjectCategoryText(d.category));
+  }
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  if (names.empty()) return;
+  ++stats_.descriptions;
+  const std::vector<double> p = Classify(names);
+  const double w = Sureness(p);
+  if (w <= 0.0) return;
+  std::vector<Eigen::Vector2d> origins;
+  for (const Detection& d : detections) {
+    if (d.score >= config_.min_score) origins.push_back(d.position.head<2>());
+  }
+  const double sigma = config_.object_radius;
+  for (size_t i : write) {
+    double wi = w;
+    if (sigma > 0.0) {
+      // Object-centric: the nearer a detected object, the more the cell takes.
+      const Eigen::Vector2d c = origin_ + Eigen::Vector2d((i % cols_ + 0.5) * config_.cell, (i / cols_ + 0.5) * config_.cell);
+      double best = 0.0;
+      for (const Eigen::Vector2d& q : origins) best = std::max(best, std::exp(-(c - q).squaredNorm() / (2.0 * sigma * sigma)));
+      if (best < 0.05) continue;
+      wi *= best;
+    }
+    float* e = evidence_.data() + i * kRooms;
+    for (int k = 0; k < kRooms; ++k) e[k] += static_cast<float>(wi * p[k]);
+    const float total = Sum(e);
+    float* r = room_.data() + i * kRooms;
+    for (int k = 0; k < kRooms; ++k) r[k] = e[k] / total;
+  }
+}
+
+void EnvironmentalAttributesMap::AddEvidence(const cv::Point& cell, const RoomVector& rooms, double weight) {
+  if (!InBounds(cell)) throw Error("EAM: AddEvidence outside the map");
+  const size_t i = Index(cell);
+  if (!seen_[i]) {
+    seen_[i] = 1;
+    known_ = known_.empty() ? cv::Rect(cell.x, cell.y, 1, 1) : known_ | cv::Rect(cell.x, cell.y, 1, 1);
+  }
+  float* e = evidence_.data() + i * kRooms;
+  for (int k = 0; k < kRooms; ++k) e[k] += static_cast<float>(weight * rooms[k]);
+  const float total = Sum(e);
+  float* r = room_.data() + i * kRooms;
+  for (int k = 0; k < kRooms; ++k) r[k] = total > 0.0f ? e[k] / total : 0.0f;
+}
+
+void EnvironmentalAttributesMap::SetOccupancy(const MapFrame& occ) {
+  if (known_.empty()) return;
+  const cv::Rect rect = cv::Rect(known_.x - 2, known_.y - 2, known_.width + 4, known_.height + 4) & cv::Rect(0, 0, cols_, rows_);
+  const int sub = std::max(1, static_cast<int>(std::lround(config_.cell / occ.resolution)));
+  for (int r = rect.y; r < rect.br().y; ++r) {
+    for (int c = rect.x; c < rect.br().x; ++c) {
+      bool obstacle = false, free = false;
+      for (int a = 0; a < sub && !obstacle; ++a) {
+        for (int b = 0; b < sub; ++b) {
+          const Eigen::Vector2d p = origin_ + Eigen::Vector2d(c * config_.cell + (b + 0.5) * config_.cell / sub,
+                                                              r * config_.cell + (a + 0.5) * config_.cell / sub);
+          const cv::Point oc = occ.ToCell(p.x(), p.y());
+          if (!occ.InBounds(oc)) continue;
+          const uint8_t v = occ.grid.at<uint8_t>(oc);
+          const bool trail = !occ.trail.empty() && occ.trail.at<uint8_t>(oc) != 0;
+          if (v == static_cast<uint8_t>(Cell::kObstacle) && !trail) {
+            obstacle = true;
+            break;
+          }
+          free = free || v == static_cast<uint8_t>(Cell::kFree) || trail;
+        }
+      }
+      state_[static_cast<size_t>(r) * cols_ + c] = obstacle ? 2 : free ? 1 : 0;
+    }
+  }
+  // Narrow cells (doorways, passages): obstacles on both sides along x or
+  // along y within door_clearance.
+  const int reach = std::max(1, static_cast<int>(std::lround(config_.door_clearance / config_.cell)));
+  auto blocked = [&](int r, int c) { return r >= 0 && c >= 0 && r < rows_ && c < cols_ && state_[static_cast<size_t>(r) * cols_ + c] == 2; };
+  auto hits = [&](int r, int c, int dr, int dc) {
+    for (int k = 1; k <= reach; ++k) {
+      if (blocked(r + k * dr, c + k * dc)) return true;
+    }
+    return false;
+  };
+  for (int r = rect.y; r < rect.br().y; ++r) {
+    for (int c = rect.x; c < rect.br().x; ++c) {
+      const size_t i = static_cast<size_t>(r) * cols_ + c;
+      narrow_[i] = state_[i] == 1 && ((hits(r, c, 0, 1) && hits(r, c, 0, -1)) || (hits(r, c, 1, 0) && hits(r, c, -1, 0)));
+    }
+  }
+}
+
+void EnvironmentalAttributesMap::Propagate(int iterations) {
+  if (known_.empty() || iterations <= 0) return;
+  ++stats_.propagations;
+  const cv::Rect rect = cv::Rect(known_.x - 1, known_.y - 1, known_.width + 2, known_.height + 2) & cv::Rect(0, 0, cols_, rows_);
+  const float alpha = static_cast<float>(config_.alpha);
+  const float door_weight = static_cast<float>(config_.door_weight);
+  std::vector<float> next(room_.size() == 0 ? 0 : static_cast<size_t>(rect.area()) * kRooms);
+  auto local = [&](int r, int c) { return (static_cast<size_t>(r - rect.y) * rect.width + (c - rect.x)) * kRooms; };
+  static const int dr[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
+  static const int dc[8] = {0, 0, -1, 1, -1, 1, -1, 1};
+  for (int it = 0; it < iterations; ++it) {
+    for (int r = rect.y; r < rect.br().y; ++r) {
+      for (int c = rect.x; c < rect.br().x; ++c) {
+        const size_t i = static_cast<size_t>(r) * cols_ + c;
+        float* out = next.data() + local(r, c);
+        const float* own = room_.data() + i * kRooms;
+        if (state_[i] != 1) {
+          std::copy(own, own + kRooms, out);
+          continue;
+        }
+        // A weighted mean over the cell's own evidence (weight 1 when it has
+        // some) and its free neighbours (all of them count, with or without a
+        // vector): mass thins out away from evidence and across doors.
+        const float* d = evidence_.data() + i * kRooms;
+        const float dsum = Sum(d);
+        float wsum = dsum > 0.0f ? 1.0f : 0.0f;
+        for (int k = 0; k < kRooms; ++k) out[k] = dsum > 0.0f ? d[k] / dsum : 0.0f;
+        for (int n = 0; n < 8; ++n) {
+          const int nr = r + dr[n], nc = c + dc[n];
+          if (nr < rect.y || nc < rect.x || nr >= rect.br().y || nc >= rect.br().x) continue;
+          const size_t j = static_cast<size_t>(nr) * cols_ + nc;
+          if (state_[j] != 1) continue;
+          if (n >= 4 && state_[static_cast<size_t>(r) * cols_ + nc] == 2 && state_[static_cast<size_t>(nr) * cols_ + c] == 2) continue;
+          const float w = alpha / 8.0f * (narrow_[i] || narrow_[j] ? door_weight : 1.0f);
+          wsum += w;
+          const float* e = room_.data() + j * kRooms;
+          for (int k = 0; k < kRooms; ++k) out[k] += w * e[k];
+        }
+        if (wsum > 0.0f) {
+          for (int k = 0; k < kRooms; ++k) out[k] /= wsum;
+        }
+      }
+    }
+    for (int r = rect.y; r < rect.br().y; ++r) {
+      for (int c = rect.x; c < rect.br().x; ++c) {
+        const float* v = next.data() + local(r, c);
+        std::copy(v, v + kRooms, room_.data() + (static_cast<size_t>(r) * cols_ + c) * kRooms);
+      }
+    }
+  }
+}
+
+void EnvironmentalAttributesMap::Predict(const Eigen::Vector2d& robot) {
+  if (!inpainter_ || known_.empty()) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  ++stats_.predictions;
+  last_predict_frame_ = stats_.frames;
+  PlanWindow window;
+  window.size = diffusion::kGridSize;
+  window.cell = diffusion::kCellSize;
+  const double span = window.size * window.cell;
+  const Eigen::Vector2d lo = origin_ + Eigen::Vector2d(known_.x, known_.y) * config_.cell;
+  const Eigen::Vector2d hi = origin_ + Eigen::Vector2d(known_.br().x, known_.br().y) * config_.cell;
+  window.center = (hi - lo).maxCoeff() <= span ? Eigen::Vector2d(0.5 * (lo + hi)) : robot;
+  const GridGeometry geometry{origin_, config_.cell, rows_, cols_};
+
+  // Walls: obstacle cells in a run of at most two across some direction
+  // (furniture is thicker); they bound rooms as the model's plans do.
+  auto obstacle = [&](int r, int c) { return r >= 0 && c >= 0 && r < rows_ && c < cols_ && state_[static_cast<size_t>(r) * cols_ + c] == 2; };
+  auto wall = [&](int r, int c) {
+    static const int dr[4] = {0, 1, 1, 1};
+    static const int dc[4] = {1, 0, 1, -1};
+    for (int d = 0; d < 4; ++d) {
+      int run = 1;
+      for (int s = 1; s <= 2 && obstacle(r + s * dr[d], c + s * dc[d]); ++s) ++run;
+      for (int s = 1; s <= 2 && obstacle(r - s * dr[d], c - s * dc[d]); ++s) ++run;
+      if (run <= 2) return true;
+    }
+    return false;
+  };
+  diffusion::PlanGrid observed(window.size, diffusion::kUnknown, window.cell);
+  observed.name = "eam";
+  const std::vector<std::vector<int>> cover = WindowCover(window, geometry);
+  for (size_t j = 0; j < cover.size(); ++j) {
+    std::array<int, kRooms> votes{};
+    int walls = 0, typed = 0;
+    for (int m : cover[j]) {
+      const int r = m / cols_, c = m % cols_;
+      if (state_[m] == 2) {
+        walls += wall(r, c);
+        continue;
+      }
+      if (!seen_[m]) continue;
+      const int t = Argmax(Observed(m));
+      if (t >= 0) ++votes[t], ++typed;
+    }
+    if (walls > 0) {
+      observed.cells[j] = diffusion::kWall;
+    } else if (typed * 2 >= static_cast<int>(cover[j].size()) && typed > 0) {
+      observed.cells[j] = static_cast<uint8_t>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+    }
+  }
+  const diffusion::RoomPrediction pred = inpainter_->Inpaint(observed);
+  const std::vector<int> back = MapToWindow(geometry, window);
+  for (size_t m = 0; m < back.size(); ++m) {
+    const int j = back[m];
+    if (j < 0 || seen_[m]) {
+      pred_floor_[m] = 0.0f;
+      continue;
+    }
+    const float* q = pred.at(j);
+    std::copy(q, q + kRooms, pred_.data() + m * kRooms);
+    pred_conf_[m] = pred.confidence[j];
+    pred_floor_[m] = pred.floor.empty() ? 1.0f : pred.floor[j];
+  }
+  stats_.predict_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool EnvironmentalAttributesMap::predicted(const cv::Point& c) const {
+  const size_t i = Index(c);
+  return !seen_[i] && pred_floor_[i] >= config_.min_floor && pred_floor_[i] > 0.0f && pred_conf_[i] >= config_.min_prediction &&
+         Sum(pred_.data() + i * kRooms) > 0.0f;
+}
+
+double EnvironmentalAttributesMap::ObjectProbability(const cv::Point& c, api::ObjectCategory k) const {
+  const double prior = std::log(config_.object_prior / (1.0 - config_.object_prior));
+  const double l = prior + objects_[Index(c) * kObjects + static_cast<int>(k)];
+  return 1.0 / (1.0 + std::exp(-l));
+}
+
+RoomVector EnvironmentalAttributesMap::Rooms(const cv::Point& c) const {
+  RoomVector v{};
+  const size_t i = Index(c);
+  const float* own = room_.data() + i * kRooms;
+  if (const float total = Sum(own); total > 0.0f) {
+    for (int k = 0; k < kRooms; ++k) v[k] = own[k] / total;
+  } else if (predicted(c)) {
+    std::copy(pred_.data() + i * kRooms, pred_.data() + (i + 1) * kRooms, v.begin());
+  }
+  return v;
+}
+
+int EnvironmentalAttributesMap::RoomType(const cv::Point& c) const {
+  const RoomVector v = Rooms(c);
+  return Argmax(v.data());
+}
+
+RoomVector EnvironmentalAttributesMap::FrontierRooms(const Frontier& frontier, const MapFrame& frame,
+                                                     double radius) const {
+  RoomVector mean{};
+  const int rad = static_cast<int>(std::ceil(radius / config_.cell));
+  std::vector<size_t> cells;
+  std::vector<cv::Point> centres;
+  const size_t step = std::max<size_t>(1, frontier.cells.size() / 16);
+  for (size_t k = 0; k < frontier.cells.size(); k += step) centres.push_back(ToCell(frame.Center(frontier.cells[k])));
+  if (centres.empty()) centres.push_back(ToCell(frontier.centroid));
+  for (const cv::Point& c0 : centres) {
+    for (int dy = -rad; dy <= rad; ++dy) {
+      for (int dx = -rad; dx <= rad; ++dx) {
+        if (dx * dx + dy * dy > rad * rad) continue;
+        const cv::Point c(c0.x + dx, c0.y + dy);
+        if (InBounds(c)) cells.push_back(Index(c));
+      }
+    }
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  int n = 0;
+  for (size_t i : cells) {
+    const RoomVector v = Rooms(cv::Point(static_cast<int>(i % cols_), static_cast<int>(i / cols_)));
+    if (Sum(v.data()) <= 0.0f) continue;
+    for (int k = 0; k < kRooms; ++k) mean[k] += v[k];
+    ++n;
+  }
+  if (n > 0) {
+    for (float& x : mean) x /= static_cast<float>(n);
+  }
+  return mean;
+}
+
+RoomTypeMap EnvironmentalAttributesMap::Export() const {
+  RoomTypeMap m;
+  m.rows = rows_;
+  m.cols = cols_;
+  m.origin = origin_;
+  m.cell = config_.cell;
+  const size_t n = static_cast<size_t>(rows_) * cols_;
+  m.type.assign(n, -1);
+  m.observed.assign(seen_.begin(), seen_.end());
+  m.predicted.assign(n, 0);
+  m.confidence.assign(n, 0.0f);
+  for (size_t i = 0; i < n; ++i) {
+    const cv::Point c(static_cast<int>(i % cols_), static_cast<int>(i / cols_));
+    if (seen_[i]) {
+      const float* v = room_.data() + i * kRooms;
+      const int t = Argmax(v);
+      m.type[i] = static_cast<int8_t>(t);
+      if (t >= 0) m.confidence[i] = v[t] / Sum(v);
+    } else if (predicted(c)) {
+      const float* v = pred_.data() + i * kRooms;
+      const int t = Argmax(v);
+      m.type[i] = static_cast<int8_t>(t);
+      m.predicted[i] = t >= 0;
+      if (t >= 0) m.confidence[i] = pred_conf_[i];
+    }
+  }
+  return m;
+}
+
+}  // namespace zsn::agent::eam

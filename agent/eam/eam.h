@@ -1,0 +1,185 @@
+// The Environmental Attributes Map (the paper's EAM, Algorithm 1): a 2D grid
+// on the agent's map frame with three layers, built only from observations.
+//
+//  object layer       per cell and object category, log-odds above a prior:
+//                     every frame, each cell the frame sees loses `miss` for
+//                     every category, then each cell under a detection's mask
+//                     (pixels back-projected with depth and pose) gains
+//                     `hit * score` for the detected category (once per frame);
+//                     clamped to [0, max_logodds]. So repeated sightings raise
+//                     it and cells seen empty lower it. No randomness.
+//  room-type layer    per frame, the detected categories (score >= min_score)
+//                     form the scene description C_t; a room classifier turns
+//                     it into a room-type vector p_t, written (summed, weighted
+//                     by how sure it is: 1 - H(p_t) / log R) on the cells seen
+//                     this frame within write_range that are not obstacles.
+//                     Then, on the free cells of the occupancy map, the
+//                     propagation e <- (d + alpha sum_n w_n e_n) / (|d| + alpha sum_n w_n)
+//                     over free 8-neighbours n (d: the cell's own normalised
+//                     evidence with |d| = 1, or 0 if none; every free
+//                     neighbour counts in the denominator, with a vector or
+//                     not, so the mass, a confidence, thins out away from
+//                     evidence and across doors), `iterations` Jacobi sweeps every
+//                     `propagate_every` frames; w_n = 1/8, times door_weight
+//                     where either cell is narrow (obstacles on both sides,
+//                     along x or along y, within door_clearance: doorways and
+//                     passages let little through); obstacles and unknown
+//                     cells stop it.
+//  exploration layer  seen / unseen cells (view fans of the depth frames); the
+//                     frontiers of agent/mapping get the room vector of the
+//                     cells around them (observed or predicted).
+//  prediction         on events (every diffusion_every frames, or when the
+//                     room type under the robot changes, at least
+//                     diffusion_min_gap frames apart) an Inpainter fills the
+//                     unseen cells on its own grid (64 x 64 cells of 0.25 m,
+//                     resampled nearest-cell to and from this map: plan_window.h);
+//                     seen cells keep their observed type, predicted ones the
+//                     model's distribution and confidence.
+//
+// The argmax of a cell's vector is its room type. Everything here depends on
+// the observations only; the harness reads `Export()` to score SUC and EPP.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <functional>
+#include <map>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "agent/diffusion/inpainter.h"
+#include "agent/eam/room_type_map.h"
+#include "agent/mapping/frontiers.h"
+#include "agent/mapping/occupancy_map.h"
+#include "agent/perception/detector.h"
+#include "agent/sbert/classifier.h"
+#include "sim/api/taxonomy.h"
+#include "sim/api/types.h"
+
+namespace zsn::agent::eam {
+
+inline constexpr int kRooms = api::kNumRoomTypes;
+inline constexpr int kObjects = api::kNumObjectCategories;
+using RoomVector = std::array<float, kRooms>;
+
+struct EamConfig {
+  double cell = 0.2;             // m; a whole multiple of the occupancy map's cell
+  int stride = 4;                // depth pixels sampled every stride rows and columns
+  // Object layer.
+  double hit = 1.0;              // log-odds a detection adds (times its score)
+  double miss = 0.3;             // log-odds a frame that sees a cell takes from each category
+  double max_logodds = 6.0;
+  double object_prior = 0.02;    // the probability of a category in a cell before evidence
+  int mask_samples = 200;        // mask pixels back-projected per detection at most
+  // Room-type layer.
+  double min_score = 0.3;        // detections below this are not in C_t
+  double write_range = 3.5;      // m from the camera
+  double object_radius = 1.0;    // m: a cell takes exp(-d^2 / 2 r^2) of the frame's vector, d to the nearest
+                                 // detected object of C_t (cells under 5% skipped); 0: the whole near fan alike
+  int classify_every = 1;        // frames between classifications (a slow classifier: more)
+  double alpha = 0.5;
+  int iterations = 3;
+  int propagate_every = 5;       // frames
+  double door_clearance = 0.6;   // m: a cell with obstacles this near on both sides is narrow
+  double door_weight = 0.1;
+  // Prediction.
+  bool diffusion = true;
+  int diffusion_every = 100;     // frames between calls; 0: on room changes only
+  int diffusion_min_gap = 25;    // frames at least between two calls
+  double min_floor = 0.5;        // a predicted cell must be a room with at least this probability
+  double min_prediction = 0.0;   // and its type at least this confident
+};
+
+struct EamStats {
+  int frames = 0;
+  int classifications = 0;       // classifier calls (cache misses)
+  int descriptions = 0;          // frames with a non-empty C_t
+  int propagations = 0;
+  int predictions = 0;           // inpainter calls
+  double predict_seconds = 0.0;  // time spent in the inpainter
+};
+
+class EnvironmentalAttributesMap {
+ public:
+  // The grid covers the occupancy map's square (its origin and size). A null
+  // classifier leaves the room layer empty; a null inpainter predicts nothing.
+  EnvironmentalAttributesMap(const OccupancyMap& occupancy, const EamConfig& config,
+                             std::shared_ptr<const sbert::SceneClassifier> classifier,
+                             std::shared_ptr<const diffusion::Inpainter> inpainter);
+  // The same on a given frame geometry (origin, cells of `resolution`, size).
+  EnvironmentalAttributesMap(const Eigen::Vector2d& origin, double map_size, const EamConfig& config,
+                             std::shared_ptr<const sbert::SceneClassifier> classifier,
+                             std::shared_ptr<const diffusion::Inpainter> inpainter);
+
+  // One frame: the view fan, the object layer and the room evidence. Every
+  // propagate_every frames (and when due, a prediction), `occupancy` is read;
+  // it is called only then (reading the occupancy map projects it).
+  void Update(const api::Observation& observation, const api::SensorSpec& sensor,
+              const std::vector<Detection>& detections, const std::function<MapFrame()>& occupancy);
+
+  // The parts, for tests and callers with their own schedule.
+  void Observe(const api::Observation& observation, const api::SensorSpec& sensor,
+               const std::vector<Detection>& detections);
+  void SetOccupancy(const MapFrame& occupancy);  // obstacle / free per cell (any obstacle below: obstacle)
+  void Propagate(int iterations);
+  void Predict(const Eigen::Vector2d& robot);  // one inpainter call around the known part
+  // Room evidence from elsewhere (a hand-made map, another sensor): the cell
+  // is seen and its evidence gains weight * rooms.
+  void AddEvidence(const cv::Point& cell, const RoomVector& rooms, double weight = 1.0);
+
+  int rows() const { return rows_; }
+  int cols() const { return cols_; }
+  double cell() const { return config_.cell; }
+  const Eigen::Vector2d& origin() const { return origin_; }
+  cv::Point ToCell(const Eigen::Vector2d& p) const;
+  bool InBounds(const cv::Point& c) const { return c.x >= 0 && c.y >= 0 && c.x < cols_ && c.y < rows_; }
+  const EamConfig& config() const { return config_; }
+  const EamStats& stats() const { return stats_; }
+  cv::Rect known() const { return known_; }  // cells seen so far (bounding box)
+
+  bool seen(const cv::Point& c) const { return seen_[Index(c)] != 0; }
+  bool predicted(const cv::Point& c) const;
+  // 0 unknown, 1 free, 2 obstacle (as last read from the occupancy map).
+  uint8_t state(const cv::Point& c) const { return state_[Index(c)]; }
+  // The probability of object category k in the cell.
+  double ObjectProbability(const cv::Point& c, api::ObjectCategory k) const;
+  // The cell's room vector: its observed / propagated one if it has one, else
+  // the prediction, else all zero. Sums to 1 when not zero.
+  RoomVector Rooms(const cv::Point& c) const;
+  // argmax of Rooms, -1 when none.
+  int RoomType(const cv::Point& c) const;
+  // The mean room vector of the cells within `radius` m of a frontier's cells
+  // (cells of `frame`, the map the frontiers were found on).
+  RoomVector FrontierRooms(const Frontier& frontier, const MapFrame& frame, double radius = 1.0) const;
+  // The room-type layer for scoring and pictures.
+  RoomTypeMap Export() const;
+  // The last scene description and its room vector (for logs and pictures).
+  const std::string& last_description() const { return last_description_; }
+
+ private:
+  size_t Index(const cv::Point& c) const { return static_cast<size_t>(c.y) * cols_ + c.x; }
+  const float* Observed(size_t i) const { return room_.data() + i * kRooms; }
+  std::vector<double> Classify(const std::vector<std::string>& objects);
+
+  EamConfig config_;
+  std::shared_ptr<const sbert::SceneClassifier> classifier_;
+  std::shared_ptr<const diffusion::Inpainter> inpainter_;
+  Eigen::Vector2d origin_;
+  int rows_ = 0, cols_ = 0;
+  std::vector<uint8_t> seen_, state_;
+  std::vector<uint8_t> narrow_;       // 1: a free cell in a doorway or passage (from SetOccupancy)
+  std::vector<float> evidence_;       // summed weighted frame vectors
+  std::vector<float> room_;           // propagated; sums to at most 1 (the mass is a confidence; 0 = none)
+  std::vector<float> pred_, pred_conf_, pred_floor_;
+  std::vector<float> objects_;        // log-odds above the prior
+  cv::Rect known_;
+  EamStats stats_;
+  int last_predict_frame_ = -1000000;
+  int last_robot_room_ = -1;
+  std::map<std::string, std::vector<double>> cache_;
+  std::string last_description_;
+};
+
+}  // namespace zsn::agent::eam

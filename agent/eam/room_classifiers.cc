@@ -1,0 +1,65 @@
+#include "agent/eam/room_classifiers.h"
+
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+
+#include "sim/api/error.h"
+#include "sim/api/file_io.h"
+
+namespace zsn::agent::eam {
+
+const std::vector<std::string>& RoomClassifierNames() {
+  static const std::vector<std::string> names = {"sbert", "sbert-base", "naive-bayes", "reasoner", "visual"};
+  return names;
+}
+
+std::shared_ptr<const sbert::SceneClassifier> LoadEmbeddingClassifier(const std::string& dir, const std::string& name) {
+  double temperature = 0.05;
+  const std::filesystem::path json = std::filesystem::path(dir) / "classifier.json";
+  if (std::filesystem::exists(json)) {
+    try {
+      temperature = nlohmann::json::parse(api::ReadFile(json.string())).value("temperature", 0.05);
+    } catch (const nlohmann::json::exception& e) {
+      throw FormatError(json.string() + ": " + e.what());
+    }
+  }
+  std::shared_ptr<const sbert::SentenceEncoder> encoder = sbert::SentenceEncoder::Load(dir);
+  return std::make_shared<sbert::EmbeddingClassifier>(encoder, temperature, name);
+}
+
+std::shared_ptr<const sbert::SceneClassifier> LoadRoomClassifier(const std::string& name, const ClassifierPaths& paths) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const sbert::SceneClassifier>> loaded;
+  std::string known;
+  for (const std::string& n : RoomClassifierNames()) known += (known.empty() ? "" : ", ") + n;
+  std::string key, source;
+  if (name == "sbert") {
+    source = paths.sbert;
+  } else if (name == "sbert-base") {
+    source = paths.sbert_base;
+  } else if (name == "naive-bayes") {
+    source = paths.naive_bayes;
+  } else if (name == "reasoner") {
+    throw Error("room classifier \"reasoner\" (LLM-EAM) asks the Reasoner of agent/reasoning, which is not built yet");
+  } else if (name == "visual") {
+    throw Error("room classifier \"visual\" (GLIP-EAM) needs trained weights (zsonbench train visual-room), not built yet");
+  } else {
+    throw Error("unknown room classifier \"" + name + "\" (known: " + known + ")");
+  }
+  key = name + "|" + source;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = loaded.find(key);
+  if (it != loaded.end()) return it->second;
+  std::shared_ptr<const sbert::SceneClassifier> c;
+  if (name == "naive-bayes") {
+    c = std::make_shared<sbert::NaiveBayesClassifier>(sbert::NaiveBayesClassifier::Load(source));
+  } else {
+    c = LoadEmbeddingClassifier(source, name);
+  }
+  loaded.emplace(key, c);
+  return c;
+}
+
+}  // namespace zsn::agent::eam

@@ -1,0 +1,118 @@
+#include "agent/policies/eam_policy.h"
+
+#include <map>
+#include <mutex>
+
+#include "agent/diffusion/model.h"
+#include "agent/eam/eam.h"
+#include "agent/eam/room_classifiers.h"
+#include "agent/policies/frontier_policy.h"
+#include "agent/sbert/bert.h"
+#include "sim/api/error.h"
+
+namespace zsn::agent {
+namespace {
+
+std::shared_ptr<const diffusion::DiffusionModel> LoadModel(const std::string& dir) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const diffusion::DiffusionModel>> loaded;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = loaded.find(dir);
+  if (it != loaded.end()) return it->second;
+  std::shared_ptr<const diffusion::DiffusionModel> m = diffusion::DiffusionModel::Load(dir);
+  loaded.emplace(dir, m);
+  return m;
+}
+
+std::vector<ParamSpec> EamFrontierParams() {
+  std::vector<ParamSpec> p = LoopParams();
+  p.push_back({"switch_margin", 6.0, "m: another frontier must be this much cheaper to replace the current one"});
+  p.push_back({"turn_cost", 0.5, "m added per 30-degree turn needed to set off toward a frontier"});
+  for (const ParamSpec& s : EamParams()) p.push_back(s);
+  return p;
+}
+
+}  // namespace
+
+const std::vector<ParamSpec>& EamParams() {
+  static const std::vector<ParamSpec> p = [] {
+    const eam::EamConfig d;
+    return std::vector<ParamSpec>{
+        {"room_classifier", "sbert", "what classifies a frame's objects: sbert, sbert-base, naive-bayes, reasoner, visual"},
+        {"sbert_model", "agent/sbert/models/rooms", "checkpoint of the fine-tuned encoder (room_classifier=sbert)"},
+        {"sbert_base_model", "agent/sbert/models/base", "checkpoint of the base encoder (room_classifier=sbert-base)"},
+        {"naive_bayes_model", "agent/sbert/models/naive_bayes.json", "counts of the naive Bayes classifier"},
+        {"eam_cell", d.cell, "m: the EAM's cell (a multiple of the occupancy map's 0.1 m)"},
+        {"eam_write_range", d.write_range, "m from the camera within which a frame's room vector is written"},
+        {"eam_object_radius", d.object_radius, "m: the frame's vector is written around its detected objects (0: on the whole view)"},
+        {"eam_min_score", d.min_score, "detections below this score are left out of the scene description"},
+        {"eam_classify_every", d.classify_every, "frames between classifications"},
+        {"eam_alpha", d.alpha, "propagation: weight of the neighbours"},
+        {"eam_iterations", d.iterations, "propagation sweeps each time it runs"},
+        {"eam_propagate_every", d.propagate_every, "frames between propagations"},
+        {"eam_door_clearance", d.door_clearance, "m: cells nearer an obstacle than this pass little on (doorways)"},
+        {"eam_door_weight", d.door_weight, "the share they pass on"},
+        {"diffusion", 1, "1: inpaint the unseen room types with the floor-plan model; 0: observed layer only"},
+        {"diffusion_model", "agent/diffusion/models/floorplan", "the floor-plan model's directory"},
+        {"diffusion_every", d.diffusion_every, "frames between inpainter calls (0: on room changes only)"},
+        {"diffusion_min_gap", d.diffusion_min_gap, "frames at least between two inpainter calls"},
+        {"diffusion_steps", 5, "DDIM steps of one call"},
+        {"diffusion_samples", 4, "plans sampled and averaged in one call"},
+        {"eam_min_floor", d.min_floor, "a predicted cell must be a room with this probability"},
+    };
+  }();
+  return p;
+}
+
+EamFactory EamFactoryFrom(const Params& params, const std::vector<ParamSpec>& specs) {
+  eam::EamConfig c;
+  c.cell = Param(params, specs, "eam_cell");
+  c.write_range = Param(params, specs, "eam_write_range");
+  c.min_score = Param(params, specs, "eam_min_score");
+  c.object_radius = Param(params, specs, "eam_object_radius");
+  c.classify_every = static_cast<int>(Param(params, specs, "eam_classify_every"));
+  c.alpha = Param(params, specs, "eam_alpha");
+  c.iterations = static_cast<int>(Param(params, specs, "eam_iterations"));
+  c.propagate_every = static_cast<int>(Param(params, specs, "eam_propagate_every"));
+  c.door_clearance = Param(params, specs, "eam_door_clearance");
+  c.door_weight = Param(params, specs, "eam_door_weight");
+  c.diffusion = Param(params, specs, "diffusion") != 0.0;
+  c.diffusion_every = static_cast<int>(Param(params, specs, "diffusion_every"));
+  c.diffusion_min_gap = static_cast<int>(Param(params, specs, "diffusion_min_gap"));
+  c.min_floor = Param(params, specs, "eam_min_floor");
+  eam::ClassifierPaths paths;
+  paths.sbert = TextParam(params, specs, "sbert_model");
+  paths.sbert_base = TextParam(params, specs, "sbert_base_model");
+  paths.naive_bayes = TextParam(params, specs, "naive_bayes_model");
+  // The workers are the parallelism: torch runs one thread in each.
+  sbert::SetTorchThreads(1);
+  diffusion::SetDiffusionThreads(1);
+  std::shared_ptr<const sbert::SceneClassifier> classifier =
+      eam::LoadRoomClassifier(TextParam(params, specs, "room_classifier"), paths);
+  std::shared_ptr<const diffusion::Inpainter> inpainter;
+  if (c.diffusion) {
+    diffusion::SamplerOptions o;
+    o.steps = static_cast<int>(Param(params, specs, "diffusion_steps"));
+    o.samples = static_cast<int>(Param(params, specs, "diffusion_samples"));
+    if (o.steps < 1 || o.samples < 1) throw Error("diffusion_steps and diffusion_samples must be >= 1");
+    inpainter = diffusion::MakeDiffusionInpainter(LoadModel(TextParam(params, specs, "diffusion_model")), o);
+  }
+  return [c, classifier, inpainter](const OccupancyMap& map) {
+    return std::make_unique<eam::EnvironmentalAttributesMap>(map, c, classifier, inpainter);
+  };
+}
+
+void RegisterEamPolicies(PolicyRegistry& registry) {
+  registry.Add({"eam-frontier",
+                "nearest frontier, keeping the Environmental Attributes Map (scored: SUC, EPP); explore_only=1 for "
+                "the EAM's validation",
+                EamFrontierParams(), [](const Params& p) {
+                  const std::vector<ParamSpec> specs = EamFrontierParams();
+                  return MakeNavigationLoop(LoopConfigFrom(p),
+                                            MakeNearestFrontierSelector(Param(p, specs, "switch_margin"),
+                                                                        Param(p, specs, "turn_cost")),
+                                            nullptr, EamFactoryFrom(p, specs));
+                }});
+}
+
+}  // namespace zsn::agent

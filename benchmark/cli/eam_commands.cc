@@ -1,0 +1,172 @@
+#include "benchmark/cli/eam_commands.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "agent/policies/policy.h"
+#include "benchmark/harness/eam_eval.h"
+#include "sim/api/error.h"
+#include "sim/api/file_io.h"
+
+namespace zsn::cli {
+namespace {
+namespace fs = std::filesystem;
+
+struct EamArgs {
+  bench::EamEvalOptions options;
+  std::string datasets = "procgen-val,r2v-val";
+  std::string classifiers = "sbert,sbert-base,naive-bayes";
+  std::string diffusion = "on,off";
+  std::vector<std::string> params;
+  std::string out = "results/eam-eval";
+  bool json = false;
+};
+
+std::vector<std::string> SplitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+double Pct(double v) { return std::isfinite(v) ? 100.0 * v : std::nan(""); }
+
+nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+void Plot(const bench::EamEvalReport& r, const std::string& out) {
+  fs::create_directories(out);
+  std::string dat = "# step, then suc epp (percent) per row:";
+  for (const auto& row : r.rows) dat += " " + row.classifier + (row.diffusion ? "+diffusion" : "");
+  dat += "\n";
+  if (!r.rows.empty()) {
+    for (size_t k = 0; k < r.rows[0].steps.size(); ++k) {
+      dat += std::to_string(r.rows[0].steps[k]);
+      for (const auto& row : r.rows) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " %.3f %.3f", Pct(row.suc_curve[k]), Pct(row.epp_curve[k]));
+        dat += buf;
+      }
+      dat += "\n";
+    }
+  }
+  api::WriteFileAtomic((fs::path(out) / "eam_curve.dat").string(), dat);
+  std::string gp =
+      "# SUC and EPP against steps, per (classifier, diffusion). Run: gnuplot eam_curve.gp\n"
+      "set terminal pngcairo size 1200,480 font 'sans,11'\nset output 'eam_curve.png'\n"
+      "set multiplot layout 1,2\nset xlabel 'steps'\nset key bottom right\nset grid\n";
+  for (const char* what : {"SUC", "EPP"}) {
+    gp += std::string("set ylabel '") + what + " (%)'\nset title '" + what + " while exploring'\nplot ";
+    for (size_t i = 0; i < r.rows.size(); ++i) {
+      const int col = 2 + 2 * static_cast<int>(i) + (std::string(what) == "EPP");
+      gp += (i ? ", " : "") + std::string("'eam_curve.dat' using 1:") + std::to_string(col) + " with linespoints title '" +
+            r.rows[i].classifier + (r.rows[i].diffusion ? " + diffusion" : "") + "'";
+    }
+    gp += "\n";
+  }
+  gp += "unset multiplot\n";
+  api::WriteFileAtomic((fs::path(out) / "eam_curve.gp").string(), gp);
+  if (std::system("gnuplot --version >/dev/null 2>&1") == 0) {
+    const std::string cmd = "cd '" + out + "' && gnuplot eam_curve.gp";
+    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "gnuplot failed on %s/eam_curve.gp\n", out.c_str());
+  }
+}
+
+void Run(EamArgs& a) {
+  a.options.datasets = SplitList(a.datasets);
+  a.options.classifiers = SplitList(a.classifiers);
+  a.options.diffusion.clear();
+  for (const std::string& d : SplitList(a.diffusion)) {
+    if (d == "on") a.options.diffusion.push_back(1);
+    else if (d == "off") a.options.diffusion.push_back(0);
+    else throw Error("--diffusion: '" + d + "' is neither on nor off");
+  }
+  for (const std::string& p : a.params) {
+    const size_t eq = p.find('=');
+    if (eq == std::string::npos) throw Error("--param " + p + ": expected NAME=VALUE");
+    a.options.params[p.substr(0, eq)] = agent::ParamValue::Parse(p.substr(eq + 1));
+  }
+  const bench::EamEvalReport r = bench::EvaluateEam(a.options);
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (const auto& row : r.rows) {
+    rows.push_back({{"classifier", row.classifier}, {"diffusion", row.diffusion}, {"n", row.n},
+                    {"suc", Finite(row.suc.mean)}, {"suc_lo", Finite(row.suc.lo)}, {"suc_hi", Finite(row.suc.hi)},
+                    {"epp", Finite(row.epp.mean)}, {"epp_lo", Finite(row.epp.lo)}, {"epp_hi", Finite(row.epp.hi)},
+                    {"suc_no_living", Finite(row.suc_no_living.mean)},
+                    {"predicted_precision", Finite(row.predicted_precision)},
+                    {"observed_share", Finite(row.observed_share)},
+                    {"predictions_per_episode", row.predictions_per_episode},
+                    {"predict_s_per_call", row.predict_s_per_call}, {"eam_ms_per_step", row.eam_ms_per_step},
+                    {"agent_ms_per_step", row.agent_ms_per_step}, {"slowest_episode", row.slowest_episode},
+                    {"slowest_episode_s", row.slowest_episode_s}, {"failures", row.failures}});
+  }
+  fs::create_directories(a.out);
+  std::string csv = "dataset,episode_id,classifier,diffusion,steps,suc,epp,epp_exploring,suc_no_living,"
+                    "predicted_precision,observed_share,predictions,failure\n";
+  for (const auto& e : r.episodes) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,", e.steps, e.suc, e.epp, e.epp_exploring, e.suc_no_living,
+                  e.predicted_precision, e.observed_share, e.predictions);
+    csv += e.dataset + "," + e.episode_id + "," + e.classifier + "," + (e.diffusion ? "1" : "0") + "," + buf + "\"" +
+           e.failure + "\"\n";
+  }
+  api::WriteFileAtomic((fs::path(a.out) / "episodes.csv").string(), csv);
+  api::WriteFileAtomic((fs::path(a.out) / "table.json").string(), rows.dump(1) + "\n");
+  Plot(r, a.out);
+  if (a.json) {
+    std::printf("%s\n", rows.dump(1).c_str());
+    return;
+  }
+  std::printf("EAM component validation: %zu houses (%s), explore-only, at most %d steps; 95%% bootstrap intervals\n",
+              r.episodes.size() / std::max<size_t>(1, r.rows.size()), a.datasets.c_str(), a.options.max_steps);
+  std::printf("%-12s %-9s %3s  %-20s %-20s %-8s %-8s %-7s %-9s %-9s %-9s\n", "classifier", "diffusion", "n", "SUC %",
+              "EPP %", "SUC-LR %", "prec %", "seen %", "calls/ep", "s/call", "eam ms/st");
+  for (const auto& row : r.rows) {
+    char suc[32], epp[32];
+    std::snprintf(suc, sizeof suc, "%.1f [%.1f, %.1f]", Pct(row.suc.mean), Pct(row.suc.lo), Pct(row.suc.hi));
+    std::snprintf(epp, sizeof epp, "%.1f [%.1f, %.1f]", Pct(row.epp.mean), Pct(row.epp.lo), Pct(row.epp.hi));
+    std::printf("%-12s %-9s %3d  %-20s %-20s %-8.1f %-8.1f %-7.1f %-9.1f %-9.3f %-9.2f\n", row.classifier.c_str(),
+                row.diffusion ? "on" : "off", row.n, suc, epp, Pct(row.suc_no_living.mean), Pct(row.predicted_precision),
+                Pct(row.observed_share), row.predictions_per_episode, row.predict_s_per_call, row.eam_ms_per_step);
+  }
+  for (const auto& row : r.rows) {
+    std::printf("slowest %s/%s: %s, %.1f s of agent time; %d failed\n", row.classifier.c_str(),
+                row.diffusion ? "on" : "off", row.slowest_episode.c_str(), row.slowest_episode_s, row.failures);
+  }
+  std::printf("SUC at the end of the exploration; EPP the mean of its scores while exploring (every %d steps). ",
+              a.options.score_every);
+  std::printf("SUC-LR: SUC without living-room cells; prec: predicted cells of the right type. Rows, table.json and "
+              "the SUC/EPP curve in %s\n", a.out.c_str());
+}
+
+}  // namespace
+
+void AddEamCommands(CLI::App& eval) {
+  auto a = std::make_shared<EamArgs>();
+  auto* e = eval.add_subcommand("eam", "the EAM's component validation: SUC and EPP per room classifier, diffusion on/off");
+  e->add_option("--datasets", a->datasets, "data sets (comma-separated)")->capture_default_str();
+  e->add_option("--houses", a->options.houses, "houses per data set (each house's first episode's start)")
+      ->capture_default_str();
+  e->add_option("--classifiers", a->classifiers, "room classifiers (comma-separated)")->capture_default_str();
+  e->add_option("--diffusion", a->diffusion, "on, off or on,off")->capture_default_str();
+  e->add_option("--max-steps", a->options.max_steps, "step budget of one exploration")->capture_default_str();
+  e->add_option("--score-every", a->options.score_every, "steps between scores of the curve")->capture_default_str();
+  e->add_option("-j,--workers", a->options.workers, "worker threads")->capture_default_str();
+  e->add_option("--param", a->params, "NAME=VALUE for an eam-frontier parameter (repeatable)");
+  e->add_option("--seed", a->options.seed, "the agent's seed")->capture_default_str();
+  e->add_option("--out", a->out, "folder for episodes.csv, table.json and the curve")->capture_default_str();
+  e->add_flag("--json", a->json, "print the table as JSON rows");
+  e->callback([a] { Run(*a); });
+}
+
+}  // namespace zsn::cli

@@ -1,0 +1,217 @@
+#include "benchmark/harness/eam_eval.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "benchmark/harness/run_episode.h"
+#include "scenes/dataset/recipe.h"
+#include "sim/api/error.h"
+#include "sim/env/episode.h"
+#include "sim/env/scene_model.h"
+
+namespace zsn::bench {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Task {
+  size_t house;  // index into houses
+  size_t combo;  // index into combos
+};
+
+struct House {
+  std::string dataset, folder;
+  sim::Episode episode;
+};
+
+double Mean(const std::vector<double>& v) {
+  if (v.empty()) return std::nan("");
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s / v.size();
+}
+
+}  // namespace
+
+EamEvalReport EvaluateEam(const EamEvalOptions& o) {
+  if (o.houses < 1 || o.max_steps < 1 || o.score_every < 1) throw Error("eval eam: houses, max steps and score_every must be >= 1");
+  if (o.classifiers.empty() || o.diffusion.empty() || o.datasets.empty()) throw Error("eval eam: nothing to evaluate");
+  const std::string cache = o.cache_dir.empty() ? scenes::DefaultCacheDir() : o.cache_dir;
+  std::vector<House> houses;
+  for (const std::string& name : o.datasets) {
+    const std::string folder = scenes::DatasetFolder(name, cache);
+    const fs::path episodes = fs::path(folder) / "episodes.jsonl.gz";
+    if (!fs::exists(episodes)) {
+      throw Error("eval eam: no episodes for data set '" + name + "' (looked for " + episodes.string() +
+                  "); make them with zsonbench scenes build " + name + " and zsonbench episodes make " + name);
+    }
+    std::set<std::string> scenes_taken;
+    for (const sim::Episode& e : sim::ReadEpisodes(episodes.string())) {
+      if (static_cast<int>(scenes_taken.size()) >= o.houses) break;
+      if (!scenes_taken.insert(e.scene).second) continue;
+      houses.push_back({name, folder, e});
+    }
+  }
+  std::vector<std::pair<std::string, int>> combos;
+  for (const std::string& c : o.classifiers) {
+    for (int d : o.diffusion) combos.emplace_back(c, d);
+  }
+  // Fail early on a bad classifier name or model, not in every episode.
+  for (const auto& [c, d] : combos) {
+    agent::Params p = o.params;
+    p["room_classifier"] = c;
+    p["diffusion"] = d;
+    agent::PolicyRegistry::Default().Make("eam-frontier", p);
+  }
+  std::vector<Task> tasks;
+  for (size_t h = 0; h < houses.size(); ++h) {
+    for (size_t c = 0; c < combos.size(); ++c) tasks.push_back({h, c});
+  }
+  std::vector<EamEvalEpisode> results(tasks.size());
+  std::atomic<size_t> next{0};
+  std::mutex scene_mutex;
+  std::map<std::string, std::weak_ptr<const sim::SceneModel>> scenes;
+  auto work = [&] {
+    for (size_t t = next++; t < tasks.size(); t = next++) {
+      const House& h = houses[tasks[t].house];
+      const auto& [classifier, diffusion] = combos[tasks[t].combo];
+      std::shared_ptr<const sim::SceneModel> scene;
+      {
+        std::lock_guard<std::mutex> lock(scene_mutex);
+        const std::string path = (fs::path(h.folder) / h.episode.scene).string();
+        scene = scenes[path].lock();
+        if (!scene) {
+          scene = sim::SceneModel::Load(path);
+          scenes[path] = scene;
+        }
+      }
+      EpisodeSettings s;
+      s.policy = "eam-frontier";
+      s.params = o.params;
+      s.params["explore_only"] = 1;
+      s.params["room_classifier"] = classifier;
+      s.params["diffusion"] = diffusion;
+      s.seed = o.seed;
+      s.max_steps = o.max_steps;
+      s.room_score_every = o.score_every;
+      const EpisodeResult r = RunEpisode(scene, h.episode, s);
+      EamEvalEpisode& e = results[t];
+      e.dataset = h.dataset;
+      e.episode_id = h.episode.id;
+      e.classifier = classifier;
+      e.diffusion = diffusion != 0;
+      e.steps = r.outcome.steps;
+      e.failure = r.failure;
+      e.suc = r.telemetry.room.suc;
+      e.epp = r.telemetry.room.epp;
+      e.suc_no_living = r.telemetry.room.suc_no_living;
+      e.predicted_precision = r.telemetry.room.predicted_precision;
+      if (!r.telemetry.has_room_map) e.suc = e.epp = e.suc_no_living = e.predicted_precision = std::nan("");
+      e.observed_share = r.telemetry.observed_share;
+      if (std::getenv("ZSN_EAM_DEBUG") && r.telemetry.has_room_map) {
+        std::lock_guard<std::mutex> lock(scene_mutex);
+        for (int g = 0; g < api::kNumRoomTypes; ++g) {
+          int n = 0;
+          for (int v : r.telemetry.confusion[g]) n += v;
+          if (n == 0) continue;
+          std::fprintf(stderr, "  %-12s", std::string(api::RoomTypeName(static_cast<api::RoomType>(g))).c_str());
+          for (int v : r.telemetry.confusion[g]) std::fprintf(stderr, " %4d", v);
+          std::fprintf(stderr, "\n");
+        }
+        std::fprintf(stderr, "%s %s: observed %d correct %d untyped %d\n", e.episode_id.c_str(), classifier.c_str(),
+                     r.telemetry.room.observed, r.telemetry.room.observed_correct, r.telemetry.room.observed_untyped);
+      }
+      e.predictions = r.telemetry.policy.eam_predictions;
+      e.predict_s = r.telemetry.policy.eam_predict_seconds;
+      e.eam_s = r.parts.eam;
+      e.agent_s = r.agent_s;
+      std::vector<double> exploring;
+      for (const RoomScoreAt& a : r.telemetry.room_curve) {
+        e.suc_curve.emplace_back(a.step, a.score.suc);
+        e.epp_curve.emplace_back(a.step, a.score.epp);
+        if (std::isfinite(a.score.epp)) exploring.push_back(a.score.epp);
+      }
+      if (exploring.empty() && std::isfinite(e.epp)) exploring.push_back(e.epp);
+      e.epp_exploring = Mean(exploring);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int w = 0; w < std::max(1, o.workers); ++w) threads.emplace_back(work);
+  for (auto& th : threads) th.join();
+
+  EamEvalReport report;
+  const int points = o.max_steps / o.score_every;
+  for (size_t c = 0; c < combos.size(); ++c) {
+    EamEvalRow row;
+    row.classifier = combos[c].first;
+    row.diffusion = combos[c].second != 0;
+    std::vector<double> suc, epp, nl, prec, share;
+    std::vector<std::vector<double>> sc(points), ec(points);
+    double eam_s = 0.0, agent_s = 0.0, predict_s = 0.0;
+    long steps = 0, calls = 0;
+    int episodes = 0;
+    for (size_t t = 0; t < tasks.size(); ++t) {
+      if (tasks[t].combo != c) continue;
+      const EamEvalEpisode& e = results[t];
+      if (!e.failure.empty()) {
+        ++row.failures;
+        continue;
+      }
+      ++episodes;
+      if (std::isfinite(e.suc)) suc.push_back(e.suc);
+      if (std::isfinite(e.epp_exploring)) epp.push_back(e.epp_exploring);
+      if (std::isfinite(e.suc_no_living)) nl.push_back(e.suc_no_living);
+      if (std::isfinite(e.predicted_precision)) prec.push_back(e.predicted_precision);
+      share.push_back(e.observed_share);
+      eam_s += e.eam_s;
+      agent_s += e.agent_s;
+      predict_s += e.predict_s;
+      steps += e.steps;
+      calls += e.predictions;
+      if (e.agent_s > row.slowest_episode_s) {
+        row.slowest_episode_s = e.agent_s;
+        row.slowest_episode = e.episode_id;
+      }
+      // The curve: the score at each step; an episode that ended keeps its final one.
+      for (int k = 0; k < points; ++k) {
+        const int step = (k + 1) * o.score_every;
+        double s = std::nan(""), p = std::nan("");
+        for (size_t j = 0; j < e.suc_curve.size(); ++j) {
+          if (e.suc_curve[j].first > step) break;
+          s = e.suc_curve[j].second;
+          p = e.epp_curve[j].second;
+        }
+        if (step > e.steps) s = e.suc, p = e.epp;
+        if (std::isfinite(s)) sc[k].push_back(s), ec[k].push_back(p);
+      }
+    }
+    row.n = static_cast<int>(suc.size());
+    row.suc = BootstrapMean(suc, o.seed + 11);
+    row.epp = BootstrapMean(epp, o.seed + 12);
+    row.suc_no_living = BootstrapMean(nl, o.seed + 13);
+    row.predicted_precision = Mean(prec);
+    row.observed_share = Mean(share);
+    row.predictions_per_episode = episodes > 0 ? static_cast<double>(calls) / episodes : 0.0;
+    row.predict_s_per_call = calls > 0 ? predict_s / calls : 0.0;
+    row.eam_ms_per_step = steps > 0 ? 1000.0 * eam_s / steps : 0.0;
+    row.agent_ms_per_step = steps > 0 ? 1000.0 * agent_s / steps : 0.0;
+    for (int k = 0; k < points; ++k) {
+      row.steps.push_back((k + 1) * o.score_every);
+      row.suc_curve.push_back(Mean(sc[k]));
+      row.epp_curve.push_back(Mean(ec[k]));
+    }
+    report.rows.push_back(std::move(row));
+  }
+  report.episodes = std::move(results);
+  return report;
+}
+
+}  // namespace zsn::bench

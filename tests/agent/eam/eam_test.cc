@@ -1,0 +1,319 @@
+#include "agent/eam/eam.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/api/error.h"
+
+namespace zsn::agent::eam {
+namespace {
+
+using api::ObjectCategory;
+using api::RoomType;
+
+// Answers a fixed room for each object it knows, uniform otherwise; counts calls.
+class FakeClassifier final : public sbert::SceneClassifier {
+ public:
+  std::vector<double> Classify(const std::vector<std::string>& objects) const override {
+    ++calls;
+    std::vector<double> p(kRooms, 0.01);
+    for (const std::string& o : objects) {
+      if (o == "bed") p[static_cast<int>(RoomType::kBedroom)] += 1.0;
+      if (o == "toilet") p[static_cast<int>(RoomType::kBathroom)] += 1.0;
+    }
+    double s = 0.0;
+    for (double x : p) s += x;
+    for (double& x : p) x /= s;
+    return p;
+  }
+  std::string name() const override { return "fake"; }
+  mutable int calls = 0;
+};
+
+// Predicts one room everywhere it is asked, with a floor probability of 0.9,
+// and remembers the grid it was given.
+class FakeInpainter final : public diffusion::Inpainter {
+ public:
+  explicit FakeInpainter(RoomType room) : room_(room) {}
+  std::string name() const override { return "fake"; }
+  diffusion::RoomPrediction Inpaint(const diffusion::PlanGrid& observed) const override {
+    last = observed;
+    std::array<double, kRooms> fill{};
+    fill[static_cast<int>(room_)] = 1.0;
+    diffusion::RoomPrediction p = diffusion::StartPrediction(observed, fill);
+    p.floor.assign(observed.cells.size(), 0.9f);
+    for (size_t i = 0; i < observed.cells.size(); ++i) {
+      if (observed.cells[i] == diffusion::kUnknown) p.confidence[i] = 0.7f;
+    }
+    return p;
+  }
+  mutable diffusion::PlanGrid last;
+
+ private:
+  RoomType room_;
+};
+
+// The robot at the origin facing +x; every pixel reads `z` (a wall `z` m ahead).
+api::Observation Frame(double z) {
+  const api::SensorSpec s;
+  api::Observation o;
+  o.depth.width = s.width;
+  o.depth.height = s.height;
+  o.depth.data.assign(static_cast<size_t>(s.width) * s.height, static_cast<float>(z));
+  o.pose = api::Pose{0.0, 0.0, 0.0};
+  return o;
+}
+
+// A detection of the box of pixels rows 50-69, columns 70-89 (the frame's centre).
+Detection Box(ObjectCategory category, const api::Observation& o, float score = 1.0f) {
+  const api::SensorSpec s;
+  Detection d;
+  d.category = category;
+  d.score = score;
+  for (int r = 50; r < 70; ++r) {
+    for (int c = 70; c < 90; ++c) d.pixels.push_back(r * s.width + c);
+  }
+  d.min_row = 50, d.max_row = 69, d.min_col = 70, d.max_col = 89;
+  d.position = api::BackProject(o.pose, s, 60, 80, o.depth.at(60, 80));
+  d.distance = o.depth.at(60, 80);
+  return d;
+}
+
+RoomVector OneHot(RoomType t) {
+  RoomVector v{};
+  v[static_cast<int>(t)] = 1.0f;
+  return v;
+}
+
+// A 12 m square map whose origin is at (-6, -6).
+EnvironmentalAttributesMap Map(EamConfig config = {}, std::shared_ptr<const sbert::SceneClassifier> c = nullptr,
+                               std::shared_ptr<const diffusion::Inpainter> inpainter = nullptr) {
+  return EnvironmentalAttributesMap(Eigen::Vector2d(-6.0, -6.0), 12.0, config, std::move(c), std::move(inpainter));
+}
+
+// An occupancy frame matching the map: two rooms x < 0 and x > 0 split by a
+// wall at x = 0 (0.1 m cells), with a 1 m door at y in [-0.5, 0.5] if `door`.
+MapFrame TwoRooms(bool door) {
+  MapFrame f;
+  f.resolution = 0.1;
+  f.origin = Eigen::Vector2d(-6.0, -6.0);
+  f.grid = cv::Mat(120, 120, CV_8U, cv::Scalar(static_cast<int>(Cell::kFree)));
+  f.grid(cv::Rect(0, 0, 120, 120)).setTo(static_cast<int>(Cell::kFree));
+  f.grid.col(0).setTo(static_cast<int>(Cell::kObstacle));
+  f.grid.col(119).setTo(static_cast<int>(Cell::kObstacle));
+  f.grid.row(0).setTo(static_cast<int>(Cell::kObstacle));
+  f.grid.row(119).setTo(static_cast<int>(Cell::kObstacle));
+  f.grid.col(60).setTo(static_cast<int>(Cell::kObstacle));
+  if (door) f.grid(cv::Rect(60, 55, 1, 10)).setTo(static_cast<int>(Cell::kFree));
+  return f;
+}
+
+TEST(EamObjectLayer, SightingsRaiseItAndEmptyViewsLowerIt) {
+  EnvironmentalAttributesMap m = Map();
+  const api::SensorSpec s;
+  const api::Observation o = Frame(2.0);
+  const cv::Point bed = m.ToCell(Box(ObjectCategory::kBed, o).position.head<2>());
+  const double prior = m.ObjectProbability(bed, ObjectCategory::kBed);
+  EXPECT_NEAR(prior, 0.02, 1e-9);
+  m.Observe(o, s, {Box(ObjectCategory::kBed, o)});
+  const double once = m.ObjectProbability(bed, ObjectCategory::kBed);
+  m.Observe(o, s, {Box(ObjectCategory::kBed, o)});
+  const double twice = m.ObjectProbability(bed, ObjectCategory::kBed);
+  EXPECT_GT(once, prior);
+  EXPECT_GT(twice, once);
+  EXPECT_NEAR(m.ObjectProbability(bed, ObjectCategory::kToilet), prior, 1e-9);  // other categories untouched
+  // A weaker detection raises it less.
+  EnvironmentalAttributesMap weak = Map();
+  weak.Observe(o, s, {Box(ObjectCategory::kBed, o, 0.4f)});
+  EXPECT_LT(weak.ObjectProbability(bed, ObjectCategory::kBed), once);
+  // Seen empty: it falls back, never below the prior.
+  for (int k = 0; k < 3; ++k) m.Observe(o, s, {});
+  const double after = m.ObjectProbability(bed, ObjectCategory::kBed);
+  EXPECT_LT(after, twice);
+  for (int k = 0; k < 30; ++k) m.Observe(o, s, {});
+  EXPECT_NEAR(m.ObjectProbability(bed, ObjectCategory::kBed), prior, 1e-9);
+  // Cells the frame does not see keep what they had.
+  EXPECT_FALSE(m.seen(m.ToCell(Eigen::Vector2d(-2.0, 0.0))));
+  EXPECT_TRUE(m.seen(m.ToCell(Eigen::Vector2d(1.0, 0.0))));
+}
+
+TEST(EamRoomLayer, TheFramesDescriptionIsClassifiedOnceAndWrittenOnTheNearView) {
+  auto c = std::make_shared<FakeClassifier>();
+  EamConfig config;
+  config.object_radius = 0.0;  // the whole near view alike
+  config.write_range = 1.5;
+  EnvironmentalAttributesMap m = Map(config, c);
+  const api::SensorSpec s;
+  const api::Observation o = Frame(3.0);
+  m.Observe(o, s, {});  // nothing detected: nothing written, nothing classified
+  EXPECT_EQ(c->calls, 0);
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(1.0, 0.0))), -1);
+  m.Observe(o, s, {Box(ObjectCategory::kBed, o), Box(ObjectCategory::kBed, o)});
+  EXPECT_EQ(m.last_description(), "bed");  // sorted, each category once
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(1.0, 0.0))), static_cast<int>(RoomType::kBedroom));
+  // Beyond write_range: seen, not labelled.
+  EXPECT_TRUE(m.seen(m.ToCell(Eigen::Vector2d(2.5, 0.0))));
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(2.5, 0.0))), -1);
+  // The same description again is answered from the cache.
+  m.Observe(o, s, {Box(ObjectCategory::kBed, o)});
+  EXPECT_EQ(c->calls, 1);
+  // Below min_score: left out of C_t.
+  m.Observe(o, s, {Box(ObjectCategory::kToilet, o, 0.1f)});
+  EXPECT_EQ(c->calls, 1);
+  // Evidence adds up: two toilet frames do not outweigh three bed frames.
+  m.Observe(o, s, {Box(ObjectCategory::kToilet, o)});
+  m.Observe(o, s, {Box(ObjectCategory::kToilet, o)});
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(1.0, 0.0))), static_cast<int>(RoomType::kBedroom));
+  for (int k = 0; k < 3; ++k) m.Observe(o, s, {Box(ObjectCategory::kToilet, o)});
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(1.0, 0.0))), static_cast<int>(RoomType::kBathroom));
+}
+
+TEST(EamRoomLayer, ObjectCentricWritingFavoursCellsNearTheObjects) {
+  auto c = std::make_shared<FakeClassifier>();
+  EamConfig config;
+  config.object_radius = 0.3;
+  config.write_range = 3.0;
+  EnvironmentalAttributesMap m = Map(config, c);
+  const api::Observation o = Frame(2.5);
+  m.Observe(o, api::SensorSpec{}, {Box(ObjectCategory::kBed, o)});
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(2.3, 0.0))), static_cast<int>(RoomType::kBedroom));  // by the bed
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(0.6, 0.0))), -1);  // 1.8 m from it
+}
+
+TEST(EamPropagation, FillsTheRoomAndStopsAtWalls) {
+  EnvironmentalAttributesMap m = Map();
+  m.AddEvidence(m.ToCell(Eigen::Vector2d(-3.0, 0.0)), OneHot(RoomType::kKitchen));
+  for (double x : {-5.5, 5.5}) m.AddEvidence(m.ToCell(Eigen::Vector2d(x, 5.5)), RoomVector{});  // the known part spans both rooms
+  m.AddEvidence(m.ToCell(Eigen::Vector2d(5.5, -5.5)), RoomVector{});
+  m.SetOccupancy(TwoRooms(/*door=*/false));
+  m.Propagate(80);
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(-1.0, 3.0))), static_cast<int>(RoomType::kKitchen));
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(-5.0, -5.0))), static_cast<int>(RoomType::kKitchen));
+  // The wall has no gap: nothing crosses.
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(1.0, 0.0))), -1);
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(4.0, 3.0))), -1);
+  EXPECT_EQ(m.state(m.ToCell(Eigen::Vector2d(0.05, 3.0))), 2);
+}
+
+// Both rooms seen in a 1 m patch each, the kitchen's 3 m from the door, the
+// bedroom's 4 m from it; propagated to convergence.
+EnvironmentalAttributesMap SeededRooms(const EamConfig& config) {
+  EnvironmentalAttributesMap m = Map(config);
+  for (int dy = -2; dy <= 2; ++dy) {
+    for (int dx = -2; dx <= 2; ++dx) {
+      m.AddEvidence(m.ToCell(Eigen::Vector2d(-3.0, 0.0)) + cv::Point(dx, dy), OneHot(RoomType::kKitchen));
+      m.AddEvidence(m.ToCell(Eigen::Vector2d(3.5, 2.0)) + cv::Point(dx, dy), OneHot(RoomType::kBedroom));
+    }
+  }
+  for (double x : {-5.5, 5.5}) m.AddEvidence(m.ToCell(Eigen::Vector2d(x, -5.5)), RoomVector{});
+  m.AddEvidence(m.ToCell(Eigen::Vector2d(-5.5, 5.5)), RoomVector{});
+  m.SetOccupancy(TwoRooms(/*door=*/true));
+  m.Propagate(1000);
+  return m;
+}
+
+TEST(EamPropagation, ADoorLetsLittleThroughAndTheBoundaryStaysAtIt) {
+  const EnvironmentalAttributesMap m = SeededRooms({});
+  const int bedroom = static_cast<int>(RoomType::kBedroom), kitchen = static_cast<int>(RoomType::kKitchen);
+  EXPECT_EQ(m.state(m.ToCell(Eigen::Vector2d(0.05, 0.0))), 1);  // the door is open
+  // Each room keeps its own type up to the door, however near the other's evidence is.
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(0.5, 0.0), Eigen::Vector2d(2.0, 0.0), Eigen::Vector2d(3.0, -4.0)}) {
+    EXPECT_EQ(m.RoomType(m.ToCell(p)), bedroom) << p.transpose();
+  }
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(-0.5, 0.0))), kitchen);
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(-5.0, 5.0))), kitchen);
+  // Without the door's damping the kitchen reaches farther into the bedroom.
+  EamConfig open;
+  open.door_weight = 1.0;
+  const EnvironmentalAttributesMap n = SeededRooms(open);
+  const cv::Point probe = m.ToCell(Eigen::Vector2d(1.0, 0.0));
+  EXPECT_LT(m.Rooms(probe)[kitchen], 0.9f * n.Rooms(probe)[kitchen]);
+}
+
+TEST(EamPrediction, UnseenCellsTakeTheModelsRoomSeenOnesKeepTheirs) {
+  auto inpainter = std::make_shared<FakeInpainter>(RoomType::kHallway);
+  EnvironmentalAttributesMap m = Map({}, nullptr, inpainter);
+  const cv::Point seen = m.ToCell(Eigen::Vector2d(-3.0, 0.0));
+  for (int dy = -2; dy <= 2; ++dy) {
+    for (int dx = -2; dx <= 2; ++dx) m.AddEvidence(seen + cv::Point(dx, dy), OneHot(RoomType::kKitchen));
+  }
+  m.SetOccupancy(TwoRooms(/*door=*/false));
+  m.Predict(Eigen::Vector2d(-3.0, 0.0));
+  EXPECT_EQ(m.stats().predictions, 1);
+  EXPECT_EQ(m.RoomType(seen), static_cast<int>(RoomType::kKitchen));
+  const cv::Point unseen = m.ToCell(Eigen::Vector2d(-2.0, 2.0));
+  EXPECT_TRUE(m.predicted(unseen));
+  EXPECT_EQ(m.RoomType(unseen), static_cast<int>(RoomType::kHallway));
+  // The model's grid: the kitchen block where it was seen (1 m: about 4 x 4 of its cells).
+  const diffusion::PlanGrid& g = inpainter->last;
+  ASSERT_EQ(g.size, diffusion::kGridSize);
+  int kitchens = 0;
+  for (uint8_t v : g.cells) kitchens += v == static_cast<uint8_t>(RoomType::kKitchen);
+  EXPECT_GE(kitchens, 9);
+  EXPECT_LE(kitchens, 25);
+  const RoomTypeMap e = m.Export();
+  const size_t ui = static_cast<size_t>(unseen.y) * e.cols + unseen.x;
+  EXPECT_EQ(e.predicted[ui], 1);
+  EXPECT_EQ(e.observed[ui], 0);
+  EXPECT_NEAR(e.confidence[ui], 0.7f, 1e-6);
+  const size_t si = static_cast<size_t>(seen.y) * e.cols + seen.x;
+  EXPECT_EQ(e.observed[si], 1);
+  EXPECT_EQ(e.predicted[si], 0);
+  EXPECT_EQ(e.type[si], static_cast<int8_t>(RoomType::kKitchen));
+  // A floor probability below min_floor: not a prediction.
+  EamConfig strict;
+  strict.min_floor = 0.95;
+  EnvironmentalAttributesMap s = Map(strict, nullptr, inpainter);
+  s.AddEvidence(seen, OneHot(RoomType::kKitchen));
+  s.Predict(Eigen::Vector2d(-3.0, 0.0));
+  EXPECT_FALSE(s.predicted(unseen));
+}
+
+TEST(EamPrediction, ThinObstaclesAreWallsForTheModelThickOnesAreNot) {
+  auto inpainter = std::make_shared<FakeInpainter>(RoomType::kHallway);
+  EnvironmentalAttributesMap m = Map({}, nullptr, inpainter);
+  m.AddEvidence(m.ToCell(Eigen::Vector2d(-5.9, -5.9)), RoomVector{});
+  m.AddEvidence(m.ToCell(Eigen::Vector2d(5.9, 5.9)), RoomVector{});
+  MapFrame f = TwoRooms(false);
+  f.grid(cv::Rect(20, 20, 15, 15)).setTo(static_cast<int>(Cell::kObstacle));  // a 1.5 m block of furniture
+  m.SetOccupancy(f);
+  m.Predict(Eigen::Vector2d(0.0, 0.0));
+  const diffusion::PlanGrid& g = inpainter->last;
+  // The window is centred on the known part (the map's centre): the wall at x = 0 is column 32 or 31.
+  int wall_rows = 0;
+  for (int r = 10; r < 54; ++r) wall_rows += g.at(r, 31) == diffusion::kWall || g.at(r, 32) == diffusion::kWall;
+  EXPECT_EQ(wall_rows, 44);
+  // The block's middle, about (-3.25, -3.25) m: not a wall.
+  EXPECT_NE(g.at(32 + 13, 32 - 13), diffusion::kWall);
+}
+
+TEST(EamFrontiers, AFrontierCarriesTheRoomsAroundIt) {
+  EnvironmentalAttributesMap m = Map();
+  for (double y = -1.0; y <= 1.0; y += 0.2) m.AddEvidence(m.ToCell(Eigen::Vector2d(2.0, y)), OneHot(RoomType::kOffice));
+  MapFrame f = TwoRooms(false);
+  Frontier fr;
+  for (int y = 55; y < 65; ++y) fr.cells.push_back(cv::Point(80, y));  // x = 2.05 m
+  fr.centroid = Eigen::Vector2d(2.05, 0.0);
+  const RoomVector v = m.FrontierRooms(fr, f, 0.5);
+  EXPECT_NEAR(v[static_cast<int>(RoomType::kOffice)], 1.0f, 1e-5);
+  Frontier far;
+  far.cells = {cv::Point(10, 10)};
+  far.centroid = Eigen::Vector2d(-5.0, -5.0);
+  const RoomVector none = m.FrontierRooms(far, f, 0.5);
+  EXPECT_EQ(none[static_cast<int>(RoomType::kOffice)], 0.0f);
+}
+
+TEST(Eam, BadConfigsAreErrors) {
+  EamConfig bad;
+  bad.cell = 0.0;
+  EXPECT_THROW(Map(bad), Error);
+  EamConfig every;
+  every.classify_every = 0;
+  EXPECT_THROW(Map(every), Error);
+  EnvironmentalAttributesMap m = Map();
+  EXPECT_THROW(m.AddEvidence(cv::Point(-1, 0), RoomVector{}), Error);
+}
+
+}  // namespace
+}  // namespace zsn::agent::eam

@@ -1,0 +1,62 @@
+#include "agent/eam/room_classifiers.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "sim/api/error.h"
+#include "sim/api/taxonomy.h"
+
+namespace zsn::agent::eam {
+namespace {
+
+int Top(const std::vector<double>& p) { return static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin()); }
+
+TEST(RoomClassifiers, EachShippedOneLoadsByNameAndClassifies) {
+  for (const std::string name : {"sbert", "sbert-base", "naive-bayes"}) {
+    SCOPED_TRACE(name);
+    const auto c = LoadRoomClassifier(name);
+    ASSERT_NE(c, nullptr);
+    EXPECT_EQ(c->name(), name);
+    const std::vector<double> p = c->Classify({"bed", "chest of drawers"});
+    ASSERT_EQ(p.size(), static_cast<size_t>(api::kNumRoomTypes));
+    double s = 0.0;
+    for (double x : p) s += x;
+    EXPECT_NEAR(s, 1.0, 1e-6);
+    EXPECT_EQ(LoadRoomClassifier(name), c);  // loaded once, shared
+  }
+  // The trained ones know a bedroom and a kitchen when they see one.
+  for (const std::string name : {"sbert", "naive-bayes"}) {
+    SCOPED_TRACE(name);
+    const auto c = LoadRoomClassifier(name);
+    EXPECT_EQ(Top(c->Classify({"bed", "chest of drawers"})), static_cast<int>(api::RoomType::kBedroom));
+    EXPECT_EQ(Top(c->Classify({"refrigerator", "stove", "counter"})), static_cast<int>(api::RoomType::kKitchen));
+  }
+}
+
+TEST(RoomClassifiers, UnbuiltAndUnknownNamesAreErrorsThatSaySo) {
+  try {
+    LoadRoomClassifier("reasoner");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("Reasoner"), std::string::npos) << e.what();
+  }
+  try {
+    LoadRoomClassifier("visual");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("visual-room"), std::string::npos) << e.what();
+  }
+  try {
+    LoadRoomClassifier("glip");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("sbert-base"), std::string::npos) << e.what();
+  }
+  ClassifierPaths missing;
+  missing.naive_bayes = "/nonexistent/naive_bayes.json";
+  EXPECT_THROW(LoadRoomClassifier("naive-bayes", missing), Error);
+}
+
+}  // namespace
+}  // namespace zsn::agent::eam
