@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 
 struct EamArgs {
   bench::EamEvalOptions options;
-  std::string datasets = "procgen-val,r2v-val";
+  std::string datasets = "procgen-val:long.jsonl.gz,r2v-val";
   std::string classifiers = "sbert,sbert-base,naive-bayes";
   std::string diffusion = "on,off";
   std::vector<std::string> params;
@@ -154,7 +154,8 @@ void Run(EamArgs& a) {
 void AddEamCommands(CLI::App& eval) {
   auto a = std::make_shared<EamArgs>();
   auto* e = eval.add_subcommand("eam", "the EAM's component validation: SUC and EPP per room classifier, diffusion on/off");
-  e->add_option("--datasets", a->datasets, "data sets (comma-separated)")->capture_default_str();
+  e->add_option("--datasets", a->datasets, "data sets (comma-separated), each NAME or NAME:EPISODE_FILE")
+      ->capture_default_str();
   e->add_option("--houses", a->options.houses, "houses per data set (each house's first episode's start)")
       ->capture_default_str();
   e->add_option("--classifiers", a->classifiers, "room classifiers (comma-separated)")->capture_default_str();

@@ -46,9 +46,13 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
   if (o.classifiers.empty() || o.diffusion.empty() || o.datasets.empty()) throw Error("eval eam: nothing to evaluate");
   const std::string cache = o.cache_dir.empty() ? scenes::DefaultCacheDir() : o.cache_dir;
   std::vector<House> houses;
-  for (const std::string& name : o.datasets) {
+  for (const std::string& entry : o.datasets) {
+    // "name" or "name:episode file" (in the data set's folder).
+    const size_t colon = entry.find(':');
+    const std::string name = entry.substr(0, colon);
+    const std::string file = colon == std::string::npos ? "episodes.jsonl.gz" : entry.substr(colon + 1);
     const std::string folder = scenes::DatasetFolder(name, cache);
-    const fs::path episodes = fs::path(folder) / "episodes.jsonl.gz";
+    const fs::path episodes = fs::path(folder) / file;
     if (!fs::exists(episodes)) {
       throw Error("eval eam: no episodes for data set '" + name + "' (looked for " + episodes.string() +
                   "); make them with zsonbench scenes build " + name + " and zsonbench episodes make " + name);

@@ -16,7 +16,9 @@
 namespace zsn::bench {
 
 struct EamEvalOptions {
-  std::vector<std::string> datasets = {"procgen-val", "r2v-val"};
+  // Data set names, each optionally with its episode file: "procgen-val:long.jsonl.gz"
+  // (default episodes.jsonl.gz). Never procgen-test: it is held back.
+  std::vector<std::string> datasets = {"procgen-val:long.jsonl.gz", "r2v-val"};
   int houses = 10;            // per data set: the first N scenes of its episode file
   std::vector<std::string> classifiers = {"sbert", "sbert-base", "naive-bayes"};
   std::vector<int> diffusion = {1, 0};

@@ -13,7 +13,10 @@
 #include <memory>
 #include <vector>
 
+#include "agent/eam/eam.h"
+#include "agent/eam/room_classifiers.h"
 #include "agent/mapping/frontiers.h"
+#include "agent/sbert/bert.h"
 #include "agent/mapping/occupancy_map.h"
 #include "agent/planning/grid_planner.h"
 #include "sim/api/grid_search.h"
@@ -92,6 +95,36 @@ void BM_MapIntegrate(benchmark::State& state) {
 // {window projection, frames between reads of the 2D grid}: the loop reads it
 // when it plans (every 5 steps by default).
 BENCHMARK(BM_MapIntegrate)->Args({1, 1})->Args({1, 5})->Args({0, 1})->Unit(benchmark::kMillisecond);
+
+// The EAM's update per frame without inpainter calls (issue: EAM, section 6):
+// the object layer, the scene description classified by the shipped
+// fine-tuned SBERT (cached per description, as in an episode), the room
+// evidence, and every propagate_every frames the occupancy read and the
+// propagation sweeps. The occupancy map is integrated outside the timing.
+// Items are frames; the EAM starts empty in every iteration.
+void BM_EamUpdate(benchmark::State& state) {
+  const Drive& d = TheDrive();
+  zsn::agent::sbert::SetTorchThreads(1);
+  const auto classifier = agent::eam::LoadRoomClassifier("sbert");
+  agent::OccupancyMap map(d.frames.front().pose);
+  std::vector<agent::MapFrame> frames;
+  for (const api::Observation& o : d.frames) {
+    map.Integrate(o, d.sensor);
+    frames.push_back(map.frame());
+    frames.back().grid = frames.back().grid.clone();
+    frames.back().trail = frames.back().trail.clone();
+  }
+  for (auto _ : state) {
+    agent::eam::EnvironmentalAttributesMap eam(map, {}, classifier, nullptr);
+    for (size_t i = 0; i < d.frames.size(); ++i) {
+      eam.Update(d.frames[i], d.sensor, d.frames[i].detections, [&] { return frames[i]; });
+    }
+    benchmark::DoNotOptimize(eam.stats());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(d.frames.size()));
+  state.counters["frames"] = static_cast<double>(d.frames.size());
+}
+BENCHMARK(BM_EamUpdate)->Unit(benchmark::kMillisecond);
 
 void BM_Frontiers(benchmark::State& state) {
   const Drive& d = TheDrive();

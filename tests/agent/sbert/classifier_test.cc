@@ -9,6 +9,8 @@
 #include <fstream>
 #include <numeric>
 
+#include <unistd.h>
+
 #include "sim/api/error.h"
 
 namespace zsn::agent::sbert {
@@ -76,6 +78,33 @@ TEST(NaiveBayes, HandComputedPosterior) {
   // No objects: uniform.
   for (double v : nb.Classify({})) EXPECT_NEAR(v, 1.0 / 15, 1e-12);
   EXPECT_THROW(NaiveBayesClassifier(std::vector<RoomSample>{}), Error);
+}
+
+TEST(NaiveBayes, SavedCountsLoadBackToTheSameClassifier) {
+  const NaiveBayesClassifier nb(Train(), 0.5);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("zsn_nb_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "nb.json").string();
+  nb.Save(path);
+  const NaiveBayesClassifier back = NaiveBayesClassifier::Load(path);
+  for (const std::vector<std::string>& objects :
+       std::vector<std::vector<std::string>>{{"bed"}, {"sink", "bed"}, {"spaceship"}, {}}) {
+    const std::vector<double> a = nb.Classify(objects), b = back.Classify(objects);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-12);
+  }
+  // Bad files name the problem.
+  std::ofstream(dir / "bad.json") << "{\"alpha\": 1, \"classes\": [\"bedroom\"], \"rooms_per_class\": [1], \"present\": {}}";
+  try {
+    NaiveBayesClassifier::Load((dir / "bad.json").string());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("classes"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir / "junk.json") << "not json";
+  EXPECT_THROW(NaiveBayesClassifier::Load((dir / "junk.json").string()), Error);
+  EXPECT_THROW(NaiveBayesClassifier::Load((dir / "missing.json").string()), Error);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Majority, FrequenciesAndEvaluation) {

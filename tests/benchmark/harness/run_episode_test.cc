@@ -80,6 +80,43 @@ TEST(RunEpisode, ExploresTheFarRoomBeforeStopping) {
   EXPECT_EQ(r.telemetry.path_after_seen, -1.0);
 }
 
+// A policy that keeps an EAM has its room map scored at the end and along
+// the way; one that does not has none. (The house has no furniture, so no
+// frame names a room: what is measured here is the plumbing.)
+TEST(RunEpisode, AnEamPolicysRoomMapIsScored) {
+  const scenes::Layout l = scenes::LayoutFromJson(nlohmann::json::parse(kFarRoom), "far_room");
+  const auto scene = sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
+  sim::Episode e;
+  e.id = "far";
+  e.start = {1.5, 2.0, 0.0};
+  e.target = api::ObjectCategory::kToilet;
+  e.d0 = 10.0;
+  EpisodeSettings s;
+  s.policy = "eam-frontier";
+  s.params["explore_only"] = 1;
+  s.params["diffusion_every"] = 40;
+  s.params["diffusion_min_gap"] = 40;
+  s.params["diffusion_samples"] = 1;
+  s.params["diffusion_steps"] = 2;
+  s.max_steps = 120;
+  s.room_score_every = 40;
+  const EpisodeResult r = RunEpisode(scene, e, s);
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  ASSERT_TRUE(r.telemetry.has_room_map);
+  EXPECT_GT(r.telemetry.room.observed, 100);  // cells of 0.2 m inside the rooms
+  EXPECT_GE(r.telemetry.room.suc, 0.0);
+  EXPECT_LE(r.telemetry.room.suc, 1.0);
+  EXPECT_EQ(r.telemetry.room_curve.size(), static_cast<size_t>(r.outcome.steps / 40));
+  EXPECT_GT(r.parts.eam, 0.0);
+  EXPECT_GE(r.telemetry.policy.eam_predictions, 2);
+  s.policy = "frontier";
+  s.params.clear();
+  const EpisodeResult f = RunEpisode(scene, e, s);
+  EXPECT_FALSE(f.telemetry.has_room_map);
+  EXPECT_TRUE(f.telemetry.room_curve.empty());
+  EXPECT_EQ(f.parts.eam, 0.0);
+}
+
 // Coverage: one frame facing down the hallway from its west end sees the
 // hallway's near part and nothing of the living room behind the camera.
 TEST(CoverageTracker, CountsWhatOneFrameSees) {
