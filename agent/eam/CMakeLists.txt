@@ -1,4 +1,8 @@
+find_package(Torch REQUIRED)
+
 zsn_module(NAME agent_eam
-  SOURCES eam.cc plan_window.cc room_classifiers.cc
+  SOURCES eam.cc plan_window.cc room_classifiers.cc visual_room.cc
   DEPS zsn::sim::api zsn::agent::perception zsn::agent::mapping zsn::agent::sbert zsn::agent::diffusion OpenCV::core
-  PRIVATE_DEPS OpenCV::imgproc nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS OpenCV::imgproc nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
+
+add_subdirectory(training)

@@ -74,7 +74,6 @@ std::vector<double> EnvironmentalAttributesMap::Classify(const std::vector<std::
     if (p.size() != static_cast<size_t>(kRooms)) throw Error("EAM: room classifier " + classifier_->name() + " gave a vector of the wrong size");
     it = cache_.emplace(key, std::move(p)).first;
   }
-  last_description_ = key;
   return it->second;
 }
 
@@ -180,35 +179,81 @@ void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::S
   }
 
   // Room-type layer: C_t, classified, written on the near floor.
-  if (!classifier_ || (stats_.frames - 1) % config_.classify_every != 0) return;
-  std::vector<std::string> names;
-  for (const Detection& d : detections) {
-    if (d.score >= config_.min_score) names.emplace_back(api::ObjectCategoryText(d.category));
+  if ((!classifier_ && !visual_) || (stats_.frames - 1) % config_.classify_every != 0) return;
+  if (visual_) {
+    ++stats_.classifications;
+    ++stats_.descriptions;
+    const std::vector<double> p = visual_->Classify(o.rgb);
+    const double w = Sureness(p);
+    if (w <= 0.0) return;
+    for (size_t i : write) {
+      float* e = evidence_.data() + i * kRooms;
+      for (int k = 0; k < kRooms; ++k) e[k] += static_cast<float>(w * p[k]);
+      const float total = Sum(e);
+      float* r = room_.data() + i * kRooms;
+      for (int k = 0; k < kRooms; ++k) r[k] = e[k] / total;
+    }
+    return;
   }
-  std::sort(names.begin(), names.end());
-  names.erase(std::unique(names.begin(), names.end()), names.end());
-  if (names.empty()) return;
+  std::vector<const Detection*> seen_objects;
+  for (const Detection& d : detections) {
+    if (d.score >= config_.min_score) seen_objects.push_back(&d);
+  }
+  if (seen_objects.empty()) return;
   ++stats_.descriptions;
-  const std::vector<double> p = Classify(names);
-  const double w = Sureness(p);
-  if (w <= 0.0) return;
-  std::vector<Eigen::Vector2d> origins;
-  for (const Detection& d : detections) {
-    if (d.score >= config_.min_score) origins.push_back(d.position.head<2>());
+  auto describe = [](std::vector<std::string> names) {
+    std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());
+    return names;
+  };
+  // The descriptions: the whole frame's C_t, or with local_radius > 0 one per
+  // detected object, of the objects within local_radius of it (a frame that
+  // sees into the next room then describes each room apart).
+  struct Group {
+    std::vector<double> p;
+    double weight = 0.0;
+    std::vector<Eigen::Vector2d> origins;  // written around these
+  };
+  std::vector<Group> groups;
+  std::vector<std::string> all;
+  for (const Detection* d : seen_objects) all.emplace_back(api::ObjectCategoryText(d->category));
+  if (config_.local_radius <= 0.0) {
+    Group g;
+    g.p = Classify(describe(all));
+    for (const Detection* d : seen_objects) g.origins.push_back(d->position.head<2>());
+    groups.push_back(std::move(g));
+  } else {
+    for (const Detection* a : seen_objects) {
+      std::vector<std::string> names;
+      for (const Detection* b : seen_objects) {
+        if ((a->position - b->position).norm() <= config_.local_radius) names.emplace_back(api::ObjectCategoryText(b->category));
+      }
+      Group g;
+      g.p = Classify(describe(names));
+      g.origins.push_back(a->position.head<2>());
+      groups.push_back(std::move(g));
+    }
   }
+  last_description_ = sbert::Describe(all);
+  for (Group& g : groups) g.weight = Sureness(g.p);
   const double sigma = config_.object_radius;
   for (size_t i : write) {
-    double wi = w;
-    if (sigma > 0.0) {
-      // Object-centric: the nearer a detected object, the more the cell takes.
-      const Eigen::Vector2d c = origin_ + Eigen::Vector2d((i % cols_ + 0.5) * config_.cell, (i / cols_ + 0.5) * config_.cell);
-      double best = 0.0;
-      for (const Eigen::Vector2d& q : origins) best = std::max(best, std::exp(-(c - q).squaredNorm() / (2.0 * sigma * sigma)));
-      if (best < 0.05) continue;
-      wi *= best;
-    }
+    const Eigen::Vector2d c = origin_ + Eigen::Vector2d((i % cols_ + 0.5) * config_.cell, (i / cols_ + 0.5) * config_.cell);
     float* e = evidence_.data() + i * kRooms;
-    for (int k = 0; k < kRooms; ++k) e[k] += static_cast<float>(wi * p[k]);
+    bool wrote = false;
+    for (const Group& g : groups) {
+      if (g.weight <= 0.0) continue;
+      double near = 1.0;
+      if (sigma > 0.0) {
+        // Object-centric: the nearer the group's object, the more the cell takes.
+        near = 0.0;
+        for (const Eigen::Vector2d& q : g.origins) near = std::max(near, std::exp(-(c - q).squaredNorm() / (2.0 * sigma * sigma)));
+        if (near < 0.05) continue;
+      }
+      for (int k = 0; k < kRooms; ++k) e[k] += static_cast<float>(g.weight * near * g.p[k]);
+      wrote = true;
+    }
+    if (!wrote) continue;
     const float total = Sum(e);
     float* r = room_.data() + i * kRooms;
     for (int k = 0; k < kRooms; ++k) r[k] = e[k] / total;

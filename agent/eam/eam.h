@@ -51,6 +51,7 @@
 
 #include "agent/diffusion/inpainter.h"
 #include "agent/eam/room_type_map.h"
+#include "agent/eam/visual_room.h"
 #include "agent/mapping/frontiers.h"
 #include "agent/mapping/occupancy_map.h"
 #include "agent/perception/detector.h"
@@ -76,6 +77,8 @@ struct EamConfig {
   // Room-type layer.
   double min_score = 0.3;        // detections below this are not in C_t
   double write_range = 3.5;      // m from the camera
+  double local_radius = 0.0;     // m: > 0: one description per detected object, of the objects this near it
+                                 // (each written around its object); 0: the frame's whole C_t (the paper)
   double object_radius = 1.0;    // m: a cell takes exp(-d^2 / 2 r^2) of the frame's vector, d to the nearest
                                  // detected object of C_t (cells under 5% skipped); 0: the whole near fan alike
   int classify_every = 1;        // frames between classifications (a slow classifier: more)
@@ -119,6 +122,11 @@ class EnvironmentalAttributesMap {
   void Update(const api::Observation& observation, const api::SensorSpec& sensor,
               const std::vector<Detection>& detections, const std::function<MapFrame()>& occupancy);
 
+  // A room classifier of whole frames (GLIP-EAM: agent/eam/visual_room.h):
+  // when set, each frame's room vector comes from its pixels instead of C_t,
+  // written on the whole near view (there is no object to centre it on).
+  void SetVisualClassifier(std::shared_ptr<const VisualRoomClassifier> visual) { visual_ = std::move(visual); }
+
   // The parts, for tests and callers with their own schedule.
   void Observe(const api::Observation& observation, const api::SensorSpec& sensor,
                const std::vector<Detection>& detections);
@@ -155,7 +163,7 @@ class EnvironmentalAttributesMap {
   RoomVector FrontierRooms(const Frontier& frontier, const MapFrame& frame, double radius = 1.0) const;
   // The room-type layer for scoring and pictures.
   RoomTypeMap Export() const;
-  // The last scene description and its room vector (for logs and pictures).
+  // The last frame's scene description C_t (for logs and pictures).
   const std::string& last_description() const { return last_description_; }
 
  private:
@@ -166,6 +174,7 @@ class EnvironmentalAttributesMap {
   EamConfig config_;
   std::shared_ptr<const sbert::SceneClassifier> classifier_;
   std::shared_ptr<const diffusion::Inpainter> inpainter_;
+  std::shared_ptr<const VisualRoomClassifier> visual_;
   Eigen::Vector2d origin_;
   int rows_ = 0, cols_ = 0;
   std::vector<uint8_t> seen_, state_;

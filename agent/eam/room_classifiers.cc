@@ -29,9 +29,9 @@ std::shared_ptr<const sbert::SceneClassifier> LoadEmbeddingClassifier(const std:
   return std::make_shared<sbert::EmbeddingClassifier>(encoder, temperature, name);
 }
 
-std::shared_ptr<const sbert::SceneClassifier> LoadRoomClassifier(const std::string& name, const ClassifierPaths& paths) {
+RoomClassifier LoadRoomClassifier(const std::string& name, const ClassifierPaths& paths) {
   static std::mutex mutex;
-  static std::map<std::string, std::shared_ptr<const sbert::SceneClassifier>> loaded;
+  static std::map<std::string, RoomClassifier> loaded;
   std::string known;
   for (const std::string& n : RoomClassifierNames()) known += (known.empty() ? "" : ", ") + n;
   std::string key, source;
@@ -44,7 +44,7 @@ std::shared_ptr<const sbert::SceneClassifier> LoadRoomClassifier(const std::stri
   } else if (name == "reasoner") {
     throw Error("room classifier \"reasoner\" (LLM-EAM) asks the Reasoner of agent/reasoning, which is not built yet");
   } else if (name == "visual") {
-    throw Error("room classifier \"visual\" (GLIP-EAM) needs trained weights (zsonbench train visual-room), not built yet");
+    source = paths.visual;
   } else {
     throw Error("unknown room classifier \"" + name + "\" (known: " + known + ")");
   }
@@ -52,11 +52,14 @@ std::shared_ptr<const sbert::SceneClassifier> LoadRoomClassifier(const std::stri
   std::lock_guard<std::mutex> lock(mutex);
   auto it = loaded.find(key);
   if (it != loaded.end()) return it->second;
-  std::shared_ptr<const sbert::SceneClassifier> c;
+  RoomClassifier c;
+  c.name = name;
   if (name == "naive-bayes") {
-    c = std::make_shared<sbert::NaiveBayesClassifier>(sbert::NaiveBayesClassifier::Load(source));
+    c.scene = std::make_shared<sbert::NaiveBayesClassifier>(sbert::NaiveBayesClassifier::Load(source));
+  } else if (name == "visual") {
+    c.visual = VisualRoomClassifier::Load(source);
   } else {
-    c = LoadEmbeddingClassifier(source, name);
+    c.scene = LoadEmbeddingClassifier(source, name);
   }
   loaded.emplace(key, c);
   return c;

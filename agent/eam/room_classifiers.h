@@ -7,8 +7,9 @@
 //                agent/sbert/models/naive_bayes.json (`zsonbench train naive-bayes`)
 //   reasoner     LLM-EAM: the Reasoner of agent/reasoning, asked every few
 //                frames (EamConfig::classify_every); lands with the MHR issue
-//   visual       GLIP-EAM: a room classifier on the whole RGB frame; needs
-//                trained weights (`zsonbench train visual-room`), not built yet
+//   visual       GLIP-EAM: a room classifier on the whole RGB frame
+//                (agent/eam/visual_room.h; agent/eam/models/visual_room,
+//                `zsonbench train visual-room`)
 // A name not in this list, or one not built, is an error naming it and the
 // known names.
 #pragma once
@@ -17,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "agent/eam/visual_room.h"
 #include "agent/sbert/classifier.h"
 
 namespace zsn::agent::eam {
@@ -25,14 +27,21 @@ struct ClassifierPaths {
   std::string sbert = "agent/sbert/models/rooms";
   std::string sbert_base = "agent/sbert/models/base";
   std::string naive_bayes = "agent/sbert/models/naive_bayes.json";
+  std::string visual = "agent/eam/models/visual_room";
+};
+
+// What classifies a frame: a scene classifier of its objects' names, or (visual) one of its pixels.
+struct RoomClassifier {
+  std::string name;
+  std::shared_ptr<const sbert::SceneClassifier> scene;
+  std::shared_ptr<const VisualRoomClassifier> visual;
 };
 
 const std::vector<std::string>& RoomClassifierNames();
 
 // Loaded once per process and shared (the classifiers are read-only):
 // policies of one worker use the same instance.
-std::shared_ptr<const sbert::SceneClassifier> LoadRoomClassifier(const std::string& name,
-                                                                 const ClassifierPaths& paths = {});
+RoomClassifier LoadRoomClassifier(const std::string& name, const ClassifierPaths& paths = {});
 
 // An embedding classifier from a checkpoint directory, with the temperature
 // of its classifier.json (0.05 without one).

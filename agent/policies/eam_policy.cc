@@ -42,8 +42,10 @@ const std::vector<ParamSpec>& EamParams() {
         {"sbert_model", "agent/sbert/models/rooms", "checkpoint of the fine-tuned encoder (room_classifier=sbert)"},
         {"sbert_base_model", "agent/sbert/models/base", "checkpoint of the base encoder (room_classifier=sbert-base)"},
         {"naive_bayes_model", "agent/sbert/models/naive_bayes.json", "counts of the naive Bayes classifier"},
+        {"visual_model", "agent/eam/models/visual_room", "weights of the frame classifier (room_classifier=visual)"},
         {"eam_cell", d.cell, "m: the EAM's cell (a multiple of the occupancy map's 0.1 m)"},
         {"eam_write_range", d.write_range, "m from the camera within which a frame's room vector is written"},
+        {"eam_local_radius", d.local_radius, "m: > 0: each detected object's room from the objects this near it (0: the frame's C_t)"},
         {"eam_object_radius", d.object_radius, "m: the frame's vector is written around its detected objects (0: on the whole view)"},
         {"eam_min_score", d.min_score, "detections below this score are left out of the scene description"},
         {"eam_classify_every", d.classify_every, "frames between classifications"},
@@ -70,6 +72,7 @@ EamFactory EamFactoryFrom(const Params& params, const std::vector<ParamSpec>& sp
   c.write_range = Param(params, specs, "eam_write_range");
   c.min_score = Param(params, specs, "eam_min_score");
   c.object_radius = Param(params, specs, "eam_object_radius");
+  c.local_radius = Param(params, specs, "eam_local_radius");
   c.classify_every = static_cast<int>(Param(params, specs, "eam_classify_every"));
   c.alpha = Param(params, specs, "eam_alpha");
   c.iterations = static_cast<int>(Param(params, specs, "eam_iterations"));
@@ -87,8 +90,8 @@ EamFactory EamFactoryFrom(const Params& params, const std::vector<ParamSpec>& sp
   // The workers are the parallelism: torch runs one thread in each.
   sbert::SetTorchThreads(1);
   diffusion::SetDiffusionThreads(1);
-  std::shared_ptr<const sbert::SceneClassifier> classifier =
-      eam::LoadRoomClassifier(TextParam(params, specs, "room_classifier"), paths);
+  paths.visual = TextParam(params, specs, "visual_model");
+  const eam::RoomClassifier classifier = eam::LoadRoomClassifier(TextParam(params, specs, "room_classifier"), paths);
   std::shared_ptr<const diffusion::Inpainter> inpainter;
   if (c.diffusion) {
     diffusion::SamplerOptions o;
@@ -98,7 +101,9 @@ EamFactory EamFactoryFrom(const Params& params, const std::vector<ParamSpec>& sp
     inpainter = diffusion::MakeDiffusionInpainter(LoadModel(TextParam(params, specs, "diffusion_model")), o);
   }
   return [c, classifier, inpainter](const OccupancyMap& map) {
-    return std::make_unique<eam::EnvironmentalAttributesMap>(map, c, classifier, inpainter);
+    auto m = std::make_unique<eam::EnvironmentalAttributesMap>(map, c, classifier.scene, inpainter);
+    m->SetVisualClassifier(classifier.visual);
+    return m;
   };
 }
 

@@ -3,4 +3,4 @@ target_compile_options(zsonbench PRIVATE -Wall -Wextra)
 target_compile_definitions(zsonbench PRIVATE
   ZSN_VERSION="${PROJECT_VERSION}" ZSN_GIT_REVISION="${ZSN_GIT_REVISION}" ZSN_SOURCE_DIR="${ZSN_SOURCE_ROOT}")
 target_include_directories(zsonbench PRIVATE ${ZSN_SOURCE_ROOT})
-target_link_libraries(zsonbench PRIVATE CLI11::CLI11 zsn::scenes::layout zsn::scenes::grid zsn::scenes::dataset zsn::scenes::topdown zsn::scenes::procgen zsn::scenes::furnish zsn::scenes::mesh zsn::sim::env zsn::agent::policies zsn::benchmark::metrics zsn::benchmark::harness zsn::agent::sbert zsn::agent::diffusion zsn::agent::diffusion_training OpenCV::imgcodecs OpenCV::imgproc)
+target_link_libraries(zsonbench PRIVATE CLI11::CLI11 zsn::scenes::layout zsn::scenes::grid zsn::scenes::dataset zsn::scenes::topdown zsn::scenes::procgen zsn::scenes::furnish zsn::scenes::mesh zsn::sim::env zsn::agent::policies zsn::benchmark::metrics zsn::benchmark::harness zsn::agent::sbert zsn::agent::diffusion zsn::agent::diffusion_training zsn::agent::eam_training OpenCV::imgcodecs OpenCV::imgproc)

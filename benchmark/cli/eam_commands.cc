@@ -11,7 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "agent/eam/training/visual_train.h"
 #include "agent/policies/policy.h"
+#include "agent/sbert/bert.h"
+#include "benchmark/cli/training_log.h"
+#include "scenes/dataset/recipe.h"
 #include "benchmark/harness/eam_eval.h"
 #include "sim/api/error.h"
 #include "sim/api/file_io.h"
@@ -149,9 +153,97 @@ void Run(EamArgs& a) {
               "the SUC/EPP curve in %s\n", a.out.c_str());
 }
 
+struct VisualArgs {
+  std::string train = "procgen-train,r2v-train";
+  std::string val = "procgen-val";
+  int houses = 80;      // per training set
+  int val_houses = 30;
+  int frames = 40;      // per house
+  agent::eam::VisualTrainOptions train_options;
+  agent::eam::VisualRoomConfig net;
+  int threads = 2;
+  std::string cache;
+  std::string out = "agent/eam/models/visual_room";
+};
+
+void TrainVisual(const VisualArgs& a) {
+  agent::sbert::SetTorchThreads(a.threads);
+  fs::create_directories(a.out);
+  TrainingLog log_file((fs::path(a.out) / "training_log.txt").string(), "");
+  auto log = [&](const std::string& line) { log_file(line); };
+  log("zsonbench train visual-room --train " + a.train + " --houses " + std::to_string(a.houses) + " --frames " +
+      std::to_string(a.frames) + " --val " + a.val + " --val-houses " + std::to_string(a.val_houses) + " --epochs " +
+      std::to_string(a.train_options.epochs) + " --seed " + std::to_string(a.train_options.seed));
+  const std::string cache = a.cache.empty() ? scenes::DefaultCacheDir() : a.cache;
+  agent::eam::VisualFrameOptions fo;
+  fo.frames_per_house = a.frames;
+  fo.seed = a.train_options.seed;
+  fo.net = a.net;
+  std::vector<agent::eam::VisualSample> train, val;
+  for (const std::string& set : SplitList(a.train)) {
+    if (set.rfind("procgen-test", 0) == 0) throw Error("train visual-room: procgen-test is held back for the paper's tables");
+    const std::vector<agent::eam::VisualSample> s = agent::eam::RenderRoomFrames(scenes::DatasetFolder(set, cache), a.houses, fo, log);
+    log(set + ": " + std::to_string(s.size()) + " frames");
+    train.insert(train.end(), s.begin(), s.end());
+  }
+  fo.seed = a.train_options.seed + 1;
+  for (const std::string& set : SplitList(a.val)) {
+    const std::vector<agent::eam::VisualSample> s = agent::eam::RenderRoomFrames(scenes::DatasetFolder(set, cache), a.val_houses, fo, log);
+    log(set + " (validation): " + std::to_string(s.size()) + " frames");
+    val.insert(val.end(), s.begin(), s.end());
+  }
+  std::vector<int> per(api::kNumRoomTypes, 0);
+  for (const auto& s : train) ++per[s.room];
+  std::string mix = "training frames per room:";
+  for (int k = 0; k < api::kNumRoomTypes; ++k) {
+    if (per[k]) mix += " " + std::string(api::RoomTypeName(static_cast<api::RoomType>(k))) + " " + std::to_string(per[k]);
+  }
+  log(mix);
+  agent::eam::VisualTrainReport report;
+  const auto model = agent::eam::TrainVisualRoom(train, val, a.net, a.train_options, log, &report);
+  std::vector<std::vector<int>> confusion;
+  const double top1 = agent::eam::VisualTop1(*model, val, &confusion);
+  // The majority class of the training frames, the floor to beat.
+  const int majority = static_cast<int>(std::max_element(per.begin(), per.end()) - per.begin());
+  int majority_right = 0;
+  for (const auto& s : val) majority_right += s.room == majority;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "best epoch %d: %s top-1 %.1f%% (%zu frames; majority class %s: %.1f%%), train %.1f%%; %lld parameters",
+                report.best_epoch, a.val.c_str(), 100.0 * top1, val.size(),
+                std::string(api::RoomTypeName(static_cast<api::RoomType>(majority))).c_str(),
+                val.empty() ? 0.0 : 100.0 * majority_right / val.size(), 100.0 * report.train_top1,
+                static_cast<long long>(model->parameters()));
+  log(buf);
+  for (int t = 0; t < api::kNumRoomTypes; ++t) {
+    int n = 0;
+    for (int v : confusion[t]) n += v;
+    if (n == 0) continue;
+    std::snprintf(buf, sizeof buf, "  %-12s %4d frames, recall %.1f%%", std::string(api::RoomTypeName(static_cast<api::RoomType>(t))).c_str(),
+                  n, 100.0 * confusion[t][t] / n);
+    log(buf);
+  }
+  model->Save(a.out, {{"val_top1", std::to_string(top1)}, {"train", a.train}, {"val", a.val}});
+  log("saved to " + a.out);
+}
+
 }  // namespace
 
-void AddEamCommands(CLI::App& eval) {
+void AddEamCommands(CLI::App& train, CLI::App& eval) {
+  auto v = std::make_shared<VisualArgs>();
+  auto* t = train.add_subcommand("visual-room", "train the frame room classifier of the GLIP-EAM ablation (room_classifier=visual)");
+  t->add_option("--train", v->train, "data sets to render training frames in (built with zsonbench scenes build)")->capture_default_str();
+  t->add_option("--val", v->val, "data sets for the validation frames")->capture_default_str();
+  t->add_option("--houses", v->houses, "houses per training set")->capture_default_str();
+  t->add_option("--val-houses", v->val_houses, "houses per validation set")->capture_default_str();
+  t->add_option("--frames", v->frames, "frames per house")->capture_default_str();
+  t->add_option("--epochs", v->train_options.epochs, "epochs")->capture_default_str();
+  t->add_option("--lr", v->train_options.lr, "learning rate")->capture_default_str();
+  t->add_option("--seed", v->train_options.seed, "seed")->capture_default_str();
+  t->add_option("--threads", v->threads, "libtorch threads")->capture_default_str();
+  t->add_option("--cache", v->cache, "where the data sets live (default $ZSN_CACHE or .cache/zsonbench)");
+  t->add_option("--out", v->out, "the model's folder")->capture_default_str();
+  t->callback([v] { TrainVisual(*v); });
+
   auto a = std::make_shared<EamArgs>();
   auto* e = eval.add_subcommand("eam", "the EAM's component validation: SUC and EPP per room classifier, diffusion on/off");
   e->add_option("--datasets", a->datasets, "data sets (comma-separated), each NAME or NAME:EPISODE_FILE")

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   eval->require_subcommand(1);
   zsn::cli::AddSbertCommands(*train, *eval);
   zsn::cli::AddDiffusionCommands(*train, *eval);
-  zsn::cli::AddEamCommands(*eval);
+  zsn::cli::AddEamCommands(*train, *eval);
 
   try {
     app.parse(argc, argv);

@@ -105,7 +105,7 @@ BENCHMARK(BM_MapIntegrate)->Args({1, 1})->Args({1, 5})->Args({0, 1})->Unit(bench
 void BM_EamUpdate(benchmark::State& state) {
   const Drive& d = TheDrive();
   zsn::agent::sbert::SetTorchThreads(1);
-  const auto classifier = agent::eam::LoadRoomClassifier("sbert");
+  const auto classifier = agent::eam::LoadRoomClassifier("sbert").scene;
   agent::OccupancyMap map(d.frames.front().pose);
   std::vector<agent::MapFrame> frames;
   for (const api::Observation& o : d.frames) {

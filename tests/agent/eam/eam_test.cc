@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/api/error.h"
@@ -179,6 +180,27 @@ TEST(EamRoomLayer, ObjectCentricWritingFavoursCellsNearTheObjects) {
   m.Observe(o, api::SensorSpec{}, {Box(ObjectCategory::kBed, o)});
   EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(2.3, 0.0))), static_cast<int>(RoomType::kBedroom));  // by the bed
   EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(0.6, 0.0))), -1);  // 1.8 m from it
+}
+
+TEST(EamRoomLayer, AFrameClassifierWritesItsAnswerOnTheNearViewWithoutDetections) {
+  VisualRoomConfig vc;
+  vc.channels = 2;
+  const auto visual = VisualRoomClassifier::Create(vc, 3);
+  EamConfig config;
+  config.write_range = 1.5;
+  EnvironmentalAttributesMap m = Map(config);
+  m.SetVisualClassifier(visual);
+  api::Observation o = Frame(3.0);
+  o.rgb.width = o.depth.width;
+  o.rgb.height = o.depth.height;
+  o.rgb.channels = 3;
+  o.rgb.data.assign(static_cast<size_t>(o.rgb.width) * o.rgb.height * 3, 90);
+  m.Observe(o, api::SensorSpec{}, {});
+  const std::vector<double> p = visual->Classify(o.rgb);
+  const int top = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(1.0, 0.0))), top);
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(2.5, 0.0))), -1);  // beyond write_range
+  EXPECT_EQ(m.stats().classifications, 1);
 }
 
 TEST(EamPropagation, FillsTheRoomAndStopsAtWalls) {

@@ -15,7 +15,7 @@ int Top(const std::vector<double>& p) { return static_cast<int>(std::max_element
 TEST(RoomClassifiers, EachShippedOneLoadsByNameAndClassifies) {
   for (const std::string name : {"sbert", "sbert-base", "naive-bayes"}) {
     SCOPED_TRACE(name);
-    const auto c = LoadRoomClassifier(name);
+    const auto c = LoadRoomClassifier(name).scene;
     ASSERT_NE(c, nullptr);
     EXPECT_EQ(c->name(), name);
     const std::vector<double> p = c->Classify({"bed", "chest of drawers"});
@@ -23,12 +23,12 @@ TEST(RoomClassifiers, EachShippedOneLoadsByNameAndClassifies) {
     double s = 0.0;
     for (double x : p) s += x;
     EXPECT_NEAR(s, 1.0, 1e-6);
-    EXPECT_EQ(LoadRoomClassifier(name), c);  // loaded once, shared
+    EXPECT_EQ(LoadRoomClassifier(name).scene, c);  // loaded once, shared
   }
   // The trained ones know a bedroom and a kitchen when they see one.
   for (const std::string name : {"sbert", "naive-bayes"}) {
     SCOPED_TRACE(name);
-    const auto c = LoadRoomClassifier(name);
+    const auto c = LoadRoomClassifier(name).scene;
     EXPECT_EQ(Top(c->Classify({"bed", "chest of drawers"})), static_cast<int>(api::RoomType::kBedroom));
     EXPECT_EQ(Top(c->Classify({"refrigerator", "stove", "counter"})), static_cast<int>(api::RoomType::kKitchen));
   }
@@ -40,12 +40,6 @@ TEST(RoomClassifiers, UnbuiltAndUnknownNamesAreErrorsThatSaySo) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("Reasoner"), std::string::npos) << e.what();
-  }
-  try {
-    LoadRoomClassifier("visual");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("visual-room"), std::string::npos) << e.what();
   }
   try {
     LoadRoomClassifier("glip");
