@@ -105,7 +105,12 @@ void AddBenchCommands(CLI::App& app) {
   sh->add_option("--config", sa->options.config, "the configuration, when the folder has several");
   sh->add_option("--out", sa->options.out, "PNG path (default RESULTS/show/<config>__<episode>.png)");
   sh->add_option("--cache", sa->options.cache_dir, "where data sets live (default $ZSN_CACHE or .cache/zsonbench)");
-  sh->callback([sa] { std::printf("%s\n", bench::ShowEpisode(sa->results, sa->episode, sa->options).c_str()); });
+  sh->add_option("--eam", sa->options.eam_step, "also draw the EAM's room map at this step (replays the episode)");
+  sh->callback([sa] {
+    std::string eam;
+    std::printf("%s\n", bench::ShowEpisode(sa->results, sa->episode, sa->options, &eam).c_str());
+    if (!eam.empty()) std::printf("%s\n", eam.c_str());
+  });
 
   auto* pol = app.add_subcommand("policies", "list the policies and their parameters with defaults");
   pol->callback([] {

@@ -42,6 +42,7 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
       o = env.Step(a);
       coverage.Add(o, ec.sensor);
       r.trajectory.push_back(o.pose);
+      if (settings.observer) settings.observer(env.steps(), *policy);
       if (settings.room_score_every > 0 && env.steps() % settings.room_score_every == 0 && policy->room_map(&room_map)) {
         r.telemetry.room_curve.push_back({env.steps(), ScoreRoomMap(room_map, truth)});
       }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ struct EpisodeSettings {
   double success_distance = kDefaultSuccessDistance;
   sim::InstanceDetectorConfig detector;  // the simulated semantic sensor's noise
   int room_score_every = 0;  // > 0: also score the policy's room map every this many steps (room_curve)
+  // Called after every step with the step count and the policy (pictures of
+  // the agent's maps); it must not change the episode.
+  std::function<void(int step, const agent::Policy& policy)> observer;
 };
 
 // A policy's room-type map scored at one step (SUC / EPP against the truth).

@@ -1,6 +1,8 @@
 #include "benchmark/harness/show.h"
 
+#include <cmath>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -9,10 +11,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include "benchmark/harness/results.h"
+#include "benchmark/harness/run_episode.h"
 #include "scenes/dataset/recipe.h"
 #include "scenes/layout/file_io.h"
 #include "scenes/topdown/topdown.h"
 #include "sim/api/error.h"
+#include "sim/env/episode.h"
 #include "sim/env/scene_model.h"
 
 namespace zsn::bench {
@@ -26,9 +30,84 @@ std::string SafeName(const std::string& s) {
   return out;
 }
 
+// One colour per room type (BGR), for the EAM pictures.
+cv::Scalar RoomColour(int t) {
+  static const cv::Scalar palette[] = {
+      {180, 119, 31}, {14, 127, 255}, {44, 160, 44}, {40, 39, 214}, {189, 103, 148}, {75, 86, 140},
+      {194, 119, 227}, {127, 127, 127}, {34, 189, 188}, {207, 190, 23}, {232, 199, 174}, {120, 187, 255},
+      {138, 223, 152}, {150, 152, 255}, {213, 176, 197}};
+  return palette[t % 15];
+}
+
+// Ground truth / observed / observed + predicted, on the map's cells inside the house's bounds.
+cv::Mat DrawRoomMaps(const agent::RoomTypeMap& m, const sim::NavGrid& nav, const std::vector<cv::Point2d>& path,
+                     int step, const std::string& title) {
+  const scenes::GridSpec& g = nav.spec();
+  const Eigen::Vector2d lo(g.origin.x(), g.origin.y());
+  const Eigen::Vector2d hi = lo + Eigen::Vector2d(g.cols * g.cell, g.rows * g.cell);
+  const int c0 = std::max(0, static_cast<int>(std::floor((lo.x() - m.origin.x()) / m.cell)));
+  const int r0 = std::max(0, static_cast<int>(std::floor((lo.y() - m.origin.y()) / m.cell)));
+  const int c1 = std::min(m.cols, static_cast<int>(std::ceil((hi.x() - m.origin.x()) / m.cell)));
+  const int r1 = std::min(m.rows, static_cast<int>(std::ceil((hi.y() - m.origin.y()) / m.cell)));
+  if (c1 <= c0 || r1 <= r0) throw Error("show --eam: the room map does not overlap the house");
+  const int px = 6;  // pixels per cell
+  const int w = (c1 - c0) * px, h = (r1 - r0) * px, band = 44;
+  cv::Mat out(h + band + 30, std::max(3 * w + 40, 560), CV_8UC3, cv::Scalar(255, 255, 255));
+  const char* names[3] = {"ground truth", "EAM observed", "EAM + predicted"};
+  std::set<int> types;  // for the legend
+  for (int panel = 0; panel < 3; ++panel) {
+    cv::Mat img = out(cv::Rect(10 + panel * (w + 10), band, w, h));
+    for (int r = r0; r < r1; ++r) {
+      for (int c = c0; c < c1; ++c) {
+        const size_t i = static_cast<size_t>(r) * m.cols + c;
+        const Eigen::Vector2d p = m.Center(r, c);
+        const cv::Point tc = g.ToCell(scenes::Vec2(p.x(), p.y()));
+        const int truth = g.InBounds(tc) ? nav.room_type().at<int32_t>(tc) : -1;
+        cv::Scalar colour(255, 255, 255);
+        if (panel == 0) {
+          if (truth >= 0) colour = RoomColour(truth), types.insert(truth);
+        } else if (m.observed[i]) {
+          colour = m.type[i] >= 0 ? RoomColour(m.type[i]) : cv::Scalar(200, 200, 200);
+        } else if (panel == 2 && m.predicted[i] && m.type[i] >= 0) {
+          const cv::Scalar k = RoomColour(m.type[i]);
+          colour = cv::Scalar(0.5 * k[0] + 127, 0.5 * k[1] + 127, 0.5 * k[2] + 127);  // paler: predicted
+        }
+        // Rows grow northwards: draw north up.
+        const cv::Rect cell((c - c0) * px, (r1 - 1 - r) * px, px, px);
+        cv::rectangle(img, cell, colour, cv::FILLED);
+      }
+    }
+    std::vector<cv::Point> pts;
+    for (const cv::Point2d& q : path) {
+      pts.emplace_back(cvRound((q.x - m.origin.x()) / m.cell * px) - c0 * px, (r1 * px) - cvRound((q.y - m.origin.y()) / m.cell * px));
+    }
+    if (pts.size() > 1) cv::polylines(img, pts, false, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    if (!pts.empty()) cv::circle(img, pts.back(), 4, cv::Scalar(0, 0, 0), cv::FILLED, cv::LINE_AA);
+    cv::putText(out, names[panel], {10 + panel * (w + 10), band - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+  // Legend: the room types present in the truth or the map.
+  for (int r = r0; r < r1; ++r) {
+    for (int c = c0; c < c1; ++c) {
+      const int8_t t = m.type[static_cast<size_t>(r) * m.cols + c];
+      if (t >= 0) types.insert(t);
+    }
+  }
+  int x = 10;
+  for (int t : types) {
+    const std::string name(api::RoomTypeName(static_cast<api::RoomType>(t)));
+    cv::rectangle(out, cv::Rect(x, h + band + 8, 14, 14), RoomColour(t), cv::FILLED);
+    cv::putText(out, name, {x + 18, h + band + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    x += 26 + 8 * static_cast<int>(name.size());
+  }
+  cv::putText(out, title + " | step " + std::to_string(step) + " | grey: seen, no type; pale: predicted", {10, 14},
+              cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  return out;
+}
+
 }  // namespace
 
-std::string ShowEpisode(const std::string& results_dir, const std::string& episode_id, const ShowOptions& options) {
+std::string ShowEpisode(const std::string& results_dir, const std::string& episode_id, const ShowOptions& options,
+                        std::string* eam_png) {
   const fs::path dir(results_dir);
   const std::string run_path = (dir / "run.json").string();
   if (!fs::exists(run_path)) throw Error(results_dir + ": no run.json (not a results folder of zsonbench run)");
@@ -118,6 +197,47 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
   std::vector<uint8_t> bytes;
   if (!cv::imencode(".png", out, bytes)) throw IoError(png + ": PNG encoding failed");
   scenes::WriteFileAtomic(png, std::string(bytes.begin(), bytes.end()));
+
+  if (options.eam_step >= 0) {
+    // Replay the row: the same policy, parameters, seed and sensor noise give the same steps.
+    const nlohmann::json& suite = run.at("suite");
+    EpisodeSettings s;
+    s.policy = row[1];
+    for (const auto& c : suite.at("configs")) {
+      if (c.at("name") != config) continue;
+      for (const auto& [k, v] : c.at("params").items()) {
+        s.params[k] = v.is_string() ? agent::ParamValue(v.get<std::string>()) : agent::ParamValue(v.get<double>());
+      }
+    }
+    s.seed = std::stoull(row[6]);
+    s.max_steps = std::stoi(row[7]);
+    s.success_distance = std::stod(row[8]);
+    s.detector.recall = suite.at("detector").at("recall").get<double>();
+    s.detector.false_positive_rate = suite.at("detector").at("false_positives").get<double>();
+    s.detector.confusion = suite.at("detector").at("confusion").get<double>();
+    const std::string episodes_path = (fs::path(scenes::DatasetFolder(dataset, cache)) / suite.at("episodes").get<std::string>()).string();
+    std::optional<sim::Episode> episode;
+    for (const sim::Episode& e : sim::ReadEpisodes(episodes_path)) {
+      if (e.id == episode_id) episode = e;
+    }
+    if (!episode) throw Error(episodes_path + ": no episode " + episode_id);
+    agent::RoomTypeMap map;
+    int at = -1;
+    s.observer = [&](int step, const agent::Policy& policy) {
+      if (step <= options.eam_step && policy.room_map(&map)) at = step;
+    };
+    const EpisodeResult r = RunEpisode(scene, *episode, s);
+    if (!r.failure.empty()) throw Error("show --eam: the replay failed: " + r.failure);
+    if (at < 0) throw Error("show --eam: policy " + s.policy + " keeps no room map (an EAM policy does: eam-frontier)");
+    std::vector<cv::Point2d> so_far;
+    for (int k = 0; k <= at && k < static_cast<int>(r.trajectory.size()); ++k) so_far.emplace_back(r.trajectory[k].x, r.trajectory[k].y);
+    const cv::Mat pic = DrawRoomMaps(map, scene->nav(), so_far, at, config + " | " + episode_id);
+    const std::string epng = png.substr(0, png.size() - 4) + "__eam" + std::to_string(at) + ".png";
+    std::vector<uint8_t> eb;
+    if (!cv::imencode(".png", pic, eb)) throw IoError(epng + ": PNG encoding failed");
+    scenes::WriteFileAtomic(epng, std::string(eb.begin(), eb.end()));
+    if (eam_png) *eam_png = epng;
+  }
   return png;
 }
 

@@ -12,9 +12,18 @@ struct ShowOptions {
   std::string config;     // needed when the folder has several configurations
   std::string out;        // PNG path (default RESULTS/show/<config>__<episode>.png)
   std::string cache_dir;  // where data sets live (default $ZSN_CACHE or .cache/zsonbench)
+  int eam_step = -1;      // >= 0: also draw the policy's room map at this step (the episode is replayed)
 };
 
+// With eam_step: the episode is replayed (same policy, parameters, seed and
+// sensor noise as the row, so the same steps) up to that step (or its end),
+// and a second PNG (<out>__eam<step>.png) shows the ground-truth room types,
+// the EAM's observed room types and the EAM with its predictions, side by
+// side on the agent's cells, with the path so far. Its path is returned in
+// `eam_png` when given.
+
 // Returns the PNG path; errors name the folder, the episode and what is missing.
-std::string ShowEpisode(const std::string& results_dir, const std::string& episode_id, const ShowOptions& options);
+std::string ShowEpisode(const std::string& results_dir, const std::string& episode_id, const ShowOptions& options,
+                        std::string* eam_png = nullptr);
 
 }  // namespace zsn::bench

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -330,6 +332,71 @@ TEST_F(RunnerTest, PlotsAndEpisodePictures) {
     EXPECT_NE(std::string(e.what()).find("--config"), std::string::npos);
   }
   EXPECT_THROW(ShowEpisode((dir_ / "pictures").string(), "no-such-episode", so), Error);
+}
+
+// An EAM policy's rows carry SUC and EPP, others leave them empty; its room
+// map at a step is drawn by replaying the row.
+TEST_F(RunnerTest, EamRowsAreScoredAndTheirRoomMapIsDrawn) {
+  scenes::WriteFileAtomic((dir_ / "eam.toml").string(), R"([suite]
+name = "tiny-eam"
+dataset = "tiny"
+seed = 4
+max_steps = 40
+limit = 2
+
+[[config]]
+name = "frontier"
+policy = "frontier"
+
+[[config]]
+name = "eam"
+policy = "eam-frontier"
+[config.params]
+diffusion_samples = 1
+diffusion_steps = 2
+)");
+  const Suite suite = ReadSuite((dir_ / "eam.toml").string());
+  RunSuite(suite, Options("eam", 1));
+  const auto rows = Lines(Read("eam", "episodes.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  const auto header = SplitCsvLine(rows[0]);
+  const size_t suc = std::find(header.begin(), header.end(), "suc") - header.begin();
+  ASSERT_LT(suc, header.size());
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const auto f = SplitCsvLine(rows[i]);
+    ASSERT_EQ(f.size(), header.size());
+    if (f[0] == "eam") {
+      ASSERT_FALSE(f[suc].empty()) << rows[i];
+      EXPECT_GE(std::stod(f[suc]), 0.0);
+      EXPECT_LE(std::stod(f[suc]), 1.0);
+      EXPECT_FALSE(f[suc + 1].empty());  // epp
+    } else {
+      EXPECT_TRUE(f[suc].empty()) << rows[i];
+    }
+  }
+  const auto timing = Lines(Read("eam", "timing.csv"));
+  for (size_t i = 1; i < timing.size(); ++i) {
+    const auto t = SplitCsvLine(timing[i]);
+    if (t[0] == "eam") EXPECT_GT(std::stod(t[11]), 0.0);  // eam_s
+  }
+  ShowOptions so;
+  so.cache_dir = (dir_ / "cache").string();
+  so.config = "eam";
+  so.eam_step = 20;
+  const std::string id = SplitCsvLine(rows[1])[3];
+  std::string eam_png;
+  ShowEpisode((dir_ / "eam").string(), id, so, &eam_png);
+  ASSERT_FALSE(eam_png.empty());
+  const cv::Mat pic = cv::imread(eam_png);
+  ASSERT_FALSE(pic.empty());
+  EXPECT_GT(pic.cols, 100);
+  so.config = "frontier";
+  try {
+    ShowEpisode((dir_ / "eam").string(), id, so);
+    ADD_FAILURE() << "frontier has no room map";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("room map"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
