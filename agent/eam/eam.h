@@ -91,7 +91,7 @@ struct EamConfig {
   bool diffusion = true;
   int diffusion_every = 100;     // frames between calls; 0: on room changes only
   int diffusion_min_gap = 25;    // frames at least between two calls
-  double min_floor = 0.5;        // a predicted cell must be a room with at least this probability
+  double min_floor = 0.25;       // a predicted cell must be a room with at least this probability
   double min_prediction = 0.0;   // and its type at least this confident
 };
 

@@ -80,7 +80,7 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
     for (size_t c = 0; c < combos.size(); ++c) tasks.push_back({h, c});
   }
   std::vector<EamEvalEpisode> results(tasks.size());
-  std::atomic<size_t> next{0};
+  std::atomic<size_t> next{0}, done{0};
   std::mutex scene_mutex;
   std::map<std::string, std::weak_ptr<const sim::SceneModel>> scenes;
   auto work = [&] {
@@ -145,6 +145,10 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
       }
       if (exploring.empty() && std::isfinite(e.epp)) exploring.push_back(e.epp);
       e.epp_exploring = Mean(exploring);
+      const size_t finished = ++done;
+      if (o.progress && (finished % 10 == 0 || finished == tasks.size())) {
+        std::fprintf(stderr, "eval eam: %zu / %zu explorations\n", finished, tasks.size());
+      }
     }
   };
   std::vector<std::thread> threads;

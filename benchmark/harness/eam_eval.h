@@ -28,6 +28,7 @@ struct EamEvalOptions {
   std::string cache_dir;      // default: $ZSN_CACHE or .cache/zsonbench
   agent::Params params;       // further eam-frontier parameters
   uint64_t seed = 0;
+  bool progress = true;       // a line on stderr every 10 explorations
 };
 
 struct EamEvalEpisode {
