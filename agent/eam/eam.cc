@@ -497,6 +497,18 @@ RoomVector EnvironmentalAttributesMap::FrontierRooms(const Frontier& frontier, c
   return mean;
 }
 
+void EnvironmentalAttributesMap::SetFrontiers(const std::vector<Frontier>& frontiers, const MapFrame& frame) {
+  frontiers_.clear();
+  for (const Frontier& f : frontiers) {
+    const RoomVector v = FrontierRooms(f, frame);
+    RoomTypeMap::FrontierMark m;
+    m.centroid = f.centroid;
+    m.room = Argmax(v.data());
+    if (m.room >= 0) m.confidence = v[m.room];
+    frontiers_.push_back(m);
+  }
+}
+
 RoomTypeMap EnvironmentalAttributesMap::Export() const {
   RoomTypeMap m;
   m.rows = rows_;
@@ -508,7 +520,13 @@ RoomTypeMap EnvironmentalAttributesMap::Export() const {
   m.observed.assign(seen_.begin(), seen_.end());
   m.predicted.assign(n, 0);
   m.confidence.assign(n, 0.0f);
+  m.object.assign(n, -1);
+  m.frontiers = frontiers_;
+  const float half = static_cast<float>(-std::log(config_.object_prior / (1.0 - config_.object_prior)));  // log-odds of p = 0.5
   for (size_t i = 0; i < n; ++i) {
+    const float* ob = objects_.data() + i * kObjects;
+    const int k = static_cast<int>(std::max_element(ob, ob + kObjects) - ob);
+    if (ob[k] >= half) m.object[i] = static_cast<int8_t>(k);
     const cv::Point c(static_cast<int>(i % cols_), static_cast<int>(i / cols_));
     if (seen_[i]) {
       const float* v = room_.data() + i * kRooms;

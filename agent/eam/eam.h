@@ -30,7 +30,7 @@
 //                     cells around them (observed or predicted).
 //  prediction         on events (every diffusion_every frames, or when the
 //                     room type under the robot changes, at least
-//                     diffusion_min_gap frames apart) an Inpainter fills the
+//                     diffusion_min_gap frames apart and after the start) an Inpainter fills the
 //                     unseen cells on its own grid (64 x 64 cells of 0.25 m,
 //                     resampled nearest-cell to and from this map: plan_window.h);
 //                     seen cells keep their observed type, predicted ones the
@@ -161,6 +161,9 @@ class EnvironmentalAttributesMap {
   // The mean room vector of the cells within `radius` m of a frontier's cells
   // (cells of `frame`, the map the frontiers were found on).
   RoomVector FrontierRooms(const Frontier& frontier, const MapFrame& frame, double radius = 1.0) const;
+  // The frontiers the policy plans over now (cells of `frame`): kept with
+  // their room attribute for the exported map (pictures, the MHR prompts).
+  void SetFrontiers(const std::vector<Frontier>& frontiers, const MapFrame& frame);
   // The room-type layer for scoring and pictures.
   RoomTypeMap Export() const;
   // The last frame's scene description C_t (for logs and pictures).
@@ -185,9 +188,10 @@ class EnvironmentalAttributesMap {
   std::vector<float> objects_;        // log-odds above the prior
   cv::Rect known_;
   EamStats stats_;
-  int last_predict_frame_ = -1000000;
+  int last_predict_frame_ = 0;  // the episode start counts as a call: the first comes diffusion_min_gap frames in at the earliest
   int last_robot_room_ = -1;
   std::map<std::string, std::vector<double>> cache_;
+  std::vector<RoomTypeMap::FrontierMark> frontiers_;
   std::string last_description_;
 };
 

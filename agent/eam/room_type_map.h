@@ -19,6 +19,16 @@ struct RoomTypeMap {
   std::vector<uint8_t> observed;   // 1: the agent has seen the cell
   std::vector<uint8_t> predicted;  // 1: not seen, its type predicted (diffusion)
   std::vector<float> confidence;   // of the cell's type, in [0, 1]
+  // For pictures: the most likely object category of a cell when at least
+  // 50% likely (-1: none), and the frontiers last planned over with the room
+  // type around them (-1: none known).
+  std::vector<int8_t> object;
+  struct FrontierMark {
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+    int room = -1;
+    float confidence = 0.0f;
+  };
+  std::vector<FrontierMark> frontiers;
 
   size_t size() const { return static_cast<size_t>(rows) * cols; }
   Eigen::Vector2d Center(int row, int col) const { return origin + Eigen::Vector2d((col + 0.5) * cell, (row + 0.5) * cell); }

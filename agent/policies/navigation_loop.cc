@@ -356,6 +356,11 @@ class NavigationLoop final : public Policy {
       }
     }
     if (frontiers.empty()) frontiers = std::move(small);
+    if (eam_) {
+      const auto t = Clock::now();
+      eam_->SetFrontiers(frontiers, v.frame);
+      times_.eam += Seconds(t);
+    }
     // The turn each one needs to set off: toward its path's point a metre on.
     for (Frontier& f : frontiers) {
       const std::vector<cv::Point> path = v.planner->field().PathTo(f.waypoint_cell);

@@ -77,6 +77,24 @@ cv::Mat DrawRoomMaps(const agent::RoomTypeMap& m, const sim::NavGrid& nav, const
         cv::rectangle(img, cell, colour, cv::FILLED);
       }
     }
+    auto to_px = [&](double x, double y) {
+      return cv::Point(cvRound((x - m.origin.x()) / m.cell * px) - c0 * px, (r1 * px) - cvRound((y - m.origin.y()) / m.cell * px));
+    };
+    if (panel > 0) {
+      // Objects believed (dark dots) and the frontiers with the room type around them.
+      for (int r = r0; r < r1; ++r) {
+        for (int c = c0; c < c1; ++c) {
+          if (!m.object.empty() && m.object[static_cast<size_t>(r) * m.cols + c] >= 0) {
+            cv::circle(img, cv::Point((c - c0) * px + px / 2, (r1 - 1 - r) * px + px / 2), 2, cv::Scalar(30, 30, 30), cv::FILLED);
+          }
+        }
+      }
+      for (const auto& f : m.frontiers) {
+        const cv::Point q = to_px(f.centroid.x(), f.centroid.y());
+        cv::circle(img, q, 7, f.room >= 0 ? RoomColour(f.room) : cv::Scalar(255, 255, 255), cv::FILLED, cv::LINE_AA);
+        cv::circle(img, q, 7, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+      }
+    }
     std::vector<cv::Point> pts;
     for (const cv::Point2d& q : path) {
       pts.emplace_back(cvRound((q.x - m.origin.x()) / m.cell * px) - c0 * px, (r1 * px) - cvRound((q.y - m.origin.y()) / m.cell * px));
@@ -99,7 +117,7 @@ cv::Mat DrawRoomMaps(const agent::RoomTypeMap& m, const sim::NavGrid& nav, const
     cv::putText(out, name, {x + 18, h + band + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
     x += 26 + 8 * static_cast<int>(name.size());
   }
-  cv::putText(out, title + " | step " + std::to_string(step) + " | grey: seen, no type; pale: predicted", {10, 14},
+  cv::putText(out, title + " | step " + std::to_string(step) + " | grey: seen, no type; pale: predicted; dots: objects; rings: frontiers (room around them)", {10, 14},
               cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
   return out;
 }

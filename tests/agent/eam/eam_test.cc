@@ -326,6 +326,28 @@ TEST(EamFrontiers, AFrontierCarriesTheRoomsAroundIt) {
   EXPECT_EQ(none[static_cast<int>(RoomType::kOffice)], 0.0f);
 }
 
+TEST(EamExport, ObjectsAndFrontiersGoWithTheRoomMap) {
+  EnvironmentalAttributesMap m = Map();
+  const api::Observation o = Frame(2.0);
+  const cv::Point bed = m.ToCell(Box(ObjectCategory::kBed, o).position.head<2>());
+  m.Observe(o, api::SensorSpec{}, {Box(ObjectCategory::kBed, o)});
+  RoomTypeMap e = m.Export();
+  EXPECT_EQ(e.object[static_cast<size_t>(bed.y) * e.cols + bed.x], -1);  // one sighting: below 50%
+  for (int k = 0; k < 6; ++k) m.Observe(o, api::SensorSpec{}, {Box(ObjectCategory::kBed, o)});  // 1 + 6 * (1 - 0.3) log-odds
+  e = m.Export();
+  EXPECT_EQ(e.object[static_cast<size_t>(bed.y) * e.cols + bed.x], static_cast<int8_t>(ObjectCategory::kBed));
+  EXPECT_EQ(e.object[0], -1);
+  for (double y = -1.0; y <= 1.0; y += 0.2) m.AddEvidence(m.ToCell(Eigen::Vector2d(-4.0, y)), OneHot(RoomType::kOffice));
+  Frontier f;
+  for (int y = 55; y < 65; ++y) f.cells.push_back(cv::Point(20, y));  // x = -3.95 m on TwoRooms' frame
+  f.centroid = Eigen::Vector2d(-3.95, 0.0);
+  m.SetFrontiers({f}, TwoRooms(false));
+  e = m.Export();
+  ASSERT_EQ(e.frontiers.size(), 1u);
+  EXPECT_EQ(e.frontiers[0].room, static_cast<int>(RoomType::kOffice));
+  EXPECT_NEAR(e.frontiers[0].centroid.x(), -3.95, 1e-12);
+}
+
 TEST(Eam, BadConfigsAreErrors) {
   EamConfig bad;
   bad.cell = 0.0;
