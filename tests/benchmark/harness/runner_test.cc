@@ -377,7 +377,9 @@ diffusion_steps = 2
   const auto timing = Lines(Read("eam", "timing.csv"));
   for (size_t i = 1; i < timing.size(); ++i) {
     const auto t = SplitCsvLine(timing[i]);
-    if (t[0] == "eam") EXPECT_GT(std::stod(t[11]), 0.0);  // eam_s
+    if (t[0] == "eam") {
+      EXPECT_GT(std::stod(t[11]), 0.0);  // eam_s
+    }
   }
   ShowOptions so;
   so.cache_dir = (dir_ / "cache").string();
