@@ -47,25 +47,29 @@ RowKey JsonKey(const std::string& line) {
   return {j.at("config").get<std::string>(), j.at("episode_id").get<std::string>()};
 }
 
-// Whole lines of `path` other than a header starting with `header_prefix`.
+// Whole lines of `path` other than its header (the first line, when it
+// starts with `header_prefix`; a row whose configuration is named like a
+// header field is still a row). A cut last line (a crash in the middle of a
+// write) is dropped from the file itself, so that rows appended later start
+// on a line of their own and no later resume reads the cut piece as whole.
 template <typename KeyFn>
 void ReadLines(const std::string& path, const std::string& header_prefix, KeyFn key,
                std::map<RowKey, std::string>& into) {
   if (!fs::exists(path)) return;
   const std::string text = scenes::ReadFile(path);
   size_t begin = 0;
+  bool first = true;
   for (size_t end; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1) {
     const std::string line = text.substr(begin, end - begin);
-    if (line.empty() || (!header_prefix.empty() && line.rfind(header_prefix, 0) == 0)) continue;
+    const bool header = first && !header_prefix.empty() && line.rfind(header_prefix, 0) == 0;
+    first = false;
+    if (line.empty() || header) continue;
     into[key(line)] = line;
   }
   if (begin < text.size()) {
-    // Make the file end with a newline again, so appended rows start on their own line.
-    FILE* f = std::fopen(path.c_str(), "a");
-    if (f) {
-      std::fputc('\n', f);
-      std::fclose(f);
-    }
+    std::error_code ec;
+    fs::resize_file(path, begin, ec);
+    if (ec) throw IoError(path + ": cannot drop the cut last line: " + ec.message());
   }
 }
 
@@ -159,8 +163,9 @@ std::vector<std::string> SplitCsvLine(const std::string& line) {
 }
 
 void ReadPartials(const std::string& dir, ResultSet& into) {
-  ReadLines((fs::path(dir) / kRowsPartial).string(), "config,", CsvKey, into.rows);
-  ReadLines((fs::path(dir) / kTimingPartial).string(), "config,", CsvKey, into.timing);
+  // The headers' first fields (rows of a configuration named "config" start with "config," too).
+  ReadLines((fs::path(dir) / kRowsPartial).string(), "config,policy,params,episode_id,", CsvKey, into.rows);
+  ReadLines((fs::path(dir) / kTimingPartial).string(), "config,policy,params,episode_id,", CsvKey, into.timing);
   const std::string traj = (fs::path(dir) / kTrajectoriesPartial).string();
   ReadLines(traj, "", [&traj](const std::string& line) {
     try {

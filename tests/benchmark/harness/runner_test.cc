@@ -169,6 +169,50 @@ TEST_F(RunnerTest, ResumesWithoutRedoingRows) {
   EXPECT_EQ(again.resumed, 6);
   EXPECT_EQ(again.ran, 2);
   EXPECT_EQ(scenes::ReadFile((dir_ / "resume" / "episodes.csv").string()), before);
+  // The cut piece is gone from the partial file: a second crash and resume
+  // (a row and a trajectory cut this time) still end with the same files.
+  EXPECT_EQ(scenes::ReadFile(partial).find("tiny-1.sce\n"), std::string::npos);
+  const std::string trajectories = scenes::ReadFile((dir_ / "resume" / "trajectories.jsonl").string());
+  text = scenes::ReadFile(partial);
+  text.erase(text.rfind('\n', text.size() - 2) + 1);
+  text += "random-close,random,stop_distance=0.500000,tiny-1";
+  scenes::WriteFileAtomic(partial, text);
+  const std::string tpartial = (dir_ / "resume" / "trajectories.partial.jsonl").string();
+  std::string t = scenes::ReadFile(tpartial);
+  t.erase(t.rfind('\n', t.size() - 2) + 1);
+  t += "{\"config\":\"random-close\",\"episode_id\":\"tiny-1:1\",\"poses\":[[1.0,";
+  scenes::WriteFileAtomic(tpartial, t);
+  const RunReport third = RunSuite(suite, Options("resume", 1));
+  EXPECT_EQ(third.ran, 1);
+  EXPECT_EQ(scenes::ReadFile((dir_ / "resume" / "episodes.csv").string()), before);
+  EXPECT_EQ(scenes::ReadFile((dir_ / "resume" / "trajectories.jsonl").string()), trajectories);
+  const RunReport fourth = RunSuite(suite, Options("resume", 1));
+  EXPECT_EQ(fourth.ran, 0);
+  EXPECT_EQ(scenes::ReadFile((dir_ / "resume" / "episodes.csv").string()), before);
+}
+
+// A configuration may be named "config": its rows are rows, not headers, on resume too.
+TEST_F(RunnerTest, AConfigurationNamedConfigIsNotAHeader) {
+  scenes::WriteFileAtomic((dir_ / "named.toml").string(), R"([suite]
+name = "named"
+dataset = "tiny"
+seed = 4
+max_steps = 20
+limit = 2
+
+[[config]]
+name = "config"
+policy = "frontier"
+)");
+  const Suite suite = ReadSuite((dir_ / "named.toml").string());
+  const RunReport first = RunSuite(suite, Options("named", 1));
+  EXPECT_EQ(first.ran, 2);
+  const std::string before = Read("named", "episodes.csv");
+  const RunReport again = RunSuite(suite, Options("named", 1));
+  EXPECT_EQ(again.resumed, 2);
+  EXPECT_EQ(again.ran, 0);
+  EXPECT_EQ(Read("named", "episodes.csv"), before);
+  EXPECT_EQ(Lines(before).size(), 3u);
 }
 
 TEST_F(RunnerTest, BadSuitesStopBeforeAnyWork) {
