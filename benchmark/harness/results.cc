@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <opencv2/core/version.hpp>
 
@@ -191,13 +193,17 @@ PartialWriter::~PartialWriter() {
 
 void PartialWriter::Append(const std::string& row, const std::string& timing, const std::string& trajectory) {
   // Timing and trajectory first: a row is only counted done once its own line is on disk.
-  std::fprintf(timing_, "%s\n", timing.c_str());
-  std::fflush(timing_);
-  std::fprintf(trajectories_, "%s\n", trajectory.c_str());
-  std::fflush(trajectories_);
-  std::fprintf(rows_, "%s\n", row.c_str());
-  std::fflush(rows_);
-  ::fsync(fileno(rows_));
+  // A failed write (a full disk) throws: the rows already on disk stay, and a rerun resumes.
+  auto put = [](FILE* f, const std::string& line, const char* name, bool sync) {
+    errno = 0;
+    if (std::fprintf(f, "%s\n", line.c_str()) < 0 || std::fflush(f) != 0 || (sync && ::fsync(fileno(f)) != 0)) {
+      throw IoError(std::string(name) + ": cannot append a line (" + std::strerror(errno ? errno : EIO) +
+                    "); the rows before it are kept and a rerun resumes after them");
+    }
+  };
+  put(timing_, timing, kTimingPartial, false);
+  put(trajectories_, trajectory, kTrajectoriesPartial, false);
+  put(rows_, row, kRowsPartial, true);
 }
 
 nlohmann::json SuiteJson(const Suite& suite) {

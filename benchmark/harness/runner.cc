@@ -131,6 +131,7 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
   for (const Item& item : todo) ++slots[episodes[item.episode].scene].remaining;
   std::atomic<size_t> next{0};
   size_t finished = 0;
+  std::string write_error;  // the first failed append (guarded by `mutex`)
   Progress progress(suite.name + (sharded ? " " + shard_text : ""), todo.size(), options.progress);
   auto work = [&] {
     for (;;) {
@@ -167,7 +168,14 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
       const std::string timing = TimingRow(cfg, ep, result);
       const std::string trajectory = TrajectoryLine(cfg, ep, result);
       std::lock_guard<std::mutex> lock(mutex);
-      writer.Append(row, timing, trajectory);
+      if (!write_error.empty()) return;
+      try {
+        writer.Append(row, timing, trajectory);
+      } catch (const std::exception& e) {  // a full disk: stop every worker, keep what is on disk
+        write_error = e.what();
+        next = todo.size();
+        return;
+      }
       const RowKey key{cfg.name, ep.id};
       done.rows[key] = row;
       done.timing[key] = timing;
@@ -179,6 +187,7 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
   std::vector<std::thread> threads;
   for (int w = 0; w < std::max(1, options.workers); ++w) threads.emplace_back(work);
   for (auto& t : threads) t.join();
+  if (!write_error.empty()) throw IoError(report.out_dir + ": the run stopped: " + write_error);
 
   nlohmann::json info = {{"workers", options.workers}};
   if (sharded) info["shard"] = shard_text;

@@ -191,6 +191,22 @@ TEST_F(RunnerTest, ResumesWithoutRedoingRows) {
   EXPECT_EQ(scenes::ReadFile((dir_ / "resume" / "episodes.csv").string()), before);
 }
 
+// A failed append (a full disk: /dev/full) is an error naming the file, not a lost row.
+TEST_F(RunnerTest, AFullDiskIsAnErrorNotALostRow) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";
+  const fs::path dir = dir_ / "full";
+  fs::create_directories(dir);
+  fs::create_symlink("/dev/full", dir / "rows.partial.csv");
+  PartialWriter writer(dir.string());
+  try {
+    writer.Append("a,row", "a,timing", "{}");
+    ADD_FAILURE() << "the append to a full disk went unnoticed";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("rows.partial.csv"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("space"), std::string::npos) << e.what();
+  }
+}
+
 // A configuration may be named "config": its rows are rows, not headers, on resume too.
 TEST_F(RunnerTest, AConfigurationNamedConfigIsNotAHeader) {
   scenes::WriteFileAtomic((dir_ / "named.toml").string(), R"([suite]
