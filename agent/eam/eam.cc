@@ -189,9 +189,7 @@ void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::S
     for (size_t i : write) {
       float* e = evidence_.data() + i * kRooms;
       for (int k = 0; k < kRooms; ++k) e[k] += static_cast<float>(w * p[k]);
-      const float total = Sum(e);
-      float* r = room_.data() + i * kRooms;
-      for (int k = 0; k < kRooms; ++k) r[k] = e[k] / total;
+      ResetRoomFromEvidence(i);
     }
     return;
   }
@@ -253,11 +251,15 @@ void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::S
       for (int k = 0; k < kRooms; ++k) e[k] += static_cast<float>(g.weight * near * g.p[k]);
       wrote = true;
     }
-    if (!wrote) continue;
-    const float total = Sum(e);
-    float* r = room_.data() + i * kRooms;
-    for (int k = 0; k < kRooms; ++k) r[k] = e[k] / total;
+    if (wrote) ResetRoomFromEvidence(i);
   }
+}
+
+void EnvironmentalAttributesMap::ResetRoomFromEvidence(size_t i) {
+  const float* e = evidence_.data() + i * kRooms;
+  const float total = Sum(e);
+  float* r = room_.data() + i * kRooms;
+  for (int k = 0; k < kRooms; ++k) r[k] = total > 0.0f ? e[k] / total : 0.0f;
 }
 
 void EnvironmentalAttributesMap::AddEvidence(const cv::Point& cell, const RoomVector& rooms, double weight) {
@@ -269,9 +271,7 @@ void EnvironmentalAttributesMap::AddEvidence(const cv::Point& cell, const RoomVe
   }
   float* e = evidence_.data() + i * kRooms;
   for (int k = 0; k < kRooms; ++k) e[k] += static_cast<float>(weight * rooms[k]);
-  const float total = Sum(e);
-  float* r = room_.data() + i * kRooms;
-  for (int k = 0; k < kRooms; ++k) r[k] = total > 0.0f ? e[k] / total : 0.0f;
+  ResetRoomFromEvidence(i);
 }
 
 void EnvironmentalAttributesMap::SetOccupancy(const MapFrame& occ) {

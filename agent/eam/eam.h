@@ -173,6 +173,8 @@ class EnvironmentalAttributesMap {
   size_t Index(const cv::Point& c) const { return static_cast<size_t>(c.y) * cols_ + c.x; }
   const float* Observed(size_t i) const { return room_.data() + i * kRooms; }
   std::vector<double> Classify(const std::vector<std::string>& objects);
+  // A cell just given evidence: its room vector is the evidence normalised.
+  void ResetRoomFromEvidence(size_t i);
 
   EamConfig config_;
   std::shared_ptr<const sbert::SceneClassifier> classifier_;

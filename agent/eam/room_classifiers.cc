@@ -1,12 +1,9 @@
 #include "agent/eam/room_classifiers.h"
 
-#include <filesystem>
 #include <map>
 #include <mutex>
-#include <nlohmann/json.hpp>
 
 #include "sim/api/error.h"
-#include "sim/api/file_io.h"
 
 namespace zsn::agent::eam {
 
@@ -16,17 +13,8 @@ const std::vector<std::string>& RoomClassifierNames() {
 }
 
 std::shared_ptr<const sbert::SceneClassifier> LoadEmbeddingClassifier(const std::string& dir, const std::string& name) {
-  double temperature = 0.05;
-  const std::filesystem::path json = std::filesystem::path(dir) / "classifier.json";
-  if (std::filesystem::exists(json)) {
-    try {
-      temperature = nlohmann::json::parse(api::ReadFile(json.string())).value("temperature", 0.05);
-    } catch (const nlohmann::json::exception& e) {
-      throw FormatError(json.string() + ": " + e.what());
-    }
-  }
   std::shared_ptr<const sbert::SentenceEncoder> encoder = sbert::SentenceEncoder::Load(dir);
-  return std::make_shared<sbert::EmbeddingClassifier>(encoder, temperature, name);
+  return std::make_shared<sbert::EmbeddingClassifier>(encoder, sbert::EmbeddingClassifier::SavedTemperature(dir), name);
 }
 
 RoomClassifier LoadRoomClassifier(const std::string& name, const ClassifierPaths& paths) {

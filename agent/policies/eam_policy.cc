@@ -87,9 +87,9 @@ EamFactory EamFactoryFrom(const Params& params, const std::vector<ParamSpec>& sp
   paths.sbert = TextParam(params, specs, "sbert_model");
   paths.sbert_base = TextParam(params, specs, "sbert_base_model");
   paths.naive_bayes = TextParam(params, specs, "naive_bayes_model");
-  // The workers are the parallelism: torch runs one thread in each.
+  // The workers are the parallelism: torch runs one thread in each (a
+  // process-wide setting, the same one the diffusion sampler uses).
   sbert::SetTorchThreads(1);
-  diffusion::SetDiffusionThreads(1);
   paths.visual = TextParam(params, specs, "visual_model");
   const eam::RoomClassifier classifier = eam::LoadRoomClassifier(TextParam(params, specs, "room_classifier"), paths);
   std::shared_ptr<const diffusion::Inpainter> inpainter;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <numeric>
 #include <set>
@@ -133,6 +134,16 @@ NaiveBayesClassifier::NaiveBayesClassifier(const std::vector<RoomSample>& train,
     }
   }
   SetPriors(train.size());
+}
+
+double EmbeddingClassifier::SavedTemperature(const std::string& dir) {
+  const std::string path = dir + "/classifier.json";
+  if (!std::filesystem::exists(path)) return 0.05;
+  try {
+    return nlohmann::json::parse(api::ReadFile(path)).value("temperature", 0.05);
+  } catch (const nlohmann::json::exception& e) {
+    throw FormatError(path + ": " + e.what());
+  }
 }
 
 void NaiveBayesClassifier::SetPriors(size_t rooms) {

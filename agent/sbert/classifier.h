@@ -41,6 +41,9 @@ class EmbeddingClassifier final : public SceneClassifier {
   // grid over 0.005..2, log-spaced); sets and returns it.
   double FitTemperature(const std::vector<RoomSample>& samples);
   double temperature() const { return temperature_; }
+  // The temperature saved beside a checkpoint (DIR/classifier.json,
+  // "temperature"), 0.05 without one; a file that is not JSON is a FormatError.
+  static double SavedTemperature(const std::string& dir);
 
  private:
   std::shared_ptr<const SentenceEncoder> encoder_;

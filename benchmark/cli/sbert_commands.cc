@@ -152,11 +152,6 @@ void Train(const TrainArgs& a) {
   log("fine-tuned model saved to " + tuned_dir);
 }
 
-double Temperature(const std::string& dir) {
-  const fs::path p = fs::path(dir) / "classifier.json";
-  if (!fs::exists(p)) return 0.05;
-  return nlohmann::json::parse(scenes::ReadFile(p.string())).value("temperature", 0.05);
-}
 
 struct EvalArgs {
   std::string data, model;
@@ -183,7 +178,7 @@ void Eval(const EvalArgs& a) {
     std::shared_ptr<const SentenceEncoder> enc = SentenceEncoder::Load(dir);
     const std::string name = a.model.empty() ? (fs::path(dir).filename() == "base" ? "sbert-base" : "sbert-finetuned")
                                              : "sbert(" + dir + ")";
-    classifiers.push_back(std::make_unique<EmbeddingClassifier>(enc, Temperature(dir), name));
+    classifiers.push_back(std::make_unique<EmbeddingClassifier>(enc, EmbeddingClassifier::SavedTemperature(dir), name));
   }
   classifiers.push_back(std::make_unique<NaiveBayesClassifier>(train));
   classifiers.push_back(std::make_unique<MajorityClassifier>(train));
