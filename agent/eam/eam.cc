@@ -521,6 +521,8 @@ RoomTypeMap EnvironmentalAttributesMap::Export() const {
   m.predicted.assign(n, 0);
   m.confidence.assign(n, 0.0f);
   m.object.assign(n, -1);
+  m.obstacle.assign(n, 0);
+  for (size_t i = 0; i < n; ++i) m.obstacle[i] = state_[i] == 2;
   m.frontiers = frontiers_;
   const float half = static_cast<float>(-std::log(config_.object_prior / (1.0 - config_.object_prior)));  // log-odds of p = 0.5
   for (size_t i = 0; i < n; ++i) {

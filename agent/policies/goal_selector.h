@@ -14,6 +14,7 @@
 #include "agent/mapping/frontiers.h"
 #include "agent/mapping/object_map.h"
 #include "agent/mapping/occupancy_map.h"
+#include "agent/policies/policy.h"
 #include "sim/api/rng.h"
 #include "sim/api/taxonomy.h"
 #include "sim/api/types.h"
@@ -34,15 +35,29 @@ struct GoalContext {
   const ObjectMap* objects = nullptr;
   Rng* rng = nullptr;                            // the episode's seeded generator
   const eam::EnvironmentalAttributesMap* eam = nullptr;  // the agent's EAM, when the policy keeps one
+  // Path lengths (m) on the agent's map from `from` to each of `to` (+inf:
+  // not reachable); points off the traversable cells (an object, a frontier's
+  // centroid) are taken at the nearest traversable cell within 1.2 m. Each
+  // call from a point other than the robot is one more grid search.
+  std::function<std::vector<double>(const Eigen::Vector2d& from, const std::vector<Eigen::Vector2d>& to)> path_lengths;
 };
 
 class GoalSelector {
  public:
   virtual ~GoalSelector() = default;
-  virtual void Reset(api::ObjectCategory /*target*/) {}
+  // A new episode: its target and seed (for strategies with randomness).
+  virtual void Reset(api::ObjectCategory /*target*/, uint64_t /*seed*/) {}
+  // Asked first at every plan: a point to search near instead of a frontier
+  // (MHR's object level: beside a detected object in a likely room); the loop
+  // goes to the reachable cell nearest it, faces it, then calls PointDone.
+  virtual std::optional<Eigen::Vector2d> SearchPoint(const GoalContext& /*context*/) { return std::nullopt; }
+  // The point was reached and faced (`reached`), or cannot be reached on the map.
+  virtual void PointDone(const Eigen::Vector2d& /*point*/, bool /*reached*/) {}
   // The index of the frontier to explore next; nullopt: none is worth it (the
   // loop then looks around or stops).
   virtual std::optional<size_t> Choose(const GoalContext& context) = 0;
+  // What the strategy's reasoner did since Reset (none: zero).
+  virtual ReasoningStats reasoning() const { return {}; }
 };
 
 // Scripted fake for tests: calls a function.

@@ -49,7 +49,7 @@ class NavigationLoop final : public Policy {
     task_ = task;
     rng_ = Rng(task.seed ^ 0x51ed270b27f4a1c3ULL);
     detector_->Reset(task.seed);
-    selector_->Reset(task.target);
+    selector_->Reset(task.target, task.seed);
     map_ = std::make_unique<OccupancyMap>(first.pose);
     eam_ = make_eam_ ? make_eam_(*map_) : nullptr;
     objects_ = ObjectMap();
@@ -78,16 +78,21 @@ class NavigationLoop final : public Policy {
 
   api::Action Act(const api::Observation& o) override {
     const auto t0 = Clock::now();
-    const double before = times_.perception + times_.mapping + times_.eam;
+    const double before = times_.perception + times_.mapping + times_.eam + selector_->reasoning().seconds;
     last_action_ = Decide(o);
     log_->debug("step {} at ({:.2f}, {:.2f}, {:.0f} deg){}: {}", o.step, o.pose.x, o.pose.y,
                 o.pose.yaw * 180.0 / M_PI, o.collided ? " collided" : "", api::ActionName(last_action_));
-    times_.planning += Seconds(t0) - (times_.perception + times_.mapping + times_.eam - before);
+    times_.planning +=
+        Seconds(t0) - (times_.perception + times_.mapping + times_.eam + selector_->reasoning().seconds - before);
     return last_action_;
   }
 
   std::string stop_reason() const override { return stop_reason_; }
-  PartTimes part_times() const override { return times_; }
+  PartTimes part_times() const override {
+    PartTimes t = times_;
+    t.reasoning = selector_->reasoning().seconds;
+    return t;
+  }
   bool room_map(RoomTypeMap* out) const override {
     if (!eam_) return false;
     *out = eam_->Export();
@@ -96,6 +101,7 @@ class NavigationLoop final : public Policy {
   PolicyStats stats() const override {
     PolicyStats s = stats_;
     s.recoveries = follower_.recoveries();
+    s.reasoning = selector_->reasoning();
     if (eam_) {
       s.eam_predictions = eam_->stats().predictions;
       s.eam_predict_seconds = eam_->stats().predict_seconds;
@@ -109,10 +115,12 @@ class NavigationLoop final : public Policy {
   struct Goal {
     Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
     Eigen::Vector2d waypoint = Eigen::Vector2d::Zero();
+    bool point = false;  // a search point of the strategy (not a frontier)
   };
 
   api::Action Decide(const api::Observation& o) {
     if (o.step > 0) Observe(o);
+    step_ = o.step;
     const Eigen::Vector2d here(o.pose.x, o.pose.y);
     // Target believed: head for it, stop within reach. Not yet believed but
     // detected: go and look closer (a candidate), stopping only once believed.
@@ -172,7 +180,11 @@ class NavigationLoop final : public Policy {
           ++stats_.look_around_steps;
           return error > 0 ? api::Action::kTurnLeft : api::Action::kTurnRight;
         }
-        spent_.push_back(goal_->waypoint);
+        if (goal_->point) {
+          selector_->PointDone(goal_->centroid, true);
+        } else {
+          spent_.push_back(goal_->waypoint);
+        }
       }
       facing_turns_ = 0;
       goal_.reset();
@@ -369,6 +381,32 @@ class NavigationLoop final : public Policy {
       const Eigen::Vector2d d = ahead - Eigen::Vector2d(pose.x, pose.y);
       if (d.norm() > 1e-6) f.initial_turn = std::remainder(std::atan2(d.y(), d.x()) - pose.yaw, 2.0 * M_PI);
     }
+    GoalContext ctx;
+    ctx.target = task_.target;
+    ctx.pose = pose;
+    ctx.step = step_;
+    ctx.map = &v.frame;
+    ctx.frontiers = &frontiers;
+    ctx.objects = &objects_;
+    ctx.rng = &rng_;
+    ctx.eam = eam_.get();
+    ctx.path_lengths = [this, &v, &pose](const Eigen::Vector2d& from, const std::vector<Eigen::Vector2d>& to) {
+      return PathLengths(v, pose, from, to);
+    };
+    // The strategy's search point first (MHR's object level).
+    for (int tries = 0; tries < kMaxPointTries; ++tries) {
+      const std::optional<Eigen::Vector2d> p = selector_->SearchPoint(ctx);
+      if (!p) break;
+      const std::optional<cv::Point> cell = NearestReached(v, *p, kPointReach);
+      if (!cell) {
+        selector_->PointDone(*p, false);
+        continue;
+      }
+      if (!goal_ || !goal_->point || (goal_->centroid - *p).norm() > 1e-6) ++stats_.frontiers_chosen;
+      Goal g{*p, v.frame.Center(*cell)};
+      g.point = true;
+      return Follow(v, pose, *cell, g);
+    }
     if (frontiers.empty()) {
       no_plan_reason_ = all.empty() ? "no frontiers left" : "no frontier left that could be seen from its waypoint";
       const std::optional<cv::Point> cell =
@@ -381,15 +419,7 @@ class NavigationLoop final : public Policy {
       }
       return false;
     }
-    GoalContext ctx;
-    ctx.target = task_.target;
-    ctx.pose = pose;
-    ctx.map = &v.frame;
-    ctx.frontiers = &frontiers;
-    ctx.objects = &objects_;
-    ctx.rng = &rng_;
-    ctx.eam = eam_.get();
-    if (goal_ && !chasing_) {
+    if (goal_ && !chasing_ && !goal_->point) {
       // The goal's frontier, if still there: the segment with a cell nearest
       // the goal's centroid, within keep_goal_distance (a segment grows and
       // splits as the robot nears it, so its centroid moves).
@@ -412,6 +442,52 @@ class NavigationLoop final : public Policy {
     if (!ctx.current || *ctx.current != *pick) ++stats_.frontiers_chosen;
     const Frontier& f = frontiers[*pick];
     return Follow(v, pose, f.waypoint_cell, Goal{f.centroid, f.waypoint});
+  }
+
+  // The reached cell nearest `p` within `radius` m; nullopt when none.
+  std::optional<cv::Point> NearestReached(const PlanView& v, const Eigen::Vector2d& p, double radius) const {
+    const cv::Point c = v.frame.ToCell(p.x(), p.y());
+    const int reach = static_cast<int>(std::ceil(radius / v.frame.resolution));
+    std::optional<cv::Point> best;
+    double best_d = radius;
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const cv::Point q(c.x + dx, c.y + dy);
+        if (!v.planner->Reached(q)) continue;
+        const double d = (v.frame.Center(q) - p).norm();
+        if (d <= best_d) {
+          best_d = d;
+          best = q;
+        }
+      }
+    }
+    return best;
+  }
+
+  // Path lengths on the plan's map (GoalContext::path_lengths): from the robot
+  // the plan's own search; from elsewhere one more search.
+  std::vector<double> PathLengths(const PlanView& v, const api::Pose& pose, const Eigen::Vector2d& from,
+                                  const std::vector<Eigen::Vector2d>& to) const {
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> out(to.size(), inf);
+    const bool robot = (from - Eigen::Vector2d(pose.x, pose.y)).norm() < 0.3;
+    api::DistanceField field;
+    if (!robot) {
+      const std::optional<cv::Point> start = NearestReached(v, from, kPointReach);
+      if (!start) return out;
+      field = api::WeightedDistances(v.traversable, {*start}, v.frame.resolution, v.weight, v.max_settled);
+    }
+    for (size_t i = 0; i < to.size(); ++i) {
+      const std::optional<cv::Point> cell = NearestReached(v, to[i], kPointReach);
+      if (!cell) continue;
+      if (robot) {
+        out[i] = v.planner->Cost(*cell);
+      } else {
+        const float c = field.cost.at<float>(cell->y, cell->x);
+        if (std::isfinite(c)) out[i] = c;
+      }
+    }
+    return out;
   }
 
   // A reached cell bordering an unknown region larger than
@@ -490,13 +566,16 @@ class NavigationLoop final : public Policy {
   std::vector<Eigen::Vector2d> given_up_;   // believed targets that could not be come near
   api::Action last_action_ = api::Action::kStop;
   int steps_since_plan_ = 0;
+  int step_ = 0;                              // the step being decided
   int spins_left_ = 0;
   int looked_again_ = 0;
   int region_visits_ = 0;
   int facing_turns_ = 0;                      // turns made to face the frontier reached
   static constexpr double kFaceTolerance = M_PI / 4;  // a frontier within 45 degrees of the heading is in view
   static constexpr int kSmallestFrontier = 3;  // cells: a frontier segment smaller than this is noise
-  static constexpr int kMaxRegionVisits = 4;  // goals at unknown regions without a frontier, an episode
+  static constexpr int kMaxRegionVisits = 4;
+  static constexpr double kPointReach = 1.2;
+  static constexpr int kMaxPointTries = 8;   // unreachable search points dropped in one plan, at most  // m: a search point is approached at a reached cell this near it  // goals at unknown regions without a frontier, an episode
   std::vector<Eigen::Vector2d> spent_;  // waypoints reached while their frontier stayed
   std::string stop_reason_, no_plan_reason_;
   PartTimes times_;

@@ -1,6 +1,7 @@
 #include "agent/policies/policy.h"
 
 #include "agent/policies/eam_policy.h"
+#include "agent/policies/mhr_policy.h"
 #include "agent/policies/frontier_policy.h"
 #include "sim/api/error.h"
 
@@ -83,6 +84,7 @@ const PolicyRegistry& PolicyRegistry::Default() {
     PolicyRegistry r;
     RegisterFrontierPolicies(r);
     RegisterEamPolicies(r);
+    RegisterMhrPolicies(r);
     return r;
   }();
   return registry;

@@ -32,6 +32,20 @@ struct PartTimes {
   double mapping = 0.0;     // occupancy and object maps
   double planning = 0.0;    // frontiers, paths, following, decisions
   double eam = 0.0;         // the Environmental Attributes Map (its classifier and inpainter included)
+  double reasoning = 0.0;   // the goal strategy's reasoner (MHR: prompts, pictures, answers, the TSP)
+};
+
+// What a policy's reasoner did in an episode (MHR): calls per question asked,
+// failed replies (timeouts, HTTP errors, malformed), answers given by the
+// fallback, replies from a response cache, tokens the endpoint reported.
+struct ReasoningStats {
+  bool active = false;  // the policy has a reasoner (its columns in episodes.csv are filled)
+  int calls = 0;
+  int failures = 0;
+  int fallbacks = 0;
+  int cache_hits = 0;
+  long tokens = 0;
+  double seconds = 0.0;  // for timing reports only, never in rows
 };
 
 // What a policy did, for the results (episodes.csv): counts over the episode.
@@ -43,6 +57,7 @@ struct PolicyStats {
   int target_first_seen_step = -1;  // first step a detection named the target; -1: never
   int eam_predictions = 0;          // inpainter calls of the EAM
   double eam_predict_seconds = 0.0; // their time (for timing reports only, never in rows)
+  ReasoningStats reasoning;
 };
 
 class Policy {

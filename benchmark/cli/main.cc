@@ -8,6 +8,7 @@
 #include "benchmark/cli/bench_commands.h"
 #include "benchmark/cli/diffusion_commands.h"
 #include "benchmark/cli/eam_commands.h"
+#include "benchmark/cli/reasoning_commands.h"
 #include "benchmark/cli/sbert_commands.h"
 #include "benchmark/cli/scenes_commands.h"
 #include "benchmark/cli/sim_commands.h"
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   zsn::cli::AddSbertCommands(*train, *eval);
   zsn::cli::AddDiffusionCommands(*train, *eval);
   zsn::cli::AddEamCommands(*train, *eval);
+  zsn::cli::AddReasoningCommands(app, *train);
 
   try {
     app.parse(argc, argv);

@@ -89,9 +89,10 @@ const char* const kEpisodesHeader =
     "config,policy,params,episode_id,scene,target,seed,max_steps,success_distance,d0,steps,called_stop,success,"
     "spl,soft_spl,dtg,path_length,collisions,stop_reason,failure_reason,forward_steps,turn_steps,look_around_steps,"
     "replans,recoveries,frontiers_chosen,target_seen_step,path_after_seen,observed_share,suc,epp,suc_no_living,"
-    "predicted_precision";
+    "predicted_precision,reasoner_calls,reasoner_failures,reasoner_fallbacks,reasoner_cache_hits,reasoner_tokens";
 const char* const kTimingHeader =
-    "config,policy,params,episode_id,steps,physics_s,render_s,detect_s,perception_s,mapping_s,planning_s,eam_s,agent_s";
+    "config,policy,params,episode_id,steps,physics_s,render_s,detect_s,perception_s,mapping_s,planning_s,eam_s,"
+    "reasoning_s,agent_s";
 
 std::string ParamsText(const SuiteConfig& c) {
   std::string out;
@@ -121,13 +122,19 @@ std::string EpisodeRow(const Suite& suite, const SuiteConfig& cfg, const sim::Ep
   auto opt = [&](double v) { return t.has_room_map && std::isfinite(v) ? Num(v) : std::string(); };
   row += ',' + opt(t.room.suc) + ',' + opt(t.room.epp) + ',' + opt(t.room.suc_no_living) + ',' +
          opt(t.room.predicted_precision);
+  // The reasoner's counts: empty for a policy without one.
+  const agent::ReasoningStats& q = t.policy.reasoning;
+  for (long v : {static_cast<long>(q.calls), static_cast<long>(q.failures), static_cast<long>(q.fallbacks),
+                 static_cast<long>(q.cache_hits), q.tokens}) {
+    row += ',' + (q.active ? std::to_string(v) : std::string());
+  }
   return row;
 }
 
 std::string TimingRow(const SuiteConfig& cfg, const sim::Episode& ep, const EpisodeResult& r) {
   return Field(cfg.name) + ',' + Field(cfg.policy) + ',' + Field(ParamsText(cfg)) + ',' + Field(ep.id) + ',' +
          std::to_string(r.outcome.steps) + ',' + Num(r.physics_s) + ',' + Num(r.render_s) + ',' + Num(r.detect_s) + ',' +
-         Num(r.parts.perception) + ',' + Num(r.parts.mapping) + ',' + Num(r.parts.planning) + ',' + Num(r.parts.eam) + ',' + Num(r.agent_s);
+         Num(r.parts.perception) + ',' + Num(r.parts.mapping) + ',' + Num(r.parts.planning) + ',' + Num(r.parts.eam) + ',' + Num(r.parts.reasoning) + ',' + Num(r.agent_s);
 }
 
 std::string TrajectoryLine(const SuiteConfig& cfg, const sim::Episode& ep, const EpisodeResult& r) {

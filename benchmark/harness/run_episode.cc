@@ -70,7 +70,7 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
     r.render_s = env.timing().render;
     r.detect_s = env.timing().detect;
     r.parts = policy->part_times();
-    const double measured = r.parts.perception + r.parts.mapping + r.parts.planning + r.parts.eam;
+    const double measured = r.parts.perception + r.parts.mapping + r.parts.planning + r.parts.eam + r.parts.reasoning;
     if (measured == 0.0) r.parts.planning = r.agent_s;  // a policy that does not split its time
     r.metrics = ComputeMetrics(r.outcome, settings.success_distance);
   } catch (const std::exception& e) {

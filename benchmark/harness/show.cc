@@ -16,6 +16,7 @@
 #include "scenes/layout/file_io.h"
 #include "scenes/topdown/topdown.h"
 #include "sim/api/error.h"
+#include "sim/api/palette.h"
 #include "sim/env/episode.h"
 #include "sim/env/scene_model.h"
 
@@ -30,14 +31,7 @@ std::string SafeName(const std::string& s) {
   return out;
 }
 
-// One colour per room type (BGR), for the EAM pictures.
-cv::Scalar RoomColour(int t) {
-  static const cv::Scalar palette[] = {
-      {180, 119, 31}, {14, 127, 255}, {44, 160, 44}, {40, 39, 214}, {189, 103, 148}, {75, 86, 140},
-      {194, 119, 227}, {127, 127, 127}, {34, 189, 188}, {207, 190, 23}, {232, 199, 174}, {120, 187, 255},
-      {138, 223, 152}, {150, 152, 255}, {213, 176, 197}};
-  return palette[t % 15];
-}
+cv::Scalar RoomColour(int t) { return api::RoomTypeColour(t); }
 
 // Ground truth / observed / observed + predicted, on the map's cells inside the house's bounds.
 cv::Mat DrawRoomMaps(const agent::RoomTypeMap& m, const sim::NavGrid& nav, const std::vector<cv::Point2d>& path,

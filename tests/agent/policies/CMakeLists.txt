@@ -2,3 +2,5 @@ zsn_test(NAME frontier_policy_test SOURCES frontier_policy_test.cc DEPS zsn::age
          zsn::scenes::procgen zsn::scenes::furnish LABELS integration)
 zsn_test(NAME navigation_loop_test SOURCES navigation_loop_test.cc DEPS zsn::agent::policies zsn::sim::env
          LABELS integration)
+zsn_test(NAME mhr_policy_test SOURCES mhr_policy_test.cc DEPS zsn::agent::policies zsn::sim::env zsn::benchmark::metrics
+         zsn::scenes::procgen zsn::scenes::furnish cpp-httplib LABELS integration)

@@ -309,10 +309,11 @@ TEST_F(RunnerTest, TimingByPartAndTrajectoriesPerRow) {
   ASSERT_EQ(trajectories.size(), 8u);
   for (size_t i = 1; i < timing.size(); ++i) {
     const auto t = SplitCsvLine(timing[i]);
-    ASSERT_EQ(t.size(), 13u);
+    ASSERT_EQ(t.size(), 14u);
     const double perception = std::stod(t[8]), mapping = std::stod(t[9]), planning = std::stod(t[10]);
-    const double eam = std::stod(t[11]), agent = std::stod(t[12]);
-    EXPECT_EQ(eam, 0.0);  // frontier keeps no EAM
+    const double eam = std::stod(t[11]), reasoning = std::stod(t[12]), agent = std::stod(t[13]);
+    EXPECT_EQ(eam, 0.0);        // frontier keeps no EAM
+    EXPECT_EQ(reasoning, 0.0);  // and asks no reasoner
     EXPECT_GT(std::stod(t[7]), 0.0);  // the simulator's detector
     EXPECT_GE(perception, 0.0);       // the agent's: passing the observation's detections on
     EXPECT_GT(mapping, 0.0);

@@ -1,0 +1,415 @@
+#include "agent/policies/mhr_policy.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <cmath>
+#include <limits>
+
+#include "agent/eam/eam.h"
+#include "agent/planning/tsp.h"
+#include "agent/policies/eam_policy.h"
+#include "agent/reasoning/pictures.h"
+#include "agent/reasoning/registry.h"
+#include "sim/api/error.h"
+#include "sim/api/log.h"
+
+namespace zsn::agent {
+namespace {
+
+namespace rs = reasoning;
+using Clock = std::chrono::steady_clock;
+
+// One stop of the tour: a frontier (named by its centroid across replans) or an object point.
+struct Stop {
+  bool frontier = true;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+};
+
+class MhrSelector final : public GoalSelector {
+ public:
+  MhrSelector(const MhrConfig& c, std::unique_ptr<rs::Reasoner> reasoner)
+      : config_(c), reasoner_(std::move(reasoner)), log_(Log("reasoning")) {}
+
+  void Reset(api::ObjectCategory target, uint64_t seed) override {
+    target_ = target;
+    seed_ = seed;
+    reasoner_->Reset(seed);
+    likely_.clear();
+    asked_rooms_ = false;
+    tour_.clear();
+    visited_points_.clear();
+    last_room_ = -1;
+    last_decision_step_ = -1;
+    stats_ = {};
+    stats_.active = true;
+  }
+
+  std::optional<Eigen::Vector2d> SearchPoint(const GoalContext& ctx) override {
+    const auto t0 = Clock::now();
+    Update(ctx);
+    stats_.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    if (!tour_.empty() && !tour_.front().frontier) return tour_.front().position;
+    return std::nullopt;
+  }
+
+  void PointDone(const Eigen::Vector2d& point, bool /*reached*/) override {
+    visited_points_.push_back(point);
+    for (size_t i = 0; i < tour_.size(); ++i) {
+      if (!tour_[i].frontier && (tour_[i].position - point).norm() < 1e-6) {
+        tour_.erase(tour_.begin() + static_cast<long>(i));
+        break;
+      }
+    }
+    force_ = true;  // the next plan decides again
+  }
+
+  std::optional<size_t> Choose(const GoalContext& ctx) override {
+    if (ctx.frontiers->empty()) return std::nullopt;
+    // The tour's first frontier among the candidates; else the cheapest.
+    while (!tour_.empty()) {
+      if (!tour_.front().frontier) break;
+      if (const std::optional<size_t> i = Match(ctx, tour_.front().position)) return i;
+      tour_.erase(tour_.begin());
+    }
+    return 0;
+  }
+
+  ReasoningStats reasoning() const override { return stats_; }
+
+ private:
+  // The candidate frontier with a cell within 1 m of `centroid` (the nearest).
+  std::optional<size_t> Match(const GoalContext& ctx, const Eigen::Vector2d& centroid) const {
+    std::optional<size_t> best;
+    double best_d = 1.0;
+    const std::vector<Frontier>& fs = *ctx.frontiers;
+    for (size_t i = 0; i < fs.size(); ++i) {
+      for (const cv::Point& cell : fs[i].cells) {
+        const double d = (ctx.map->Center(cell) - centroid).norm();
+        if (d < best_d) {
+          best_d = d;
+          best = i;
+        }
+      }
+    }
+    return best;
+  }
+
+  rs::Reply Ask(const rs::Request& q) {
+    rs::Reply r = reasoner_->Ask(q);
+    ++stats_.calls;
+    stats_.failures += r.failed;
+    stats_.fallbacks += r.fallback;
+    stats_.cache_hits += r.cache_hit;
+    stats_.tokens += r.prompt_tokens + r.completion_tokens;
+    log_->debug("{} {}: {}{}", reasoner_->name(), rs::QuestionName(q.question), r.reason,
+                r.failed ? " (failed: " + r.status + ")" : "");
+    return r;
+  }
+
+  // Commonsense level: E_Q.
+  void AskRooms() {
+    asked_rooms_ = true;
+    rs::Request q;
+    q.question = rs::Question::kRooms;
+    q.target = target_;
+    for (api::RoomType r : api::AllRoomTypes()) {
+      rs::Candidate c;
+      c.id = static_cast<int>(r);
+      c.room = r;
+      q.candidates.push_back(c);
+    }
+    const rs::Reply a = Ask(q);
+    double mass = 0.0;
+    for (const rs::Ranked& x : a.ranked) {
+      if (static_cast<int>(likely_.size()) >= config_.max_likely || mass >= config_.likely_mass) break;
+      likely_.push_back(static_cast<api::RoomType>(x.id));
+      mass += x.score;
+    }
+  }
+
+  std::optional<api::RoomType> RobotRoom(const GoalContext& ctx) const {
+    if (!ctx.eam) return std::nullopt;
+    const cv::Point c = ctx.eam->ToCell({ctx.pose.x, ctx.pose.y});
+    if (!ctx.eam->InBounds(c)) return std::nullopt;
+    const eam::RoomVector v = ctx.eam->Rooms(c);
+    const int t = ctx.eam->RoomType(c);
+    if (t < 0 || v[t] < config_.room_confidence) return std::nullopt;
+    return static_cast<api::RoomType>(t);
+  }
+
+  bool Likely(api::RoomType r) const { return std::find(likely_.begin(), likely_.end(), r) != likely_.end(); }
+
+  void Update(const GoalContext& ctx) {
+    if (!asked_rooms_) AskRooms();
+    const std::optional<api::RoomType> room = RobotRoom(ctx);
+    const int room_id = room ? static_cast<int>(*room) : -1;
+    // Events: nothing planned, the first frontier gone, a new room type, time.
+    bool event = force_ || tour_.empty() || last_decision_step_ < 0 ||
+                 ctx.step - last_decision_step_ >= config_.reason_every;
+    if (room_id >= 0 && room_id != last_room_) event = true;
+    if (!tour_.empty() && tour_.front().frontier && !Match(ctx, tour_.front().position)) event = true;
+    if (room_id >= 0) last_room_ = room_id;
+    if (!event) return;
+    force_ = false;
+    last_decision_step_ = ctx.step;
+    Decide(ctx, room);
+  }
+
+  std::vector<api::ObjectCategory> ObjectsNear(const GoalContext& ctx, const Eigen::Vector2d& p) const {
+    std::vector<api::ObjectCategory> out;
+    for (const ObjectHypothesis& h : ctx.objects->objects()) {
+      if (h.confidence < config_.min_object_confidence || (h.position.head<2>() - p).norm() > config_.near_distance) continue;
+      if (std::find(out.begin(), out.end(), h.category) == out.end()) out.push_back(h.category);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  void Decide(const GoalContext& ctx, const std::optional<api::RoomType>& room) {
+    const Eigen::Vector2d robot(ctx.pose.x, ctx.pose.y);
+    const bool pictures = (reasoner_->wants_pictures() || !config_.picture_dir.empty()) && ctx.eam;
+    RoomTypeMap picture_map;
+    if (pictures) picture_map = ctx.eam->Export();
+    std::vector<Stop> picks;
+    bool keep_first = false;  // picks[0] is the frontier already followed: the tour starts there
+    // Environment level.
+    const std::vector<Frontier>& fs = *ctx.frontiers;
+    if (!fs.empty()) {
+      rs::Request q;
+      q.question = rs::Question::kFrontiers;
+      q.target = target_;
+      q.likely_rooms = likely_;
+      q.robot_room = room;
+      for (size_t i = 0; i < fs.size() && static_cast<int>(i) < config_.max_candidates; ++i) {
+        rs::Candidate c;
+        c.id = static_cast<int>(i) + 1;  // numbered from 1 on the picture
+        c.position = fs[i].centroid;
+        c.path_length = fs[i].path_length;
+        if (ctx.eam) {
+          const eam::RoomVector v = ctx.eam->FrontierRooms(fs[i], *ctx.map);
+          double sum = 0.0;
+          for (float x : v) sum += x;
+          if (sum > 0.0) {
+            for (float x : v) c.rooms.push_back(x / sum);
+          }
+        }
+        c.objects = ObjectsNear(ctx, fs[i].centroid);
+        q.candidates.push_back(std::move(c));
+      }
+      if (pictures) AddPicture(q, "eam", rs::PaintEamPicture(picture_map, q.candidates, ctx.pose), ctx.step);
+      const rs::Reply a = Ask(q);
+      const double best = a.ranked.empty() ? 0.0 : a.ranked[0].score;
+      // The frontier now followed stays first unless the best scores switch_ratio times as much.
+      std::optional<size_t> head;
+      if (!tour_.empty() && tour_.front().frontier) head = Match(ctx, tour_.front().position);
+      for (const rs::Ranked& x : a.ranked) {
+        if (head && x.id == static_cast<int>(*head) + 1 && best <= config_.switch_ratio * x.score) {
+          picks.push_back({true, fs[*head].centroid});
+          keep_first = true;
+        }
+      }
+      for (const rs::Ranked& x : a.ranked) {
+        if (static_cast<int>(picks.size()) >= config_.frontier_picks) break;
+        if (x.score < config_.keep_score * best && !picks.empty()) break;
+        if (keep_first && x.id == static_cast<int>(*head) + 1) continue;
+        picks.push_back({true, fs[static_cast<size_t>(x.id - 1)].centroid});
+      }
+    }
+    // Object level: in a room of a likely type.
+    if (room && Likely(*room) && config_.object_picks > 0) {
+      rs::Request q;
+      q.question = rs::Question::kObjects;
+      q.target = target_;
+      q.likely_rooms = likely_;
+      q.robot_room = room;
+      std::vector<const ObjectHypothesis*> seen;
+      std::vector<Eigen::Vector2d> where;
+      for (const ObjectHypothesis& h : ctx.objects->objects()) {
+        const Eigen::Vector2d p = h.position.head<2>();
+        if (h.category == target_ || h.confidence < config_.min_object_confidence) continue;
+        if ((p - robot).norm() > config_.object_radius) continue;
+        bool visited = false;
+        for (const Eigen::Vector2d& v : visited_points_) visited |= (v - p).norm() < 1.0;
+        if (visited) continue;
+        if (ctx.eam) {
+          // In the robot's room: a typed cell of another type is another room.
+          const cv::Point c = ctx.eam->ToCell(p);
+          if (ctx.eam->InBounds(c) && ctx.eam->RoomType(c) >= 0 && ctx.eam->RoomType(c) != static_cast<int>(*room)) continue;
+        }
+        seen.push_back(&h);
+        where.push_back(p);
+      }
+      if (!where.empty()) {
+        const std::vector<double> lengths = ctx.path_lengths(robot, where);
+        for (size_t i = 0; i < seen.size(); ++i) {
+          rs::Candidate c;
+          c.id = static_cast<int>(i) + 1;
+          c.position = where[i];
+          c.path_length = std::isfinite(lengths[i]) ? lengths[i] : 1e3;
+          c.objects = {seen[i]->category};
+          q.candidates.push_back(c);
+        }
+        if (pictures) AddPicture(q, "objects", rs::PaintObjectPicture(picture_map, q.candidates, ctx.pose), ctx.step);
+        const rs::Reply a = Ask(q);
+        int kept = 0;
+        for (const rs::Ranked& x : a.ranked) {
+          if (kept >= config_.object_picks || x.score < config_.min_object_score) break;
+          const rs::Candidate& c = q.candidates[static_cast<size_t>(x.id - 1)];
+          if (!std::isfinite(lengths[static_cast<size_t>(x.id - 1)])) continue;
+          picks.push_back({false, c.position});
+          ++kept;
+        }
+      }
+    }
+    tour_ = Order(ctx, picks, keep_first);
+  }
+
+  // A picture for the request (when the backend wants it) and for picture_dir.
+  void AddPicture(rs::Request& q, const std::string& name, const cv::Mat& img, int step) {
+    std::vector<unsigned char> png = rs::EncodePng(img);
+    if (!config_.picture_dir.empty()) {
+      std::filesystem::create_directories(config_.picture_dir);
+      const std::string path = config_.picture_dir + "/seed" + std::to_string(seed_) + "_step" + std::to_string(step) +
+                               "_" + name + ".png";
+      std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), static_cast<long>(png.size()));
+    }
+    if (reasoner_->wants_pictures()) q.pictures.push_back({name, std::move(png)});
+  }
+
+  // The TSP tour of the picks from the robot, on path lengths of the agent's map.
+  // With `keep_first`, the tour starts at picks[0] (the goal already followed).
+  std::vector<Stop> Order(const GoalContext& ctx, const std::vector<Stop>& picks, bool keep_first) const {
+    if (picks.size() <= 1) return picks;
+    if (keep_first) {
+      std::vector<Stop> rest(picks.begin() + 1, picks.end());
+      GoalContext from = ctx;
+      from.pose.x = picks[0].position.x();
+      from.pose.y = picks[0].position.y();
+      std::vector<Stop> out{picks[0]};
+      for (const Stop& s : Order(from, rest, false)) out.push_back(s);
+      return out;
+    }
+    std::vector<Eigen::Vector2d> points{Eigen::Vector2d(ctx.pose.x, ctx.pose.y)};
+    for (const Stop& s : picks) points.push_back(s.position);
+    std::vector<std::vector<double>> cost;
+    for (const Eigen::Vector2d& from : points) cost.push_back(ctx.path_lengths(from, points));
+    for (size_t i = 0; i < cost.size(); ++i) cost[i][i] = 0.0;
+    const Tour t = SolveOpenTour(cost);
+    std::vector<Stop> out;
+    for (size_t i = 1; i < t.order.size(); ++i) out.push_back(picks[static_cast<size_t>(t.order[i] - 1)]);
+    return out;
+  }
+
+  MhrConfig config_;
+  std::unique_ptr<rs::Reasoner> reasoner_;
+  api::ObjectCategory target_ = api::ObjectCategory::kChair;
+  uint64_t seed_ = 0;
+  std::vector<api::RoomType> likely_;
+  bool asked_rooms_ = false;
+  bool force_ = false;
+  std::vector<Stop> tour_;
+  std::vector<Eigen::Vector2d> visited_points_;
+  int last_room_ = -1;
+  int last_decision_step_ = -1;
+  ReasoningStats stats_;
+  std::shared_ptr<spdlog::logger> log_;
+};
+
+std::vector<ParamSpec> BuildMhrParams() {
+  std::vector<ParamSpec> p = LoopParams();
+  for (const ParamSpec& s : EamParams()) p.push_back(s);
+  const MhrConfig m;
+  const rs::OpenAiConfig o;
+  const rs::EmbeddedConfig e;
+  const std::vector<ParamSpec> mhr = {
+      {"reason_every", m.reason_every, "steps between environment-level decisions when nothing else calls for one"},
+      {"max_candidates", m.max_candidates, "frontiers (cheapest first) shown to the reasoner"},
+      {"frontier_picks", m.frontier_picks, "frontiers kept from the environment level's ranking"},
+      {"keep_score", m.keep_score, "a kept frontier scores at least this share of the best"},
+      {"switch_ratio", m.switch_ratio, "the frontier followed stays first unless another scores this many times as much"},
+      {"object_picks", m.object_picks, "object points kept from the object level (0: no object level)"},
+      {"min_object_score", m.min_object_score, "the least score of a kept object"},
+      {"object_radius", m.object_radius, "m: detected objects this near the robot are object-level candidates"},
+      {"min_object_confidence", m.min_object_confidence, "summed detection scores of an object candidate"},
+      {"likely_mass", m.likely_mass, "E_Q: the likeliest room types up to this probability"},
+      {"max_likely", m.max_likely, "E_Q: at most this many room types"},
+      {"room_confidence", m.room_confidence, "the EAM's type under the robot counts when this probable"},
+      {"reasoner", "embedded", "embedded, openai or random"},
+      {"commonsense_tables", e.tables, "the embedded reasoner's tables"},
+      {"distance_scale", e.distance_scale, "embedded: m at which a candidate's value falls to 1/e"},
+      {"prompts", o.prompts, "the prompt templates' folder"},
+      {"reasoner_cache", "", "a response cache file (JSONL; empty: none)"},
+      {"reasoner_cache_mode", "replay", "record, replay or replay-only"},
+      {"llm_base_url", "", "openai: the endpoint up to /chat/completions"},
+      {"llm_model", "", "openai: the model name"},
+      {"llm_temperature", o.temperature, "openai: sampling temperature"},
+      {"llm_max_tokens", o.max_tokens, "openai: the most tokens of a reply"},
+      {"llm_api_key_env", "", "openai: the NAME of the environment variable holding the key (never the key)"},
+      {"llm_timeout_s", o.timeout_s, "openai: seconds per attempt"},
+      {"llm_retries", o.max_retries, "openai: retries after a timeout, 429 or 5xx"},
+      {"llm_backoff_s", o.backoff_s, "openai: the first wait before a retry (doubles)"},
+      {"llm_images", 1, "openai: 1 sends the EAM and object pictures"},
+      {"picture_dir", "", "a folder: every EAM and object picture drawn for a question is also written there"},
+  };
+  p.insert(p.end(), mhr.begin(), mhr.end());
+  return p;
+}
+
+}  // namespace
+
+std::unique_ptr<GoalSelector> MakeMhrSelector(const MhrConfig& config, std::unique_ptr<reasoning::Reasoner> reasoner) {
+  ZSN_CHECK(reasoner != nullptr);
+  return std::make_unique<MhrSelector>(config, std::move(reasoner));
+}
+
+const std::vector<ParamSpec>& MhrParams() {
+  static const std::vector<ParamSpec> p = BuildMhrParams();
+  return p;
+}
+
+void RegisterMhrPolicies(PolicyRegistry& registry) {
+  registry.Add({"eam-mhr",
+                "the paper's agent: the Environmental Attributes Map and MLLM Hierarchical Reasoning (commonsense, "
+                "environment and object levels) with a TSP tour; reasoner by name (embedded, openai, random)",
+                MhrParams(), [](const Params& p) {
+                  const std::vector<ParamSpec>& s = MhrParams();
+                  MhrConfig m;
+                  m.reason_every = static_cast<int>(Param(p, s, "reason_every"));
+                  m.max_candidates = static_cast<int>(Param(p, s, "max_candidates"));
+                  m.frontier_picks = static_cast<int>(Param(p, s, "frontier_picks"));
+                  m.keep_score = Param(p, s, "keep_score");
+                  m.switch_ratio = Param(p, s, "switch_ratio");
+                  m.object_picks = static_cast<int>(Param(p, s, "object_picks"));
+                  m.min_object_score = Param(p, s, "min_object_score");
+                  m.object_radius = Param(p, s, "object_radius");
+                  m.min_object_confidence = Param(p, s, "min_object_confidence");
+                  m.likely_mass = Param(p, s, "likely_mass");
+                  m.max_likely = static_cast<int>(Param(p, s, "max_likely"));
+                  m.room_confidence = Param(p, s, "room_confidence");
+                  m.picture_dir = TextParam(p, s, "picture_dir");
+                  if (m.reason_every < 1 || m.max_candidates < 1 || m.frontier_picks < 1 || m.max_likely < 1) {
+                    throw Error("eam-mhr: reason_every, max_candidates, frontier_picks and max_likely must be >= 1");
+                  }
+                  rs::ReasonerConfig r;
+                  r.backend = TextParam(p, s, "reasoner");
+                  r.embedded.tables = TextParam(p, s, "commonsense_tables");
+                  r.embedded.distance_scale = Param(p, s, "distance_scale");
+                  r.cache = TextParam(p, s, "reasoner_cache");
+                  r.cache_mode = TextParam(p, s, "reasoner_cache_mode");
+                  r.openai.base_url = TextParam(p, s, "llm_base_url");
+                  r.openai.model = TextParam(p, s, "llm_model");
+                  r.openai.temperature = Param(p, s, "llm_temperature");
+                  r.openai.max_tokens = static_cast<int>(Param(p, s, "llm_max_tokens"));
+                  r.openai.api_key_env = TextParam(p, s, "llm_api_key_env");
+                  r.openai.timeout_s = Param(p, s, "llm_timeout_s");
+                  r.openai.max_retries = static_cast<int>(Param(p, s, "llm_retries"));
+                  r.openai.backoff_s = Param(p, s, "llm_backoff_s");
+                  r.openai.images = Param(p, s, "llm_images") != 0.0;
+                  r.openai.prompts = TextParam(p, s, "prompts");
+                  return MakeNavigationLoop(LoopConfigFrom(p), MakeMhrSelector(m, rs::MakeReasoner(r)), nullptr,
+                                            EamFactoryFrom(p, s));
+                }});
+}
+
+}  // namespace zsn::agent

@@ -1,0 +1,54 @@
+// The paper's decision module as a goal strategy: MLLM Hierarchical Reasoning
+// (Algorithm 2) over the Environmental Attributes Map, policy "eam-mhr".
+// While the target is not believed seen (the shared loop goes to it once it
+// is):
+//   commonsense level  once an episode: which room types hold the target
+//                      (E_Q: the likeliest types up to `likely_mass`);
+//   environment level  on events (the first goal of the tour reached or
+//                      vanished, a new room type under the robot, every
+//                      `reason_every` steps): rank the frontiers from their EAM
+//                      room vectors, keep the best `frontier_picks`;
+//   object level       when the robot stands in a room of a type in E_Q: rank
+//                      the objects detected in it, keep the best `object_picks`
+//                      with a score of at least `min_object_score`;
+//   TSP                order the kept frontiers and object points from the
+//                      robot (agent/planning/tsp.h, path lengths on the agent's
+//                      map) and follow the tour: each stop a goal of the loop.
+// Every answer comes from a Reasoner (agent/reasoning) chosen by name.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agent/policies/goal_selector.h"
+#include "agent/policies/policy.h"
+#include "agent/reasoning/reasoner.h"
+
+namespace zsn::agent {
+
+struct MhrConfig {
+  int reason_every = 40;          // steps between environment-level decisions without another event
+  int max_candidates = 10;        // frontiers (cheapest first) shown to the reasoner
+  int frontier_picks = 2;         // frontiers kept from its ranking
+  double keep_score = 0.5;        // ... each with at least this share of the best score
+  double switch_ratio = 1.5;      // the frontier followed stays first unless another scores this many times as much
+  int object_picks = 2;           // object points kept
+  double min_object_score = 0.2;  // the least score of a kept object
+  double object_radius = 6.0;     // m: detected objects this near the robot are object-level candidates
+  double min_object_confidence = 1.0;  // summed detection scores of an object candidate
+  double likely_mass = 0.8;       // E_Q: the likeliest room types up to this probability
+  int max_likely = 3;             // ... and at most this many
+  double room_confidence = 0.4;   // the EAM's type under the robot counts when this probable
+  double near_distance = 2.0;     // m: objects this near a frontier are listed with it
+  std::string picture_dir;        // when set: every EAM / object picture is also written there (PNG)
+};
+
+// A GoalSelector asking `reasoner` (owned) the paper's three questions.
+std::unique_ptr<GoalSelector> MakeMhrSelector(const MhrConfig& config, std::unique_ptr<reasoning::Reasoner> reasoner);
+
+// The declared parameters of "eam-mhr" (loop, EAM, MHR, reasoner) and the registration.
+const std::vector<ParamSpec>& MhrParams();
+void RegisterMhrPolicies(PolicyRegistry& registry);
+
+}  // namespace zsn::agent

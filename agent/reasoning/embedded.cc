@@ -1,0 +1,132 @@
+#include "agent/reasoning/embedded.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <mutex>
+
+#include "sim/api/error.h"
+
+namespace zsn::agent::reasoning {
+namespace {
+
+std::string Fixed(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", x);
+  return buf;
+}
+
+// Ranked best first (ties: the earlier candidate).
+Reply RankByScore(const Request& request, const std::vector<double>& score) {
+  std::vector<size_t> order(score.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return score[a] > score[b]; });
+  Reply reply;
+  for (size_t i : order) reply.ranked.push_back({request.candidates[i].id, score[i]});
+  return reply;
+}
+
+}  // namespace
+
+std::unique_ptr<EmbeddedReasoner> EmbeddedReasoner::Make(const EmbeddedConfig& config) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const CommonsenseTables>> loaded;
+  std::shared_ptr<const CommonsenseTables> tables;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = loaded.find(config.tables);
+    if (it == loaded.end()) {
+      it = loaded.emplace(config.tables, std::make_shared<CommonsenseTables>(CommonsenseTables::Load(config.tables))).first;
+    }
+    tables = it->second;
+  }
+  return std::make_unique<EmbeddedReasoner>(tables, config);
+}
+
+EmbeddedReasoner::EmbeddedReasoner(std::shared_ptr<const CommonsenseTables> tables, const EmbeddedConfig& config)
+    : tables_(std::move(tables)), config_(config) {
+  if (!(config_.distance_scale > 0.0)) throw Error("embedded reasoner: distance_scale must be > 0");
+}
+
+Reply EmbeddedReasoner::Ask(const Request& r) {
+  const CommonsenseTables& t = *tables_;
+  const api::ObjectCategory target = r.target;
+  const std::string target_text(api::ObjectCategoryText(target));
+  // P(target | room) under the room vector `rooms` (the prior when empty).
+  auto value = [&](const std::vector<double>& rooms) {
+    double v = 0.0;
+    for (api::RoomType room : api::AllRoomTypes()) {
+      const int i = static_cast<int>(room);
+      v += t.ObjectInRoom(room, target) * (rooms.empty() ? t.room_prior[i] : rooms[i]);
+    }
+    return v;
+  };
+  auto decay = [&](const Candidate& c) { return std::exp(-std::max(0.0, c.path_length) / config_.distance_scale); };
+  std::vector<double> score;
+  Reply reply;
+  switch (r.question) {
+    case Question::kRooms:
+    case Question::kClassify: {
+      const std::vector<double> p =
+          r.question == Question::kRooms ? t.RoomsGivenObject(target) : t.RoomsGivenObjects(r.objects);
+      for (const Candidate& c : r.candidates) score.push_back(c.room ? p[static_cast<int>(*c.room)] : 0.0);
+      reply = RankByScore(r, score);
+      if (!reply.ranked.empty()) {
+        const Candidate* best = nullptr;
+        for (const Candidate& c : r.candidates) best = c.id == reply.ranked[0].id ? &c : best;
+        const std::string room = best && best->room ? std::string(api::RoomTypeText(*best->room)) : "?";
+        reply.reason = r.question == Question::kRooms
+                           ? "a " + target_text + " is most often in a " + room + " (P = " + Fixed(reply.ranked[0].score) + ")"
+                           : "these objects most often make a " + room + " (P = " + Fixed(reply.ranked[0].score) + ")";
+      }
+      return reply;
+    }
+    case Question::kFrontiers:
+      for (const Candidate& c : r.candidates) score.push_back(value(c.rooms) * decay(c));
+      break;
+    case Question::kObjects:
+      for (const Candidate& c : r.candidates) {
+        double best = 0.0;
+        for (api::ObjectCategory k : c.objects) best = std::max(best, t.Cooccurrence(k, target));
+        score.push_back(best * decay(c));
+      }
+      break;
+    case Question::kChooseText:
+      for (const Candidate& c : r.candidates) {
+        double best = value({});
+        for (api::ObjectCategory k : c.objects) best = std::max(best, t.Cooccurrence(k, target));
+        score.push_back(best * decay(c));
+      }
+      break;
+  }
+  reply = RankByScore(r, score);
+  if (!reply.ranked.empty()) {
+    const int id = reply.ranked[0].id;
+    const Candidate* c = nullptr;
+    for (const Candidate& x : r.candidates) c = x.id == id ? &x : c;
+    std::string why;
+    if (r.question == Question::kFrontiers) {
+      why = "P(" + target_text + " | rooms there) = " + Fixed(value(c->rooms));
+    } else {
+      why = "P(" + target_text + " | objects there) = " + Fixed(score[c - r.candidates.data()] / decay(*c));
+    }
+    reply.reason = std::string(r.question == Question::kObjects ? "object " : "frontier ") + std::to_string(id) + ": " +
+                   why + ", " + Fixed(c->path_length) + " m away";
+  }
+  return reply;
+}
+
+Reply RandomReasoner::Ask(const Request& r) {
+  std::vector<int> ids = CandidateIds(r);
+  // Fisher-Yates with the episode's generator.
+  for (size_t i = ids.size(); i > 1; --i) std::swap(ids[i - 1], ids[static_cast<size_t>(rng_.Int(0, static_cast<int>(i) - 1))]);
+  Reply reply;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    reply.ranked.push_back({ids[i], 1.0 - static_cast<double>(i) / static_cast<double>(ids.size())});
+  }
+  reply.reason = "a random order";
+  return reply;
+}
+
+}  // namespace zsn::agent::reasoning

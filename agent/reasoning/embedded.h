@@ -1,0 +1,56 @@
+// The embedded reasoner (backend "embedded", the default): no network,
+// deterministic, answers in microseconds from commonsense counted on real
+// data (agent/reasoning/commonsense.h) and the EAM's beliefs in the request:
+//   kRooms      P(room | target) by Bayes' rule;
+//   kFrontiers  value = sum over rooms P(target | room) * P(room at the
+//               frontier) (the room prior where the EAM knows nothing),
+//               times exp(-path / distance_scale);
+//   kObjects    P(target in the room | the object in it) times the same decay;
+//   kClassify   naive Bayes over the listed objects;
+//   kChooseText the best P(target | object) over the objects seen near a
+//               frontier (the target's base rate when none), times the decay.
+// Scores are these values themselves (in [0, 1]), so thresholds on them mean
+// probabilities.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "agent/reasoning/commonsense.h"
+#include "agent/reasoning/reasoner.h"
+#include "sim/api/rng.h"
+
+namespace zsn::agent::reasoning {
+
+struct EmbeddedConfig {
+  std::string tables = kCommonsensePath;  // the commonsense tables
+  double distance_scale = 15.0;           // m: a candidate this much farther is worth 1/e as much
+};
+
+class EmbeddedReasoner final : public Reasoner {
+ public:
+  // Loads the tables once per process and path.
+  static std::unique_ptr<EmbeddedReasoner> Make(const EmbeddedConfig& config);
+  EmbeddedReasoner(std::shared_ptr<const CommonsenseTables> tables, const EmbeddedConfig& config);
+  Reply Ask(const Request& request) override;
+  std::string name() const override { return "embedded"; }
+  const CommonsenseTables& tables() const { return *tables_; }
+
+ private:
+  std::shared_ptr<const CommonsenseTables> tables_;
+  EmbeddedConfig config_;
+};
+
+// The paper's "Random" ablation (backend "random"): the candidates in a
+// random order, from the episode's seed.
+class RandomReasoner final : public Reasoner {
+ public:
+  void Reset(uint64_t seed) override { rng_ = Rng(seed ^ 0x9e3779b97f4a7c15ULL); }
+  Reply Ask(const Request& request) override;
+  std::string name() const override { return "random"; }
+
+ private:
+  Rng rng_{0};
+};
+
+}  // namespace zsn::agent::reasoning

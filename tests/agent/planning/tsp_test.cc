@@ -1,0 +1,137 @@
+#include "agent/planning/tsp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "sim/api/error.h"
+
+namespace zsn::agent {
+namespace {
+
+using Matrix = std::vector<std::vector<double>>;
+
+Matrix Euclidean(const std::vector<std::pair<double, double>>& p) {
+  Matrix m(p.size(), std::vector<double>(p.size(), 0.0));
+  for (size_t i = 0; i < p.size(); ++i) {
+    for (size_t j = 0; j < p.size(); ++j) m[i][j] = std::hypot(p[i].first - p[j].first, p[i].second - p[j].second);
+  }
+  return m;
+}
+
+double BruteForce(const Matrix& m) {
+  std::vector<int> rest;
+  for (int i = 1; i < static_cast<int>(m.size()); ++i) rest.push_back(i);
+  double best = std::numeric_limits<double>::infinity();
+  do {
+    std::vector<int> order{0};
+    order.insert(order.end(), rest.begin(), rest.end());
+    best = std::min(best, TourCost(m, order));
+  } while (std::next_permutation(rest.begin(), rest.end()));
+  return best;
+}
+
+bool IsPermutationFromZero(const std::vector<int>& order, size_t n) {
+  if (order.size() != n || order[0] != 0) return false;
+  std::vector<int> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t i = 0; i < n; ++i) {
+    if (sorted[i] != static_cast<int>(i)) return false;
+  }
+  return true;
+}
+
+TEST(Tsp, PointsOnALineGoToTheNearEndFirst) {
+  // Robot at 0; goals at -1, 1, 2, 3 m: the short way is -1 first (1 + 2 + 1 + 1 = 5 m),
+  // not 1, 2, 3 and back to -1 (1 + 1 + 1 + 4 = 7 m).
+  const Matrix m = Euclidean({{0, 0}, {3, 0}, {-1, 0}, {1, 0}, {2, 0}});
+  const Tour t = SolveOpenTour(m);
+  EXPECT_TRUE(t.exact);
+  EXPECT_EQ(t.order, (std::vector<int>{0, 2, 3, 4, 1}));
+  EXPECT_DOUBLE_EQ(t.cost, 5.0);
+}
+
+TEST(Tsp, HeldKarpMatchesBruteForceOnRandomAsymmetricInstances) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 10.0);
+  for (int n = 1; n <= 8; ++n) {
+    for (int trial = 0; trial < 5; ++trial) {
+      Matrix m(n, std::vector<double>(n, 0.0));
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) m[i][j] = i == j ? 0.0 : u(rng);
+      }
+      const Tour t = SolveOpenTour(m);
+      ASSERT_TRUE(IsPermutationFromZero(t.order, n));
+      EXPECT_TRUE(t.exact);
+      EXPECT_NEAR(t.cost, BruteForce(m), 1e-9) << "n=" << n << " trial " << trial;
+      EXPECT_NEAR(t.cost, TourCost(m, t.order), 1e-9);
+    }
+  }
+}
+
+TEST(Tsp, HeuristicIsValidAndNearTheOptimumOnEuclideanInstances) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 20.0);
+  TspConfig heuristic;
+  heuristic.max_exact = 0;
+  double ratio_sum = 0.0;
+  int trials = 0;
+  for (int n = 3; n <= 9; ++n) {
+    for (int trial = 0; trial < 6; ++trial) {
+      std::vector<std::pair<double, double>> p;
+      for (int i = 0; i < n; ++i) p.emplace_back(u(rng), u(rng));
+      const Matrix m = Euclidean(p);
+      const Tour h = SolveOpenTour(m, heuristic);
+      ASSERT_TRUE(IsPermutationFromZero(h.order, n));
+      EXPECT_FALSE(h.exact);
+      const double opt = BruteForce(m);
+      EXPECT_GE(h.cost, opt - 1e-9);
+      // 2-opt + or-opt local optima on small planar instances stay within 20% here.
+      EXPECT_LE(h.cost, 1.2 * opt) << "n=" << n << " trial " << trial;
+      ratio_sum += h.cost / opt;
+      ++trials;
+    }
+  }
+  EXPECT_LT(ratio_sum / trials, 1.03);
+}
+
+TEST(Tsp, BeyondTheExactLimitAConvexRingIsVisitedInRingOrder) {
+  // 20 points on a circle, the robot on it too: the optimum walks round the ring
+  // one way (19 chords); any crossing is undone by 2-opt.
+  std::vector<std::pair<double, double>> p;
+  for (int i = 0; i < 20; ++i) p.emplace_back(std::cos(2 * M_PI * i / 20), std::sin(2 * M_PI * i / 20));
+  const Matrix m = Euclidean(p);
+  const Tour t = SolveOpenTour(m);
+  EXPECT_FALSE(t.exact);
+  ASSERT_TRUE(IsPermutationFromZero(t.order, 20));
+  EXPECT_NEAR(t.cost, 19 * m[0][1], 1e-9);
+}
+
+TEST(Tsp, UnreachablePointsGoLast) {
+  const double inf = std::numeric_limits<double>::infinity();
+  // Point 1 cannot be reached from anywhere: the reachable 2, 3 come first.
+  const Matrix m = {{0, inf, 1, 2}, {inf, 0, inf, inf}, {1, inf, 0, 1}, {2, inf, 1, 0}};
+  const Tour t = SolveOpenTour(m);
+  ASSERT_TRUE(IsPermutationFromZero(t.order, 4));
+  EXPECT_EQ(t.order, (std::vector<int>{0, 2, 3, 1}));
+  EXPECT_TRUE(std::isinf(t.cost));
+}
+
+TEST(Tsp, OnlyTheStart) {
+  const Tour t = SolveOpenTour({{0.0}});
+  EXPECT_EQ(t.order, (std::vector<int>{0}));
+  EXPECT_EQ(t.cost, 0.0);
+}
+
+TEST(Tsp, BadMatricesAreErrors) {
+  EXPECT_THROW(SolveOpenTour({}), Error);
+  EXPECT_THROW(SolveOpenTour({{0, 1}, {1}}), Error);
+  EXPECT_THROW(SolveOpenTour({{0, -1}, {1, 0}}), Error);
+  EXPECT_THROW(SolveOpenTour({{0, std::nan("")}, {1, 0}}), Error);
+}
+
+}  // namespace
+}  // namespace zsn::agent

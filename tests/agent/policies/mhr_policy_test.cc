@@ -1,0 +1,297 @@
+#include "agent/policies/mhr_policy.h"
+
+#include <atomic>
+#include <filesystem>
+#include <regex>
+#include <thread>
+
+#include <httplib.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "benchmark/metrics/metrics.h"
+#include "sim/env/env.h"
+#include "scenes/furnish/furnisher.h"
+#include "scenes/procgen/house_generator.h"
+#include "tests/scenes/fixtures.h"
+
+namespace zsn::agent {
+namespace {
+
+namespace rs = reasoning;
+
+// A free 10 x 10 m map, and frontiers of a few cells around the given points.
+struct World {
+  MapFrame frame;
+  std::vector<Frontier> frontiers;
+  ObjectMap objects;
+  Rng rng{0};
+  World(const std::vector<Eigen::Vector2d>& at) {
+    frame.grid = cv::Mat(100, 100, CV_8U, cv::Scalar(static_cast<int>(Cell::kFree)));
+    for (const Eigen::Vector2d& p : at) {
+      Frontier f;
+      const cv::Point c = frame.ToCell(p.x(), p.y());
+      for (int d = -2; d <= 2; ++d) f.cells.push_back({c.x + d, c.y});
+      f.centroid = p;
+      f.waypoint = p;
+      f.waypoint_cell = c;
+      f.path_length = p.norm();
+      frontiers.push_back(f);
+    }
+  }
+  GoalContext Context(int step) {
+    GoalContext c;
+    c.target = api::ObjectCategory::kToilet;
+    c.pose = {0.05, 0.05, 0.0};
+    c.step = step;
+    c.map = &frame;
+    c.frontiers = &frontiers;
+    c.objects = &objects;
+    c.rng = &rng;
+    c.path_lengths = [](const Eigen::Vector2d& from, const std::vector<Eigen::Vector2d>& to) {
+      std::vector<double> d;
+      for (const Eigen::Vector2d& p : to) d.push_back((p - from).norm());
+      return d;
+    };
+    return c;
+  }
+};
+
+TEST(MhrSelector, AsksCommonsenseOnceAndFollowsTheEnvironmentLevelsChoice) {
+  std::vector<rs::Question> asked;
+  auto reasoner = std::make_unique<rs::ScriptedReasoner>([&asked](const rs::Request& q) {
+    asked.push_back(q.question);
+    rs::Reply r;
+    if (q.question == rs::Question::kRooms) {
+      r.ranked = {{static_cast<int>(api::RoomType::kBathroom), 0.9}};
+    } else {
+      // The farthest frontier first, far ahead of the others.
+      r.ranked = {{3, 0.9}, {1, 0.1}, {2, 0.1}};
+    }
+    return r;
+  });
+  MhrConfig c;
+  c.reason_every = 10;
+  auto s = MakeMhrSelector(c, std::move(reasoner));
+  s->Reset(api::ObjectCategory::kToilet, 1);
+  World w({{2, 0}, {4, 0}, {8, 0}});
+  GoalContext ctx = w.Context(0);
+  EXPECT_FALSE(s->SearchPoint(ctx));
+  EXPECT_EQ(s->Choose(ctx), std::optional<size_t>(2));
+  ASSERT_EQ(asked.size(), 2u);
+  EXPECT_EQ(asked[0], rs::Question::kRooms);
+  EXPECT_EQ(asked[1], rs::Question::kFrontiers);
+  // No event before reason_every steps: no new question.
+  ctx = w.Context(5);
+  EXPECT_FALSE(s->SearchPoint(ctx));
+  EXPECT_EQ(s->Choose(ctx), std::optional<size_t>(2));
+  EXPECT_EQ(asked.size(), 2u);
+  // The goal vanishes: the environment level is asked again, not commonsense.
+  w.frontiers.pop_back();
+  ctx = w.Context(6);
+  s->SearchPoint(ctx);
+  EXPECT_EQ(asked.size(), 3u);
+  EXPECT_EQ(asked[2], rs::Question::kFrontiers);
+  const ReasoningStats st = s->reasoning();
+  EXPECT_TRUE(st.active);
+  EXPECT_EQ(st.calls, 3);
+}
+
+TEST(MhrSelector, TheKeptFrontiersAreVisitedInTourOrder) {
+  // Both kept frontiers score alike; the tour from the robot at the origin
+  // goes to the one at 3 m before the one at 6 m, whatever the ranking says.
+  auto reasoner = std::make_unique<rs::ScriptedReasoner>([](const rs::Request& q) {
+    rs::Reply r;
+    if (q.question == rs::Question::kRooms) {
+      r.ranked = {{static_cast<int>(api::RoomType::kBathroom), 0.9}};
+    } else {
+      r.ranked = {{2, 0.8}, {1, 0.7}};
+    }
+    return r;
+  });
+  MhrConfig c;
+  c.frontier_picks = 2;
+  auto s = MakeMhrSelector(c, std::move(reasoner));
+  s->Reset(api::ObjectCategory::kToilet, 1);
+  World w({{3, 0}, {6, 0}});
+  GoalContext ctx = w.Context(0);
+  s->SearchPoint(ctx);
+  EXPECT_EQ(s->Choose(ctx), std::optional<size_t>(0));
+}
+
+// A furnished generated house and a start a third of the way through its
+// navigable cells (the bed not in view at the start).
+struct House {
+  std::shared_ptr<const sim::SceneModel> scene;
+  api::Pose start;
+};
+House GeneratedHouse() {
+  scenes::Layout l = scenes::GenerateHouse(12);
+  scenes::Furnish(l, 12);
+  House h;
+  h.scene = sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
+  std::vector<cv::Point> cells;
+  cv::findNonZero(h.scene->nav().navigable(), cells);
+  const scenes::Vec2 p = h.scene->nav().spec().Center(cells[cells.size() / 3].x, cells[cells.size() / 3].y);
+  h.start = {p.x(), p.y(), 0.3};
+  return h;
+}
+
+TEST(EamMhrPolicy, FindsTheBedThroughTheDoorAndRepeatsItself) {
+  const scenes::Layout l = scenes::testing::TwoRooms();
+  const auto scene = sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
+  int steps[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    sim::Env env(scene, {});
+    sim::Episode e;
+    e.id = "t";
+    e.start = {6.5, 2.0, 0.0};
+    e.target = api::ObjectCategory::kBed;
+    api::Observation o = env.Reset(e);
+    auto p = PolicyRegistry::Default().Make("eam-mhr", {{"diffusion", 0}});
+    Task task;
+    task.target = e.target;
+    task.seed = 1;
+    p->Reset(task, o);
+    while (!env.done()) o = env.Step(p->Act(o));
+    const double dtg = scene->nav().GeodesicToCategory(o.pose.x, o.pose.y, e.target);
+    EXPECT_TRUE(env.called_stop());
+    EXPECT_LT(dtg, 1.0) << "stopped: " << p->stop_reason() << " after " << env.steps() << " steps";
+    const PolicyStats st = p->stats();
+    EXPECT_TRUE(st.reasoning.active);
+    EXPECT_EQ(st.reasoning.failures, 0);
+    steps[k] = env.steps();
+  }
+  EXPECT_EQ(steps[0], steps[1]);
+}
+
+TEST(EamMhrPolicy, ReasonsAtEachLevelInAHouseAndRepeatsItself) {
+  const House h = GeneratedHouse();
+  std::vector<int> calls;
+  std::vector<std::vector<api::Pose>> runs;
+  for (int k = 0; k < 2; ++k) {
+    sim::Env env(h.scene, {});
+    sim::Episode e;
+    e.id = "t";
+    e.start = h.start;
+    e.target = api::ObjectCategory::kBed;
+    api::Observation o = env.Reset(e);
+    auto p = PolicyRegistry::Default().Make("eam-mhr", {{"diffusion", 0}});
+    Task task;
+    task.target = e.target;
+    task.seed = 5;
+    p->Reset(task, o);
+    std::vector<api::Pose> poses;
+    while (!env.done()) {
+      o = env.Step(p->Act(o));
+      poses.push_back(o.pose);
+    }
+    const PolicyStats st = p->stats();
+    EXPECT_GE(st.reasoning.calls, 2) << "commonsense and at least one environment-level question";
+    EXPECT_EQ(st.reasoning.fallbacks, 0);
+    EXPECT_EQ(st.reasoning.tokens, 0);  // the embedded reasoner reports none
+    EXPECT_GT(p->part_times().reasoning, 0.0);
+    calls.push_back(st.reasoning.calls);
+    runs.push_back(poses);
+  }
+  EXPECT_EQ(calls[0], calls[1]);
+  ASSERT_EQ(runs[0].size(), runs[1].size());
+  for (size_t i = 0; i < runs[0].size(); ++i) EXPECT_EQ(runs[0][i].x, runs[1][i].x);
+}
+
+// A local chat-completions endpoint that ranks the listed candidates last
+// first (not what the embedded reasoner says), as an MLLM would answer.
+class ReverseEndpoint {
+ public:
+  ReverseEndpoint() {
+    server_.Post("/v1/chat/completions", [this](const httplib::Request& req, httplib::Response& res) {
+      ++requests_;
+      const nlohmann::json body = nlohmann::json::parse(req.body);
+      const std::string text = body["messages"][1]["content"][0]["text"];
+      std::vector<int> ids;
+      static const std::regex line(R"(- (?:id|frontier|object) (\d+):)");
+      for (std::sregex_iterator it(text.begin(), text.end(), line), end; it != end; ++it) ids.push_back(std::stoi((*it)[1]));
+      nlohmann::json ranked = nlohmann::json::array();
+      for (size_t i = 0; i < ids.size(); ++i) ranked.push_back({{"id", ids[ids.size() - 1 - i]}, {"score", 0.9 * (1.0 - static_cast<double>(i) / ids.size())}});
+      const nlohmann::json content = {{"ranked", ranked}, {"reason", "the last listed first"}};
+      res.set_content(nlohmann::json{{"choices", {{{"message", {{"role", "assistant"}, {"content", content.dump()}}}}}},
+                                     {"usage", {{"prompt_tokens", 100}, {"completion_tokens", 20}}}}
+                          .dump(),
+                      "application/json");
+    });
+    port_ = server_.bind_to_any_port("127.0.0.1");
+    thread_ = std::thread([this] { server_.listen_after_bind(); });
+    while (!server_.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ~ReverseEndpoint() {
+    server_.stop();
+    thread_.join();
+  }
+  std::string url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/v1"; }
+  int requests() const { return requests_; }
+
+ private:
+  httplib::Server server_;
+  std::thread thread_;
+  int port_ = 0;
+  std::atomic<int> requests_{0};
+};
+
+struct EpisodeTrace {
+  std::vector<api::Pose> poses;
+  PolicyStats stats;
+};
+
+EpisodeTrace RunEpisode(const House& h, const Params& params) {
+  sim::Env env(h.scene, {});
+  sim::Episode e;
+  e.id = "t";
+  e.start = h.start;
+  e.target = api::ObjectCategory::kBed;
+  api::Observation o = env.Reset(e);
+  auto p = PolicyRegistry::Default().Make("eam-mhr", params);
+  Task task;
+  task.target = e.target;
+  task.seed = 3;
+  p->Reset(task, o);
+  EpisodeTrace r;
+  while (!env.done()) {
+    o = env.Step(p->Act(o));
+    r.poses.push_back(o.pose);
+  }
+  r.stats = p->stats();
+  return r;
+}
+
+TEST(EamMhrPolicy, AnEpisodeAgainstAnEndpointIsRecordedAndReplayedIdenticallyOffline) {
+  const House scene = GeneratedHouse();
+  const std::filesystem::path cache = std::filesystem::temp_directory_path() / "zsn_mhr_replay" / "cache.jsonl";
+  std::filesystem::remove_all(cache.parent_path());
+  Params p = {{"diffusion", 0}, {"reasoner", "openai"}, {"llm_model", "reverse"}, {"llm_images", 1},
+              {"reasoner_cache", cache.string()}, {"reasoner_cache_mode", "record"}};
+  EpisodeTrace recorded;
+  {
+    ReverseEndpoint endpoint;
+    p["llm_base_url"] = endpoint.url();
+    recorded = RunEpisode(scene, p);
+    EXPECT_GT(endpoint.requests(), 1);
+    EXPECT_EQ(endpoint.requests(), recorded.stats.reasoning.calls);
+  }
+  EXPECT_EQ(recorded.stats.reasoning.failures, 0);
+  EXPECT_EQ(recorded.stats.reasoning.tokens, 120L * recorded.stats.reasoning.calls);
+  // The endpoint is gone: replay-only answers every question from the file.
+  p["llm_base_url"] = "http://127.0.0.1:1/v1";
+  p["reasoner_cache_mode"] = "replay-only";
+  const EpisodeTrace replayed = RunEpisode(scene, p);
+  EXPECT_EQ(replayed.stats.reasoning.cache_hits, replayed.stats.reasoning.calls);
+  EXPECT_EQ(replayed.stats.reasoning.failures, 0);
+  ASSERT_EQ(replayed.poses.size(), recorded.poses.size());
+  for (size_t i = 0; i < replayed.poses.size(); ++i) {
+    EXPECT_EQ(replayed.poses[i].x, recorded.poses[i].x);
+    EXPECT_EQ(replayed.poses[i].y, recorded.poses[i].y);
+    EXPECT_EQ(replayed.poses[i].yaw, recorded.poses[i].yaw);
+  }
+}
+
+}  // namespace
+}  // namespace zsn::agent

@@ -1,0 +1,6 @@
+zsn_test(NAME commonsense_test SOURCES commonsense_test.cc DEPS zsn::agent::reasoning zsn::agent::reasoning_training)
+zsn_test(NAME prompts_test SOURCES prompts_test.cc DEPS zsn::agent::reasoning)
+zsn_test(NAME embedded_test SOURCES embedded_test.cc DEPS zsn::agent::reasoning)
+zsn_test(NAME cache_test SOURCES cache_test.cc DEPS zsn::agent::reasoning)
+zsn_test(NAME openai_test SOURCES openai_test.cc DEPS zsn::agent::reasoning cpp-httplib)
+zsn_test(NAME pictures_test SOURCES pictures_test.cc DEPS zsn::agent::reasoning OpenCV::imgcodecs)
