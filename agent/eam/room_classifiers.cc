@@ -3,9 +3,51 @@
 #include <map>
 #include <mutex>
 
+#include "agent/reasoning/embedded.h"
 #include "sim/api/error.h"
 
 namespace zsn::agent::eam {
+namespace {
+
+// LLM-EAM: the Reasoner's classification question (kClassify) as a scene
+// classifier. The reasoner is shared by the workers: one question at a time.
+class ReasonerRoomClassifier final : public sbert::SceneClassifier {
+ public:
+  explicit ReasonerRoomClassifier(std::unique_ptr<reasoning::Reasoner> reasoner) : reasoner_(std::move(reasoner)) {}
+  std::vector<double> Classify(const std::vector<std::string>& objects) const override {
+    reasoning::Request q;
+    q.question = reasoning::Question::kClassify;
+    for (const std::string& o : objects) {
+      if (const auto k = api::ObjectCategoryFromName(api::NormalizeLabel(o))) q.objects.push_back(*k);
+    }
+    for (api::RoomType r : api::AllRoomTypes()) {
+      reasoning::Candidate c;
+      c.id = static_cast<int>(r);
+      c.room = r;
+      q.candidates.push_back(c);
+    }
+    std::vector<double> p(api::kNumRoomTypes, 0.0);
+    reasoning::Reply a;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      a = reasoner_->Ask(q);
+    }
+    double sum = 0.0;
+    for (const reasoning::Ranked& x : a.ranked) {
+      if (x.id >= 0 && x.id < api::kNumRoomTypes) p[x.id] = x.score, sum += x.score;
+    }
+    if (a.failed || sum <= 0.0) return std::vector<double>(api::kNumRoomTypes, 1.0 / api::kNumRoomTypes);
+    for (double& x : p) x /= sum;
+    return p;
+  }
+  std::string name() const override { return "reasoner"; }
+
+ private:
+  mutable std::mutex mutex_;
+  std::unique_ptr<reasoning::Reasoner> reasoner_;
+};
+
+}  // namespace
 
 const std::vector<std::string>& RoomClassifierNames() {
   static const std::vector<std::string> names = {"sbert", "sbert-base", "naive-bayes", "reasoner", "visual"};
@@ -30,7 +72,7 @@ RoomClassifier LoadRoomClassifier(const std::string& name, const ClassifierPaths
   } else if (name == "naive-bayes") {
     source = paths.naive_bayes;
   } else if (name == "reasoner") {
-    throw Error("room classifier \"reasoner\" (LLM-EAM) asks the Reasoner of agent/reasoning, which is not built yet");
+    source = paths.commonsense;
   } else if (name == "visual") {
     source = paths.visual;
   } else {
@@ -44,6 +86,10 @@ RoomClassifier LoadRoomClassifier(const std::string& name, const ClassifierPaths
   c.name = name;
   if (name == "naive-bayes") {
     c.scene = std::make_shared<sbert::NaiveBayesClassifier>(sbert::NaiveBayesClassifier::Load(source));
+  } else if (name == "reasoner") {
+    reasoning::EmbeddedConfig e;
+    e.tables = source;
+    c.scene = std::make_shared<ReasonerRoomClassifier>(reasoning::EmbeddedReasoner::Make(e));
   } else if (name == "visual") {
     c.visual = VisualRoomClassifier::Load(source);
   } else {

@@ -5,8 +5,10 @@
 //   sbert-base   the shipped base encoder before fine-tuning (agent/sbert/models/base)
 //   naive-bayes  object-presence naive Bayes, counts committed in
 //                agent/sbert/models/naive_bayes.json (`zsonbench train naive-bayes`)
-//   reasoner     LLM-EAM: the Reasoner of agent/reasoning, asked every few
-//                frames (EamConfig::classify_every); lands with the MHR issue
+//   reasoner     LLM-EAM: the Reasoner of agent/reasoning asked which room
+//                type the objects describe (kClassify), every few frames
+//                (EamConfig::classify_every); the embedded reasoner (naive
+//                Bayes over its commonsense tables, agent/reasoning/models)
 //   visual       GLIP-EAM: a room classifier on the whole RGB frame
 //                (agent/eam/visual_room.h; agent/eam/models/visual_room,
 //                `zsonbench train visual-room`)
@@ -28,6 +30,7 @@ struct ClassifierPaths {
   std::string sbert_base = "agent/sbert/models/base";
   std::string naive_bayes = "agent/sbert/models/naive_bayes.json";
   std::string visual = "agent/eam/models/visual_room";
+  std::string commonsense = "agent/reasoning/models/commonsense.json";  // room_classifier = reasoner
 };
 
 // What classifies a frame: a scene classifier of its objects' names, or (visual) one of its pixels.

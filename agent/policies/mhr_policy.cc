@@ -243,21 +243,23 @@ class MhrSelector final : public GoalSelector {
       if (!where.empty()) {
         const std::vector<double> lengths = ctx.path_lengths(robot, where);
         for (size_t i = 0; i < seen.size(); ++i) {
+          // Far by path (another room behind a wall): not a candidate.
+          if (!(lengths[i] <= config_.object_radius)) continue;
           rs::Candidate c;
-          c.id = static_cast<int>(i) + 1;
+          c.id = static_cast<int>(q.candidates.size()) + 1;
           c.position = where[i];
-          c.path_length = std::isfinite(lengths[i]) ? lengths[i] : 1e3;
+          c.path_length = lengths[i];
           c.objects = {seen[i]->category};
           q.candidates.push_back(c);
         }
+      }
+      if (!q.candidates.empty()) {
         if (pictures) AddPicture(q, "objects", rs::PaintObjectPicture(picture_map, q.candidates, ctx.pose), ctx.step);
         const rs::Reply a = Ask(q);
         int kept = 0;
         for (const rs::Ranked& x : a.ranked) {
           if (kept >= config_.object_picks || x.score < config_.min_object_score) break;
-          const rs::Candidate& c = q.candidates[static_cast<size_t>(x.id - 1)];
-          if (!std::isfinite(lengths[static_cast<size_t>(x.id - 1)])) continue;
-          picks.push_back({false, c.position});
+          picks.push_back({false, q.candidates[static_cast<size_t>(x.id - 1)].position});
           ++kept;
         }
       }
@@ -318,7 +320,14 @@ class MhrSelector final : public GoalSelector {
 
 std::vector<ParamSpec> BuildMhrParams() {
   std::vector<ParamSpec> p = LoopParams();
-  for (const ParamSpec& s : EamParams()) p.push_back(s);
+  for (ParamSpec s : EamParams()) {
+    // Cheaper inpainting than eam-frontier's (2 samples, at least 50 frames
+    // apart): on the procgen-val long episodes as good and 1.6x Frontier's
+    // time a step instead of 2.4x (docs/reasoning.md).
+    if (s.name == "diffusion_samples") s.default_value = 2;
+    if (s.name == "diffusion_min_gap") s.default_value = 50;
+    p.push_back(s);
+  }
   const MhrConfig m;
   const rs::OpenAiConfig o;
   const rs::EmbeddedConfig e;

@@ -34,8 +34,8 @@ struct MhrConfig {
   double keep_score = 0.5;        // ... each with at least this share of the best score
   double switch_ratio = 1.5;      // the frontier followed stays first unless another scores this many times as much
   int object_picks = 2;           // object points kept
-  double min_object_score = 0.2;  // the least score of a kept object
-  double object_radius = 6.0;     // m: detected objects this near the robot are object-level candidates
+  double min_object_score = 0.2;  // the least score of a kept object (embedded: its lift over the target's base rate)
+  double object_radius = 6.0;     // m of path: detected objects this near the robot are object-level candidates
   double min_object_confidence = 1.0;  // summed detection scores of an object candidate
   double likely_mass = 0.8;       // E_Q: the likeliest room types up to this probability
   int max_likely = 3;             // ... and at most this many

@@ -85,13 +85,17 @@ Reply EmbeddedReasoner::Ask(const Request& r) {
     case Question::kFrontiers:
       for (const Candidate& c : r.candidates) score.push_back(value(c.rooms) * decay(c));
       break;
-    case Question::kObjects:
+    case Question::kObjects: {
+      // The lift over the target's base rate: (P(t | o) - P(t)) / (1 - P(t)),
+      // 0 for an object that says nothing about the target.
+      const double base = value({});
       for (const Candidate& c : r.candidates) {
         double best = 0.0;
         for (api::ObjectCategory k : c.objects) best = std::max(best, t.Cooccurrence(k, target));
-        score.push_back(best * decay(c));
+        score.push_back(std::max(0.0, best - base) / std::max(1e-9, 1.0 - base) * decay(c));
       }
       break;
+    }
     case Question::kChooseText:
       for (const Candidate& c : r.candidates) {
         double best = value({});
@@ -109,7 +113,8 @@ Reply EmbeddedReasoner::Ask(const Request& r) {
     if (r.question == Question::kFrontiers) {
       why = "P(" + target_text + " | rooms there) = " + Fixed(value(c->rooms));
     } else {
-      why = "P(" + target_text + " | objects there) = " + Fixed(score[c - r.candidates.data()] / decay(*c));
+      why = (r.question == Question::kObjects ? "lift of P(" : "P(") + target_text + " | objects there)" +
+            (r.question == Question::kObjects ? " over its base rate = " : " = ") + Fixed(score[c - r.candidates.data()] / decay(*c));
     }
     reply.reason = std::string(r.question == Question::kObjects ? "object " : "frontier ") + std::to_string(id) + ": " +
                    why + ", " + Fixed(c->path_length) + " m away";

@@ -5,7 +5,9 @@
 //   kFrontiers  value = sum over rooms P(target | room) * P(room at the
 //               frontier) (the room prior where the EAM knows nothing),
 //               times exp(-path / distance_scale);
-//   kObjects    P(target in the room | the object in it) times the same decay;
+//   kObjects    how much the object raises the odds of the target in its
+//               room: (P(target | object) - P(target)) / (1 - P(target)), 0
+//               when it does not, times the same decay;
 //   kClassify   naive Bayes over the listed objects;
 //   kChooseText the best P(target | object) over the objects seen near a
 //               frontier (the target's base rate when none), times the decay.

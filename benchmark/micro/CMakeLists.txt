@@ -8,7 +8,7 @@ target_link_libraries(sim_bench PRIVATE benchmark::benchmark zsn::sim::env zsn::
 add_executable(agent_bench agent_bench.cc)
 target_compile_options(agent_bench PRIVATE -Wall -Wextra)
 target_include_directories(agent_bench PRIVATE ${ZSN_SOURCE_ROOT})
-target_link_libraries(agent_bench PRIVATE benchmark::benchmark zsn::agent::policies zsn::agent::eam zsn::agent::sbert zsn::agent::mapping zsn::sim::env
+target_link_libraries(agent_bench PRIVATE benchmark::benchmark zsn::agent::policies zsn::agent::reasoning zsn::agent::eam zsn::agent::sbert zsn::agent::mapping zsn::sim::env
                       zsn::scenes::furnish zsn::scenes::mesh zsn::scenes::procgen)
 
 add_executable(sbert_bench sbert_bench.cc)

@@ -10,6 +10,9 @@
 // figure is the mean over a drive whose map grows from nothing.
 #include <benchmark/benchmark.h>
 
+#include "agent/planning/tsp.h"
+#include "agent/reasoning/embedded.h"
+
 #include <memory>
 #include <vector>
 
@@ -183,6 +186,41 @@ void BM_PlanStepLongNarrowHouse(benchmark::State& state) {
   state.counters["frontiers"] = static_cast<double>(frontiers);
 }
 BENCHMARK(BM_PlanStepLongNarrowHouse)->Unit(benchmark::kMillisecond);
+
+// One environment-level question to the embedded reasoner: 10 frontiers with
+// room vectors and objects near them (MHR's decision, without the TSP).
+void BM_EmbeddedFrontierQuestion(benchmark::State& state) {
+  auto reasoner = agent::reasoning::EmbeddedReasoner::Make({});
+  agent::reasoning::Request q;
+  q.question = agent::reasoning::Question::kFrontiers;
+  q.target = api::ObjectCategory::kToilet;
+  for (int i = 1; i <= 10; ++i) {
+    agent::reasoning::Candidate c;
+    c.id = i;
+    c.path_length = 1.5 * i;
+    c.rooms.assign(api::kNumRoomTypes, 0.0);
+    c.rooms[i % api::kNumRoomTypes] = 0.7;
+    c.rooms[(i + 3) % api::kNumRoomTypes] = 0.3;
+    c.objects = {api::ObjectCategory::kSink, api::ObjectCategory::kChair};
+    q.candidates.push_back(c);
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(reasoner->Ask(q));
+}
+BENCHMARK(BM_EmbeddedFrontierQuestion)->Unit(benchmark::kMicrosecond);
+
+// The exact tour of the robot and N goal points (Held-Karp up to 12).
+void BM_TspOpenTour(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)) + 1;
+  Rng rng(3);
+  std::vector<std::pair<double, double>> p;
+  for (int i = 0; i < n; ++i) p.emplace_back(rng.Uniform(0, 20), rng.Uniform(0, 20));
+  std::vector<std::vector<double>> cost(n, std::vector<double>(n));
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) cost[i][j] = std::hypot(p[i].first - p[j].first, p[i].second - p[j].second);
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(agent::SolveOpenTour(cost));
+}
+BENCHMARK(BM_TspOpenTour)->Arg(4)->Arg(12)->Arg(30)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -13,7 +13,7 @@ namespace {
 int Top(const std::vector<double>& p) { return static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin()); }
 
 TEST(RoomClassifiers, EachShippedOneLoadsByNameAndClassifies) {
-  for (const std::string name : {"sbert", "sbert-base", "naive-bayes"}) {
+  for (const std::string name : {"sbert", "sbert-base", "naive-bayes", "reasoner"}) {
     SCOPED_TRACE(name);
     const auto c = LoadRoomClassifier(name).scene;
     ASSERT_NE(c, nullptr);
@@ -26,7 +26,7 @@ TEST(RoomClassifiers, EachShippedOneLoadsByNameAndClassifies) {
     EXPECT_EQ(LoadRoomClassifier(name).scene, c);  // loaded once, shared
   }
   // The trained ones know a bedroom and a kitchen when they see one.
-  for (const std::string name : {"sbert", "naive-bayes"}) {
+  for (const std::string name : {"sbert", "naive-bayes", "reasoner"}) {
     SCOPED_TRACE(name);
     const auto c = LoadRoomClassifier(name).scene;
     EXPECT_EQ(Top(c->Classify({"bed", "chest of drawers"})), static_cast<int>(api::RoomType::kBedroom));
@@ -34,13 +34,7 @@ TEST(RoomClassifiers, EachShippedOneLoadsByNameAndClassifies) {
   }
 }
 
-TEST(RoomClassifiers, UnbuiltAndUnknownNamesAreErrorsThatSaySo) {
-  try {
-    LoadRoomClassifier("reasoner");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("Reasoner"), std::string::npos) << e.what();
-  }
+TEST(RoomClassifiers, UnknownNamesAndMissingFilesAreErrors) {
   try {
     LoadRoomClassifier("glip");
     FAIL();
@@ -50,6 +44,8 @@ TEST(RoomClassifiers, UnbuiltAndUnknownNamesAreErrorsThatSaySo) {
   ClassifierPaths missing;
   missing.naive_bayes = "/nonexistent/naive_bayes.json";
   EXPECT_THROW(LoadRoomClassifier("naive-bayes", missing), Error);
+  missing.commonsense = "/nonexistent/commonsense.json";
+  EXPECT_THROW(LoadRoomClassifier("reasoner", missing), Error);
 }
 
 }  // namespace

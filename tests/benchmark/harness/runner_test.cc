@@ -415,18 +415,36 @@ policy = "eam-frontier"
 [config.params]
 diffusion_samples = 1
 diffusion_steps = 2
+
+[[config]]
+name = "mhr"
+policy = "eam-mhr"
+[config.params]
+diffusion = 0
 )");
   const Suite suite = ReadSuite((dir_ / "eam.toml").string());
   RunSuite(suite, Options("eam", 1));
   const auto rows = Lines(Read("eam", "episodes.csv"));
-  ASSERT_EQ(rows.size(), 5u);
+  ASSERT_EQ(rows.size(), 7u);
   const auto header = SplitCsvLine(rows[0]);
   const size_t suc = std::find(header.begin(), header.end(), "suc") - header.begin();
   ASSERT_LT(suc, header.size());
+  const size_t calls = std::find(header.begin(), header.end(), "reasoner_calls") - header.begin();
+  ASSERT_EQ(header.size(), calls + 5) << "reasoner_calls, _failures, _fallbacks, _cache_hits, _tokens come last";
   for (size_t i = 1; i < rows.size(); ++i) {
     const auto f = SplitCsvLine(rows[i]);
     ASSERT_EQ(f.size(), header.size());
-    if (f[0] == "eam") {
+    if (f[0] == "mhr") {
+      // The embedded reasoner: asked at least the commonsense question, never failing, no tokens.
+      EXPECT_GE(std::stoi(f[calls]), 1) << rows[i];
+      EXPECT_EQ(f[calls + 1], "0");
+      EXPECT_EQ(f[calls + 2], "0");
+      EXPECT_EQ(f[calls + 3], "0");
+      EXPECT_EQ(f[calls + 4], "0");
+    } else {
+      EXPECT_TRUE(f[calls].empty()) << rows[i];
+    }
+    if (f[0] == "eam" || f[0] == "mhr") {
       ASSERT_FALSE(f[suc].empty()) << rows[i];
       EXPECT_GE(std::stod(f[suc]), 0.0);
       EXPECT_LE(std::stod(f[suc]), 1.0);
