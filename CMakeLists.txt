@@ -32,13 +32,14 @@ endif()
 
 # The source root, so includes read "scenes/layout/layout.h".
 set(ZSN_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
-# Where the git revision comes from for run records.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  OUTPUT_VARIABLE ZSN_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT ZSN_GIT_REVISION)
-  set(ZSN_GIT_REVISION unknown)
-endif()
+# The git revision for run records, read at every build (not at configure):
+# a generated source behind benchmark/harness/build_info.h.
+set(ZSN_GIT_REVISION_SOURCE ${CMAKE_BINARY_DIR}/generated/git_revision.cc)
+add_custom_target(zsn_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${ZSN_GIT_REVISION_SOURCE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${ZSN_GIT_REVISION_SOURCE}
+  COMMENT "git revision")
 
 add_subdirectory(sim)
 add_subdirectory(scenes)

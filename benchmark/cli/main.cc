@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "benchmark/cli/bench_commands.h"
+#include "benchmark/harness/build_info.h"
 #include "benchmark/cli/diffusion_commands.h"
 #include "benchmark/cli/eam_commands.h"
 #include "benchmark/cli/reasoning_commands.h"
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
 
   CLI::App app{"zsonbench: a benchmark harness for zero-shot object navigation in simulated houses"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("zsonbench ") + ZSN_VERSION + " (" + ZSN_GIT_REVISION + ")");
+  app.set_version_flag("--version", std::string("zsonbench ") + ZSN_VERSION + " (" + zsn::bench::GitRevision() + ")");
   zsn::cli::AddScenesCommands(app, zsn::cli::WriteFirstPersonView);
   zsn::cli::AddSimCommands(app);
   zsn::cli::AddBenchCommands(app);

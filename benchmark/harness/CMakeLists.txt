@@ -1,7 +1,9 @@
 zsn_module(NAME benchmark_harness
   SOURCES suite.cc run_episode.cc coverage.cc eam_eval.cc results.cc runner.cc plots.cc show.cc
+    ${ZSN_GIT_REVISION_SOURCE}
   DEPS zsn::benchmark::metrics zsn::agent::policies zsn::sim::env zsn::scenes::dataset zsn::scenes::topdown
     nlohmann_json::nlohmann_json
   PRIVATE_DEPS tomlplusplus::tomlplusplus)
-target_compile_definitions(zsn_benchmark_harness PRIVATE ZSN_GIT_REVISION="${ZSN_GIT_REVISION}"
-  ZSN_VERSION="${PROJECT_VERSION}")
+set_source_files_properties(${ZSN_GIT_REVISION_SOURCE} PROPERTIES GENERATED TRUE)
+add_dependencies(zsn_benchmark_harness zsn_git_revision)
+target_compile_definitions(zsn_benchmark_harness PRIVATE ZSN_VERSION="${PROJECT_VERSION}")

@@ -8,12 +8,10 @@
 #include <filesystem>
 #include <opencv2/core/version.hpp>
 
+#include "benchmark/harness/build_info.h"
 #include "scenes/layout/file_io.h"
 #include "sim/api/error.h"
 
-#ifndef ZSN_GIT_REVISION
-#define ZSN_GIT_REVISION "unknown"
-#endif
 #ifndef ZSN_VERSION
 #define ZSN_VERSION "unknown"
 #endif
@@ -237,7 +235,7 @@ nlohmann::json SuiteJson(const Suite& suite) {
 nlohmann::json Provenance() {
   char host[256] = "unknown";
   ::gethostname(host, sizeof host - 1);
-  return {{"git_revision", ZSN_GIT_REVISION},
+  return {{"git_revision", GitRevision()},
           {"host", host},
           {"versions",
            {{"zsonbench", ZSN_VERSION}, {"compiler", __VERSION__}, {"opencv", CV_VERSION},

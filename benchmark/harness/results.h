@@ -12,7 +12,7 @@
 //   summary.csv   per configuration, and per configuration and target
 //                 category: n and means of SR, SPL, SoftSPL, DTG with 95%
 //                 bootstrap intervals;
-//   run.json      the suite as read, the episode ids in order, git revision,
+//   run.json      the suite as read, the episode ids in order, git revision (at build time),
 //                 versions, host, workers, shard.
 #pragma once
 

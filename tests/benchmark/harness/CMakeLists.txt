@@ -1,2 +1,3 @@
 zsn_test(NAME runner_test SOURCES runner_test.cc DEPS zsn::benchmark::harness LABELS integration)
 zsn_test(NAME run_episode_test SOURCES run_episode_test.cc DEPS zsn::benchmark::harness LABELS integration)
+zsn_test(NAME build_info_test SOURCES build_info_test.cc DEPS zsn::benchmark::harness)
