@@ -123,4 +123,20 @@ std::vector<Frontier> FindFrontiersOnField(const MapFrame& map, const cv::Mat& p
   return out;
 }
 
+std::optional<size_t> FrontierNear(const std::vector<Frontier>& frontiers, const MapFrame& map,
+                                   const Eigen::Vector2d& point, double max_distance) {
+  std::optional<size_t> best;
+  double best_d = max_distance;
+  for (size_t i = 0; i < frontiers.size(); ++i) {
+    for (const cv::Point& cell : frontiers[i].cells) {
+      const double d = (map.Center(cell) - point).norm();
+      if (d < best_d) {
+        best_d = d;
+        best = i;
+      }
+    }
+  }
+  return best;
+}
+
 }  // namespace zsn::agent

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 #include "agent/mapping/occupancy_map.h"
@@ -51,5 +52,12 @@ std::vector<Frontier> FindFrontiers(const MapFrame& map, const cv::Mat& traversa
 // metres or weighted metres, +inf unreachable, as a planner's distance field):
 // waypoints are reachable cells and `path_length` is read off `paths`.
 std::vector<Frontier> FindFrontiersOnField(const MapFrame& map, const cv::Mat& paths, const FrontierConfig& config);
+
+// The frontier with a cell nearest `point` (cells of `map`), if that cell is
+// within `max_distance` m: how a goal chosen earlier is found again among
+// newly found frontiers (a segment grows and splits as the robot nears it, so
+// its centroid moves).
+std::optional<size_t> FrontierNear(const std::vector<Frontier>& frontiers, const MapFrame& map,
+                                   const Eigen::Vector2d& point, double max_distance);
 
 }  // namespace zsn::agent

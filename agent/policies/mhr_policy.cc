@@ -80,19 +80,7 @@ class MhrSelector final : public GoalSelector {
  private:
   // The candidate frontier with a cell within 1 m of `centroid` (the nearest).
   std::optional<size_t> Match(const GoalContext& ctx, const Eigen::Vector2d& centroid) const {
-    std::optional<size_t> best;
-    double best_d = 1.0;
-    const std::vector<Frontier>& fs = *ctx.frontiers;
-    for (size_t i = 0; i < fs.size(); ++i) {
-      for (const cv::Point& cell : fs[i].cells) {
-        const double d = (ctx.map->Center(cell) - centroid).norm();
-        if (d < best_d) {
-          best_d = d;
-          best = i;
-        }
-      }
-    }
-    return best;
+    return FrontierNear(*ctx.frontiers, *ctx.map, centroid, 1.0);
   }
 
   rs::Reply Ask(const rs::Request& q) {

@@ -423,16 +423,7 @@ class NavigationLoop final : public Policy {
       // The goal's frontier, if still there: the segment with a cell nearest
       // the goal's centroid, within keep_goal_distance (a segment grows and
       // splits as the robot nears it, so its centroid moves).
-      double best = config_.keep_goal_distance;
-      for (size_t i = 0; i < frontiers.size(); ++i) {
-        for (const cv::Point& cell : frontiers[i].cells) {
-          const double d = (v.frame.Center(cell) - goal_->centroid).norm();
-          if (d < best) {
-            best = d;
-            ctx.current = i;
-          }
-        }
-      }
+      ctx.current = FrontierNear(frontiers, v.frame, goal_->centroid, config_.keep_goal_distance);
     }
     const std::optional<size_t> pick = selector_->Choose(ctx);
     if (!pick || *pick >= frontiers.size()) {

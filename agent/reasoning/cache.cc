@@ -116,9 +116,10 @@ std::unique_ptr<CachedReasoner> CachedReasoner::Make(std::unique_ptr<Reasoner> i
 CachedReasoner::CachedReasoner(std::unique_ptr<Reasoner> inner, const CacheConfig& config, std::shared_ptr<Store> store)
     : inner_(std::move(inner)), config_(config), prompts_(PromptSet::Load(config.prompts)), store_(std::move(store)) {}
 
-std::string CachedReasoner::Key(const Request& request) const {
+std::string CachedReasoner::Key(const Request& request) const { return Key(request, RenderPrompt(prompts_, request)); }
+
+std::string CachedReasoner::Key(const Request& request, const std::string& user) const {
   const std::string backend = inner_->name();
-  const std::string user = RenderPrompt(prompts_, request);
   uint64_t a = 0xcbf29ce484222325ULL, b = 0x84222325cbf29ce4ULL;
   auto add = [&](const void* data, size_t n) {
     const uint64_t len = n;
@@ -138,7 +139,8 @@ std::string CachedReasoner::Key(const Request& request) const {
 }
 
 Reply CachedReasoner::Ask(const Request& request) {
-  const std::string key = Key(request);
+  const std::string prompt = RenderPrompt(prompts_, request);
+  const std::string key = Key(request, prompt);
   if (config_.mode != CacheMode::kRecord) {
     std::lock_guard<std::mutex> lock(store_->mutex);
     const auto it = store_->entries.find(key);
@@ -160,7 +162,7 @@ Reply CachedReasoner::Ask(const Request& request) {
   const json entry = {{"key", key},
                       {"backend", inner_->name()},
                       {"question", QuestionName(request.question)},
-                      {"prompt", RenderPrompt(prompts_, request)},
+                      {"prompt", prompt},
                       {"reply", {{"ranked", ranked}, {"reason", r.reason}}},
                       {"failed", r.failed},
                       {"status", r.status},

@@ -49,6 +49,7 @@ class CachedReasoner final : public Reasoner {
 
  private:
   CachedReasoner(std::unique_ptr<Reasoner> inner, const CacheConfig& config, std::shared_ptr<Store> store);
+  std::string Key(const Request& request, const std::string& user_prompt) const;
   std::unique_ptr<Reasoner> inner_;
   CacheConfig config_;
   PromptSet prompts_;

@@ -5,7 +5,6 @@
 #include <regex>
 #include <thread>
 
-#include <httplib.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -13,6 +12,7 @@
 #include "sim/env/env.h"
 #include "scenes/furnish/furnisher.h"
 #include "scenes/procgen/house_generator.h"
+#include "tests/agent/reasoning/chat_endpoint.h"
 #include "tests/scenes/fixtures.h"
 
 namespace zsn::agent {
@@ -137,112 +137,17 @@ House GeneratedHouse() {
   return h;
 }
 
-TEST(EamMhrPolicy, FindsTheBedThroughTheDoorAndRepeatsItself) {
-  const scenes::Layout l = scenes::testing::TwoRooms();
-  const auto scene = sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
-  int steps[2] = {0, 0};
-  for (int k = 0; k < 2; ++k) {
-    sim::Env env(scene, {});
-    sim::Episode e;
-    e.id = "t";
-    e.start = {6.5, 2.0, 0.0};
-    e.target = api::ObjectCategory::kBed;
-    api::Observation o = env.Reset(e);
-    auto p = PolicyRegistry::Default().Make("eam-mhr", {{"diffusion", 0}});
-    Task task;
-    task.target = e.target;
-    task.seed = 1;
-    p->Reset(task, o);
-    while (!env.done()) o = env.Step(p->Act(o));
-    const double dtg = scene->nav().GeodesicToCategory(o.pose.x, o.pose.y, e.target);
-    EXPECT_TRUE(env.called_stop());
-    EXPECT_LT(dtg, 1.0) << "stopped: " << p->stop_reason() << " after " << env.steps() << " steps";
-    const PolicyStats st = p->stats();
-    EXPECT_TRUE(st.reasoning.active);
-    EXPECT_EQ(st.reasoning.failures, 0);
-    steps[k] = env.steps();
-  }
-  EXPECT_EQ(steps[0], steps[1]);
-}
-
-TEST(EamMhrPolicy, ReasonsAtEachLevelInAHouseAndRepeatsItself) {
-  const House h = GeneratedHouse();
-  std::vector<int> calls;
-  std::vector<std::vector<api::Pose>> runs;
-  for (int k = 0; k < 2; ++k) {
-    sim::Env env(h.scene, {});
-    sim::Episode e;
-    e.id = "t";
-    e.start = h.start;
-    e.target = api::ObjectCategory::kBed;
-    api::Observation o = env.Reset(e);
-    auto p = PolicyRegistry::Default().Make("eam-mhr", {{"diffusion", 0}});
-    Task task;
-    task.target = e.target;
-    task.seed = 5;
-    p->Reset(task, o);
-    std::vector<api::Pose> poses;
-    while (!env.done()) {
-      o = env.Step(p->Act(o));
-      poses.push_back(o.pose);
-    }
-    const PolicyStats st = p->stats();
-    EXPECT_GE(st.reasoning.calls, 2) << "commonsense and at least one environment-level question";
-    EXPECT_EQ(st.reasoning.fallbacks, 0);
-    EXPECT_EQ(st.reasoning.tokens, 0);  // the embedded reasoner reports none
-    EXPECT_GT(p->part_times().reasoning, 0.0);
-    calls.push_back(st.reasoning.calls);
-    runs.push_back(poses);
-  }
-  EXPECT_EQ(calls[0], calls[1]);
-  ASSERT_EQ(runs[0].size(), runs[1].size());
-  for (size_t i = 0; i < runs[0].size(); ++i) EXPECT_EQ(runs[0][i].x, runs[1][i].x);
-}
-
-// A local chat-completions endpoint that ranks the listed candidates last
-// first (not what the embedded reasoner says), as an MLLM would answer.
-class ReverseEndpoint {
- public:
-  ReverseEndpoint() {
-    server_.Post("/v1/chat/completions", [this](const httplib::Request& req, httplib::Response& res) {
-      ++requests_;
-      const nlohmann::json body = nlohmann::json::parse(req.body);
-      const std::string text = body["messages"][1]["content"][0]["text"];
-      std::vector<int> ids;
-      static const std::regex line(R"(- (?:id|frontier|object) (\d+):)");
-      for (std::sregex_iterator it(text.begin(), text.end(), line), end; it != end; ++it) ids.push_back(std::stoi((*it)[1]));
-      nlohmann::json ranked = nlohmann::json::array();
-      for (size_t i = 0; i < ids.size(); ++i) ranked.push_back({{"id", ids[ids.size() - 1 - i]}, {"score", 0.9 * (1.0 - static_cast<double>(i) / ids.size())}});
-      const nlohmann::json content = {{"ranked", ranked}, {"reason", "the last listed first"}};
-      res.set_content(nlohmann::json{{"choices", {{{"message", {{"role", "assistant"}, {"content", content.dump()}}}}}},
-                                     {"usage", {{"prompt_tokens", 100}, {"completion_tokens", 20}}}}
-                          .dump(),
-                      "application/json");
-    });
-    port_ = server_.bind_to_any_port("127.0.0.1");
-    thread_ = std::thread([this] { server_.listen_after_bind(); });
-    while (!server_.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  ~ReverseEndpoint() {
-    server_.stop();
-    thread_.join();
-  }
-  std::string url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/v1"; }
-  int requests() const { return requests_; }
-
- private:
-  httplib::Server server_;
-  std::thread thread_;
-  int port_ = 0;
-  std::atomic<int> requests_{0};
-};
-
+// One eam-mhr episode looking for a bed: what it did.
 struct EpisodeTrace {
   std::vector<api::Pose> poses;
   PolicyStats stats;
+  double reasoning_s = 0.0;
+  bool called_stop = false;
+  double dtg = 0.0;  // geodesic to the nearest bed at the end
+  std::string stop_reason;
 };
 
-EpisodeTrace RunEpisode(const House& h, const Params& params) {
+EpisodeTrace RunEpisode(const House& h, const Params& params, uint64_t seed) {
   sim::Env env(h.scene, {});
   sim::Episode e;
   e.id = "t";
@@ -252,7 +157,7 @@ EpisodeTrace RunEpisode(const House& h, const Params& params) {
   auto p = PolicyRegistry::Default().Make("eam-mhr", params);
   Task task;
   task.target = e.target;
-  task.seed = 3;
+  task.seed = seed;
   p->Reset(task, o);
   EpisodeTrace r;
   while (!env.done()) {
@@ -260,8 +165,72 @@ EpisodeTrace RunEpisode(const House& h, const Params& params) {
     r.poses.push_back(o.pose);
   }
   r.stats = p->stats();
+  r.reasoning_s = p->part_times().reasoning;
+  r.called_stop = env.called_stop();
+  r.dtg = h.scene->nav().GeodesicToCategory(o.pose.x, o.pose.y, e.target);
+  r.stop_reason = p->stop_reason();
   return r;
 }
+
+TEST(EamMhrPolicy, FindsTheBedThroughTheDoorAndRepeatsItself) {
+  const scenes::Layout l = scenes::testing::TwoRooms();
+  House h;
+  h.scene = sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
+  h.start = {6.5, 2.0, 0.0};
+  size_t steps[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const EpisodeTrace r = RunEpisode(h, {{"diffusion", 0}}, 1);
+    EXPECT_TRUE(r.called_stop);
+    EXPECT_LT(r.dtg, 1.0) << "stopped: " << r.stop_reason << " after " << r.poses.size() << " steps";
+    EXPECT_TRUE(r.stats.reasoning.active);
+    EXPECT_EQ(r.stats.reasoning.failures, 0);
+    steps[k] = r.poses.size();
+  }
+  EXPECT_EQ(steps[0], steps[1]);
+}
+
+TEST(EamMhrPolicy, ReasonsAtEachLevelInAHouseAndRepeatsItself) {
+  const House h = GeneratedHouse();
+  std::vector<EpisodeTrace> runs;
+  for (int k = 0; k < 2; ++k) {
+    runs.push_back(RunEpisode(h, {{"diffusion", 0}}, 5));
+    const PolicyStats& st = runs.back().stats;
+    EXPECT_GE(st.reasoning.calls, 2) << "commonsense and at least one environment-level question";
+    EXPECT_EQ(st.reasoning.fallbacks, 0);
+    EXPECT_EQ(st.reasoning.tokens, 0);  // the embedded reasoner reports none
+    EXPECT_GT(runs.back().reasoning_s, 0.0);
+  }
+  EXPECT_EQ(runs[0].stats.reasoning.calls, runs[1].stats.reasoning.calls);
+  ASSERT_EQ(runs[0].poses.size(), runs[1].poses.size());
+  for (size_t i = 0; i < runs[0].poses.size(); ++i) EXPECT_EQ(runs[0].poses[i].x, runs[1].poses[i].x);
+}
+
+// A local chat-completions endpoint that ranks the listed candidates last
+// first (not what the embedded reasoner says), as an MLLM would answer.
+class ReverseEndpoint {
+ public:
+  ReverseEndpoint()
+      : endpoint_([this](const httplib::Request& req, httplib::Response& res) {
+          ++requests_;
+          const nlohmann::json body = nlohmann::json::parse(req.body);
+          const std::string text = body["messages"][1]["content"][0]["text"];
+          std::vector<int> ids;
+          static const std::regex line(R"(- (?:id|frontier|object) (\d+):)");
+          for (std::sregex_iterator it(text.begin(), text.end(), line), end; it != end; ++it) ids.push_back(std::stoi((*it)[1]));
+          nlohmann::json ranked = nlohmann::json::array();
+          for (size_t i = 0; i < ids.size(); ++i) {
+            ranked.push_back({{"id", ids[ids.size() - 1 - i]}, {"score", 0.9 * (1.0 - static_cast<double>(i) / ids.size())}});
+          }
+          const nlohmann::json content = {{"ranked", ranked}, {"reason", "the last listed first"}};
+          res.set_content(rs::testing::Completion(content.dump(), 100, 20), "application/json");
+        }) {}
+  std::string url() const { return endpoint_.url(); }
+  int requests() const { return requests_; }
+
+ private:
+  std::atomic<int> requests_{0};
+  rs::testing::ChatEndpoint endpoint_;  // last: stopped before the counter goes
+};
 
 TEST(EamMhrPolicy, AnEpisodeAgainstAnEndpointIsRecordedAndReplayedIdenticallyOffline) {
   const House scene = GeneratedHouse();
@@ -273,7 +242,7 @@ TEST(EamMhrPolicy, AnEpisodeAgainstAnEndpointIsRecordedAndReplayedIdenticallyOff
   {
     ReverseEndpoint endpoint;
     p["llm_base_url"] = endpoint.url();
-    recorded = RunEpisode(scene, p);
+    recorded = RunEpisode(scene, p, 3);
     EXPECT_GT(endpoint.requests(), 1);
     EXPECT_EQ(endpoint.requests(), recorded.stats.reasoning.calls);
   }
@@ -282,7 +251,7 @@ TEST(EamMhrPolicy, AnEpisodeAgainstAnEndpointIsRecordedAndReplayedIdenticallyOff
   // The endpoint is gone: replay-only answers every question from the file.
   p["llm_base_url"] = "http://127.0.0.1:1/v1";
   p["reasoner_cache_mode"] = "replay-only";
-  const EpisodeTrace replayed = RunEpisode(scene, p);
+  const EpisodeTrace replayed = RunEpisode(scene, p, 3);
   EXPECT_EQ(replayed.stats.reasoning.cache_hits, replayed.stats.reasoning.calls);
   EXPECT_EQ(replayed.stats.reasoning.failures, 0);
   ASSERT_EQ(replayed.poses.size(), recorded.poses.size());

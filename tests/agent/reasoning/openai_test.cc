@@ -10,25 +10,20 @@
 #include <mutex>
 #include <thread>
 
-#include <httplib.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "agent/reasoning/registry.h"
 #include "sim/api/error.h"
 #include "sim/api/file_io.h"
+#include "tests/agent/reasoning/chat_endpoint.h"
 
 namespace zsn::agent::reasoning {
 namespace {
 
 using nlohmann::json;
+using testing::Completion;
 constexpr const char* kSecret = "sk-test-7f3a9c-never-print-me";
-
-std::string Completion(const std::string& content) {
-  return json{{"choices", {{{"index", 0}, {"message", {{"role", "assistant"}, {"content", content}}}}}},
-              {"usage", {{"prompt_tokens", 120}, {"completion_tokens", 30}}}}
-      .dump();
-}
 
 const char* const kGood = R"({"ranked": [{"id": 2, "score": 0.8}, {"id": 1, "score": 0.1}], "reason": "a bathroom"})";
 
@@ -39,30 +34,23 @@ struct Script {
   double delay_s = 0.0;
 };
 
+// Answers from a script, recording what was asked.
 class FakeEndpoint {
  public:
-  explicit FakeEndpoint(std::vector<Script> script) : script_(std::move(script)) {
-    server_.Post("/v1/chat/completions", [this](const httplib::Request& req, httplib::Response& res) {
-      Script s;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        s = script_[std::min(requests_.size(), script_.size() - 1)];
-        requests_.push_back(req.body);
-        auth_.push_back(req.get_header_value("Authorization"));
-      }
-      if (s.delay_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(s.delay_s));
-      res.status = s.status;
-      res.set_content(s.body, "application/json");
-    });
-    port_ = server_.bind_to_any_port("127.0.0.1");
-    thread_ = std::thread([this] { server_.listen_after_bind(); });
-    while (!server_.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  ~FakeEndpoint() {
-    server_.stop();
-    thread_.join();
-  }
-  std::string url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/v1"; }
+  explicit FakeEndpoint(std::vector<Script> script)
+      : script_(std::move(script)), endpoint_([this](const httplib::Request& req, httplib::Response& res) {
+          Script s;
+          {
+            std::lock_guard<std::mutex> lock(mutex_);
+            s = script_[std::min(requests_.size(), script_.size() - 1)];
+            requests_.push_back(req.body);
+            auth_.push_back(req.get_header_value("Authorization"));
+          }
+          if (s.delay_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(s.delay_s));
+          res.status = s.status;
+          res.set_content(s.body, "application/json");
+        }) {}
+  std::string url() const { return endpoint_.url(); }
   size_t requests() {
     std::lock_guard<std::mutex> lock(mutex_);
     return requests_.size();
@@ -77,12 +65,10 @@ class FakeEndpoint {
   }
 
  private:
-  httplib::Server server_;
-  std::thread thread_;
-  int port_ = 0;
   std::mutex mutex_;
   std::vector<Script> script_;
   std::vector<std::string> requests_, auth_;
+  testing::ChatEndpoint endpoint_;  // last: stopped before the state it reads goes
 };
 
 Request TwoFrontiers() {
