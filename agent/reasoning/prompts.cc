@@ -224,10 +224,4 @@ std::optional<Reply> ParseReply(const std::string& content, const Request& reque
   return reply;
 }
 
-std::string ReplyToJson(const Reply& reply) {
-  json ranked = json::array();
-  for (const Ranked& r : reply.ranked) ranked.push_back({{"id", r.id}, {"score", r.score}});
-  return json{{"ranked", ranked}, {"reason", reply.reason}}.dump();
-}
-
 }  // namespace zsn::agent::reasoning

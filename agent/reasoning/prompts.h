@@ -33,7 +33,4 @@ std::string RenderPrompt(const PromptSet& prompts, const Request& request);
 // nullopt with `error` set otherwise.
 std::optional<Reply> ParseReply(const std::string& content, const Request& request, std::string* error);
 
-// A reply as JSON ({"ranked": [...], "reason": ...}) and back (for caches).
-std::string ReplyToJson(const Reply& reply);
-
 }  // namespace zsn::agent::reasoning
