@@ -5,6 +5,9 @@
 #include <iostream>
 #include <memory>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include "scenes/dataset/batch_import.h"
 #include "scenes/dataset/recipe.h"
 #include "scenes/layout/file_io.h"
@@ -16,6 +19,7 @@
 #include "scenes/layout/layout_json.h"
 #include "scenes/topdown/topdown.h"
 #include "sim/api/error.h"
+#include "sim/nav/reachability.h"
 
 namespace zsn::cli {
 namespace fs = std::filesystem;
@@ -29,6 +33,7 @@ struct ImportArgs {
   std::string report;
   int limit = 0;
   int pictures = 0;
+  bool check = true;
 };
 
 struct GenerateArgs {
@@ -57,10 +62,15 @@ struct ShowArgs {
   double ppm = 40.0;
 };
 
+// What `scenes import` and `scenes build` check every house with.
+scenes::HouseCheck GeometricCheck() {
+  return [](const scenes::Layout& layout, const scenes::HouseMesh& mesh) { return sim::ReachProblem(layout, mesh); };
+}
+
 void RunImport(const ImportArgs& a) {
   std::vector<std::string> plans = scenes::ListPlans(a.source, a.root);
   if (a.limit > 0 && static_cast<int>(plans.size()) > a.limit) plans.resize(a.limit);
-  const scenes::ImportReport report = scenes::ImportPlans(a.source, a.root, plans);
+  const scenes::ImportReport report = scenes::ImportPlans(a.source, a.root, plans, a.check ? GeometricCheck() : scenes::HouseCheck());
   std::cout << report.Summary();
   if (!a.report.empty()) {
     scenes::WriteFileAtomic(a.report, report.Csv());
@@ -126,6 +136,53 @@ void RunShow(const ShowArgs& a) {
   std::cout << out << "\n";
 }
 
+// Each file's summary and the geometric reachability check (sim/nav) as
+// `scenes import` / `scenes build` apply it, with totals; exits non-zero when
+// a house fails.
+void RunCheck(const std::vector<std::string>& files, bool bare, const std::string& pictures) {
+  int failed = 0, rooms = 0, cut_off = 0, narrow = 0;
+  std::shared_ptr<scenes::FurnitureCatalog> catalog;
+  for (const std::string& file : files) {
+    scenes::Layout layout = ReadAnyLayout(file);
+    if (bare) layout.objects.clear();
+    scenes::HouseMeshOptions options;
+    options.ceilings = false;
+    // Pieces with Sweet Home 3D models (scene files) are drawn as built.
+    for (const scenes::ObjectInstance& o : layout.objects) {
+      if (o.mesh.rfind("sh3f:", 0) != 0) continue;
+      if (!catalog) catalog = scenes::FurnitureCatalog::Load();
+      options.models = catalog.get();
+      break;
+    }
+    const scenes::HouseMesh mesh = scenes::BuildHouseMesh(layout, options);
+    scenes::Layout no_objects = layout;
+    no_objects.objects.clear();  // view points are not needed
+    const sim::NavGrid grid = sim::NavGrid::Build(no_objects, mesh);
+    const sim::HouseReach reach = sim::CheckReach(layout, grid);
+    // The verdict `scenes import` and `scenes build` would give.
+    const std::string why = sim::ReachProblem(layout, mesh);
+    if (!pictures.empty() && !why.empty()) {
+      fs::create_directories(pictures);
+      const std::string png = (fs::path(pictures) / (layout.name + "_reach.png")).string();
+      cv::Mat picture;
+      cv::resize(sim::DrawReach(grid, reach), picture, cv::Size(), 4, 4, cv::INTER_NEAREST);
+      if (!cv::imwrite(png, picture)) throw IoError(png + ": cannot write the picture");
+    }
+    rooms += static_cast<int>(layout.rooms.size());
+    cut_off += static_cast<int>(reach.CutOff().size());
+    narrow += static_cast<int>(reach.NoNavigableFloor().size());
+    failed += !why.empty();
+    std::cout << layout.name << ": " << layout.rooms.size() << " rooms, " << layout.doors.size() << " doors, "
+              << layout.objects.size() << " objects, " << scenes::FloorArea(layout) << " m2: "
+              << (why.empty() ? "passes" : why) << "\n";
+  }
+  if (files.size() > 1) {
+    std::cout << files.size() << " houses, " << failed << " fail the check; " << rooms << " rooms, " << cut_off
+              << " cut off, " << narrow << " without navigable floor (as drawn: furniture included)\n";
+  }
+  if (failed) throw Error(std::to_string(failed) + " of " + std::to_string(files.size()) + " houses failed the check");
+}
+
 }  // namespace
 
 void RunQuickstart(const std::string& out, int count, const ViewWriter& view) {
@@ -168,14 +225,15 @@ void AddScenesCommands(CLI::App& app, const ViewWriter& view) {
   CLI::App* scenes = app.add_subcommand("scenes", "make, import, check and draw houses");
   scenes->require_subcommand(1);
 
-  auto check_path = std::make_shared<std::string>();
-  auto* check = scenes->add_subcommand("check", "read a layout file strictly and print a summary");
-  check->add_option("LAYOUT", *check_path, "a .layout.json file")->required();
-  check->callback([check_path] {
-    const scenes::Layout layout = scenes::ReadLayoutFile(*check_path);
-    std::cout << layout.name << ": " << layout.rooms.size() << " rooms, " << layout.doors.size() << " doors, "
-              << layout.objects.size() << " objects, " << scenes::FloorArea(layout) << " m2\n";
-  });
+  auto check_paths = std::make_shared<std::vector<std::string>>();
+  auto check_bare = std::make_shared<bool>(false);
+  auto check_pictures = std::make_shared<std::string>();
+  auto* check = scenes->add_subcommand(
+      "check", "read layout or scene files strictly and check that the robot can reach every room from the front door");
+  check->add_option("FILE", *check_paths, ".layout.json or .scene.json files")->required();
+  check->add_flag("--no-furniture", *check_bare, "check the walls and doors only");
+  check->add_option("--pictures", *check_pictures, "draw each failing house's navigable cells here (<name>_reach.png)");
+  check->callback([check_paths, check_bare, check_pictures] { RunCheck(*check_paths, *check_bare, *check_pictures); });
 
   auto imp = std::make_shared<ImportArgs>();
   auto* import = scenes->add_subcommand("import", "import real floor plans (r2v, rplan) with a per-plan report");
@@ -185,6 +243,8 @@ void AddScenesCommands(CLI::App& app, const ViewWriter& view) {
   import->add_option("--report", imp->report, "write the plan,status,reason CSV here");
   import->add_option("--limit", imp->limit, "import only the first N plans (sorted by path)");
   import->add_option("--pictures", imp->pictures, "also draw the first N imported houses as PNG");
+  import->add_flag("!--no-check", imp->check,
+                   "keep houses the geometric check (every room reachable from the front door in the built mesh) rejects");
   import->callback([imp] { RunImport(*imp); });
 
   auto gen = std::make_shared<GenerateArgs>();
@@ -229,9 +289,12 @@ void AddScenesCommands(CLI::App& app, const ViewWriter& view) {
     std::string path = *recipe;
     if (!fs::exists(path)) path = std::string(ZSN_SOURCE_DIR) + "/scenes/recipes/" + *recipe + ".toml";
     if (!fs::exists(path)) throw Error(*recipe + ": no such recipe file or name in scenes/recipes");
-    const scenes::BuildReport r = scenes::BuildDataset(scenes::ReadRecipe(path), *bopt);
+    scenes::BuildOptions options = *bopt;
+    options.check = GeometricCheck();
+    const scenes::BuildReport r = scenes::BuildDataset(scenes::ReadRecipe(path), options);
     std::cout << r.folder << ": " << r.houses << " houses";
     if (r.skipped) std::cout << " (" << r.skipped << " plans rejected, see import.csv)";
+    if (r.rejected) std::cout << " (" << r.rejected << " built houses left out by the reachability check, see rejected.csv)";
     std::cout << ", content hash " << r.index_hash << "\n";
   });
 

@@ -40,6 +40,7 @@ std::string ImportReport::Summary() const {
     if (r.status == "imported") continue;
     std::string key = r.reason.substr(0, std::min(r.reason.find(':'), r.reason.find(" (")));
     if (key.rfind("open walls", 0) == 0) key = "open walls";
+    if (r.reason.rfind("unreachable rooms (geometry)", 0) == 0) key = "unreachable rooms (geometry)";
     auto it = std::find_if(reasons.begin(), reasons.end(), [&](const auto& p) { return p.first == key; });
     if (it == reasons.end()) reasons.push_back({key, 1});
     else ++it->second;
@@ -96,7 +97,7 @@ std::string PlanName(const std::string& source, const std::string& relative) {
 }
 
 ImportReport ImportPlans(const std::string& source, const std::string& root,
-                         const std::vector<std::string>& relative) {
+                         const std::vector<std::string>& relative, const HouseCheck& check) {
   if (source != "r2v" && source != "rplan") {
     throw Error("unknown plan source '" + source + "' (wanted r2v or rplan)");
   }
@@ -112,7 +113,13 @@ ImportReport ImportPlans(const std::string& source, const std::string& root,
       row.reason = out.reason;
       row.added_doors = out.added_doors;
       row.dropped_rooms = out.dropped_rooms;
-      if (out.ok) report.layouts.push_back(out.layout);
+      if (out.ok && check) {
+        HouseMeshOptions bare;
+        bare.ceilings = false;
+        row.reason = check(out.layout, BuildHouseMesh(out.layout, bare));
+        if (!row.reason.empty()) row.status = "rejected";
+      }
+      if (row.status == "imported") report.layouts.push_back(out.layout);
     } catch (const Error& e) {
       row.status = "error";
       row.reason = e.what();

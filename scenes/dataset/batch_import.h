@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "scenes/layout/layout.h"
+#include "scenes/mesh/house_mesh.h"
 
 namespace zsn::scenes {
 
@@ -38,8 +39,16 @@ std::vector<std::string> ListPlans(const std::string& source, const std::string&
 // A house name from a plan path: the relative path with '/' as '-', no extension.
 std::string PlanName(const std::string& source, const std::string& relative);
 
-// Imports `relative` paths under `root` with the source's importer.
+// A check of a built house: empty when it passes, else why it is rejected.
+// The geometric reachability check of sim/nav (sim::ReachProblem) is the one
+// the commands pass; the house library cannot call it itself (sim depends on
+// scenes, not the other way).
+using HouseCheck = std::function<std::string(const Layout& layout, const HouseMesh& mesh)>;
+
+// Imports `relative` paths under `root` with the source's importer. With a
+// `check`, each imported house's bare structure (no furniture, no ceilings) is
+// built and checked, and a house that fails is rejected with its reason.
 ImportReport ImportPlans(const std::string& source, const std::string& root,
-                         const std::vector<std::string>& relative);
+                         const std::vector<std::string>& relative, const HouseCheck& check = {});
 
 }  // namespace zsn::scenes

@@ -159,7 +159,7 @@ BuildReport BuildDataset(const Recipe& r, const BuildOptions& options) {
       if (r.split == "all" || PlanSplit(p) == r.split) plans.push_back(p);
     }
     if (limit > 0 && static_cast<int>(plans.size()) > limit) plans.resize(limit);
-    const ImportReport imported = ImportPlans(r.source, root, plans);
+    const ImportReport imported = ImportPlans(r.source, root, plans, options.check);
     report.skipped = imported.rejected() + imported.errors();
     houses = imported.layouts;
     WriteFileAtomic((fs::path(report.folder) / "import.csv").string(), imported.Csv());
@@ -167,6 +167,7 @@ BuildReport BuildDataset(const Recipe& r, const BuildOptions& options) {
 
   std::shared_ptr<FurnitureCatalog> catalog = r.models ? FurnitureCatalog::Load() : nullptr;
   nlohmann::json index = nlohmann::json::array();
+  std::string rejected_csv = "house,source_id,reason\n";
   uint64_t total = 14695981039346656037ULL;
   const auto start = std::chrono::steady_clock::now();
   for (size_t i = 0; i < houses.size(); ++i) {
@@ -179,6 +180,15 @@ BuildReport BuildDataset(const Recipe& r, const BuildOptions& options) {
     mo.triangle_budget = r.triangle_budget;
     mo.ceilings = r.ceilings;
     const HouseMesh mesh = BuildHouseMesh(l, mo);
+    if (options.check) {
+      const std::string why = options.check(l, mesh);
+      if (!why.empty()) {
+        log->warn("{}: left out: {}", l.name, why);
+        rejected_csv += CsvField(l.name) + ',' + CsvField(l.source_id) + ',' + CsvField(why) + '\n';
+        ++report.rejected;
+        continue;
+      }
+    }
     const std::string stem = (fs::path(report.folder) / l.name).string();
     WriteLayoutFile(stem + ".layout.json", l);
     ExportScene(stem, l, mesh);
@@ -199,8 +209,10 @@ BuildReport BuildDataset(const Recipe& r, const BuildOptions& options) {
     }
   }
   report.index_hash = Hex(total);
+  WriteFileAtomic((fs::path(report.folder) / "rejected.csv").string(), rejected_csv);
   const nlohmann::json manifest = {{"dataset", r.name},  {"source", r.source}, {"seed", r.seed},
                                    {"houses", index},    {"skipped", report.skipped},
+                                   {"rejected", report.rejected},
                                    {"fnv1a64", report.index_hash}};
   WriteFileAtomic((fs::path(report.folder) / "dataset.json").string(), manifest.dump(1) + "\n");
   return report;

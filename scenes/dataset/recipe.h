@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "scenes/dataset/batch_import.h"
 #include "scenes/furnish/furnisher.h"
 #include "scenes/procgen/house_generator.h"
 
@@ -44,18 +45,26 @@ struct BuildOptions {
   std::string data_dir = "../shared/data";
   std::string cache_dir;  // default: $ZSN_CACHE, else .cache/zsonbench
   int limit = 0;          // overrides the recipe's limit when > 0
+  // Run on every imported plan's bare structure and on every built house as
+  // furnished; a house that fails is left out with its reason (import.csv for
+  // a plan, rejected.csv for a built house). `scenes build` passes the
+  // geometric reachability check of sim/nav.
+  HouseCheck check;
 };
 
 struct BuildReport {
   std::string folder;      // where the files went
   int houses = 0;
-  int skipped = 0;         // plans rejected by their importer
+  int skipped = 0;         // plans rejected by their importer (or the check on import)
+  int rejected = 0;        // built houses the check rejected (rejected.csv)
   std::string index_hash;  // FNV-1a 64 over every file written, in order (hex)
 };
 
 // Makes every house of the recipe: generate or import, furnish, choose models,
-// build meshes, export `<name>.glb` + `<name>.scene.json` + `<name>.layout.json`,
-// and write `dataset.json` (the recipe, the houses, each file's hash).
+// build meshes, check them (options.check), export `<name>.glb` +
+// `<name>.scene.json` + `<name>.layout.json`, and write `dataset.json` (the
+// recipe, the houses, each file's hash) and `rejected.csv` (house, source_id,
+// reason of each built house the check left out).
 BuildReport BuildDataset(const Recipe& recipe, const BuildOptions& options);
 
 std::string DefaultCacheDir();

@@ -157,4 +157,53 @@ int RoomIndex(const Layout& layout, int room_id) {
   return -1;
 }
 
+bool FitDoor(Opening& door, double min_width, const std::function<bool(const Vec2&)>& fits) {
+  const double width = door.width();
+  if (width < 1e-6) return false;
+  const Vec2 d = (door.b - door.a) / width;
+  const Vec2 m = 0.5 * (door.a + door.b);
+  const double half = 0.5 * width, span = half + min_width, step = 0.01;
+  const int n = static_cast<int>(std::floor(2 * span / step)) + 1;
+  auto at = [&](int i) { return -span + i * step; };
+  // A door whose both ends fit and that is wide enough stays as it is.
+  if (width >= min_width - 1e-6 && fits(door.a) && fits(door.b) && fits(m)) return false;
+  double lo = 0.0, hi = 0.0, most = 0.0;
+  for (int i = 0; i < n;) {
+    if (!fits(m + at(i) * d)) {
+      ++i;
+      continue;
+    }
+    int j = i;
+    while (j + 1 < n && fits(m + at(j + 1) * d)) ++j;
+    const double overlap = std::min(at(j), half) - std::max(at(i), -half);
+    if (overlap > most) most = overlap, lo = at(i), hi = at(j);
+    i = j + 1;
+  }
+  if (most <= 0.0) return false;
+  // The stretch's ends to a millimetre, between the last sample that fits and
+  // the first that does not.
+  auto refine = [&](double in, double out) {
+    for (int k = 0; k < 4; ++k) {
+      const double mid = 0.5 * (in + out);
+      (fits(m + mid * d) ? in : out) = mid;
+    }
+    return in;
+  };
+  if (lo > -span) lo = refine(lo, lo - step);
+  if (hi < span) hi = refine(hi, hi + step);
+  // A stretch that cannot hold the door as it is: leave it (never narrower).
+  if (hi - lo < width - 0.002) return false;
+  const double want = std::min(hi - lo, std::max(width, min_width));
+  double t0 = std::max(-half, lo), t1 = std::min(half, hi);
+  const double grow = want - (t1 - t0);
+  t0 -= 0.5 * grow;
+  t1 += 0.5 * grow;
+  if (t0 < lo) t1 += lo - t0, t0 = lo;
+  if (t1 > hi) t0 -= t1 - hi, t1 = hi;
+  if (std::abs(t0 + half) < 1e-6 && std::abs(t1 - half) < 1e-6) return false;
+  door.a = m + t0 * d;
+  door.b = m + t1 * d;
+  return true;
+}
+
 }  // namespace zsn::scenes

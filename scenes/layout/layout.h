@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -93,5 +94,17 @@ void RemoveRooms(Layout& layout, const std::vector<int>& room_ids);
 
 // Room index by id, -1 if none.
 int RoomIndex(const Layout& layout, int room_id);
+
+// Fits a door to the rooms it joins, for importers whose sources place doors
+// better than they measure them. `fits(p)` says whether the door's line at
+// point p runs between the rooms it joins (the right room, or the outside, on
+// each side, wall face to wall face). Of the stretches of the line within
+// min_width of the door where it fits (1 cm samples), the one overlapping the
+// door most is its stretch. When the stretch is longer than the door, a door
+// reaching past it (drawn into a corner) is moved into it, keeping its width,
+// and one narrower than `min_width` is widened about its middle towards
+// min_width, within the stretch (its ends found to a millimetre). A door never
+// gets narrower. Returns whether the door changed.
+bool FitDoor(Opening& door, double min_width, const std::function<bool(const Vec2&)>& fits);
 
 }  // namespace zsn::scenes

@@ -58,6 +58,40 @@ void AppendHorizontal(MeshPart& part, const Polygon& poly, float z, bool up) {
   }
 }
 
+// The thickness of the wall an opening was drawn into (`fallback` when it names none).
+double OpeningDepth(const Layout& layout, const Opening& o, double fallback) {
+  if (o.wall >= 0 && o.wall < static_cast<int>(layout.walls.size())) return layout.walls[o.wall].thickness;
+  return fallback;
+}
+
+// Where an opening passes through a wall: an opening is a passage through the
+// building, as deep as the wall it was drawn into; every wall whose solid band
+// that passage crosses (parallel to it, the bands overlapping across their
+// thickness, the spans overlapping along it) is cut, not only the one the
+// opening names. Two rooms whose edges differ in length leave overlapping wall
+// pieces behind (RPLAN); a door cut into one of them alone stays shut.
+// Returns false when the opening misses the wall; else its interval along the
+// wall (from w.a, clipped to the wall and its solid end extensions) and the
+// offset of the wall's centre line from the opening's (along the wall's left normal).
+bool OpeningThroughWall(const Layout& layout, const Opening& o, const Wall& w, double& t0, double& t1, double& offset) {
+  const double len = (w.b - w.a).norm();
+  if (len < 1e-6 || o.width() < 1e-6) return false;
+  const Vec2 d = (w.b - w.a) / len;
+  const Vec2 n(-d.y(), d.x());
+  if (std::abs((o.b - o.a).normalized().dot(d)) < 0.99) return false;
+  const Vec2 m = 0.5 * (o.a + o.b);
+  offset = -(m - w.a).dot(n);
+  const double reach = 0.5 * (w.thickness + OpeningDepth(layout, o, w.thickness));
+  if (o.wall != w.id && std::abs(offset) >= reach - 0.01) return false;
+  if (o.wall == w.id && std::abs(offset) > 0.5 * w.thickness + 0.02) return false;
+  t0 = (o.a - w.a).dot(d);
+  t1 = (o.b - w.a).dot(d);
+  if (t0 > t1) std::swap(t0, t1);
+  t0 = std::max(-0.5 * w.thickness, t0);
+  t1 = std::min(len + 0.5 * w.thickness, t1);
+  return t1 - t0 > 0.05;
+}
+
 // The openings on a wall as intervals along it, with their vertical extent.
 struct Cut {
   double t0, t1, z0, z1;
@@ -65,27 +99,34 @@ struct Cut {
 
 std::vector<Cut> CutsOnWall(const Layout& layout, const Wall& w) {
   std::vector<Cut> cuts;
-  const Vec2 d = (w.b - w.a).normalized();
-  const Vec2 n(-d.y(), d.x());
-  const double len = (w.b - w.a).norm();
-  auto add = [&](const Opening& o, double z0, double z1) {
-    const Vec2 m = 0.5 * (o.a + o.b);
-    if (std::abs((m - w.a).dot(n)) > 0.5 * w.thickness + 0.02) return;
-    if (std::abs((o.b - o.a).normalized().dot(d)) < 0.99) return;
-    double t0 = (o.a - w.a).dot(d), t1 = (o.b - w.a).dot(d);
-    if (t0 > t1) std::swap(t0, t1);
-    t0 = std::max(0.0, t0);
-    t1 = std::min(len, t1);
-    if (t1 - t0 > 0.05) cuts.push_back({t0, t1, z0, z1});
-  };
+  double t0 = 0, t1 = 0, offset = 0;
   for (const Opening& o : layout.doors) {
-    if (o.wall == w.id || o.wall < 0) add(o, 0.0, std::min(o.height, layout.wall_height));
+    if (OpeningThroughWall(layout, o, w, t0, t1, offset)) cuts.push_back({t0, t1, 0.0, std::min(o.height, layout.wall_height)});
   }
   for (const Opening& o : layout.windows) {
-    if (o.wall == w.id || o.wall < 0) add(o, o.sill, std::min(o.sill + o.height, layout.wall_height));
+    if (OpeningThroughWall(layout, o, w, t0, t1, offset)) {
+      cuts.push_back({t0, t1, o.sill, std::min(o.sill + o.height, layout.wall_height)});
+    }
   }
   std::sort(cuts.begin(), cuts.end(), [](const Cut& a, const Cut& b) { return a.t0 < b.t0; });
   return cuts;
+}
+
+// The floor under a doorway reaches across every wall the door passes through:
+// the extent, along the door's left normal, from its centre line.
+std::pair<double, double> SillExtent(const Layout& layout, const Opening& door) {
+  const double depth = OpeningDepth(layout, door, 0.12);
+  double lo = -0.5 * depth, hi = 0.5 * depth;
+  const Vec2 dir = (door.b - door.a) / door.width();
+  for (const Wall& w : layout.walls) {
+    double t0 = 0, t1 = 0, offset = 0;
+    if (w.id == door.wall || !OpeningThroughWall(layout, door, w, t0, t1, offset)) continue;
+    // offset is along the wall's normal; turn it to the door's.
+    const double sign = (w.b - w.a).normalized().dot(dir) > 0 ? 1.0 : -1.0;
+    lo = std::min(lo, sign * offset - 0.5 * w.thickness);
+    hi = std::max(hi, sign * offset + 0.5 * w.thickness);
+  }
+  return {lo - 0.03, hi + 0.03};
 }
 
 }  // namespace
@@ -213,16 +254,15 @@ HouseMesh BuildHouseMesh(const Layout& layout, const HouseMeshOptions& options) 
   // Floor under each doorway (room polygons stop at the wall faces).
   for (const Opening& d : layout.doors) {
     if (d.width() < 1e-6) continue;
-    double t = 0.12;
-    if (d.wall >= 0 && d.wall < static_cast<int>(layout.walls.size())) t = layout.walls[d.wall].thickness;
     const Vec2 dir = (d.b - d.a) / d.width();
-    const Vec2 n = Vec2(-dir.y(), dir.x()) * (0.5 * t + 0.03);
+    const Vec2 n(-dir.y(), dir.x());
+    const auto [lo, hi] = SillExtent(layout, d);
     MeshPart sill;
     sill.name = "floor_door_" + std::to_string(d.id);
     sill.kind = MeshKind::kFloor;
     sill.room = d.rooms.empty() ? -1 : d.rooms.front();
     sill.colour = Vector3f(0.62f, 0.50f, 0.38f);
-    AppendHorizontal(sill, {d.a - n, d.b - n, d.b + n, d.a + n}, 0.0f, true);
+    AppendHorizontal(sill, {d.a + lo * n, d.b + lo * n, d.b + hi * n, d.a + hi * n}, 0.0f, true);
     mesh.parts.push_back(std::move(sill));
   }
   for (const Wall& w : layout.walls) {

@@ -348,6 +348,16 @@ ImportOutcome ImportR2v(const std::string& text, const std::string& name, const 
     } else {
       continue;  // a door between a room and itself or into a solid part
     }
+    // A door is fitted to the stretch of its line where the same rooms (or the
+    // outside) lie on both sides: moved out of a corner, widened to min_door_width.
+    const int want[2] = {side[0], side[1]};
+    FitDoor(o, opt.min_door_width, [&](const Vec2& p) {
+      for (int k = 0; k < 2; ++k) {
+        const cv::Point c = g.ToCell(p + (k ? -1.0 : 1.0) * (0.5 * opt.wall_thickness + 1.5 * opt.cell) * n);
+        if (want[k] >= 0 ? room_at(c) != want[k] : !is_outside(c)) return false;
+      }
+      return true;
+    });
     // The wall it lies on.
     for (const Wall& w : layout.walls) {
       const Vec2 wd = (w.b - w.a).normalized();

@@ -25,6 +25,7 @@ namespace zsn::scenes {
 
 struct R2vOptions {
   double door_width = 0.80;      // metres assumed for the median door segment
+  double min_door_width = 0.70;  // narrower doors are widened where the rooms allow
   double wall_thickness = 0.12;  // metres
   double cell = 0.05;            // flood-fill raster cell, metres
   double min_unlabeled_room = 1.5;  // m²: smaller unlabelled regions are solid

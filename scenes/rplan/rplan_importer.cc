@@ -129,32 +129,58 @@ ImportOutcome ImportRplan(const std::string& text, const std::string& name, cons
     }
     return -1;
   };
-  // Walls along every room edge, centred half a wall outside it; one per place.
+  // Walls along every room edge, centred half a wall outside it. The mesh
+  // lengthens a wall by half its thickness at each end so that corners close;
+  // at an inside (reflex) corner of a room that would reach half a wall into
+  // the room, so such an end is pulled back by as much. Where a neighbour's
+  // wall already lies on the same line (their edges need not be of one
+  // length), only the part not yet covered is added.
   for (const Room& r : layout.rooms) {
     const size_t n = r.polygon.size();
+    auto turn = [&](size_t k) {  // > 0 at a convex vertex of the counter-clockwise polygon
+      const Vec2 p = r.polygon[(k + n - 1) % n], c = r.polygon[k], q = r.polygon[(k + 1) % n];
+      return (c - p).x() * (q - c).y() - (c - p).y() * (q - c).x();
+    };
     for (size_t k = 0; k < n; ++k) {
       const Vec2 a = r.polygon[k];
       const Vec2 b = r.polygon[(k + 1) % n];
       if ((b - a).norm() < 1e-6) continue;
       const Vec2 d = (b - a).normalized();
       const Vec2 out(d.y(), -d.x());  // outward for a counter-clockwise polygon
-      Wall w;
-      w.a = a + 0.5 * thickness * out;
-      w.b = b + 0.5 * thickness * out;
-      w.thickness = thickness;
-      const Vec2 m = 0.5 * (w.a + w.b);
-      w.exterior = room_at(m + (0.5 * thickness + 0.1) * out) < 0;
-      bool duplicate = false;
+      const Vec2 wa = a + 0.5 * thickness * out + (turn(k) < -1e-9 ? 0.5 * thickness : 0.0) * d;
+      const Vec2 wb = b + 0.5 * thickness * out - (turn((k + 1) % n) < -1e-9 ? 0.5 * thickness : 0.0) * d;
+      const double len = (wb - wa).dot(d);
+      if (len < 1e-3) continue;
+      // The parts of [0, len] along d that no wall on this line covers yet.
+      std::vector<std::pair<double, double>> covered;
       for (const Wall& o : layout.walls) {
-        if (((o.a - w.a).norm() < 0.02 && (o.b - w.b).norm() < 0.02) ||
-            ((o.a - w.b).norm() < 0.02 && (o.b - w.a).norm() < 0.02)) {
-          duplicate = true;
-          break;
-        }
+        const Vec2 od = o.b - o.a;
+        if (std::abs(od.normalized().dot(d)) < 0.999) continue;
+        if (std::abs((o.a - wa).dot(out)) > 0.02 || std::abs(o.thickness - thickness) > 1e-9) continue;
+        double t0 = (o.a - wa).dot(d), t1 = (o.b - wa).dot(d);
+        if (t0 > t1) std::swap(t0, t1);
+        covered.push_back({t0, t1});
       }
-      if (duplicate) continue;
-      w.id = static_cast<int>(layout.walls.size());
-      layout.walls.push_back(w);
+      std::sort(covered.begin(), covered.end());
+      std::vector<std::pair<double, double>> pieces;
+      double cursor = 0.0;
+      for (const auto& [t0, t1] : covered) {
+        if (t0 > cursor) pieces.push_back({cursor, std::min(t0, len)});
+        cursor = std::max(cursor, t1);
+        if (cursor >= len) break;
+      }
+      if (cursor < len) pieces.push_back({cursor, len});
+      for (const auto& [t0, t1] : pieces) {
+        if (t1 - t0 < 0.02) continue;
+        Wall w;
+        w.a = wa + t0 * d;
+        w.b = wa + t1 * d;
+        w.thickness = thickness;
+        const Vec2 m = 0.5 * (w.a + w.b);
+        w.exterior = room_at(m + (0.5 * thickness + 0.1) * out) < 0;
+        w.id = static_cast<int>(layout.walls.size());
+        layout.walls.push_back(w);
+      }
     }
   }
   // Doors: the long axis of each door box.
@@ -182,6 +208,17 @@ ImportOutcome ImportRplan(const std::string& text, const std::string& name, cons
       if (s0 < 0 || s1 < 0 || s0 == s1) continue;
       o.rooms = {s0, s1};
     }
+    // RPLAN's door pixels place a door but hardly measure it (a pixel is about
+    // a tenth of a door): a door is fitted to the stretch where the rooms it
+    // joins face each other (moved out of a corner, widened to min_door_width).
+    FitDoor(o, opt.min_door_width, [&](const Vec2& p) {
+      for (const double side : {1.0, -1.0}) {
+        const int want = side > 0 ? s0 : s1;
+        const int got = room_at(p + side * off * n);
+        if (want >= 0 ? got != want : got >= 0) return false;
+      }
+      return true;
+    });
     // The wall nearest its middle, parallel to it.
     double best = 1e9;
     for (const Wall& w : layout.walls) {

@@ -7,7 +7,11 @@
 // Rooms are the outlines given; walls run along each room edge, centred half a
 // wall outside it, as thick as the gap RPLAN leaves between rooms; doors are the
 // door boxes' long axes, joining the rooms found on either side. The scale comes,
-// as for R2V, from the median interior door (taken as 0.80 m).
+// as for R2V, from the median interior door (taken as 0.80 m). A door narrower
+// than min_door_width (its pixels place it but hardly measure it) is widened
+// about its middle as far as the rooms on both sides allow. Where two rooms'
+// edges differ in length, their walls overlap; only the uncovered part of the
+// second is added, and every wall a door passes through is cut (the mesh's rule).
 #pragma once
 
 #include <string>
@@ -18,6 +22,7 @@ namespace zsn::scenes {
 
 struct RplanOptions {
   double door_width = 0.80;   // metres assumed for the median interior door
+  double min_door_width = 0.70;  // narrower doors are widened where the rooms allow
   double wall_height = 2.6;
 };
 

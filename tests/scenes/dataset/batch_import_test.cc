@@ -40,6 +40,29 @@ TEST(BatchImport, ReportsEveryPlanAndGoesOn) {
   fs::remove_all(dir);
 }
 
+TEST(BatchImport, AHouseCheckRejectsWithItsReason) {
+  const fs::path dir = fs::temp_directory_path() / ("zsn_batch_check_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  WriteFileAtomic((dir / "good.txt").string(),
+                  "0 0 400 0 wall 1 1\n400 0 400 300 wall 1 1\n400 300 0 300 wall 1 1\n0 300 0 0 wall 1 1\n"
+                  "300 300 380 300 door 1 1\n190 140 210 160 bedroom 1 1\n");
+  size_t floors = 0;
+  const HouseCheck reject = [&](const Layout& l, const HouseMesh& mesh) {
+    for (const MeshPart& p : mesh.parts) floors += p.kind == MeshKind::kFloor;
+    return l.name == "r2v-good" ? std::string("unreachable rooms (geometry): bedroom#0") : std::string();
+  };
+  const ImportReport r = ImportPlans("r2v", dir.string(), {"good.txt"}, reject);
+  EXPECT_GT(floors, 0u);  // it was given the built structure
+  EXPECT_EQ(r.imported(), 0);
+  EXPECT_EQ(r.rejected(), 1);
+  EXPECT_TRUE(r.layouts.empty());
+  EXPECT_NE(r.Csv().find("good.txt,rejected,unreachable rooms (geometry): bedroom#0"), std::string::npos);
+  EXPECT_NE(r.Summary().find("rejected 1: unreachable rooms (geometry)"), std::string::npos);
+  const ImportReport pass = ImportPlans("r2v", dir.string(), {"good.txt"}, [](const Layout&, const HouseMesh&) { return std::string(); });
+  EXPECT_EQ(pass.imported(), 1);
+  fs::remove_all(dir);
+}
+
 TEST(BatchImport, AtLeastNinetyPercentOfTheR2vPlans) {
   ZSN_REQUIRE_SHARED_DATA("r2v-floorplans/plans");
   const std::string root = testing::SharedDataDir() + "/r2v-floorplans/plans";

@@ -68,6 +68,32 @@ TEST_F(RecipeTest, PlanSplitIsFixedAndAboutOneFifthVal) {
   EXPECT_EQ(Fnv1a64("a"), 0xaf63dc4c8601ec8cULL);  // the published FNV-1a 64 test vector
 }
 
+TEST_F(RecipeTest, HousesTheCheckRejectsAreLeftOutAndListed) {
+  Recipe r;
+  r.name = "checked";
+  r.source = "procgen";
+  r.seed = 77;
+  r.count = 2;
+  r.models = false;
+  BuildOptions o;
+  o.cache_dir = dir_.string();
+  o.check = [](const Layout& l, const HouseMesh& mesh) {
+    EXPECT_FALSE(mesh.parts.empty());
+    return l.name == "checked-1" ? std::string("furniture closes the way: unreachable rooms: kitchen#2") : std::string();
+  };
+  const BuildReport report = BuildDataset(r, o);
+  EXPECT_EQ(report.houses, 1);
+  EXPECT_EQ(report.rejected, 1);
+  const fs::path folder = dir_ / "checked";
+  EXPECT_TRUE(fs::exists(folder / "checked-0.glb"));
+  EXPECT_FALSE(fs::exists(folder / "checked-1.glb"));
+  EXPECT_EQ(ReadFile((folder / "rejected.csv").string()),
+            "house,source_id,reason\nchecked-1,seed 78,furniture closes the way: unreachable rooms: kitchen#2\n");
+  const std::string manifest = ReadFile((folder / "dataset.json").string());
+  EXPECT_EQ(manifest.find("checked-1"), std::string::npos);
+  EXPECT_NE(manifest.find("\"rejected\": 1"), std::string::npos);
+}
+
 TEST_F(RecipeTest, SameRecipeSameBytes) {
   Recipe r;
   r.name = "tiny";

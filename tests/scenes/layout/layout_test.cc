@@ -55,5 +55,51 @@ TEST(Layout, BoundsAndArea) {
   EXPECT_EQ(RoomIndex(l, 7), -1);
 }
 
+// A 0.4 m door on the x axis from 0 to 0.4 whose line runs between its rooms
+// for x in [-0.1, 2.0]: widened to 0.7 m about its middle (0.2) it would reach
+// -0.15, so it is shifted to start at the stretch's end: [-0.1, 0.6].
+TEST(Layout, FitDoorGrowsAndMovesWithinItsStretch) {
+  Opening door;
+  door.a = Vec2(0.0, 0.0);
+  door.b = Vec2(0.4, 0.0);
+  const auto fits = [](const Vec2& p) { return p.x() >= -0.1 && p.x() <= 2.0; };
+  ASSERT_TRUE(FitDoor(door, 0.7, fits));
+  EXPECT_NEAR(door.a.x(), -0.1, 0.002);
+  EXPECT_NEAR(door.b.x(), 0.6, 0.002);
+  EXPECT_NEAR(door.width(), 0.7, 0.011);
+  EXPECT_DOUBLE_EQ(door.a.y(), 0.0);
+  // Already as wide: unchanged.
+  EXPECT_FALSE(FitDoor(door, 0.7, fits));
+  // Reversed direction keeps its direction; a stretch shorter than the
+  // minimum gives the whole stretch.
+  Opening back;
+  back.a = Vec2(0.4, 0.0);
+  back.b = Vec2(0.0, 0.0);
+  ASSERT_TRUE(FitDoor(back, 0.7, [](const Vec2& p) { return p.x() >= -0.05 && p.x() <= 0.5; }));
+  EXPECT_GT(back.a.x(), back.b.x());
+  EXPECT_NEAR(back.b.x(), -0.05, 0.011);
+  EXPECT_NEAR(back.a.x(), 0.5, 0.011);
+  // A stretch no longer than the door: left as it is, never narrowed.
+  Opening tight;
+  tight.a = Vec2(0.0, 0.0);
+  tight.b = Vec2(0.4, 0.0);
+  EXPECT_FALSE(FitDoor(tight, 0.7, [](const Vec2& p) { return p.x() >= 0.05 && p.x() <= 0.35; }));
+  EXPECT_DOUBLE_EQ(tight.a.x(), 0.0);
+  EXPECT_DOUBLE_EQ(tight.b.x(), 0.4);
+  // A wide door reaching 0.2 m past its stretch's end moves in, keeping its width.
+  Opening corner;
+  corner.a = Vec2(-0.2, 0.0);
+  corner.b = Vec2(0.8, 0.0);
+  ASSERT_TRUE(FitDoor(corner, 0.7, fits));
+  EXPECT_NEAR(corner.a.x(), -0.1, 0.011);
+  EXPECT_NEAR(corner.b.x(), 0.9, 0.011);
+  // Fits nowhere along it: unchanged.
+  Opening shut;
+  shut.a = Vec2(0.0, 0.0);
+  shut.b = Vec2(0.4, 0.0);
+  EXPECT_FALSE(FitDoor(shut, 0.7, [](const Vec2&) { return false; }));
+  EXPECT_DOUBLE_EQ(shut.b.x(), 0.4);
+}
+
 }  // namespace
 }  // namespace zsn::scenes

@@ -65,5 +65,34 @@ TEST(HouseMesh, WallsHaveTheirOpeningsCut) {
   EXPECT_EQ(part("floor_1").room, 1);
 }
 
+// Two wall pieces on one line (x = 4), the door drawn into the longer: the
+// door is a passage through the building, so both are cut (RPLAN leaves such
+// pairs where neighbouring rooms' edges differ in length).
+TEST(HouseMesh, ADoorCutsEveryWallItPassesThrough) {
+  Layout l = testing::TwoRooms();
+  Wall extra;
+  extra.id = static_cast<int>(l.walls.size());
+  extra.a = Vec2(4.0, 0.5);
+  extra.b = Vec2(4.0, 2.5);
+  extra.thickness = 0.1;
+  l.walls.push_back(extra);
+  const HouseMesh mesh = BuildHouseMesh(l);
+  const std::string name = "wall_" + std::to_string(extra.id);
+  const auto part = std::find_if(mesh.parts.begin(), mesh.parts.end(), [&](const MeshPart& p) { return p.name == name; });
+  ASSERT_NE(part, mesh.parts.end());
+  // The door spans y 1..2 up to 2.1 m: no box of the extra wall reaches into it.
+  for (size_t i = 0; i + 2 < part->indices.size(); i += 3) {
+    float y0 = 1e9f, y1 = -1e9f, z0 = 1e9f;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3f& v = part->vertices[part->indices[i + k]];
+      y0 = std::min(y0, v.y());
+      y1 = std::max(y1, v.y());
+      z0 = std::min(z0, v.z());
+    }
+    const bool in_doorway = y1 > 1.0f + 1e-3f && y0 < 2.0f - 1e-3f && z0 < 2.1f - 1e-3f;
+    EXPECT_FALSE(in_doorway) << "triangle " << i / 3 << " y " << y0 << ".." << y1 << " z from " << z0;
+  }
+}
+
 }  // namespace
 }  // namespace zsn::scenes
