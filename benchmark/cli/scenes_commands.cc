@@ -178,7 +178,8 @@ void RunCheck(const std::vector<std::string>& files, bool bare, const std::strin
   }
   if (files.size() > 1) {
     std::cout << files.size() << " houses, " << failed << " fail the check; " << rooms << " rooms, " << cut_off
-              << " cut off, " << narrow << " without navigable floor (as drawn: furniture included)\n";
+              << " with navigable floor cut off, " << narrow << " without navigable floor"
+              << (bare ? "" : " (furniture included)") << "\n";
   }
   if (failed) throw Error(std::to_string(failed) + " of " + std::to_string(files.size()) + " houses failed the check");
 }

@@ -37,7 +37,7 @@ std::string ImportReport::Summary() const {
   // Rejection reasons by their first words.
   std::vector<std::pair<std::string, int>> reasons;
   for (const ImportRow& r : rows) {
-    if (r.status == "imported") continue;
+    if (r.status != "rejected") continue;  // unreadable files are counted above
     std::string key = r.reason.substr(0, std::min(r.reason.find(':'), r.reason.find(" (")));
     if (key.rfind("open walls", 0) == 0) key = "open walls";
     if (r.reason.rfind("unreachable rooms (geometry)", 0) == 0) key = "unreachable rooms (geometry)";

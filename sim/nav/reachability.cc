@@ -187,10 +187,17 @@ std::string ReachProblem(const scenes::Layout& layout, const scenes::HouseMesh& 
   }
   const HouseReach reach = CheckReach(layout, mesh, config);
   if (!furnished) return reach.ok() ? "" : reach.Reason(layout);
-  // Furnished: a room its own furniture fills (a WC and its toilet) is seen
-  // from its door; floor the robot could stand on but cannot get to is not.
+  // Furnished: a room its own furniture fills (a WC and its toilet), or
+  // leaves only a pocket of floor behind a fixture, is seen from its door; a
+  // room with at least min_cut_off_floor of floor the robot cannot get to is
+  // closed.
   if (!reach.seeded) return "furniture closes the way: " + reach.Reason(layout);
-  if (!reach.CutOff().empty()) return "furniture closes the way: unreachable rooms: " + Names(layout, reach.CutOff());
+  const double cell_area = config.cell * config.cell;
+  std::vector<int> closed;
+  for (const RoomReach& r : reach.rooms) {
+    if (r.reachable == 0 && r.navigable * cell_area >= kMinCutOffFloor) closed.push_back(r.room);
+  }
+  if (!closed.empty()) return "furniture closes the way: unreachable rooms: " + Names(layout, closed);
   return "";
 }
 

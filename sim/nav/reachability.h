@@ -54,9 +54,11 @@ HouseReach CheckReach(const scenes::Layout& layout, const scenes::HouseMesh& mes
 // The check as `scenes import` / `scenes build` apply it: empty when the house
 // passes, else the reason to reject it. The bare structure (walls, doors, no
 // furniture) must let the robot reach the floor of every room; with furniture,
-// no room's navigable floor may be cut off ("furniture closes the way"), but a
-// room its furniture fills (a WC and its toilet) is allowed: it is seen from
+// no room may keep kMinCutOffFloor or more of navigable floor the robot cannot
+// get to ("furniture closes the way"). A room its furniture fills (a WC and
+// its toilet) or leaves only a smaller pocket of is allowed: it is seen from
 // its door.
+constexpr double kMinCutOffFloor = 1.0;  // m²
 std::string ReachProblem(const scenes::Layout& layout, const scenes::HouseMesh& mesh, const NavConfig& config = {});
 
 }  // namespace zsn::sim

@@ -128,7 +128,9 @@ TEST(RplanImporter, NeighboursWithEdgesOfDifferentLengthsKeepTheirDoorOpen) {
   const HouseMesh mesh = Bare(l);
   const sim::NavGrid grid = sim::NavGrid::Build(l, mesh);
   for (const Opening& d : l.doors) {
-    if (!d.exterior) EXPECT_EQ(BlockedAlongDoor(grid, d), 0) << "door " << d.id;
+    if (!d.exterior) {
+      EXPECT_EQ(BlockedAlongDoor(grid, d), 0) << "door " << d.id;
+    }
   }
   const sim::HouseReach reach = sim::CheckReach(l, grid);
   EXPECT_TRUE(reach.ok()) << reach.Reason(l);

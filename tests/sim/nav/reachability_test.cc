@@ -60,6 +60,42 @@ TEST(Reachability, FurnitureInTheDoorwayIsNamed) {
   EXPECT_EQ(why, "furniture closes the way: unreachable rooms: bedroom#0");
 }
 
+// A 0.9 m x 0.9 m closet beyond the living room's east wall whose door a
+// cabinet stands in front of: its floor is cut off, but it is under 1 m² of
+// navigable floor (a pocket seen from outside), so the house passes; the
+// bedroom behind a wardrobe does not (FurnitureInTheDoorwayIsNamed).
+TEST(Reachability, APocketBehindFurnitureIsAllowed) {
+  scenes::Layout l = scenes::testing::TwoRooms();
+  scenes::Room closet;
+  closet.id = 2;
+  closet.type = api::RoomType::kCloset;
+  closet.polygon = {{8.05, 1.0}, {8.95, 1.0}, {8.95, 1.9}, {8.05, 1.9}};
+  l.rooms.push_back(closet);
+  l.walls.push_back({5, {9.0, 0.95}, {9.0, 1.95}, 0.1, true});
+  l.walls.push_back({6, {8.0, 0.95}, {9.0, 0.95}, 0.1, true});
+  l.walls.push_back({7, {8.0, 1.95}, {9.0, 1.95}, 0.1, true});
+  scenes::Opening d;
+  d.id = 2;
+  d.a = {8.0, 1.05};
+  d.b = {8.0, 1.85};
+  d.wall = 1;
+  d.rooms = {1, 2};
+  l.doors.push_back(d);
+  EXPECT_EQ(ReachProblem(l, Bare(l)), "");  // open, and nothing in the way
+  scenes::ObjectInstance cabinet = l.objects[0];
+  cabinet.id = 3;
+  cabinet.room = 1;
+  cabinet.position = scenes::Vec3(7.7, 1.45, 0.0);
+  cabinet.size = scenes::Vec3(0.4, 1.4, 1.0);
+  l.objects.push_back(cabinet);
+  const scenes::HouseMesh mesh = scenes::BuildHouseMesh(l);
+  const HouseReach r = CheckReach(l, mesh);
+  EXPECT_EQ(r.CutOff(), std::vector<int>{2});
+  EXPECT_GT(r.rooms[2].navigable, 0);
+  EXPECT_LT(r.rooms[2].navigable * 0.05 * 0.05, kMinCutOffFloor);
+  EXPECT_EQ(ReachProblem(l, mesh), "");
+}
+
 TEST(Reachability, AHouseWithoutAFrontDoorIsSearchedFromItsLargestRoom) {
   scenes::Layout l = scenes::testing::TwoRooms();
   l.exterior_door = -1;
