@@ -296,6 +296,9 @@ void AddScenesCommands(CLI::App& app, const ViewWriter& view) {
     std::cout << r.folder << ": " << r.houses << " houses";
     if (r.skipped) std::cout << " (" << r.skipped << " plans rejected, see import.csv)";
     if (r.rejected) std::cout << " (" << r.rejected << " built houses left out by the reachability check, see rejected.csv)";
+    for (const std::string& f : r.stale_episodes) {
+      std::cout << "\nwarning: " << f << " was made from the houses before this build; remake it with zsonbench episodes make";
+    }
     std::cout << ", content hash " << r.index_hash << "\n";
   });
 

@@ -1,5 +1,6 @@
 #include "scenes/dataset/recipe.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -186,6 +187,10 @@ BuildReport BuildDataset(const Recipe& r, const BuildOptions& options) {
         log->warn("{}: left out: {}", l.name, why);
         rejected_csv += CsvField(l.name) + ',' + CsvField(l.source_id) + ',' + CsvField(why) + '\n';
         ++report.rejected;
+        // A copy from an earlier build of this data set must not be loaded.
+        for (const char* ext : {".glb", ".scene.json", ".layout.json"}) {
+          fs::remove(fs::path(report.folder) / (l.name + ext));
+        }
         continue;
       }
     }
@@ -214,7 +219,25 @@ BuildReport BuildDataset(const Recipe& r, const BuildOptions& options) {
                                    {"houses", index},    {"skipped", report.skipped},
                                    {"rejected", report.rejected},
                                    {"fnv1a64", report.index_hash}};
-  WriteFileAtomic((fs::path(report.folder) / "dataset.json").string(), manifest.dump(1) + "\n");
+  const fs::path manifest_path = fs::path(report.folder) / "dataset.json";
+  std::string previous_hash;
+  if (fs::exists(manifest_path)) {
+    try {
+      previous_hash = nlohmann::json::parse(ReadFile(manifest_path.string())).value("fnv1a64", "");
+    } catch (const std::exception&) {
+      previous_hash = "";
+    }
+  }
+  WriteFileAtomic(manifest_path.string(), manifest.dump(1) + "\n");
+  // Episode files name houses and hold geodesics of the houses they were made
+  // from: when the houses changed, they are stale.
+  if (!previous_hash.empty() && previous_hash != report.index_hash) {
+    for (const auto& e : fs::directory_iterator(report.folder)) {
+      const std::string f = e.path().filename().string();
+      if (f.size() > 9 && f.compare(f.size() - 9, 9, ".jsonl.gz") == 0) report.stale_episodes.push_back(e.path().string());
+    }
+    std::sort(report.stale_episodes.begin(), report.stale_episodes.end());
+  }
   return report;
 }
 

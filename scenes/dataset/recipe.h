@@ -58,13 +58,17 @@ struct BuildReport {
   int skipped = 0;         // plans rejected by their importer (or the check on import)
   int rejected = 0;        // built houses the check rejected (rejected.csv)
   std::string index_hash;  // FNV-1a 64 over every file written, in order (hex)
+  // Episode files (*.jsonl.gz) in the folder made from houses that have now
+  // changed (the content hash differs from the previous build's): remake them.
+  std::vector<std::string> stale_episodes;
 };
 
 // Makes every house of the recipe: generate or import, furnish, choose models,
 // build meshes, check them (options.check), export `<name>.glb` +
 // `<name>.scene.json` + `<name>.layout.json`, and write `dataset.json` (the
 // recipe, the houses, each file's hash) and `rejected.csv` (house, source_id,
-// reason of each built house the check left out).
+// reason of each built house the check left out, whose files from an earlier
+// build are removed).
 BuildReport BuildDataset(const Recipe& recipe, const BuildOptions& options);
 
 std::string DefaultCacheDir();

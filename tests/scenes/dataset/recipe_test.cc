@@ -77,6 +77,11 @@ TEST_F(RecipeTest, HousesTheCheckRejectsAreLeftOutAndListed) {
   r.models = false;
   BuildOptions o;
   o.cache_dir = dir_.string();
+  // A first build without the check, and an episode file made from it.
+  const BuildReport first = BuildDataset(r, o);
+  EXPECT_EQ(first.houses, 2);
+  EXPECT_TRUE(first.stale_episodes.empty());
+  WriteFileAtomic((dir_ / "checked" / "episodes.jsonl.gz").string(), "made from the first build");
   o.check = [](const Layout& l, const HouseMesh& mesh) {
     EXPECT_FALSE(mesh.parts.empty());
     return l.name == "checked-1" ? std::string("furniture closes the way: unreachable rooms: kitchen#2") : std::string();
@@ -86,7 +91,11 @@ TEST_F(RecipeTest, HousesTheCheckRejectsAreLeftOutAndListed) {
   EXPECT_EQ(report.rejected, 1);
   const fs::path folder = dir_ / "checked";
   EXPECT_TRUE(fs::exists(folder / "checked-0.glb"));
-  EXPECT_FALSE(fs::exists(folder / "checked-1.glb"));
+  EXPECT_FALSE(fs::exists(folder / "checked-1.glb"));  // the first build's copy is gone
+  EXPECT_FALSE(fs::exists(folder / "checked-1.scene.json"));
+  EXPECT_EQ(report.stale_episodes, std::vector<std::string>{(folder / "episodes.jsonl.gz").string()});
+  // The same houses again: the episode file is not stale.
+  EXPECT_TRUE(BuildDataset(r, o).stale_episodes.empty());
   EXPECT_EQ(ReadFile((folder / "rejected.csv").string()),
             "house,source_id,reason\nchecked-1,seed 78,furniture closes the way: unreachable rooms: kitchen#2\n");
   const std::string manifest = ReadFile((folder / "dataset.json").string());
