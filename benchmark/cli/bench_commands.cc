@@ -59,11 +59,15 @@ void AddBenchCommands(CLI::App& app) {
   rs->add_option("--cache", ra->options.cache_dir, "where data sets live (default $ZSN_CACHE or .cache/zsonbench)");
   rs->add_option("--shard", ra->shard, "K/N: run only the K-th of N shares of the rows (then zsonbench merge)");
   rs->add_flag("!--no-progress", ra->options.progress, "no progress line");
+  rs->add_flag("--force", ra->options.force,
+               "rows of a configuration whose settings (flags, defaults, seed, limits, data set, episodes) changed "
+               "since they were made are dropped and run again (without it the run stops, naming what changed)");
   rs->callback([ra] {
     const bench::Suite suite = bench::ReadSuite(ra->suite);
     bench::RunOptions o = ra->options;
     if (!ra->shard.empty()) std::tie(o.shard_index, o.shard_count) = bench::ParseShard(ra->shard);
     const bench::RunReport r = bench::RunSuite(suite, o);
+    if (r.dropped) std::printf("%s: dropped %d rows made under other settings (--force)\n", r.out_dir.c_str(), r.dropped);
     std::printf("%s: %d rows (%d run now, %d resumed, %d failed%s); episodes.csv, summary.csv, timing.csv, "
                 "trajectories.jsonl, run.json\n",
                 r.out_dir.c_str(), r.rows, r.ran, r.resumed, r.failures,

@@ -9,6 +9,7 @@
 #include <opencv2/core/version.hpp>
 
 #include "benchmark/harness/build_info.h"
+#include "benchmark/harness/row_settings.h"
 #include "scenes/layout/file_io.h"
 #include "sim/api/error.h"
 
@@ -183,6 +184,18 @@ void ReadPartials(const std::string& dir, ResultSet& into) {
   }, into.trajectories);
 }
 
+void WritePartials(const std::string& dir, const ResultSet& set) {
+  fs::create_directories(dir);
+  auto lines = [](const char* header, const std::map<RowKey, std::string>& m) {
+    std::string text = header ? std::string(header) + "\n" : "";
+    for (const auto& [key, line] : m) text += line + "\n";
+    return text;
+  };
+  scenes::WriteFileAtomic((fs::path(dir) / kTimingPartial).string(), lines(kTimingHeader, set.timing));
+  scenes::WriteFileAtomic((fs::path(dir) / kTrajectoriesPartial).string(), lines(nullptr, set.trajectories));
+  scenes::WriteFileAtomic((fs::path(dir) / kRowsPartial).string(), lines(kEpisodesHeader, set.rows));
+}
+
 PartialWriter::PartialWriter(const std::string& dir) {
   fs::create_directories(dir);
   rows_ = OpenAppend((fs::path(dir) / kRowsPartial).string(), kEpisodesHeader);
@@ -346,6 +359,7 @@ MergeReport MergeResults(const Suite& suite, const std::vector<std::string>& dir
   }
   const nlohmann::json want = SuiteJson(suite);
   ResultSet merged;
+  std::map<std::string, nlohmann::json> settings;  // configuration -> the settings its rows were made under
   std::vector<std::string> episode_ids;
   std::vector<std::string> shards;
   for (const std::string& dir : dirs) {
@@ -373,6 +387,15 @@ MergeReport MergeResults(const Suite& suite, const std::vector<std::string>& dir
     shards.push_back(run.value("shard", std::string("all")));
     ResultSet one;
     ReadPartials(dir, one);
+    // Every shard's rows of a configuration made under the same settings.
+    for (const auto& [name, got_settings] : ReadRecordedSettings(dir)) {
+      auto [it, inserted] = settings.emplace(name, got_settings);
+      if (!inserted && it->second != got_settings) {
+        std::string what;
+        for (const std::string& c : SettingsChanges(it->second, got_settings)) what += "; " + c;
+        throw Error(dir + ": configuration '" + name + "' was run under other settings than in the other shards" + what);
+      }
+    }
     using Lines = std::map<RowKey, std::string>;
     const std::pair<Lines*, Lines*> parts[] = {
         {&one.rows, &merged.rows}, {&one.timing, &merged.timing}, {&one.trajectories, &merged.trajectories}};
@@ -390,16 +413,14 @@ MergeReport MergeResults(const Suite& suite, const std::vector<std::string>& dir
   report.out_dir = out_dir;
   report.shards = static_cast<int>(dirs.size());
   // The merged rows as partial files too, so that a run into out_dir resumes from them.
-  fs::create_directories(out_dir);
-  for (const char* name : {kRowsPartial, kTimingPartial, kTrajectoriesPartial}) fs::remove(fs::path(out_dir) / name);
-  PartialWriter writer(out_dir);
-  for (const auto& [key, row] : merged.rows) {
-    auto t = merged.timing.find(key);
-    auto j = merged.trajectories.find(key);
-    // A row without its timing or trajectory leaves a blank line there, which reading skips.
-    writer.Append(row, t != merged.timing.end() ? t->second : "", j != merged.trajectories.end() ? j->second : "");
+  WritePartials(out_dir, merged);
+  WriteRecordedSettings(out_dir, settings);
+  nlohmann::json recorded = nlohmann::json::object();
+  for (const SuiteConfig& c : suite.configs) {
+    if (settings.count(c.name)) recorded[c.name] = settings.at(c.name);
   }
-  report.written = WriteResults(suite, episode_ids, merged, out_dir, {{"merged_from", dirs}, {"shards", shards}});
+  report.written = WriteResults(suite, episode_ids, merged, out_dir,
+                                {{"merged_from", dirs}, {"shards", shards}, {"settings", recorded}});
   return report;
 }
 

@@ -12,8 +12,10 @@
 //   summary.csv   per configuration, and per configuration and target
 //                 category: n and means of SR, SPL, SoftSPL, DTG with 95%
 //                 bootstrap intervals;
-//   run.json      the suite as read, the episode ids in order, git revision (at build time),
-//                 versions, host, workers, shard.
+//   run.json      the suite as read, the settings of each configuration
+//                 (row_settings.h), the episode ids in order, git revision (at
+//                 build time), versions, host, workers, shard;
+//   configs.json  the settings each configuration's rows were made under.
 #pragma once
 
 #include <cstdio>
@@ -32,6 +34,7 @@ namespace zsn::bench {
 using RowKey = std::pair<std::string, std::string>;  // (configuration, episode id)
 
 struct ResultSet {
+  using Lines = std::map<RowKey, std::string>;
   std::map<RowKey, std::string> rows;          // episodes.csv lines, no newline
   std::map<RowKey, std::string> timing;        // timing.csv lines
   std::map<RowKey, std::string> trajectories;  // trajectories.jsonl lines
@@ -52,6 +55,10 @@ std::vector<std::string> SplitCsvLine(const std::string& line);
 // Reads the partial files of `dir` into `into` (whole lines only: a line cut
 // short by a crash is dropped, and the file made to end with a newline again).
 void ReadPartials(const std::string& dir, ResultSet& into);
+
+// Replaces the partial files of `dir` with the lines of `set` (each file
+// written to a temporary name and renamed).
+void WritePartials(const std::string& dir, const ResultSet& set);
 
 // Appends finished rows to the partial files of a folder.
 class PartialWriter {

@@ -8,11 +8,14 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "benchmark/harness/results.h"
+#include "benchmark/harness/row_settings.h"
 #include "benchmark/harness/run_episode.h"
 #include "scenes/dataset/recipe.h"
+#include "scenes/layout/file_io.h"
 #include "sim/api/error.h"
 #include "sim/env/episode.h"
 
@@ -104,9 +107,57 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
   }
   fs::create_directories(report.out_dir);
 
-  // Resume: rows already done.
+  // Resume: rows already done, if made under the settings of now.
   ResultSet done;
   ReadPartials(report.out_dir, done);
+  std::string dataset_hash;
+  try {
+    dataset_hash = nlohmann::json::parse(scenes::ReadFile((fs::path(folder) / "dataset.json").string()))
+                       .value("fnv1a64", std::string());
+  } catch (const nlohmann::json::exception& e) {
+    throw FormatError(folder + "/dataset.json: " + e.what());
+  }
+  const std::string episodes_hash = scenes::Fnv1a64Hex(scenes::ReadFile(episodes_path));
+  std::map<std::string, nlohmann::json> recorded = ReadRecordedSettings(report.out_dir);
+  std::map<std::string, nlohmann::json> now;
+  std::string changed;
+  std::set<std::string> stale;
+  for (const SuiteConfig& c : suite.configs) {
+    now[c.name] = RowSettings(suite, c, dataset_hash, episodes_hash);
+    int rows = 0;
+    for (const auto& [key, row] : done.rows) rows += key.first == c.name;
+    if (rows == 0) continue;
+    auto it = recorded.find(c.name);
+    std::vector<std::string> what;
+    if (it == recorded.end()) {
+      what.push_back("its settings were not recorded (a run from before " + std::string(kSettingsFile) + ")");
+    } else {
+      what = SettingsChanges(it->second, now[c.name]);
+    }
+    if (what.empty()) continue;
+    stale.insert(c.name);
+    changed += "\n  configuration '" + c.name + "' (" + std::to_string(rows) + " rows):";
+    for (const std::string& w : what) changed += "\n    " + w;
+  }
+  if (!stale.empty()) {
+    if (!options.force) {
+      throw Error(report.out_dir + ": rows there were made under other settings than " + suite.path + " has now:" +
+                  changed + "\nrun again with --force to drop those rows and run them again, or into another folder (--out)");
+    }
+    for (ResultSet::Lines* lines : {&done.rows, &done.timing, &done.trajectories}) {
+      for (auto it = lines->begin(); it != lines->end();) {
+        if (stale.count(it->first.first)) {
+          report.dropped += lines == &done.rows;
+          it = lines->erase(it);
+        } else {
+          ++it;
+        }
+      }
+    }
+    WritePartials(report.out_dir, done);
+  }
+  for (const auto& [name, s] : now) recorded[name] = s;
+  WriteRecordedSettings(report.out_dir, recorded);
   std::vector<Item> todo;
   size_t index = 0;
   for (size_t c = 0; c < suite.configs.size(); ++c) {
@@ -190,6 +241,8 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
   if (!write_error.empty()) throw IoError(report.out_dir + ": the run stopped: " + write_error);
 
   nlohmann::json info = {{"workers", options.workers}};
+  info["settings"] = nlohmann::json::object();
+  for (const auto& [name, s] : now) info["settings"][name] = s;
   if (sharded) info["shard"] = shard_text;
   const WrittenResults w = WriteResults(suite, ids, done, report.out_dir, info);
   report.rows = w.rows;

@@ -23,6 +23,10 @@ struct RunOptions {
   int shard_index = 1;    // 1..shard_count
   int shard_count = 1;
   bool progress = true;   // a progress line with rate and ETA on stderr
+  // Rows of a configuration whose settings changed since they were made
+  // (row_settings.h): without force the run stops naming what changed; with
+  // it those rows are dropped and run again.
+  bool force = false;
 };
 
 struct RunReport {
@@ -30,6 +34,7 @@ struct RunReport {
   int rows = 0;       // in episodes.csv
   int ran = 0;        // this time
   int resumed = 0;    // found in the partial files
+  int dropped = 0;    // rows of changed configurations dropped (force)
   int failures = 0;   // rows with a failure_reason
   int missing = 0;    // pairs of the suite not in this folder (other shards')
 };

@@ -241,4 +241,6 @@ BuildReport BuildDataset(const Recipe& r, const BuildOptions& options) {
   return report;
 }
 
+std::string Fnv1a64Hex(const std::string& bytes) { return Hex(Fnv1a64(bytes)); }
+
 }  // namespace zsn::scenes

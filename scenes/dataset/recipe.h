@@ -76,5 +76,7 @@ std::string DefaultCacheDir();
 // dataset.json, else <cache_dir or DefaultCacheDir()>/<name>.
 std::string DatasetFolder(const std::string& name_or_folder, const std::string& cache_dir = "");
 uint64_t Fnv1a64(const std::string& bytes, uint64_t hash = 14695981039346656037ULL);
+// Fnv1a64 of `bytes` as 16 hex digits, as dataset.json writes hashes.
+std::string Fnv1a64Hex(const std::string& bytes);
 
 }  // namespace zsn::scenes

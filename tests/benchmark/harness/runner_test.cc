@@ -231,6 +231,90 @@ policy = "frontier"
   EXPECT_EQ(Lines(before).size(), 3u);
 }
 
+// Rows are kept on resume only when made under the settings of now: a changed
+// flag stops the run naming what changed; --force reruns just those rows.
+TEST_F(RunnerTest, AChangedConfigurationStopsTheRunOrRerunsWithForce) {
+  const std::string base = R"([suite]
+name = "changed"
+dataset = "tiny"
+seed = 4
+max_steps = 20
+limit = 2
+
+[[config]]
+name = "frontier"
+policy = "frontier"
+
+[[config]]
+name = "random-close"
+policy = "random"
+[config.params]
+stop_distance = 0.5
+)";
+  const std::string path = (dir_ / "changed.toml").string();
+  scenes::WriteFileAtomic(path, base);
+  const RunReport first = RunSuite(ReadSuite(path), Options("changed", 1));
+  EXPECT_EQ(first.ran, 4);
+  const std::vector<std::string> before = Lines(Read("changed", "episodes.csv"));
+  // The record: every declared parameter, defaults filled in, and the data.
+  const nlohmann::json recorded = nlohmann::json::parse(Read("changed", "configs.json"));
+  EXPECT_DOUBLE_EQ(recorded["frontier"]["params"]["turn_penalty"].get<double>(), 0.3);
+  EXPECT_DOUBLE_EQ(recorded["random-close"]["params"]["stop_distance"].get<double>(), 0.5);
+  EXPECT_EQ(recorded["frontier"]["max_steps"], 20);
+  EXPECT_EQ(recorded["frontier"]["dataset"]["fnv1a64"].get<std::string>().size(), 16u);
+  EXPECT_EQ(nlohmann::json::parse(Read("changed", "run.json"))["settings"], recorded);
+
+  std::string edited = base;
+  edited.replace(edited.find("stop_distance = 0.5"), 19, "stop_distance = 0.8");
+  scenes::WriteFileAtomic(path, edited);
+  try {
+    RunSuite(ReadSuite(path), Options("changed", 1));
+    ADD_FAILURE() << "resumed rows made under other settings";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("configuration 'random-close' (2 rows):"), std::string::npos) << what;
+    EXPECT_NE(what.find("params.stop_distance: 0.5 -> 0.8"), std::string::npos) << what;
+    EXPECT_EQ(what.find("configuration 'frontier'"), std::string::npos) << what;
+    EXPECT_NE(what.find("--force"), std::string::npos) << what;
+  }
+  EXPECT_EQ(Lines(Read("changed", "episodes.csv")), before);  // nothing touched
+
+  RunOptions force = Options("changed", 2);
+  force.force = true;
+  const RunReport rerun = RunSuite(ReadSuite(path), force);
+  EXPECT_EQ(rerun.dropped, 2);
+  EXPECT_EQ(rerun.resumed, 2);
+  EXPECT_EQ(rerun.ran, 2);
+  const std::vector<std::string> after = Lines(Read("changed", "episodes.csv"));
+  ASSERT_EQ(after.size(), before.size());
+  EXPECT_EQ(after[1], before[1]);  // frontier's rows kept as they were
+  EXPECT_EQ(after[2], before[2]);
+  EXPECT_NE(after[3].find("stop_distance=0.800000"), std::string::npos) << after[3];
+  // Recorded now: the same suite resumes everything.
+  const RunReport again = RunSuite(ReadSuite(path), Options("changed", 1));
+  EXPECT_EQ(again.ran, 0);
+  EXPECT_EQ(again.resumed, 4);
+
+  // A suite-wide limit changes every configuration's rows; a folder from
+  // before the record is refused too.
+  edited.replace(edited.find("max_steps = 20"), 14, "max_steps = 25");
+  scenes::WriteFileAtomic(path, edited);
+  try {
+    RunSuite(ReadSuite(path), Options("changed", 1));
+    ADD_FAILURE() << "resumed rows of another max_steps";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("configuration 'frontier' (2 rows):\n    max_steps: 20 -> 25"), std::string::npos)
+        << e.what();
+  }
+  fs::remove(dir_ / "changed" / "configs.json");
+  try {
+    RunSuite(ReadSuite(path), Options("changed", 1));
+    ADD_FAILURE() << "resumed rows of unknown settings";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("not recorded"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(RunnerTest, BadSuitesStopBeforeAnyWork) {
   auto error = [&](const std::string& text) {
     scenes::WriteFileAtomic((dir_ / "bad.toml").string(), text);
@@ -293,6 +377,20 @@ TEST_F(RunnerTest, ShardsMergeIntoTheRowsOfOneRun) {
     EXPECT_NE(std::string(e.what()).find("suite.seed"), std::string::npos) << e.what();
   }
   EXPECT_THROW(MergeResults(suite, {(dir_ / "nowhere").string()}, (dir_ / "merged3").string()), Error);
+  // The merged folder records the shards' settings; a shard run under other
+  // settings of a configuration is refused, naming it.
+  EXPECT_EQ(nlohmann::json::parse(Read("merged", "configs.json")), nlohmann::json::parse(Read("whole", "configs.json")));
+  nlohmann::json tampered = nlohmann::json::parse(Read("shard2", "configs.json"));
+  tampered["frontier"]["params"]["turn_penalty"] = 0.45;
+  scenes::WriteFileAtomic((dir_ / "shard2" / "configs.json").string(), tampered.dump());
+  try {
+    MergeResults(suite, dirs, (dir_ / "merged4").string());
+    ADD_FAILURE() << "merged shards run under other settings";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("configuration 'frontier' was run under other settings"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("params.turn_penalty: 0.3 -> 0.45"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(ParseShard("3/2"), Error);
   EXPECT_THROW(ParseShard("1-2"), Error);
   EXPECT_EQ(ParseShard("2/4"), std::make_pair(2, 4));

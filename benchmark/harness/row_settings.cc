@@ -1,0 +1,93 @@
+#include "benchmark/harness/row_settings.h"
+
+#include <filesystem>
+
+#include "agent/policies/policy.h"
+#include "scenes/layout/file_io.h"
+#include "sim/api/error.h"
+
+namespace zsn::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json Value(const agent::ParamValue& v) {
+  if (v.is_text()) return v.text();
+  return v.number();
+}
+
+void Changes(const nlohmann::json& before, const nlohmann::json& now, const std::string& path,
+             std::vector<std::string>& out) {
+  if (before.is_object() && now.is_object()) {
+    std::vector<std::string> keys;
+    for (const auto& [k, v] : before.items()) keys.push_back(k);
+    for (const auto& [k, v] : now.items()) {
+      if (!before.contains(k)) keys.push_back(k);
+    }
+    for (const std::string& k : keys) {
+      const std::string sub = path.empty() ? k : path + "." + k;
+      const nlohmann::json none;
+      Changes(before.contains(k) ? before[k] : none, now.contains(k) ? now[k] : none, sub, out);
+    }
+    return;
+  }
+  if (before == now) return;
+  auto text = [](const nlohmann::json& j) { return j.is_null() ? std::string("(none)") : j.dump(); };
+  out.push_back(path + ": " + text(before) + " -> " + text(now));
+}
+
+}  // namespace
+
+const char* const kSettingsFile = "configs.json";
+
+nlohmann::json RowSettings(const Suite& suite, const SuiteConfig& config, const std::string& dataset_hash,
+                           const std::string& episodes_hash) {
+  nlohmann::json params = nlohmann::json::object();
+  if (const agent::PolicyEntry* entry = agent::PolicyRegistry::Default().Find(config.policy)) {
+    for (const agent::ParamSpec& spec : entry->params) params[spec.name] = Value(spec.default_value);
+  }
+  for (const auto& [k, v] : config.params) params[k] = Value(v);
+  return {{"policy", config.policy},
+          {"params", params},
+          {"seed", suite.seed},
+          {"max_steps", suite.max_steps},
+          {"success_distance", suite.success_distance},
+          {"detector",
+           {{"recall", suite.detector.recall},
+            {"false_positives", suite.detector.false_positive_rate},
+            {"confusion", suite.detector.confusion}}},
+          {"dataset", {{"name", suite.dataset}, {"fnv1a64", dataset_hash}}},
+          {"episodes", {{"file", suite.episodes}, {"fnv1a64", episodes_hash}}}};
+}
+
+std::vector<std::string> SettingsChanges(const nlohmann::json& before, const nlohmann::json& now) {
+  std::vector<std::string> out;
+  Changes(before, now, "", out);
+  return out;
+}
+
+std::map<std::string, nlohmann::json> ReadRecordedSettings(const std::string& dir) {
+  std::map<std::string, nlohmann::json> out;
+  const std::string path = (fs::path(dir) / kSettingsFile).string();
+  if (!fs::exists(path)) return out;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(scenes::ReadFile(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw FormatError(path + ": not valid JSON: " + e.what());
+  }
+  if (!j.is_object()) throw FormatError(path + ": expected an object of configuration name -> settings");
+  for (const auto& [name, settings] : j.items()) {
+    if (!settings.is_object()) throw FormatError(path + ": " + name + ": expected an object");
+    out[name] = settings;
+  }
+  return out;
+}
+
+void WriteRecordedSettings(const std::string& dir, const std::map<std::string, nlohmann::json>& settings) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, s] : settings) j[name] = s;
+  scenes::WriteFileAtomic((fs::path(dir) / kSettingsFile).string(), j.dump(1) + "\n");
+}
+
+}  // namespace zsn::bench

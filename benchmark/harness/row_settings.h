@@ -1,0 +1,45 @@
+// What determines the rows of one configuration of a suite, and the record of
+// it in a results folder, so that a resumed run never keeps rows made under
+// other settings.
+//
+// A configuration's settings: its policy with every declared parameter (the
+// defaults filled in), the suite's seed, max_steps, success_distance and
+// detector, the data set (its name and the content hash of its dataset.json)
+// and the episode file (name and FNV-1a 64 of its bytes). Not its name (rows
+// are keyed by it), not the suite's limit (it only picks episodes), not the
+// code revision (run.json records that).
+//
+// `configs.json` in a results folder records, per configuration name, the
+// settings its rows were made under. `zsonbench run` compares them with the
+// suite's before it resumes: a configuration with rows whose settings changed
+// stops the run with what changed, unless --force, which drops those rows and
+// runs them again.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "benchmark/harness/suite.h"
+
+namespace zsn::bench {
+
+extern const char* const kSettingsFile;  // "configs.json"
+
+// The settings of `config` (see above). `dataset_hash` and `episodes_hash` are
+// the content hashes of the data set and the episode file.
+nlohmann::json RowSettings(const Suite& suite, const SuiteConfig& config, const std::string& dataset_hash,
+                           const std::string& episodes_hash);
+
+// What differs between two settings, one line per leaf: "max_steps: 500 -> 400",
+// "params.turn_penalty: 0.3 -> 0.45", "params.x: (none) -> 2"; empty when equal.
+std::vector<std::string> SettingsChanges(const nlohmann::json& before, const nlohmann::json& now);
+
+// configs.json of `dir`: name -> settings; empty when the file is absent. A
+// file that does not parse is a FormatError naming it.
+std::map<std::string, nlohmann::json> ReadRecordedSettings(const std::string& dir);
+void WriteRecordedSettings(const std::string& dir, const std::map<std::string, nlohmann::json>& settings);
+
+}  // namespace zsn::bench
