@@ -10,11 +10,16 @@
 #include <vector>
 
 #include "agent/policies/policy.h"
+#include "benchmark/harness/paired.h"
 #include "benchmark/harness/plots.h"
 #include "benchmark/harness/results.h"
 #include "benchmark/harness/runner.h"
 #include "benchmark/harness/show.h"
 #include "benchmark/harness/suite.h"
+#include "scenes/layout/file_io.h"
+#include "sim/api/error.h"
+
+#include <nlohmann/json.hpp>
 
 namespace zsn::cli {
 namespace {
@@ -27,6 +32,9 @@ void Report(const std::string& dir) {
   std::string line;
   while (std::getline(in, line)) {
     if (line.find(",all,") != std::string::npos || line.rfind("config,", 0) == 0) std::printf("%s\n", line.c_str());
+  }
+  if (fs::exists(fs::path(dir) / "paired.csv")) {
+    std::printf("paired differences against the reference: %s\n", (fs::path(dir) / "paired.csv").string().c_str());
   }
   const bench::PlotReport plots = bench::WritePlots(dir);
   if (!plots.note.empty()) std::printf("%s\n", plots.note.c_str());
@@ -73,6 +81,29 @@ void AddBenchCommands(CLI::App& app) {
                 r.out_dir.c_str(), r.rows, r.ran, r.resumed, r.failures,
                 r.missing ? (", " + std::to_string(r.missing) + " in other shards").c_str() : "");
     Report(r.out_dir);
+  });
+
+  auto ca = std::make_shared<std::vector<std::string>>();
+  auto* cp = app.add_subcommand("compare", "paired differences of two configurations of a results folder (A - B)");
+  cp->add_option("RESULTS", *ca, "RESULTS A B: the folder and two configuration names")->required()->expected(3);
+  cp->callback([ca] {
+    const std::string& dir = (*ca)[0];
+    const std::string path = (fs::path(dir) / "episodes.csv").string();
+    const auto scores = bench::ReadScores(scenes::ReadFile(path), path);
+    for (size_t k : {1u, 2u}) {
+      if (!scores.count((*ca)[k])) {
+        std::string names;
+        for (const auto& [name, s] : scores) names += (names.empty() ? "" : ", ") + name;
+        throw Error(path + ": no configuration '" + (*ca)[k] + "' (there: " + names + ")");
+      }
+    }
+    // The bootstrap seed paired.csv used: the suite's seed + 11.
+    uint64_t seed = 11;
+    const std::string run = (fs::path(dir) / "run.json").string();
+    if (fs::exists(run)) seed += nlohmann::json::parse(scenes::ReadFile(run)).at("suite").value("seed", uint64_t{0});
+    std::printf("%s", bench::FormatComparison(
+                          bench::ComparePaired((*ca)[1], scores.at((*ca)[1]), (*ca)[2], scores.at((*ca)[2]), seed))
+                          .c_str());
   });
 
   auto ma = std::make_shared<MergeArgs>();

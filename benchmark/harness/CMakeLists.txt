@@ -1,5 +1,5 @@
 zsn_module(NAME benchmark_harness
-  SOURCES suite.cc run_episode.cc coverage.cc eam_eval.cc results.cc row_settings.cc runner.cc plots.cc show.cc
+  SOURCES suite.cc run_episode.cc coverage.cc eam_eval.cc results.cc paired.cc row_settings.cc runner.cc plots.cc show.cc
     ${ZSN_GIT_REVISION_SOURCE}
   DEPS zsn::benchmark::metrics zsn::agent::policies zsn::sim::env zsn::scenes::dataset zsn::scenes::topdown
     nlohmann_json::nlohmann_json

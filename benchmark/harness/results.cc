@@ -9,6 +9,7 @@
 #include <opencv2/core/version.hpp>
 
 #include "benchmark/harness/build_info.h"
+#include "benchmark/harness/paired.h"
 #include "benchmark/harness/row_settings.h"
 #include "scenes/layout/file_io.h"
 #include "sim/api/error.h"
@@ -242,6 +243,7 @@ nlohmann::json SuiteJson(const Suite& suite) {
           {"max_steps", suite.max_steps}, {"success_distance", suite.success_distance},
           {"detector", {{"recall", suite.detector.recall}, {"false_positives", suite.detector.false_positive_rate},
                         {"confusion", suite.detector.confusion}}},
+          {"reference", suite.reference.empty() ? suite.configs.front().name : suite.reference},
           {"configs", configs}};
 }
 
@@ -337,6 +339,20 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
     }
   }
   scenes::WriteFileAtomic((fs::path(dir) / "summary.csv").string(), summary);
+
+  // Every configuration against the reference, on the episodes both ran.
+  if (suite.configs.size() > 1) {
+    const std::string reference = suite.reference.empty() ? suite.configs.front().name : suite.reference;
+    const auto scores = ReadScores(csv, (fs::path(dir) / "episodes.csv").string());
+    std::string paired = std::string(kPairedHeader) + "\n";
+    const auto ref = scores.find(reference);
+    for (const SuiteConfig& cfg : suite.configs) {
+      const auto it = scores.find(cfg.name);
+      if (cfg.name == reference || it == scores.end() || ref == scores.end()) continue;
+      paired += PairedRow(ComparePaired(cfg.name, it->second, reference, ref->second, suite.seed + 11)) + "\n";
+    }
+    scenes::WriteFileAtomic((fs::path(dir) / "paired.csv").string(), paired);
+  }
 
   nlohmann::json run = Provenance();
   run["suite"] = SuiteJson(suite);

@@ -12,6 +12,8 @@
 //   summary.csv   per configuration, and per configuration and target
 //                 category: n and means of SR, SPL, SoftSPL, DTG with 95%
 //                 bootstrap intervals;
+//   paired.csv    every configuration against the suite's reference on the
+//                 episodes both ran (paired.h);
 //   run.json      the suite as read, the settings of each configuration
 //                 (row_settings.h), the episode ids in order, git revision (at
 //                 build time), versions, host, workers, shard;

@@ -50,10 +50,11 @@ Suite ReadSuite(const std::string& path) {
   if (!t) throw FormatError(path + ": missing table [suite]");
   const std::string w = path + ": suite";
   CheckKeys(*t, w, {"name", "dataset", "episodes", "limit", "seed", "max_steps", "success_distance",
-                    "detector_recall", "detector_false_positives", "detector_confusion"});
+                    "detector_recall", "detector_false_positives", "detector_confusion", "reference"});
   s.name = String(*t, "name", w, true);
   s.dataset = String(*t, "dataset", w, true);
   if (const std::string e = String(*t, "episodes", w, false); !e.empty()) s.episodes = e;
+  s.reference = String(*t, "reference", w, false);
   s.limit = static_cast<int>(Number(*t, "limit", w, 0));
   s.seed = static_cast<uint64_t>(Number(*t, "seed", w, 0));
   s.max_steps = static_cast<int>(Number(*t, "max_steps", w, 500));
@@ -95,6 +96,9 @@ Suite ReadSuite(const std::string& path) {
       throw FormatError(cw + ": " + e.what());
     }
     s.configs.push_back(std::move(sc));
+  }
+  if (!s.reference.empty() && !names.count(s.reference)) {
+    throw FormatError(w + ".reference: no configuration named '" + s.reference + "'");
   }
   return s;
 }

@@ -6,7 +6,9 @@
 //             episodes (file in the data set folder, default episodes.jsonl.gz),
 //             limit (0 = all), seed, max_steps (500), success_distance (0.1),
 //             detector_recall (0.95), detector_false_positives (0.02),
-//             detector_confusion (0.05): the simulated semantic sensor
+//             detector_confusion (0.05): the simulated semantic sensor,
+//             reference (the configuration paired.csv compares the others
+//             with; default the first)
 //   [[config]] name, policy, and [config.params] NAME = number or "text"
 #pragma once
 
@@ -36,6 +38,7 @@ struct Suite {
   int max_steps = 500;
   double success_distance = 0.1;
   sim::InstanceDetectorConfig detector;
+  std::string reference;  // a configuration's name; empty: the first
   std::vector<SuiteConfig> configs;
 };
 

@@ -41,4 +41,20 @@ MeanInterval BootstrapMean(const std::vector<double>& values, uint64_t seed, int
   return r;
 }
 
+McNemar ExactMcNemar(int a_only, int b_only) {
+  McNemar m;
+  m.a_only = a_only;
+  m.b_only = b_only;
+  const int n = a_only + b_only;
+  if (n == 0) return m;
+  // P[X <= k] with log-space binomial terms (n may be in the thousands).
+  const int k = std::min(a_only, b_only);
+  double tail = 0.0;
+  for (int i = 0; i <= k; ++i) {
+    tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) - n * std::log(2.0));
+  }
+  m.p = std::min(1.0, 2.0 * tail);
+  return m;
+}
+
 }  // namespace zsn::bench

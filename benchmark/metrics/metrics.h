@@ -41,7 +41,21 @@ struct MeanInterval {
   int n = 0;
 };
 
-// Percentile bootstrap of the mean (resamples with replacement; seeded).
+// Percentile bootstrap of the mean (resamples with replacement; seeded). Over
+// per-episode differences of two configurations on the same episodes it is
+// the paired bootstrap of the difference of their means.
 MeanInterval BootstrapMean(const std::vector<double>& values, uint64_t seed, int resamples = 2000);
+
+// McNemar's exact test on paired successes: of the episodes where exactly one
+// of A and B succeeded, `a_only` were A's and `b_only` B's; under the null
+// each is A's with probability 1/2, and p is the two-sided binomial tail,
+// min(1, 2 * P[X <= min(a_only, b_only)]) for X ~ Bin(a_only + b_only, 1/2)
+// (1 when there are no such episodes).
+struct McNemar {
+  int a_only = 0;
+  int b_only = 0;
+  double p = 1.0;
+};
+McNemar ExactMcNemar(int a_only, int b_only);
 
 }  // namespace zsn::bench

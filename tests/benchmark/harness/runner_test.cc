@@ -263,6 +263,11 @@ stop_distance = 0.5
   EXPECT_EQ(recorded["frontier"]["max_steps"], 20);
   EXPECT_EQ(recorded["frontier"]["dataset"]["fnv1a64"].get<std::string>().size(), 16u);
   EXPECT_EQ(nlohmann::json::parse(Read("changed", "run.json"))["settings"], recorded);
+  // paired.csv: the second configuration against the first (the default reference) on both episodes.
+  const std::vector<std::string> paired = Lines(Read("changed", "paired.csv"));
+  ASSERT_EQ(paired.size(), 2u);
+  EXPECT_EQ(paired[0].rfind("config,reference,n,sr_diff,", 0), 0u) << paired[0];
+  EXPECT_EQ(paired[1].rfind("random-close,frontier,2,", 0), 0u) << paired[1];
 
   std::string edited = base;
   edited.replace(edited.find("stop_distance = 0.5"), 19, "stop_distance = 0.8");
@@ -334,6 +339,8 @@ TEST_F(RunnerTest, BadSuitesStopBeforeAnyWork) {
                 .find("has no parameter 'warp'"), std::string::npos);
   EXPECT_NE(error("[suite]\nname='x'\ndataset='nowhere'\n[[config]]\nname='a'\npolicy='frontier'\n").find("no data set 'nowhere'"),
             std::string::npos);
+  EXPECT_NE(error("[suite]\nname='x'\ndataset='tiny'\nreference='b'\n[[config]]\nname='a'\npolicy='frontier'\n")
+                .find("suite.reference: no configuration named 'b'"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir_ / "bad" / "episodes.csv"));
 }
 

@@ -62,5 +62,22 @@ TEST(Metrics, BootstrapIntervalsBracketTheMean) {
   EXPECT_DOUBLE_EQ(c.hi, 0.5);
 }
 
+// Exact two-sided tails by hand: n = 7 discordant pairs, 1 against 6:
+// 2 (C(7,0) + C(7,1)) / 2^7 = 16/128; 0 against 5: 2 / 32; 10 against 0:
+// 2 / 1024; 3 against 3 is capped at 1; no discordant pairs: 1.
+TEST(Metrics, ExactMcNemarTails) {
+  EXPECT_NEAR(ExactMcNemar(1, 6).p, 0.125, 1e-12);
+  EXPECT_NEAR(ExactMcNemar(6, 1).p, 0.125, 1e-12);
+  EXPECT_NEAR(ExactMcNemar(0, 5).p, 0.0625, 1e-12);
+  EXPECT_NEAR(ExactMcNemar(10, 0).p, 2.0 / 1024.0, 1e-12);
+  EXPECT_DOUBLE_EQ(ExactMcNemar(3, 3).p, 1.0);
+  EXPECT_DOUBLE_EQ(ExactMcNemar(0, 0).p, 1.0);
+  EXPECT_EQ(ExactMcNemar(2, 9).a_only, 2);
+  EXPECT_EQ(ExactMcNemar(2, 9).b_only, 9);
+  // A large n stays finite: 400 against 600 is far in the tail.
+  EXPECT_LT(ExactMcNemar(400, 600).p, 1e-9);
+  EXPECT_GT(ExactMcNemar(400, 600).p, 0.0);
+}
+
 }  // namespace
 }  // namespace zsn::bench

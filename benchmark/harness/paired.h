@@ -1,0 +1,48 @@
+// Paired comparisons of configurations that ran the same episodes: per pair of
+// configurations (A against a reference B), over the episodes both ran, the
+// mean difference A - B of SR, SPL, SoftSPL, SUC and EPP with a paired
+// bootstrap 95% interval (episodes resampled, seeded), and McNemar's exact test
+// of the SR difference. `paired.csv` holds every configuration against the
+// suite's reference; `zsonbench compare RESULTS A B` prints one pair.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "benchmark/metrics/metrics.h"
+
+namespace zsn::bench {
+
+struct EpisodeScores {
+  double success = 0.0;
+  double spl = 0.0;
+  double soft_spl = 0.0;
+  std::optional<double> suc;  // policies with a room map only
+  std::optional<double> epp;
+};
+using ScoresByEpisode = std::map<std::string, EpisodeScores>;  // episode id -> scores
+
+struct PairedComparison {
+  std::string config;     // A
+  std::string reference;  // B
+  int n = 0;              // episodes both ran
+  MeanInterval sr, spl, soft_spl;  // of A - B; n as above
+  MeanInterval suc, epp;           // over the episodes where both have one (n = 0: none)
+  McNemar mcnemar;                 // a_only: A succeeded and B did not
+};
+
+PairedComparison ComparePaired(const std::string& config, const ScoresByEpisode& a, const std::string& reference,
+                               const ScoresByEpisode& b, uint64_t seed);
+
+// The scores of episodes.csv text (columns found by header name): configuration
+// -> episode -> scores. A file without the columns is a FormatError naming `where`.
+std::map<std::string, ScoresByEpisode> ReadScores(const std::string& episodes_csv, const std::string& where);
+
+extern const char* const kPairedHeader;
+std::string PairedRow(const PairedComparison& c);
+// A few aligned lines for the terminal.
+std::string FormatComparison(const PairedComparison& c);
+
+}  // namespace zsn::bench
