@@ -191,6 +191,59 @@ TEST_F(RunnerTest, ResumesWithoutRedoingRows) {
   EXPECT_EQ(scenes::ReadFile((dir_ / "resume" / "episodes.csv").string()), before);
 }
 
+// kill -9 three times during a run with two workers (once 2, 4 and 6 of the
+// 8 rows are on disk, wherever the other worker is then), and run again:
+// the files are those of a run never interrupted. The moments vary from run to
+// run; what is asserted does not depend on them.
+TEST_F(RunnerTest, KilledThreeTimesThenResumedIsTheUninterruptedRun) {
+  const Suite suite = ReadSuite((dir_ / "suite.toml").string());
+  RunOptions whole = Options("unkilled", 2);
+  whole.progress = false;
+  RunSuite(suite, whole);
+  fs::remove_all(dir_ / "killed");
+  const fs::path rows = dir_ / "killed" / "rows.partial.csv";
+  auto rows_on_disk = [&] {
+    if (!fs::exists(rows)) return 0;
+    return std::max(0, static_cast<int>(Lines(scenes::ReadFile(rows.string())).size()) - 1);
+  };
+  int kills = 0;
+  for (const int at : {2, 4, 6}) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      RunOptions o = Options("killed", 2);
+      o.progress = false;
+      try {
+        RunSuite(suite, o);
+      } catch (...) {
+        ::_exit(2);
+      }
+      ::_exit(0);
+    }
+    int status = 0;
+    bool exited = false;
+    while (!exited && rows_on_disk() < at) {
+      exited = ::waitpid(pid, &status, WNOHANG) == pid;
+      if (!exited) ::usleep(2000);
+    }
+    if (!exited) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      kills += WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+    } else {
+      EXPECT_EQ(WEXITSTATUS(status), 0);
+    }
+  }
+  EXPECT_GE(kills, 1);  // the child cannot run all 8 rows between two polls 2 ms apart
+  RunOptions last = Options("killed", 2);
+  last.progress = false;
+  const RunReport r = RunSuite(suite, last);
+  EXPECT_EQ(r.rows, 8);
+  for (const char* f : {"episodes.csv", "summary.csv", "paired.csv", "trajectories.jsonl"}) {
+    EXPECT_EQ(Read("killed", f), Read("unkilled", f)) << f;
+  }
+}
+
 // A failed append (a full disk: /dev/full) is an error naming the file, not a lost row.
 TEST_F(RunnerTest, AFullDiskIsAnErrorNotALostRow) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";
