@@ -211,4 +211,6 @@ void OccupancyMap::Project(cv::Rect window) const {
   view.setTo(static_cast<int>(Cell::kObstacle), m.bumps(window));
 }
 
+std::string OctomapVersion() { return ZSN_OCTOMAP_VERSION; }
+
 }  // namespace zsn::agent

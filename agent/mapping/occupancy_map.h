@@ -100,4 +100,7 @@ class OccupancyMap {
   std::unique_ptr<Impl> impl_;
 };
 
+// The OctoMap version built against (from its CMake package), for run.json.
+std::string OctomapVersion();
+
 }  // namespace zsn::agent

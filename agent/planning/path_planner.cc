@@ -7,6 +7,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
+#include <ompl/config.h>
 
 #include <cmath>
 #include <opencv2/core.hpp>
@@ -130,6 +131,11 @@ PlanResult PlanPath(const cv::Mat& traversable, const Eigen::Vector2d& origin, c
   for (size_t i = 1; i < result.path.size(); ++i) result.length += (result.path[i] - result.path[i - 1]).norm();
   result.ok = true;
   return result;
+}
+
+std::string OmplVersion() {
+  return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+         std::to_string(OMPL_PATCH_VERSION);
 }
 
 }  // namespace zsn::agent

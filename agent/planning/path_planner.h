@@ -34,4 +34,7 @@ struct PlanResult {
 PlanResult PlanPath(const cv::Mat& traversable, const Eigen::Vector2d& origin, const Eigen::Vector2d& start,
                     const Eigen::Vector2d& goal, uint64_t seed, const PlannerConfig& config = {});
 
+// The OMPL version compiled against ("1.5.2"), for run.json.
+std::string OmplVersion();
+
 }  // namespace zsn::agent

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
+#include <torch/version.h>
 
 #include "agent/sbert/bert_module.h"
 #include "agent/sbert/safetensors.h"
@@ -289,6 +290,11 @@ float Dot(const std::vector<float>& a, const std::vector<float>& b) {
   float s = 0.0f;
   for (size_t i = 0; i < a.size() && i < b.size(); ++i) s += a[i] * b[i];
   return s;
+}
+
+std::string TorchVersion() {
+  return std::to_string(TORCH_VERSION_MAJOR) + "." + std::to_string(TORCH_VERSION_MINOR) + "." +
+         std::to_string(TORCH_VERSION_PATCH);
 }
 
 }  // namespace zsn::agent::sbert

@@ -78,4 +78,7 @@ void SetTorchThreads(int threads);
 // Cosine of two L2-normalised embeddings.
 float Dot(const std::vector<float>& a, const std::vector<float>& b);
 
+// The libtorch version compiled against (its header's), for run.json.
+std::string TorchVersion();
+
 }  // namespace zsn::agent::sbert

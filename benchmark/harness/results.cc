@@ -8,10 +8,16 @@
 #include <filesystem>
 #include <opencv2/core/version.hpp>
 
+#include "agent/mapping/occupancy_map.h"
+#include "agent/planning/path_planner.h"
+#include "agent/sbert/bert.h"
 #include "benchmark/harness/build_info.h"
 #include "benchmark/harness/paired.h"
 #include "benchmark/harness/row_settings.h"
 #include "scenes/layout/file_io.h"
+#include "scenes/mesh/scene_file.h"
+#include "sim/physics/robot_world.h"
+#include "sim/render/renderer.h"
 #include "sim/api/error.h"
 
 #ifndef ZSN_VERSION
@@ -253,7 +259,15 @@ nlohmann::json Provenance() {
   return {{"git_revision", GitRevision()},
           {"host", host},
           {"versions",
-           {{"zsonbench", ZSN_VERSION}, {"compiler", __VERSION__}, {"opencv", CV_VERSION},
+           {{"zsonbench", ZSN_VERSION},
+            {"compiler", __VERSION__},
+            {"opencv", CV_VERSION},
+            {"bullet", sim::BulletVersion()},
+            {"ompl", agent::OmplVersion()},
+            {"octomap", agent::OctomapVersion()},
+            {"assimp", scenes::AssimpVersion()},
+            {"libtorch", agent::sbert::TorchVersion()},
+            {"opengl", sim::GlVersion()},
             {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
                                   std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
                                   std::to_string(NLOHMANN_JSON_VERSION_PATCH)}}}};

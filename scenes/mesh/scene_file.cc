@@ -6,6 +6,7 @@
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/version.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -229,6 +230,11 @@ SceneFile LoadScene(const std::string& sidecar_path) {
     }
   }
   return scene;
+}
+
+std::string AssimpVersion() {
+  return std::to_string(aiGetVersionMajor()) + "." + std::to_string(aiGetVersionMinor()) + "." +
+         std::to_string(aiGetVersionPatch());
 }
 
 }  // namespace zsn::scenes

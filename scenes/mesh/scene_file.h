@@ -48,4 +48,7 @@ std::string ExportScene(const std::string& stem, const Layout& layout, const Hou
 // disagree.
 SceneFile LoadScene(const std::string& sidecar_path);
 
+// The assimp version linked ("5.2.5"), for run.json.
+std::string AssimpVersion();
+
 }  // namespace zsn::scenes

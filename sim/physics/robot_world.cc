@@ -220,4 +220,9 @@ StepResult RobotWorld::Act(api::Action action) {
   throw Error("unknown action " + std::to_string(static_cast<int>(action)));
 }
 
+std::string BulletVersion() {
+  const int v = btGetVersion();
+  return std::to_string(v / 100) + "." + std::to_string(v % 100);
+}
+
 }  // namespace zsn::sim

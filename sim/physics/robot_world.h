@@ -64,4 +64,7 @@ class RobotWorld {
   std::unique_ptr<Impl> impl_;
 };
 
+// The Bullet version linked ("3.24"), for run.json.
+std::string BulletVersion();
+
 }  // namespace zsn::sim

@@ -275,4 +275,22 @@ void Renderer::Render(const api::Pose& pose, api::Observation* out) {
   out->pose = pose;
 }
 
+std::string GlVersion() {
+  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+  OSMesaContext previous = OSMesaGetCurrentContext();
+  OSMesaContext context = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!context) return "unavailable (no OSMesa GL 4.5 core context)";
+  std::vector<uint8_t> pixel(4, 0);
+  std::string out = "unavailable (OSMesaMakeCurrent failed)";
+  if (OSMesaMakeCurrent(context, pixel.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+    const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    out = std::string(version ? version : "?") + "; " + (renderer ? renderer : "?");
+  }
+  OSMesaDestroyContext(context);
+  (void)previous;  // a renderer makes its own context current before each use
+  return out;
+}
+
 }  // namespace zsn::sim

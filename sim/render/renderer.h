@@ -49,4 +49,9 @@ class Renderer {
   std::unique_ptr<Impl> impl_;
 };
 
+// The OpenGL implementation OSMesa gives (GL_VERSION and GL_RENDERER of a
+// 1 x 1 context, e.g. "4.5 (Core Profile) Mesa 22.3.6; llvmpipe ..."), or why
+// none could be made; for run.json. The calling thread's current context is kept.
+std::string GlVersion();
+
 }  // namespace zsn::sim

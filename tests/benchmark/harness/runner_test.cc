@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -315,7 +316,15 @@ stop_distance = 0.5
   EXPECT_DOUBLE_EQ(recorded["random-close"]["params"]["stop_distance"].get<double>(), 0.5);
   EXPECT_EQ(recorded["frontier"]["max_steps"], 20);
   EXPECT_EQ(recorded["frontier"]["dataset"]["fnv1a64"].get<std::string>().size(), 16u);
-  EXPECT_EQ(nlohmann::json::parse(Read("changed", "run.json"))["settings"], recorded);
+  const nlohmann::json run = nlohmann::json::parse(Read("changed", "run.json"));
+  EXPECT_EQ(run["settings"], recorded);
+  // The libraries that make the rows, each with a version.
+  for (const char* lib : {"bullet", "ompl", "octomap", "assimp", "libtorch", "opencv"}) {
+    const std::string v = run["versions"].value(lib, std::string());
+    EXPECT_FALSE(v.empty()) << lib;
+    EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(v[0])) && v.find('.') != std::string::npos) << lib << ": " << v;
+  }
+  EXPECT_NE(run["versions"].value("opengl", std::string()).find("Mesa"), std::string::npos) << run["versions"].dump();
   // paired.csv: the second configuration against the first (the default reference) on both episodes.
   const std::vector<std::string> paired = Lines(Read("changed", "paired.csv"));
   ASSERT_EQ(paired.size(), 2u);
