@@ -16,6 +16,7 @@
 #include "benchmark/harness/runner.h"
 #include "benchmark/harness/show.h"
 #include "benchmark/harness/suite.h"
+#include "benchmark/harness/tables.h"
 #include "scenes/layout/file_io.h"
 #include "sim/api/error.h"
 
@@ -26,13 +27,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The summary's "all" rows, and the plots.
+// The summary's "all" rows as a table, and the plots.
 void Report(const std::string& dir) {
-  std::ifstream in((fs::path(dir) / "summary.csv").string());
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.find(",all,") != std::string::npos || line.rfind("config,", 0) == 0) std::printf("%s\n", line.c_str());
-  }
+  const std::string summary = (fs::path(dir) / "summary.csv").string();
+  std::printf("\n%s\n", bench::SummaryTable(scenes::ReadFile(summary), summary).c_str());
   if (fs::exists(fs::path(dir) / "paired.csv")) {
     std::printf("paired differences against the reference: %s\n", (fs::path(dir) / "paired.csv").string().c_str());
   }

@@ -19,6 +19,7 @@
 #include "agent/diffusion/training/train.h"
 #include "benchmark/cli/training_log.h"
 #include "scenes/layout/file_io.h"
+#include "benchmark/harness/progress.h"
 #include "sim/api/error.h"
 
 namespace zsn::cli {
@@ -251,9 +252,10 @@ void Eval(const EvalArgs& a) {
                         {"sets", nlohmann::json::array()}};
   for (const NamedSet& s : sets) {
     if (s.set.grids.empty()) throw Error("eval inpaint: no plans in " + s.name);
+    std::unique_ptr<bench::Progress> progress;
     const EvalReport r = EvaluateInpainters(s.set.grids, methods, a.eval, [&](int done, int total) {
-      std::fprintf(stderr, "\r%s: %d/%d cases", s.name.c_str(), done, total);
-      if (done == total) std::fprintf(stderr, "\n");
+      if (!progress) progress = std::make_unique<bench::Progress>(s.name, static_cast<size_t>(total), true, "cases");
+      progress->Tick(static_cast<size_t>(done));
     });
     int best_fill = 0;
     for (int m = 1; m < kFills; ++m) {

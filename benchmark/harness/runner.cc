@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "benchmark/harness/progress.h"
 #include "benchmark/harness/results.h"
 #include "benchmark/harness/row_settings.h"
 #include "benchmark/harness/run_episode.h"
@@ -30,31 +31,6 @@ struct Item {
 };
 
 // One line, rewritten in place on a terminal; a line per 5% otherwise (logs).
-class Progress {
- public:
-  Progress(std::string name, size_t total, bool on) : name_(std::move(name)), total_(total), on_(on) {
-    tty_ = ::isatty(fileno(stderr));
-  }
-  void Tick(size_t done) {
-    if (!on_ || total_ == 0) return;
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const size_t step = std::max<size_t>(1, total_ / 20);
-    if (!tty_ && done % step != 0 && done != total_) return;
-    const double rate = done / std::max(secs, 1e-9);
-    const int width = 30;
-    const int filled = static_cast<int>(width * done / total_);
-    std::fprintf(stderr, "%s%s [%.*s%*s] %zu/%zu  %.2f episodes/s  ETA %.0f s%s", tty_ ? "\r" : "", name_.c_str(),
-                 filled, "##############################", width - filled, "", done, total_, rate,
-                 (total_ - done) / std::max(rate, 1e-9), tty_ ? (done == total_ ? "\n" : "") : "\n");
-    std::fflush(stderr);
-  }
-
- private:
-  std::string name_;
-  size_t total_;
-  bool on_, tty_ = false;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
 
 }  // namespace
 

@@ -1,0 +1,81 @@
+#include "benchmark/harness/tables.h"
+
+#include <algorithm>
+#include <array>
+#include <iterator>
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+#include "benchmark/harness/results.h"
+#include "sim/api/error.h"
+
+namespace zsn::bench {
+
+std::string SummaryTable(const std::string& text, const std::string& where) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) throw FormatError(where + ": empty (no header)");
+  const std::vector<std::string> header = SplitCsvLine(line);
+  auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw FormatError(where + ": no column '" + name + "'");
+    return static_cast<size_t>(it - header.begin());
+  };
+  const size_t config = column("config"), target = column("target"), n = column("n");
+  struct Metric {
+    const char* name;
+    const char* title;
+    double scale;
+    const char* format;
+  };
+  const Metric metrics[] = {{"sr", "SR %", 100.0, "%.1f [%.1f, %.1f]"},
+                            {"spl", "SPL %", 100.0, "%.1f [%.1f, %.1f]"},
+                            {"soft_spl", "SoftSPL %", 100.0, "%.1f [%.1f, %.1f]"},
+                            {"dtg", "DTG m", 1.0, "%.2f [%.2f, %.2f]"}};
+  std::vector<std::vector<std::string>> rows = {{"configuration", "n"}};
+  std::vector<std::array<size_t, 3>> columns;  // mean, lo, hi of each metric
+  for (const Metric& m : metrics) {
+    rows[0].push_back(m.title);
+    columns.push_back({column(m.name), column(std::string(m.name) + "_lo"), column(std::string(m.name) + "_hi")});
+  }
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const std::vector<std::string> f = SplitCsvLine(line);
+    if (f.size() != header.size()) throw FormatError(where + ":" + std::to_string(number) + ": a row of another width");
+    if (f[target] != "all") continue;
+    std::vector<std::string> row = {f[config], f[n]};
+    for (size_t k = 0; k < std::size(metrics); ++k) {
+      const Metric& m = metrics[k];
+      const auto [c, lo, hi] = columns[k];
+      char buf[96];
+      try {
+        std::snprintf(buf, sizeof buf, m.format, m.scale * std::stod(f[c]), m.scale * std::stod(f[lo]),
+                      m.scale * std::stod(f[hi]));
+      } catch (const std::exception&) {
+        throw FormatError(where + ":" + std::to_string(number) + ": " + m.name + " is not a number");
+      }
+      row.push_back(buf);
+    }
+    rows.push_back(row);
+  }
+  std::vector<size_t> width(rows[0].size(), 0);
+  for (const auto& r : rows) {
+    for (size_t i = 0; i < r.size(); ++i) width[i] = std::max(width[i], r[i].size());
+  }
+  std::string out;
+  for (const auto& r : rows) {
+    std::string l;
+    for (size_t i = 0; i < r.size(); ++i) {
+      // The name left-aligned, the numbers right-aligned.
+      const std::string pad(width[i] - r[i].size(), ' ');
+      l += (i == 0 ? r[i] + pad : pad + r[i]) + (i + 1 < r.size() ? "   " : "");
+    }
+    out += l + "\n";
+  }
+  return out;
+}
+
+}  // namespace zsn::bench

@@ -1,0 +1,30 @@
+#include "benchmark/harness/tables.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/api/error.h"
+
+namespace zsn::bench {
+namespace {
+
+TEST(Tables, SummaryTableShowsTheAllRowsAligned) {
+  const std::string csv =
+      "config,target,n,sr,sr_lo,sr_hi,spl,spl_lo,spl_hi,soft_spl,soft_spl_lo,soft_spl_hi,dtg,dtg_lo,dtg_hi,other\n"
+      "frontier,all,141,0.581560,0.503546,0.659574,0.301383,0.254411,0.348439,0.357141,0.317145,0.397977,4.280248,"
+      "3.340408,5.206590,9\n"
+      "frontier,bed,26,1,1,1,1,1,1,1,1,1,0,0,0,9\n"
+      "eam-mhr,all,141,0.56,0.475,0.638,0.272,0.2,0.3,0.3,0.25,0.35,12.5,10,15,9\n";
+  EXPECT_EQ(SummaryTable(csv, "summary.csv"),
+            "configuration     n                SR %               SPL %           SoftSPL %                  DTG m\n"
+            "frontier        141   58.2 [50.4, 66.0]   30.1 [25.4, 34.8]   35.7 [31.7, 39.8]      4.28 [3.34, 5.21]\n"
+            "eam-mhr         141   56.0 [47.5, 63.8]   27.2 [20.0, 30.0]   30.0 [25.0, 35.0]   12.50 [10.00, 15.00]\n");
+  try {
+    SummaryTable("config,target,n\n", "old.csv");
+    FAIL();
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("old.csv: no column 'sr'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace zsn::bench
