@@ -1,6 +1,7 @@
 #include "agent/policies/policy.h"
 
 #include "agent/policies/eam_policy.h"
+#include "agent/policies/esc_policy.h"
 #include "agent/policies/mhr_policy.h"
 #include "agent/policies/frontier_policy.h"
 #include "sim/api/error.h"
@@ -85,6 +86,7 @@ const PolicyRegistry& PolicyRegistry::Default() {
     RegisterFrontierPolicies(r);
     RegisterEamPolicies(r);
     RegisterMhrPolicies(r);
+    RegisterEscPolicies(r);
     return r;
   }();
   return registry;

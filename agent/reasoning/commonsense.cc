@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 
 #include <nlohmann/json.hpp>
 
@@ -121,5 +123,14 @@ CommonsenseTables CommonsenseTables::FromJson(const std::string& text, const std
 }
 
 CommonsenseTables CommonsenseTables::Load(const std::string& path) { return FromJson(api::ReadFile(path), path); }
+
+std::shared_ptr<const CommonsenseTables> CommonsenseTables::Shared(const std::string& path) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const CommonsenseTables>> loaded;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = loaded.find(path);
+  if (it == loaded.end()) it = loaded.emplace(path, std::make_shared<CommonsenseTables>(Load(path))).first;
+  return it->second;
+}
 
 }  // namespace zsn::agent::reasoning

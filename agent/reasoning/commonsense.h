@@ -10,6 +10,7 @@
 // what the agent reads.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,8 @@ struct CommonsenseTables {
   // Errors name `where` and the key (sizes, probabilities outside [0, 1]).
   static CommonsenseTables FromJson(const std::string& text, const std::string& where);
   static CommonsenseTables Load(const std::string& path);
+  // Loaded once per path for the whole process (thread-safe), then shared.
+  static std::shared_ptr<const CommonsenseTables> Shared(const std::string& path);
 };
 
 // The committed tables' path (relative to the repository root, where the tools run).

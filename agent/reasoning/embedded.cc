@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
-#include <mutex>
 
 #include "sim/api/error.h"
 
@@ -30,18 +28,7 @@ Reply RankByScore(const Request& request, const std::vector<double>& score) {
 }  // namespace
 
 std::unique_ptr<EmbeddedReasoner> EmbeddedReasoner::Make(const EmbeddedConfig& config) {
-  static std::mutex mutex;
-  static std::map<std::string, std::shared_ptr<const CommonsenseTables>> loaded;
-  std::shared_ptr<const CommonsenseTables> tables;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    auto it = loaded.find(config.tables);
-    if (it == loaded.end()) {
-      it = loaded.emplace(config.tables, std::make_shared<CommonsenseTables>(CommonsenseTables::Load(config.tables))).first;
-    }
-    tables = it->second;
-  }
-  return std::make_unique<EmbeddedReasoner>(tables, config);
+  return std::make_unique<EmbeddedReasoner>(CommonsenseTables::Shared(config.tables), config);
 }
 
 EmbeddedReasoner::EmbeddedReasoner(std::shared_ptr<const CommonsenseTables> tables, const EmbeddedConfig& config)

@@ -4,3 +4,4 @@ zsn_test(NAME navigation_loop_test SOURCES navigation_loop_test.cc DEPS zsn::age
          LABELS integration)
 zsn_test(NAME mhr_policy_test SOURCES mhr_policy_test.cc DEPS zsn::agent::policies zsn::sim::env zsn::benchmark::metrics
          zsn::scenes::procgen zsn::scenes::furnish cpp-httplib LABELS integration)
+zsn_test(NAME esc_policy_test SOURCES esc_policy_test.cc DEPS zsn::agent::policies)

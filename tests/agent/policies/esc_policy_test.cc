@@ -1,0 +1,90 @@
+#include "agent/policies/esc_policy.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "agent/policies/policy.h"
+#include "agent/reasoning/commonsense.h"
+#include "sim/api/error.h"
+
+namespace zsn::agent {
+namespace {
+
+// A free 10 x 10 m map with frontiers at the given points (path = straight line).
+struct World {
+  MapFrame frame;
+  std::vector<Frontier> frontiers;
+  ObjectMap objects;
+  Rng rng{0};
+  explicit World(const std::vector<Eigen::Vector2d>& at) {
+    frame.grid = cv::Mat(100, 100, CV_8U, cv::Scalar(static_cast<int>(Cell::kFree)));
+    for (const Eigen::Vector2d& p : at) {
+      Frontier f;
+      f.centroid = p;
+      f.waypoint = p;
+      f.path_length = p.norm();
+      frontiers.push_back(f);
+    }
+  }
+  void See(api::ObjectCategory k, const Eigen::Vector2d& p) {
+    Detection d;
+    d.category = k;
+    d.score = 1.0f;
+    d.position = Eigen::Vector3d(p.x(), p.y(), 0.5);
+    objects.Add({d, d}, 0);  // two detections: confidence 2
+  }
+  GoalContext Context(api::ObjectCategory target) {
+    GoalContext c;
+    c.target = target;
+    c.map = &frame;
+    c.frontiers = &frontiers;
+    c.objects = &objects;
+    c.rng = &rng;
+    return c;
+  }
+};
+
+TEST(EscSelector, WithNothingSeenTheNearestFrontier) {
+  auto s = MakeEscSelector({});
+  World w({{6, 0}, {3, 0}, {0, 8}});
+  EXPECT_EQ(s->Choose(w.Context(api::ObjectCategory::kToilet)), std::optional<size_t>(1));
+}
+
+// Two frontiers 4 m and 5 m away; a sink (a bathroom object that goes with a
+// toilet) beside the farther one, a stove beside the nearer one: the object
+// and room rules outweigh 1 m of distance.
+TEST(EscSelector, ObjectsThatGoWithTheTargetDrawItToTheirFrontier) {
+  const auto& tables = *reasoning::CommonsenseTables::Shared(reasoning::kCommonsensePath);
+  ASSERT_GT(tables.Cooccurrence(api::ObjectCategory::kSink, api::ObjectCategory::kToilet),
+            tables.Cooccurrence(api::ObjectCategory::kStove, api::ObjectCategory::kToilet));
+  World w({{4, 0}, {0, 5}});
+  w.See(api::ObjectCategory::kStove, {4.5, 0.5});
+  w.See(api::ObjectCategory::kSink, {0.5, 5.5});
+  auto s = MakeEscSelector({});
+  EXPECT_EQ(s->Choose(w.Context(api::ObjectCategory::kToilet)), std::optional<size_t>(1));
+  // With the commonsense weighed at nothing, distance decides again.
+  EscConfig distance_only;
+  distance_only.w_object = 0.0;
+  distance_only.w_room = 0.0;
+  EXPECT_EQ(MakeEscSelector(distance_only)->Choose(w.Context(api::ObjectCategory::kToilet)), std::optional<size_t>(0));
+  // Objects farther than near_distance from a frontier do not count for it.
+  EscConfig short_reach;
+  short_reach.near_distance = 0.3;
+  EXPECT_EQ(MakeEscSelector(short_reach)->Choose(w.Context(api::ObjectCategory::kToilet)), std::optional<size_t>(0));
+}
+
+TEST(EscSelector, RegisteredWithItsWeights) {
+  const PolicyEntry* e = PolicyRegistry::Default().Find("esc");
+  ASSERT_NE(e, nullptr);
+  std::vector<std::string> names;
+  for (const ParamSpec& p : e->params) names.push_back(p.name);
+  for (const char* want : {"w_object", "w_room", "w_distance", "near_distance", "switch_margin", "commonsense"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
+  }
+  EXPECT_NE(PolicyRegistry::Default().Make("esc", {{"w_room", 2.0}}), nullptr);
+  EXPECT_THROW(PolicyRegistry::Default().Make("esc", {{"near_distance", 0.0}}), Error);
+}
+
+}  // namespace
+}  // namespace zsn::agent
