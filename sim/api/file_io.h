@@ -1,5 +1,7 @@
 // Whole-file reads and crash-safe writes: a write goes to a temporary file in the
-// same folder and is renamed over the target, so a reader never sees half a file.
+// same folder (a name of its own per process, thread and call), is fsynced and
+// renamed over the target, and the folder is fsynced, so a reader never sees
+// half a file and a crash leaves the old file or the new one, whole.
 // In the leaf module because the house library, the simulator and the harness
 // all read and write files.
 #pragma once
