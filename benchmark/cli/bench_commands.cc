@@ -3,6 +3,7 @@
 #include "benchmark/cli/bench_commands.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -63,7 +64,9 @@ void AddBenchCommands(CLI::App& app) {
   rs->add_option("-j,--workers", ra->options.workers, "worker threads")->capture_default_str();
   rs->add_option("--out", ra->options.out_dir, "results folder (default results/<suite name>)");
   rs->add_option("--cache", ra->options.cache_dir, "where data sets live (default $ZSN_CACHE or .cache/zsonbench)");
-  rs->add_option("--shard", ra->shard, "K/N: run only the K-th of N shares of the rows (then zsonbench merge)");
+  rs->add_option("--shard", ra->shard,
+                 "K/N: run only the K-th of N shares of the rows (then zsonbench merge); in a Slurm job array it "
+                 "defaults to the array task's");
   rs->add_flag("!--no-progress", ra->options.progress, "no progress line");
   rs->add_flag("--force", ra->options.force,
                "rows of a configuration whose settings (flags, defaults, seed, limits, data set, episodes) changed "
@@ -71,7 +74,12 @@ void AddBenchCommands(CLI::App& app) {
   rs->callback([ra] {
     const bench::Suite suite = bench::ReadSuite(ra->suite);
     bench::RunOptions o = ra->options;
-    if (!ra->shard.empty()) std::tie(o.shard_index, o.shard_count) = bench::ParseShard(ra->shard);
+    if (!ra->shard.empty()) {
+      std::tie(o.shard_index, o.shard_count) = bench::ParseShard(ra->shard);
+    } else if (const auto slurm = bench::ShardFromSlurm([](const char* name) { return std::getenv(name); })) {
+      std::tie(o.shard_index, o.shard_count) = *slurm;  // a task of a Slurm job array
+      std::fprintf(stderr, "Slurm array task: shard %d/%d\n", o.shard_index, o.shard_count);
+    }
     const bench::RunReport r = bench::RunSuite(suite, o);
     if (r.dropped) std::printf("%s: dropped %d rows made under other settings (--force)\n", r.out_dir.c_str(), r.dropped);
     std::printf("%s: %d rows (%d run now, %d resumed, %d failed%s); episodes.csv, summary.csv, timing.csv, "

@@ -51,6 +51,31 @@ std::pair<int, int> ParseShard(const std::string& text) {
   return {k, n};
 }
 
+std::optional<std::pair<int, int>> ShardFromSlurm(const std::function<const char*(const char*)>& env) {
+  const char* count = env("SLURM_ARRAY_TASK_COUNT");
+  if (!count || !*count) return std::nullopt;
+  const char* id = env("SLURM_ARRAY_TASK_ID");
+  const char* min = env("SLURM_ARRAY_TASK_MIN");
+  auto number = [](const char* name, const char* text) {
+    try {
+      size_t used = 0;
+      const int v = std::stoi(text ? text : "", &used);
+      if (used != std::string(text).size()) throw std::invalid_argument("trailing");
+      return v;
+    } catch (const std::exception&) {
+      throw Error(std::string(name) + "=" + (text ? text : "(unset)") + ": expected a whole number (a Slurm job array task)");
+    }
+  };
+  const int n = number("SLURM_ARRAY_TASK_COUNT", count);
+  const int k = number("SLURM_ARRAY_TASK_ID", id) - (min && *min ? number("SLURM_ARRAY_TASK_MIN", min) : 0) + 1;
+  if (n < 1 || k < 1 || k > n) {
+    throw Error("SLURM_ARRAY_TASK_ID " + std::string(id) + " of " + std::to_string(n) +
+                " tasks: the array must be contiguous (--array=0-" + std::to_string(n - 1) + " or 1-" +
+                std::to_string(n) + ")");
+  }
+  return std::make_pair(k, n);
+}
+
 RunReport RunSuite(const Suite& suite, const RunOptions& options) {
   if (options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count) {
     throw Error("shard " + std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count) +

@@ -10,7 +10,10 @@
 // default); `zsonbench merge` joins the shard folders.
 #pragma once
 
+#include <functional>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "benchmark/harness/suite.h"
 
@@ -41,6 +44,13 @@ struct RunReport {
 
 // "K/N" -> (K, N); errors name the text.
 std::pair<int, int> ParseShard(const std::string& text);
+
+// The shard of a Slurm job array task: K = SLURM_ARRAY_TASK_ID -
+// SLURM_ARRAY_TASK_MIN + 1 (arrays may start at 0 or 1), N =
+// SLURM_ARRAY_TASK_COUNT; nullopt outside an array (no count set). `env`
+// reads a variable (null when unset); values that do not fit are errors
+// naming the variables.
+std::optional<std::pair<int, int>> ShardFromSlurm(const std::function<const char*(const char*)>& env);
 
 RunReport RunSuite(const Suite& suite, const RunOptions& options);
 

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -645,6 +646,28 @@ diffusion = 0
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("room map"), std::string::npos) << e.what();
   }
+}
+
+TEST(Slurm, ArrayTasksAreShards) {
+  auto env = [](std::map<std::string, std::string> vars) {
+    return [vars](const char* name) -> const char* {
+      auto it = vars.find(name);
+      return it == vars.end() ? nullptr : it->second.c_str();
+    };
+  };
+  EXPECT_FALSE(ShardFromSlurm(env({})).has_value());  // not in an array
+  // --array=0-3: task 0 is shard 1/4; --array=1-4: task 4 is shard 4/4.
+  EXPECT_EQ(ShardFromSlurm(env({{"SLURM_ARRAY_TASK_COUNT", "4"}, {"SLURM_ARRAY_TASK_ID", "0"}, {"SLURM_ARRAY_TASK_MIN", "0"}})),
+            std::make_optional(std::make_pair(1, 4)));
+  EXPECT_EQ(ShardFromSlurm(env({{"SLURM_ARRAY_TASK_COUNT", "4"}, {"SLURM_ARRAY_TASK_ID", "4"}, {"SLURM_ARRAY_TASK_MIN", "1"}})),
+            std::make_optional(std::make_pair(4, 4)));
+  try {
+    ShardFromSlurm(env({{"SLURM_ARRAY_TASK_COUNT", "4"}, {"SLURM_ARRAY_TASK_ID", "9"}, {"SLURM_ARRAY_TASK_MIN", "0"}}));
+    ADD_FAILURE() << "a task outside a contiguous array";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("contiguous"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ShardFromSlurm(env({{"SLURM_ARRAY_TASK_COUNT", "four"}, {"SLURM_ARRAY_TASK_ID", "1"}})), Error);
 }
 
 }  // namespace
