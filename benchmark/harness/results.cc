@@ -366,6 +366,8 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
       paired += PairedRow(ComparePaired(cfg.name, it->second, reference, ref->second, suite.seed + 11)) + "\n";
     }
     scenes::WriteFileAtomic((fs::path(dir) / "paired.csv").string(), paired);
+  } else {
+    fs::remove(fs::path(dir) / "paired.csv");  // one configuration: nothing to pair (none left from a bigger suite)
   }
 
   nlohmann::json run = Provenance();

@@ -279,11 +279,14 @@ policy = "frontier"
   const RunReport first = RunSuite(suite, Options("named", 1));
   EXPECT_EQ(first.ran, 2);
   const std::string before = Read("named", "episodes.csv");
+  // A paired.csv left by a bigger suite run into this folder before.
+  scenes::WriteFileAtomic((dir_ / "named" / "paired.csv").string(), "config,reference\nold,config\n");
   const RunReport again = RunSuite(suite, Options("named", 1));
   EXPECT_EQ(again.resumed, 2);
   EXPECT_EQ(again.ran, 0);
   EXPECT_EQ(Read("named", "episodes.csv"), before);
   EXPECT_EQ(Lines(before).size(), 3u);
+  EXPECT_FALSE(fs::exists(dir_ / "named" / "paired.csv"));  // one configuration: nothing to pair, nothing stale
 }
 
 // Rows are kept on resume only when made under the settings of now: a changed
