@@ -24,6 +24,8 @@ find_package(meshoptimizer REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)  # the CMake config wants libzip-tools
 find_package(tomlplusplus REQUIRED)
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only
+find_package(MPI REQUIRED COMPONENTS CXX)  # zsonbench run --mpi (OpenMPI)
 
 if(ZSN_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "agent/policies/policy.h"
+#include "benchmark/harness/mpi_runner.h"
 #include "benchmark/harness/paired.h"
 #include "benchmark/harness/plots.h"
 #include "benchmark/harness/results.h"
@@ -42,6 +43,7 @@ void Report(const std::string& dir) {
 
 struct RunArgs {
   std::string suite, shard;
+  bool mpi = false;
   bench::RunOptions options;
 };
 
@@ -71,16 +73,25 @@ void AddBenchCommands(CLI::App& app) {
   rs->add_flag("--force", ra->options.force,
                "rows of a configuration whose settings (flags, defaults, seed, limits, data set, episodes) changed "
                "since they were made are dropped and run again (without it the run stops, naming what changed)");
+  rs->add_flag("--mpi", ra->mpi,
+               "run on MPI ranks (mpirun -np N zsonbench run SUITE --mpi): rank 0 hands out rows to ranks 1..N-1 and "
+               "writes the files");
   rs->callback([ra] {
+    std::unique_ptr<bench::MpiSession> mpi;
+    if (ra->mpi) mpi = std::make_unique<bench::MpiSession>();
     const bench::Suite suite = bench::ReadSuite(ra->suite);
     bench::RunOptions o = ra->options;
     if (!ra->shard.empty()) {
       std::tie(o.shard_index, o.shard_count) = bench::ParseShard(ra->shard);
     } else if (const auto slurm = bench::ShardFromSlurm([](const char* name) { return std::getenv(name); })) {
       std::tie(o.shard_index, o.shard_count) = *slurm;  // a task of a Slurm job array
-      std::fprintf(stderr, "Slurm array task: shard %d/%d\n", o.shard_index, o.shard_count);
+      if (!mpi || mpi->rank() == 0) std::fprintf(stderr, "Slurm array task: shard %d/%d\n", o.shard_index, o.shard_count);
     }
-    const bench::RunReport r = bench::RunSuite(suite, o);
+    if (mpi && mpi->rank() > 0) {  // a worker rank: rank 0 reports
+      bench::RunSuiteMpi(suite, o, *mpi);
+      return;
+    }
+    const bench::RunReport r = mpi ? bench::RunSuiteMpi(suite, o, *mpi) : bench::RunSuite(suite, o);
     if (r.dropped) std::printf("%s: dropped %d rows made under other settings (--force)\n", r.out_dir.c_str(), r.dropped);
     std::printf("%s: %d rows (%d run now, %d resumed, %d failed%s); episodes.csv, summary.csv, timing.csv, "
                 "trajectories.jsonl, run.json\n",

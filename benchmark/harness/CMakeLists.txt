@@ -1,10 +1,10 @@
 zsn_module(NAME benchmark_harness
-  SOURCES suite.cc run_episode.cc coverage.cc eam_eval.cc results.cc paired.cc progress.cc row_settings.cc runner.cc plots.cc show.cc tables.cc
+  SOURCES suite.cc run_episode.cc coverage.cc eam_eval.cc results.cc paired.cc progress.cc row_settings.cc runner.cc mpi_runner.cc plots.cc show.cc tables.cc
     ${ZSN_GIT_REVISION_SOURCE}
   DEPS zsn::benchmark::metrics zsn::agent::policies zsn::agent::mapping zsn::agent::planning zsn::agent::sbert
     zsn::sim::env zsn::sim::physics zsn::sim::render zsn::scenes::mesh zsn::scenes::dataset zsn::scenes::topdown
     nlohmann_json::nlohmann_json
-  PRIVATE_DEPS tomlplusplus::tomlplusplus)
+  PRIVATE_DEPS tomlplusplus::tomlplusplus MPI::MPI_CXX)
 set_source_files_properties(${ZSN_GIT_REVISION_SOURCE} PROPERTIES GENERATED TRUE)
 add_dependencies(zsn_benchmark_harness zsn_git_revision)
 target_compile_definitions(zsn_benchmark_harness PRIVATE ZSN_VERSION="${PROJECT_VERSION}")

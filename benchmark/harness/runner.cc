@@ -15,6 +15,7 @@
 #include "benchmark/harness/results.h"
 #include "benchmark/harness/row_settings.h"
 #include "benchmark/harness/run_episode.h"
+#include "benchmark/harness/suite_run.h"
 #include "scenes/dataset/recipe.h"
 #include "scenes/layout/file_io.h"
 #include "sim/api/error.h"
@@ -24,13 +25,6 @@ namespace zsn::bench {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Item {
-  size_t config;
-  size_t episode;
-};
-
-// One line, rewritten in place on a terminal; a line per 5% otherwise (logs).
 
 }  // namespace
 
@@ -76,64 +70,67 @@ std::optional<std::pair<int, int>> ShardFromSlurm(const std::function<const char
   return std::make_pair(k, n);
 }
 
-RunReport RunSuite(const Suite& suite, const RunOptions& options) {
+SuiteRun::SuiteRun(const Suite& suite, const RunOptions& options) : suite_(suite), options_(options) {
   if (options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count) {
     throw Error("shard " + std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count) +
                 ": K must be between 1 and N");
   }
   const std::string cache = options.cache_dir.empty() ? scenes::DefaultCacheDir() : options.cache_dir;
-  const std::string folder = scenes::DatasetFolder(suite.dataset, cache);
-  if (!fs::exists(fs::path(folder) / "dataset.json")) {
-    throw Error(suite.path + ": suite.dataset: no data set '" + suite.dataset + "' (looked in " + folder +
+  folder_ = scenes::DatasetFolder(suite.dataset, cache);
+  if (!fs::exists(fs::path(folder_) / "dataset.json")) {
+    throw Error(suite.path + ": suite.dataset: no data set '" + suite.dataset + "' (looked in " + folder_ +
                 "); make it with zsonbench scenes build " + suite.dataset);
   }
-  const std::string episodes_path = (fs::path(folder) / suite.episodes).string();
+  const std::string episodes_path = (fs::path(folder_) / suite.episodes).string();
   if (!fs::exists(episodes_path)) {
     throw Error(suite.path + ": suite.episodes: " + episodes_path + " does not exist; make it with zsonbench episodes make " +
                 suite.dataset);
   }
-  std::vector<sim::Episode> episodes = sim::ReadEpisodes(episodes_path);
-  if (suite.limit > 0 && static_cast<int>(episodes.size()) > suite.limit) episodes.resize(suite.limit);
-  std::vector<std::string> ids;
-  for (const sim::Episode& e : episodes) ids.push_back(e.id);
-
-  const bool sharded = options.shard_count > 1;
-  const std::string shard_text = std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count);
-  RunReport report;
-  report.out_dir = options.out_dir;
-  if (report.out_dir.empty()) {
+  episodes_ = sim::ReadEpisodes(episodes_path);
+  if (suite.limit > 0 && static_cast<int>(episodes_.size()) > suite.limit) episodes_.resize(suite.limit);
+  for (const sim::Episode& e : episodes_) ids_.push_back(e.id);
+  report_.out_dir = options.out_dir;
+  if (report_.out_dir.empty()) {
     fs::path p = fs::path("results") / suite.name;
-    if (sharded) p /= "shard-" + std::to_string(options.shard_index) + "-of-" + std::to_string(options.shard_count);
-    report.out_dir = p.string();
+    if (options.shard_count > 1) {
+      p /= "shard-" + std::to_string(options.shard_index) + "-of-" + std::to_string(options.shard_count);
+    }
+    report_.out_dir = p.string();
   }
-  fs::create_directories(report.out_dir);
+}
 
+std::string SuiteRun::progress_label() const {
+  if (options_.shard_count <= 1) return suite_.name;
+  return suite_.name + " " + std::to_string(options_.shard_index) + "/" + std::to_string(options_.shard_count);
+}
+
+void SuiteRun::Prepare() {
+  fs::create_directories(report_.out_dir);
   // Resume: rows already done, if made under the settings of now.
-  ResultSet done;
-  ReadPartials(report.out_dir, done);
+  ReadPartials(report_.out_dir, done_);
   std::string dataset_hash;
   try {
-    dataset_hash = nlohmann::json::parse(scenes::ReadFile((fs::path(folder) / "dataset.json").string()))
+    dataset_hash = nlohmann::json::parse(scenes::ReadFile((fs::path(folder_) / "dataset.json").string()))
                        .value("fnv1a64", std::string());
   } catch (const nlohmann::json::exception& e) {
-    throw FormatError(folder + "/dataset.json: " + e.what());
+    throw FormatError(folder_ + "/dataset.json: " + e.what());
   }
-  const std::string episodes_hash = scenes::Fnv1a64Hex(scenes::ReadFile(episodes_path));
-  std::map<std::string, nlohmann::json> recorded = ReadRecordedSettings(report.out_dir);
-  std::map<std::string, nlohmann::json> now;
+  const std::string episodes_hash =
+      scenes::Fnv1a64Hex(scenes::ReadFile((fs::path(folder_) / suite_.episodes).string()));
+  std::map<std::string, nlohmann::json> recorded = ReadRecordedSettings(report_.out_dir);
   std::string changed;
   std::set<std::string> stale;
-  for (const SuiteConfig& c : suite.configs) {
-    now[c.name] = RowSettings(suite, c, dataset_hash, episodes_hash);
+  for (const SuiteConfig& c : suite_.configs) {
+    now_[c.name] = RowSettings(suite_, c, dataset_hash, episodes_hash);
     int rows = 0;
-    for (const auto& [key, row] : done.rows) rows += key.first == c.name;
+    for (const auto& [key, row] : done_.rows) rows += key.first == c.name;
     if (rows == 0) continue;
     auto it = recorded.find(c.name);
     std::vector<std::string> what;
     if (it == recorded.end()) {
       what.push_back("its settings were not recorded (a run from before " + std::string(kSettingsFile) + ")");
     } else {
-      what = SettingsChanges(it->second, now[c.name]);
+      what = SettingsChanges(it->second, now_[c.name]);
     }
     if (what.empty()) continue;
     stale.insert(c.name);
@@ -141,36 +138,97 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
     for (const std::string& w : what) changed += "\n    " + w;
   }
   if (!stale.empty()) {
-    if (!options.force) {
-      throw Error(report.out_dir + ": rows there were made under other settings than " + suite.path + " has now:" +
+    if (!options_.force) {
+      throw Error(report_.out_dir + ": rows there were made under other settings than " + suite_.path + " has now:" +
                   changed + "\nrun again with --force to drop those rows and run them again, or into another folder (--out)");
     }
-    for (ResultSet::Lines* lines : {&done.rows, &done.timing, &done.trajectories}) {
+    for (ResultSet::Lines* lines : {&done_.rows, &done_.timing, &done_.trajectories}) {
       for (auto it = lines->begin(); it != lines->end();) {
         if (stale.count(it->first.first)) {
-          report.dropped += lines == &done.rows;
+          report_.dropped += lines == &done_.rows;
           it = lines->erase(it);
         } else {
           ++it;
         }
       }
     }
-    WritePartials(report.out_dir, done);
+    WritePartials(report_.out_dir, done_);
   }
-  for (const auto& [name, s] : now) recorded[name] = s;
-  WriteRecordedSettings(report.out_dir, recorded);
-  std::vector<Item> todo;
+  for (const auto& [name, s] : now_) recorded[name] = s;
+  WriteRecordedSettings(report_.out_dir, recorded);
   size_t index = 0;
-  for (size_t c = 0; c < suite.configs.size(); ++c) {
-    for (size_t e = 0; e < episodes.size(); ++e, ++index) {
-      if (sharded && static_cast<int>(index % options.shard_count) != options.shard_index - 1) continue;
-      if (!done.rows.count({suite.configs[c].name, episodes[e].id})) todo.push_back({c, e});
+  for (size_t c = 0; c < suite_.configs.size(); ++c) {
+    for (size_t e = 0; e < episodes_.size(); ++e, ++index) {
+      if (options_.shard_count > 1 && static_cast<int>(index % options_.shard_count) != options_.shard_index - 1) {
+        continue;
+      }
+      if (!done_.rows.count({suite_.configs[c].name, episodes_[e].id})) todo_.push_back({c, e});
     }
   }
-  report.resumed = static_cast<int>(done.rows.size());
+  report_.resumed = static_cast<int>(done_.rows.size());
+  writer_ = std::make_unique<PartialWriter>(report_.out_dir);
+}
 
-  PartialWriter writer(report.out_dir);
-  std::mutex mutex;  // guards the writer, `done` and the counters
+std::string SuiteRun::ScenePath(const RowItem& item) const {
+  return (fs::path(folder_) / episodes_.at(item.episode).scene).string();
+}
+
+RowOutput SuiteRun::Run(const RowItem& item, const std::shared_ptr<const sim::SceneModel>& scene,
+                        const std::string& load_error) const {
+  const SuiteConfig& cfg = suite_.configs.at(item.config);
+  const sim::Episode& ep = episodes_.at(item.episode);
+  EpisodeSettings settings;
+  settings.policy = cfg.policy;
+  settings.params = cfg.params;
+  settings.seed = suite_.seed ^ scenes::Fnv1a64(ep.id) ^ (scenes::Fnv1a64(cfg.name) << 1);
+  settings.max_steps = suite_.max_steps;
+  settings.success_distance = suite_.success_distance;
+  settings.detector = suite_.detector;
+  EpisodeResult result;
+  if (!scene) {  // the scene would not load
+    result.failure = load_error.empty() ? "the scene would not load" : load_error;
+    result.metrics.dtg = ep.d0;
+  } else {
+    try {
+      result = RunEpisode(scene, ep, settings);
+    } catch (const std::exception& e) {
+      result = EpisodeResult();
+      result.failure = e.what();
+      result.metrics.dtg = ep.d0;
+    }
+  }
+  return {EpisodeRow(suite_, cfg, ep, settings.seed, result), TimingRow(cfg, ep, result),
+          TrajectoryLine(cfg, ep, result)};
+}
+
+void SuiteRun::Record(const RowItem& item, const RowOutput& out) {
+  writer_->Append(out.row, out.timing, out.trajectory);
+  const RowKey key{suite_.configs.at(item.config).name, episodes_.at(item.episode).id};
+  done_.rows[key] = out.row;
+  done_.timing[key] = out.timing;
+  done_.trajectories[key] = out.trajectory;
+  ++report_.ran;
+}
+
+RunReport SuiteRun::Finish(nlohmann::json info) {
+  writer_.reset();
+  info["settings"] = nlohmann::json::object();
+  for (const auto& [name, s] : now_) info["settings"][name] = s;
+  if (options_.shard_count > 1) {
+    info["shard"] = std::to_string(options_.shard_index) + "/" + std::to_string(options_.shard_count);
+  }
+  const WrittenResults w = WriteResults(suite_, ids_, done_, report_.out_dir, info);
+  report_.rows = w.rows;
+  report_.failures = w.failures;
+  report_.missing = w.missing;
+  return report_;
+}
+
+RunReport RunSuite(const Suite& suite, const RunOptions& options) {
+  SuiteRun run(suite, options);
+  run.Prepare();
+  const std::vector<RowItem>& todo = run.todo();
+  std::mutex mutex;  // guards the run's records and the counters
   // Scenes: each loaded once, under its own lock (not the results lock: other
   // workers go on writing rows meanwhile), and dropped when no row left to run
   // needs it.
@@ -180,76 +238,48 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
     int remaining = 0;
   };
   std::map<std::string, SceneSlot> slots;
-  for (const Item& item : todo) ++slots[episodes[item.episode].scene].remaining;
+  for (const RowItem& item : todo) ++slots[run.episode(item).scene].remaining;
   std::atomic<size_t> next{0};
   size_t finished = 0;
   std::string write_error;  // the first failed append (guarded by `mutex`)
-  Progress progress(suite.name + (sharded ? " " + shard_text : ""), todo.size(), options.progress);
+  Progress progress(run.progress_label(), todo.size(), options.progress);
   auto work = [&] {
     for (;;) {
       const size_t i = next.fetch_add(1);
       if (i >= todo.size()) return;
-      const SuiteConfig& cfg = suite.configs[todo[i].config];
-      const sim::Episode& ep = episodes[todo[i].episode];
-      EpisodeSettings settings;
-      settings.policy = cfg.policy;
-      settings.params = cfg.params;
-      settings.seed = suite.seed ^ scenes::Fnv1a64(ep.id) ^ (scenes::Fnv1a64(cfg.name) << 1);
-      settings.max_steps = suite.max_steps;
-      settings.success_distance = suite.success_distance;
-      settings.detector = suite.detector;
-      EpisodeResult result;
-      SceneSlot& slot = slots.at(ep.scene);
+      SceneSlot& slot = slots.at(run.episode(todo[i]).scene);
+      std::shared_ptr<const sim::SceneModel> scene;
+      std::string load_error;
       try {
-        std::shared_ptr<const sim::SceneModel> scene;
-        {
-          std::lock_guard<std::mutex> lock(slot.mutex);
-          if (!slot.scene) slot.scene = sim::SceneModel::Load((fs::path(folder) / ep.scene).string());
-          scene = slot.scene;
-        }
-        result = RunEpisode(scene, ep, settings);
-      } catch (const std::exception& e) {  // the scene would not load
-        result.failure = e.what();
-        result.metrics.dtg = ep.d0;
+        std::lock_guard<std::mutex> lock(slot.mutex);
+        if (!slot.scene) slot.scene = sim::SceneModel::Load(run.ScenePath(todo[i]));
+        scene = slot.scene;
+      } catch (const std::exception& e) {
+        load_error = e.what();
       }
+      const RowOutput out = run.Run(todo[i], scene, load_error);
+      scene.reset();
       {
         std::lock_guard<std::mutex> lock(slot.mutex);
         if (--slot.remaining == 0) slot.scene.reset();
       }
-      const std::string row = EpisodeRow(suite, cfg, ep, settings.seed, result);
-      const std::string timing = TimingRow(cfg, ep, result);
-      const std::string trajectory = TrajectoryLine(cfg, ep, result);
       std::lock_guard<std::mutex> lock(mutex);
       if (!write_error.empty()) return;
       try {
-        writer.Append(row, timing, trajectory);
+        run.Record(todo[i], out);
       } catch (const std::exception& e) {  // a full disk: stop every worker, keep what is on disk
         write_error = e.what();
         next = todo.size();
         return;
       }
-      const RowKey key{cfg.name, ep.id};
-      done.rows[key] = row;
-      done.timing[key] = timing;
-      done.trajectories[key] = trajectory;
-      ++report.ran;
       progress.Tick(++finished);
     }
   };
   std::vector<std::thread> threads;
   for (int w = 0; w < std::max(1, options.workers); ++w) threads.emplace_back(work);
   for (auto& t : threads) t.join();
-  if (!write_error.empty()) throw IoError(report.out_dir + ": the run stopped: " + write_error);
-
-  nlohmann::json info = {{"workers", options.workers}};
-  info["settings"] = nlohmann::json::object();
-  for (const auto& [name, s] : now) info["settings"][name] = s;
-  if (sharded) info["shard"] = shard_text;
-  const WrittenResults w = WriteResults(suite, ids, done, report.out_dir, info);
-  report.rows = w.rows;
-  report.failures = w.failures;
-  report.missing = w.missing;
-  return report;
+  if (!write_error.empty()) throw IoError(run.report().out_dir + ": the run stopped: " + write_error);
+  return run.Finish({{"workers", options.workers}});
 }
 
 }  // namespace zsn::bench

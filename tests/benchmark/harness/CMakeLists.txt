@@ -4,3 +4,6 @@ zsn_test(NAME build_info_test SOURCES build_info_test.cc DEPS zsn::benchmark::ha
 zsn_test(NAME paired_test SOURCES paired_test.cc DEPS zsn::benchmark::harness)
 zsn_test(NAME tables_test SOURCES tables_test.cc DEPS zsn::benchmark::harness)
 zsn_test(NAME progress_test SOURCES progress_test.cc DEPS zsn::benchmark::harness)
+zsn_test(NAME mpi_runner_test SOURCES mpi_runner_test.cc DEPS zsn::benchmark::harness LABELS integration)
+add_dependencies(mpi_runner_test zsonbench)
+target_compile_definitions(mpi_runner_test PRIVATE ZSN_CLI="$<TARGET_FILE:zsonbench>" ZSN_MPIEXEC="${MPIEXEC_EXECUTABLE}")

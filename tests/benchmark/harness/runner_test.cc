@@ -20,6 +20,7 @@
 #include "benchmark/harness/results.h"
 #include "benchmark/harness/show.h"
 #include "benchmark/harness/suite.h"
+#include "tests/benchmark/harness/tiny_dataset.h"
 #include "scenes/dataset/recipe.h"
 #include "scenes/layout/file_io.h"
 #include "sim/api/error.h"
@@ -36,29 +37,7 @@ class RunnerTest : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = fs::temp_directory_path() / ("zsn_runner_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
-    scenes::Recipe r;
-    r.name = "tiny";
-    r.source = "procgen";
-    r.seed = 2;
-    r.count = 2;
-    r.models = false;  // boxes: fast
-    scenes::BuildOptions o;
-    o.cache_dir = (dir_ / "cache").string();
-    scenes::BuildDataset(r, o);
-    std::vector<sim::Episode> all;
-    for (const char* name : {"tiny-0", "tiny-1"}) {
-      const auto scene = sim::SceneModel::Load((dir_ / "cache" / "tiny" / (std::string(name) + ".scene.json")).string());
-      sim::EpisodeSpec spec;
-      spec.per_scene = 2;
-      spec.seed = 3;
-      auto eps = sim::MakeEpisodes(*scene, std::string(name) + ".scene.json", spec);
-      all.insert(all.end(), eps.begin(), eps.end());
-    }
-    sim::WriteEpisodes((dir_ / "cache" / "tiny" / "episodes.jsonl.gz").string(), all);
-    // The same with one episode that cannot start (off the floor): its row fails, the rest run.
-    std::vector<sim::Episode> bad = all;
-    bad[1].start.x = -50.0;
-    sim::WriteEpisodes((dir_ / "cache" / "tiny" / "bad.jsonl.gz").string(), bad);
+    testdata::MakeTinyDataset(dir_ / "cache");
     scenes::WriteFileAtomic((dir_ / "suite.toml").string(), R"([suite]
 name = "tiny"
 dataset = "tiny"
