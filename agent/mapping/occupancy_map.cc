@@ -165,6 +165,20 @@ void OccupancyMap::MarkBump(const api::Pose& pose, double robot_radius) {
   }
 }
 
+void OccupancyMap::MarkCollision(const api::Pose& before, const api::Pose& after, double robot_radius,
+                                 double min_slide) {
+  const double dx = after.x - before.x, dy = after.y - before.y;
+  if (std::hypot(dx, dy) < min_slide) {
+    MarkBump(after, robot_radius);
+    return;
+  }
+  const double along = std::atan2(dy, dx);
+  const double side = std::remainder(after.yaw - along, 2.0 * M_PI) >= 0.0 ? 1.0 : -1.0;
+  api::Pose contact = after;
+  contact.yaw = along + side * M_PI / 2.0;
+  MarkBump(contact, robot_radius);
+}
+
 void OccupancyMap::Flush() const {
   if (impl_->dirty.empty()) return;
   const cv::Rect window = impl_->dirty;

@@ -68,6 +68,11 @@ class OccupancyMap {
   // ahead of its body. The cells on a 60-degree arc at the body's front become
   // obstacles and stay so, whatever later frames show (a contact is certain).
   void MarkBump(const api::Pose& pose, double robot_radius);
+  // A forward step that collided, from `before` to `after`: stopped (moved
+  // under `min_slide` m), the bump is ahead (MarkBump); slid along something,
+  // that thing lies across the slide on the heading's side, so the arc is
+  // marked there, not ahead (where the way is open: the robot went on).
+  void MarkCollision(const api::Pose& before, const api::Pose& after, double robot_radius, double min_slide = 0.1);
   // The robot's centre is at `pose`: its cell, and the line from the last
   // visited one, are on its trail (passable, whatever the clearance looks like).
   void MarkVisited(const api::Pose& pose);

@@ -53,6 +53,7 @@ class NavigationLoop final : public Policy {
     map_ = std::make_unique<OccupancyMap>(first.pose);
     eam_ = make_eam_ ? make_eam_(*map_) : nullptr;
     objects_ = ObjectMap();
+    last_pose_ = first.pose;
     FieldFollowerConfig fc;
     fc.turn_penalty = config_.turn_penalty;
     fc.lookahead = config_.lookahead;
@@ -229,7 +230,10 @@ class NavigationLoop final : public Policy {
     t = Clock::now();
     map_->Integrate(o, task_.sensor);
     map_->MarkVisited(o.pose);
-    if (o.collided && last_action_ == api::Action::kMoveForward) map_->MarkBump(o.pose, config_.robot_radius);
+    if (o.collided && last_action_ == api::Action::kMoveForward) {
+      map_->MarkCollision(last_pose_, o.pose, config_.robot_radius);
+    }
+    last_pose_ = o.pose;
     objects_.Add(detections, o.step);
     times_.mapping += Seconds(t);
     if (eam_) {
@@ -556,6 +560,7 @@ class NavigationLoop final : public Policy {
   std::vector<Eigen::Vector2d> checked_;    // candidates looked at closely and not believed
   std::vector<Eigen::Vector2d> given_up_;   // believed targets that could not be come near
   api::Action last_action_ = api::Action::kStop;
+  api::Pose last_pose_;                     // where the last observation was made
   int steps_since_plan_ = 0;
   int step_ = 0;                              // the step being decided
   int spins_left_ = 0;

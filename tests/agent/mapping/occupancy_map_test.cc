@@ -150,5 +150,24 @@ TEST(OccupancyMap, ABumpIsAnObstacleThatLaterFramesKeep) {
   EXPECT_FALSE(Traversable(map, 0.18).at<uint8_t>(map.ToCell(6.0, 2.5)));
 }
 
+// A forward step that slid along a wall (the robot went on, pushed aside)
+// marks the wall's side, not the way ahead: marking ahead closed open
+// doorways and corridors on the map after every graze.
+TEST(OccupancyMap, ASlideMarksTheSideItSlidAlongNotTheWayAhead) {
+  OccupancyMap map(api::Pose{0.0, 0.0, 0.0});
+  auto at = [&](double x, double y) { return static_cast<Cell>(map.grid().at<uint8_t>(map.ToCell(x, y))); };
+  // Heading 30 degrees left of +x, slid along +x (a wall on its left, at y = 0.2).
+  const api::Pose before{0.0, 0.0, M_PI / 6}, after{0.2, 0.0, M_PI / 6};
+  map.MarkCollision(before, after, 0.18);
+  EXPECT_EQ(at(0.2, 0.23), Cell::kObstacle);  // across the slide, on the heading's side
+  EXPECT_NE(at(0.43, 0.0), Cell::kObstacle);        // the way on stays open (a bump ahead marked it)
+  EXPECT_NE(at(0.43, 0.04), Cell::kObstacle);
+  EXPECT_NE(at(0.2, -0.23), Cell::kObstacle);        // not the other side
+  // Stopped (hardly moved): the bump is ahead, as MarkBump.
+  OccupancyMap stopped(api::Pose{0.0, 0.0, 0.0});
+  stopped.MarkCollision(api::Pose{0.0, 0.0, 0.0}, api::Pose{0.02, 0.0, 0.0}, 0.18);
+  EXPECT_EQ(static_cast<Cell>(stopped.grid().at<uint8_t>(stopped.ToCell(0.25, 0.0))), Cell::kObstacle);
+}
+
 }  // namespace
 }  // namespace zsn::agent
