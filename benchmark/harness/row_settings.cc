@@ -50,6 +50,7 @@ nlohmann::json RowSettings(const Suite& suite, const SuiteConfig& config, const 
   return {{"policy", config.policy},
           {"params", params},
           {"seed", suite.seed},
+          {"seeding", "suite seed ^ fnv1a64(episode id), every configuration alike"},
           {"max_steps", suite.max_steps},
           {"success_distance", suite.success_distance},
           {"detector",

@@ -28,6 +28,10 @@ namespace fs = std::filesystem;
 
 }  // namespace
 
+uint64_t RowSeed(const Suite& suite, const std::string& episode_id) {
+  return suite.seed ^ scenes::Fnv1a64(episode_id);
+}
+
 std::pair<int, int> ParseShard(const std::string& text) {
   const size_t slash = text.find('/');
   int k = 0, n = 0;
@@ -180,7 +184,7 @@ RowOutput SuiteRun::Run(const RowItem& item, const std::shared_ptr<const sim::Sc
   EpisodeSettings settings;
   settings.policy = cfg.policy;
   settings.params = cfg.params;
-  settings.seed = suite_.seed ^ scenes::Fnv1a64(ep.id) ^ (scenes::Fnv1a64(cfg.name) << 1);
+  settings.seed = RowSeed(suite_, ep.id);
   settings.max_steps = suite_.max_steps;
   settings.success_distance = suite_.success_distance;
   settings.detector = suite_.detector;

@@ -42,6 +42,13 @@ struct RunReport {
   int missing = 0;    // pairs of the suite not in this folder (other shards')
 };
 
+// A row's seed (its agent's and its simulated sensors' randomness): the
+// suite's seed mixed with the episode id, the same for every configuration,
+// so configurations compared on an episode see the same detector noise
+// (common random numbers: paired differences measure the configurations, not
+// the noise). The rule is recorded in configs.json ("seeding").
+uint64_t RowSeed(const Suite& suite, const std::string& episode_id);
+
 // "K/N" -> (K, N); errors name the text.
 std::pair<int, int> ParseShard(const std::string& text);
 
