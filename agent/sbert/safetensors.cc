@@ -49,8 +49,9 @@ int64_t HostTensor::numel() const {
   return n;
 }
 
-TensorMap ReadSafetensors(const std::string& path) {
-  const std::string bytes = api::ReadFile(path);
+TensorMap ReadSafetensors(const std::string& path) { return ParseSafetensors(api::ReadFile(path), path); }
+
+TensorMap ParseSafetensors(const std::string& bytes, const std::string& path) {
   if (bytes.size() < 8) throw FormatError(path + ": too short for a safetensors file");
   uint64_t header_len = 0;
   for (int i = 7; i >= 0; --i) header_len = (header_len << 8) | static_cast<unsigned char>(bytes[i]);
@@ -76,8 +77,15 @@ TensorMap ReadSafetensors(const std::string& path) {
       if (offsets.size() != 2 || offsets[0] > offsets[1] || offsets[1] > data_size) {
         throw FormatError(where + ": data_offsets outside the data");
       }
+      // The element count, checked against overflow: no tensor holds more
+      // values than the file has bytes (each value is 2 or 4 of them).
+      uint64_t count = 1;
       for (int64_t d : t.shape) {
         if (d < 0) throw FormatError(where + ": a negative dimension");
+        if (d != 0 && count > data_size / static_cast<uint64_t>(d)) {
+          throw FormatError(where + ": its shape holds more values than the file has bytes");
+        }
+        count *= static_cast<uint64_t>(d);
       }
       const size_t width = dtype == "F32" ? 4 : (dtype == "F16" || dtype == "BF16") ? 2 : 0;
       if (width == 0) throw FormatError(where + ": dtype " + dtype + " is not supported (F32, F16, BF16)");

@@ -24,6 +24,8 @@ using TensorMap = std::map<std::string, HostTensor>;
 // an unsupported dtype, a shape that does not match its bytes) name the file
 // and the tensor.
 TensorMap ReadSafetensors(const std::string& path);
+// The same from a file's bytes (`path` names it in errors).
+TensorMap ParseSafetensors(const std::string& bytes, const std::string& path);
 // Written atomically, tensors in name order, with the metadata strings given.
 void WriteSafetensors(const std::string& path, const TensorMap& tensors,
                       const std::map<std::string, std::string>& metadata = {});

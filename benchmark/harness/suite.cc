@@ -1,11 +1,14 @@
 #include "benchmark/harness/suite.h"
 
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include <toml++/toml.h>
 
 #include "agent/policies/policy.h"
 #include "sim/api/error.h"
+#include "sim/api/file_io.h"
 
 namespace zsn::bench {
 namespace {
@@ -31,15 +34,40 @@ double Number(const toml::table& t, const char* key, const std::string& where, d
   const toml::node* n = t.get(key);
   if (!n) return fallback;
   if (!n->is_number()) throw FormatError(where + "." + key + ": expected a number");
-  return n->value<double>().value();
+  const double v = n->value<double>().value();
+  if (!std::isfinite(v)) throw FormatError(where + "." + key + ": expected a finite number");
+  return v;
+}
+
+// A whole number in [lo, hi] (TOML integers, or floats with no fraction).
+int64_t Whole(const toml::table& t, const char* key, const std::string& where, int64_t fallback, int64_t lo,
+              int64_t hi) {
+  const toml::node* n = t.get(key);
+  if (!n) return fallback;
+  if (const auto* i = n->as_integer()) {
+    const int64_t v = i->get();
+    if (v < lo || v > hi) {
+      throw FormatError(where + "." + key + ": " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
+                        std::to_string(hi) + "]");
+    }
+    return v;
+  }
+  const double v = Number(t, key, where, 0.0);
+  if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi)) {
+    throw FormatError(where + "." + key + ": expected a whole number in [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "]");
+  }
+  return static_cast<int64_t>(v);
 }
 
 }  // namespace
 
-Suite ReadSuite(const std::string& path) {
+Suite ReadSuite(const std::string& path) { return ParseSuite(api::ReadFile(path), path); }
+
+Suite ParseSuite(const std::string& text, const std::string& path) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw FormatError(path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
   }
@@ -52,12 +80,15 @@ Suite ReadSuite(const std::string& path) {
   CheckKeys(*t, w, {"name", "dataset", "episodes", "limit", "seed", "max_steps", "success_distance",
                     "detector_recall", "detector_false_positives", "detector_confusion", "reference"});
   s.name = String(*t, "name", w, true);
+  api::CheckInsidePath(s.name, w + ".name");  // results/<name>
+  if (s.name.find('/') != std::string::npos) throw FormatError(w + ".name: '" + s.name + "' holds a '/'; expected one name");
   s.dataset = String(*t, "dataset", w, true);
   if (const std::string e = String(*t, "episodes", w, false); !e.empty()) s.episodes = e;
+  api::CheckInsidePath(s.episodes, w + ".episodes");
   s.reference = String(*t, "reference", w, false);
-  s.limit = static_cast<int>(Number(*t, "limit", w, 0));
-  s.seed = static_cast<uint64_t>(Number(*t, "seed", w, 0));
-  s.max_steps = static_cast<int>(Number(*t, "max_steps", w, 500));
+  s.limit = static_cast<int>(Whole(*t, "limit", w, 0, 0, 100000000));
+  s.seed = static_cast<uint64_t>(Whole(*t, "seed", w, 0, 0, std::numeric_limits<int64_t>::max()));
+  s.max_steps = static_cast<int>(Whole(*t, "max_steps", w, 500, 1, 10000000));
   s.success_distance = Number(*t, "success_distance", w, 0.1);
   s.detector.recall = Number(*t, "detector_recall", w, s.detector.recall);
   s.detector.false_positive_rate = Number(*t, "detector_false_positives", w, s.detector.false_positive_rate);
@@ -79,10 +110,14 @@ Suite ReadSuite(const std::string& path) {
     sc.name = String(*c, "name", cw, true);
     sc.policy = String(*c, "policy", cw, true);
     if (!names.insert(sc.name).second) throw FormatError(cw + ".name: duplicate configuration '" + sc.name + "'");
-    if (const toml::table* p = (*c)["params"].as_table()) {
+    const toml::node* params = c->get("params");
+    if (params && !params->is_table()) throw FormatError(cw + ".params: expected a table ([config.params])");
+    if (const toml::table* p = params ? params->as_table() : nullptr) {
       for (const auto& [key, value] : *p) {
         if (value.is_number()) {
-          sc.params[std::string(key.str())] = value.value<double>().value();
+          const double v = value.value<double>().value();
+          if (!std::isfinite(v)) throw FormatError(cw + ".params." + std::string(key.str()) + ": expected a finite number");
+          sc.params[std::string(key.str())] = v;
         } else if (value.is_string()) {
           sc.params[std::string(key.str())] = value.as_string()->get();
         } else {

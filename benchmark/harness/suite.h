@@ -45,5 +45,7 @@ struct Suite {
 // Parses and checks the suite: unknown keys, unknown policies and their
 // parameters are errors before any work starts.
 Suite ReadSuite(const std::string& path);
+// The same from a file's text (`path` names it in errors).
+Suite ParseSuite(const std::string& text, const std::string& path);
 
 }  // namespace zsn::bench

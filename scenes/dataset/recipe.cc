@@ -1,6 +1,8 @@
 #include "scenes/dataset/recipe.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -44,11 +46,17 @@ void Get(const toml::table& t, const char* key, const std::string& where, T& out
     out = n->as_boolean()->get();
   } else if constexpr (std::is_floating_point_v<T>) {
     if (!n->is_number()) throw FormatError(where + "." + key + ": expected a number");
-    out = static_cast<T>(n->value<double>().value());
+    const double v = n->value<double>().value();
+    if (!std::isfinite(v)) throw FormatError(where + "." + key + ": expected a finite number");
+    out = static_cast<T>(v);
   } else {
     if (!n->is_integer()) throw FormatError(where + "." + key + ": expected an integer");
     const int64_t v = n->as_integer()->get();
     if (v < 0) throw FormatError(where + "." + key + ": expected a non-negative integer");
+    if (static_cast<uint64_t>(v) > static_cast<uint64_t>(std::numeric_limits<T>::max())) {
+      throw FormatError(where + "." + key + ": " + std::to_string(v) + " is too large (at most " +
+                        std::to_string(std::numeric_limits<T>::max()) + ")");
+    }
     out = static_cast<T>(v);
   }
 }
@@ -83,10 +91,12 @@ std::string DatasetFolder(const std::string& name_or_folder, const std::string& 
   return (fs::path(cache_dir.empty() ? DefaultCacheDir() : cache_dir) / name_or_folder).string();
 }
 
-Recipe ReadRecipe(const std::string& path) {
+Recipe ReadRecipe(const std::string& path) { return ParseRecipe(ReadFile(path), path); }
+
+Recipe ParseRecipe(const std::string& text, const std::string& path) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw FormatError(path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
   }
@@ -104,6 +114,9 @@ Recipe ReadRecipe(const std::string& path) {
   Get(*d, "split", w, r.split);
   Get(*d, "limit", w, r.limit);
   if (r.name.empty()) throw FormatError(w + ".name: required");
+  api::CheckInsidePath(r.name, w + ".name");  // the cache's folder <name>
+  if (r.name.find('/') != std::string::npos) throw FormatError(w + ".name: '" + r.name + "' holds a '/'; expected one name");
+  if (!r.plans.empty()) api::CheckInsidePath(r.plans, w + ".plans");  // under the data folder
   if (r.source != "procgen" && r.source != "r2v" && r.source != "rplan") {
     throw FormatError(w + ".source: unknown source '" + r.source + "' (wanted procgen, r2v or rplan)");
   }

@@ -36,6 +36,8 @@ struct Recipe {
 };
 
 Recipe ReadRecipe(const std::string& path);
+// The same from a file's text (`path` names it in errors).
+Recipe ParseRecipe(const std::string& text, const std::string& path);
 
 // The fixed split of real plans: FNV-1a 64 of the plan's relative path; the
 // last decimal digit 8 or 9 is val (20%), the rest train.

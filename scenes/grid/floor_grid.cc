@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "sim/api/grid_search.h"
+
 namespace zsn::scenes {
 namespace {
 
@@ -48,8 +50,10 @@ FloorGrid FloorGrid::Rasterize(const Layout& layout, const RasterOptions& option
   auto [lo, hi] = Bounds(layout);
   g.spec_.cell = options.cell;
   g.spec_.origin = lo - Vec2(options.margin, options.margin);
-  g.spec_.cols = static_cast<int>(std::ceil((hi.x() - lo.x() + 2 * options.margin) / options.cell));
-  g.spec_.rows = static_cast<int>(std::ceil((hi.y() - lo.y() + 2 * options.margin) / options.cell));
+  const cv::Size size = api::GridCells(hi.x() - lo.x() + 2 * options.margin, hi.y() - lo.y() + 2 * options.margin,
+                                       options.cell, layout.name + ": the floor grid");
+  g.spec_.cols = size.width;
+  g.spec_.rows = size.height;
   const GridSpec& s = g.spec_;
 
   g.room_ = cv::Mat(s.rows, s.cols, CV_32S, cv::Scalar(-1));

@@ -242,15 +242,16 @@ Layout LayoutFromJson(const json& root, const std::string& where) {
 
 std::string LayoutToString(const Layout& layout) { return LayoutToJson(layout).dump(1) + "\n"; }
 
-Layout ReadLayoutFile(const std::string& path) {
-  const std::string text = ReadFile(path);
+Layout ReadLayoutFile(const std::string& path) { return ParseLayout(ReadFile(path), path); }
+
+Layout ParseLayout(const std::string& text, const std::string& where) {
   json root;
   try {
     root = json::parse(text);
   } catch (const json::parse_error& e) {
-    throw FormatError(path + ": not valid JSON: " + e.what());
+    throw FormatError(where + ": not valid JSON: " + e.what());
   }
-  return LayoutFromJson(root, path);
+  return LayoutFromJson(root, where);
 }
 
 void WriteLayoutFile(const std::string& path, const Layout& layout) {

@@ -20,6 +20,8 @@ Layout LayoutFromJson(const nlohmann::json& json, const std::string& where);
 
 std::string LayoutToString(const Layout& layout);  // pretty JSON with a newline
 Layout ReadLayoutFile(const std::string& path);
+// The same from a file's text (`where` names it in errors).
+Layout ParseLayout(const std::string& text, const std::string& where);
 void WriteLayoutFile(const std::string& path, const Layout& layout);
 
 }  // namespace zsn::scenes

@@ -156,10 +156,19 @@ SceneFile LoadScene(const std::string& sidecar_path) {
   if (need("version") != kSceneVersion) throw FormatError(sidecar_path + ": version: unsupported");
   SceneFile scene;
   scene.layout = LayoutFromJson(need("layout"), sidecar_path + " (layout)");
-  const std::string up = need("up").get<std::string>();
+  auto text = [&](const char* key) {
+    const json& v = need(key);
+    if (!v.is_string()) throw FormatError(sidecar_path + ": " + key + ": expected a string");
+    return v.get<std::string>();
+  };
+  const std::string up = text("up");
   if (up != "y" && up != "z") throw FormatError(sidecar_path + ": up: expected \"y\" or \"z\"");
+  const std::string mesh_name = text("mesh");
+  api::CheckInsidePath(mesh_name, sidecar_path + ": mesh");
+  const json& nodes = need("nodes");
+  if (!nodes.is_array()) throw FormatError(sidecar_path + ": nodes: expected an array");
 
-  const fs::path mesh_path = fs::path(sidecar_path).parent_path() / need("mesh").get<std::string>();
+  const fs::path mesh_path = fs::path(sidecar_path).parent_path() / mesh_name;
   if (!fs::exists(mesh_path)) throw IoError(sidecar_path + ": mesh " + mesh_path.string() + " does not exist");
   Assimp::Importer importer;
   const aiScene* ai = importer.ReadFile(mesh_path.string(), aiProcess_Triangulate | aiProcess_GenSmoothNormals);
@@ -169,7 +178,6 @@ SceneFile LoadScene(const std::string& sidecar_path) {
   std::map<std::string, const aiNode*> by_name;
   CollectNodes(ai->mRootNode, by_name);
 
-  const json& nodes = need("nodes");
   for (size_t i = 0; i < nodes.size(); ++i) {
     const json& n = nodes[i];
     const std::string where = sidecar_path + ": nodes[" + std::to_string(i) + "]";
@@ -194,6 +202,7 @@ SceneFile LoadScene(const std::string& sidecar_path) {
     part.instance_id = node.instance_id;
     const aiNode* an = it->second;
     for (unsigned k = 0; k < an->mNumMeshes; ++k) {
+      if (an->mMeshes[k] >= ai->mNumMeshes) throw FormatError(mesh_path.string() + ": node '" + node.name + "' names a mesh it does not have");
       const aiMesh* m = ai->mMeshes[an->mMeshes[k]];
       const uint32_t base = static_cast<uint32_t>(part.vertices.size());
       for (unsigned v = 0; v < m->mNumVertices; ++v) {
@@ -204,11 +213,19 @@ SceneFile LoadScene(const std::string& sidecar_path) {
       }
       for (unsigned f = 0; f < m->mNumFaces; ++f) {
         if (m->mFaces[f].mNumIndices != 3) continue;
-        for (int c = 0; c < 3; ++c) part.indices.push_back(base + m->mFaces[f].mIndices[c]);
+        for (int c = 0; c < 3; ++c) {
+          const unsigned index = m->mFaces[f].mIndices[c];
+          if (index >= m->mNumVertices) {
+            throw FormatError(mesh_path.string() + ": node '" + node.name + "': face " + std::to_string(f) +
+                              " names vertex " + std::to_string(index) + " of " + std::to_string(m->mNumVertices));
+          }
+          part.indices.push_back(base + index);
+        }
       }
       aiColor4D colour;
-      if (ai->mMaterials[m->mMaterialIndex]->Get(AI_MATKEY_BASE_COLOR, colour) == AI_SUCCESS ||
-          ai->mMaterials[m->mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, colour) == AI_SUCCESS) {
+      if (m->mMaterialIndex < ai->mNumMaterials &&
+          (ai->mMaterials[m->mMaterialIndex]->Get(AI_MATKEY_BASE_COLOR, colour) == AI_SUCCESS ||
+           ai->mMaterials[m->mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, colour) == AI_SUCCESS)) {
         part.colour = Eigen::Vector3f(colour.r, colour.g, colour.b);
       }
     }

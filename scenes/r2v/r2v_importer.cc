@@ -130,10 +130,13 @@ ImportOutcome ImportR2v(const std::string& text, const std::string& name, const 
   const double margin = 1.0;
   f.grid.cell = opt.cell;
   f.grid.origin = Vec2(-margin, -margin);
-  f.grid.cols = static_cast<int>(std::ceil(((max_x - min_x) * f.scale + 2 * margin) / opt.cell));
-  f.grid.rows = static_cast<int>(std::ceil(((max_y - min_y) * f.scale + 2 * margin) / opt.cell));
+  // Sized as doubles and checked before the cast (a far coordinate would overflow an int).
+  const double cols = std::ceil(((max_x - min_x) * f.scale + 2 * margin) / opt.cell);
+  const double rows = std::ceil(((max_y - min_y) * f.scale + 2 * margin) / opt.cell);
+  if (!(cols <= 4000.0 && rows <= 4000.0)) return Reject("plan larger than 200 m across");
+  f.grid.cols = static_cast<int>(cols);
+  f.grid.rows = static_cast<int>(rows);
   const GridSpec& g = f.grid;
-  if (g.cols > 4000 || g.rows > 4000) return Reject("plan larger than 200 m across");
 
   // Wall raster.
   cv::Mat wall = cv::Mat::zeros(g.rows, g.cols, CV_8U);

@@ -25,6 +25,21 @@ std::string ReadFile(const std::string& path) {
   return buffer.str();
 }
 
+void CheckInsidePath(const std::string& path, const std::string& where) {
+  namespace fs = std::filesystem;
+  if (path.empty()) throw FormatError(where + ": empty");
+  for (const char c : path) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) throw FormatError(where + ": a control character in the name");
+  }
+  const fs::path p(path);
+  if (p.is_absolute() || path[0] == '/' || path[0] == '~') {
+    throw FormatError(where + ": '" + path + "' is absolute; expected a name inside its folder");
+  }
+  for (const fs::path& part : p) {
+    if (part == "..") throw FormatError(where + ": '" + path + "' leaves its folder (..)");
+  }
+}
+
 void WriteFileAtomic(const std::string& path, const std::string& contents) {
   namespace fs = std::filesystem;
   const fs::path target(path);

@@ -13,6 +13,11 @@ namespace zsn::api {
 std::string ReadFile(const std::string& path);  // throws IoError naming the path
 void WriteFileAtomic(const std::string& path, const std::string& contents);
 
+// A path a data file names (a scene's mesh, an episode's scene, a suite's
+// name): relative, inside the folder it is read from. Absolute paths, `..`
+// parts, empty names and control characters are FormatErrors naming `where`.
+void CheckInsidePath(const std::string& path, const std::string& where);
+
 // One CSV field: quoted (with doubled quotes) when it holds a comma, quote or newline.
 std::string CsvField(const std::string& field);
 

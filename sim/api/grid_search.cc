@@ -1,5 +1,7 @@
 #include "sim/api/grid_search.h"
 
+#include "sim/api/error.h"
+
 #include <cmath>
 #include <algorithm>
 #include <cstdlib>
@@ -64,6 +66,20 @@ size_t Dijkstra(const cv::Mat& mask, const std::vector<cv::Point>& sources, doub
 }
 
 }  // namespace
+
+cv::Size GridCells(double width, double height, double cell, const std::string& what) {
+  if (!(cell > 0.0) || !std::isfinite(cell)) throw FormatError(what + ": the grid's cell size must be positive");
+  if (!(width >= 0.0 && height >= 0.0 && width <= kMaxGridSpan && height <= kMaxGridSpan)) {
+    throw FormatError(what + ": spans " + std::to_string(width) + " x " + std::to_string(height) +
+                      " m; a grid may span at most " + std::to_string(static_cast<int>(kMaxGridSpan)) + " m a side");
+  }
+  const double cols = std::ceil(width / cell), rows = std::ceil(height / cell);
+  if (cols * rows > kMaxGridCells) {
+    throw FormatError(what + ": a grid of " + std::to_string(static_cast<int64_t>(cols)) + " x " +
+                      std::to_string(static_cast<int64_t>(rows)) + " cells is too large");
+  }
+  return cv::Size(std::max(1, static_cast<int>(cols)), std::max(1, static_cast<int>(rows)));
+}
 
 cv::Mat GeodesicDistances(const cv::Mat& mask, const std::vector<cv::Point>& sources, double cell) {
   cv::Mat dist;

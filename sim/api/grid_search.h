@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -22,6 +23,14 @@
 namespace zsn::api {
 
 // CV_32F, metres, +inf where unreachable. `mask`: CV_8U, nonzero = passable.
+// The cells of a grid over `width` x `height` metres at `cell` metres
+// (rounded up): a FormatError naming `what` when a side passes kMaxGridSpan
+// metres or the grid kMaxGridCells cells, or a size is not finite (the
+// coordinates of a bad file), before any memory is taken.
+constexpr double kMaxGridSpan = 500.0;
+constexpr double kMaxGridCells = 1e8;
+cv::Size GridCells(double width, double height, double cell, const std::string& what);
+
 cv::Mat GeodesicDistances(const cv::Mat& mask, const std::vector<cv::Point>& sources, double cell);
 
 struct DistanceField {

@@ -49,6 +49,7 @@ Episode EpisodeFromJsonLine(const std::string& line, const std::string& where) {
     }
     e.id = j.at("episode_id").get<std::string>();
     e.scene = j.at("scene").get<std::string>();
+    api::CheckInsidePath(e.scene, where + ": scene");
     e.start = {j.at("start").at("x").get<double>(), j.at("start").at("y").get<double>(),
                j.at("start").at("yaw").get<double>()};
     const std::string t = j.at("target").get<std::string>();
@@ -89,16 +90,33 @@ void WriteEpisodes(const std::string& path, const std::vector<Episode>& episodes
   api::WriteFileAtomic(path, out);
 }
 
-std::vector<Episode> ReadEpisodes(const std::string& path) {
-  gzFile f = gzopen(path.c_str(), "rb");
-  if (!f) throw IoError(path + ": cannot open");
+std::vector<Episode> ReadEpisodes(const std::string& path) { return ParseEpisodes(api::ReadFile(path), path); }
+
+std::vector<Episode> ParseEpisodes(const std::string& gz_bytes, const std::string& where, size_t max_text) {
+  z_stream z{};
+  if (inflateInit2(&z, 16 + MAX_WBITS) != Z_OK) throw Error(where + ": zlib would not start");
   std::string text;
   char buf[65536];
-  int n;
-  while ((n = gzread(f, buf, sizeof buf)) > 0) text.append(buf, n);
-  const bool bad = n < 0;
-  gzclose(f);
-  if (bad) throw FormatError(path + ": not a readable gzip file");
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(gz_bytes.data()));
+  z.avail_in = static_cast<uInt>(gz_bytes.size());
+  int rc = Z_OK;
+  while (rc != Z_STREAM_END) {
+    z.next_out = reinterpret_cast<Bytef*>(buf);
+    z.avail_out = sizeof buf;
+    rc = inflate(&z, Z_NO_FLUSH);
+    if (rc != Z_OK && rc != Z_STREAM_END) break;
+    text.append(buf, sizeof buf - z.avail_out);
+    if (text.size() > max_text) {
+      inflateEnd(&z);
+      throw FormatError(where + ": decompresses to more than " + std::to_string(max_text >> 20) +
+                        " MiB: not an episode file");
+    }
+    if (rc == Z_OK && z.avail_in == 0 && z.avail_out != 0) break;  // input used up before the stream's end
+  }
+  inflateEnd(&z);
+  if (rc != Z_STREAM_END) {
+    throw FormatError(where + (gz_bytes.empty() ? ": empty, not a gzip file" : ": not a readable gzip file (or cut short)"));
+  }
   std::vector<Episode> out;
   std::istringstream in(text);
   std::string line;
@@ -106,7 +124,7 @@ std::vector<Episode> ReadEpisodes(const std::string& path) {
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
-    out.push_back(EpisodeFromJsonLine(line, path + ":" + std::to_string(number)));
+    out.push_back(EpisodeFromJsonLine(line, where + ":" + std::to_string(number)));
   }
   return out;
 }

@@ -36,6 +36,12 @@ Episode EpisodeFromJsonLine(const std::string& line, const std::string& where);
 // Gzipped JSON lines, written atomically; reading names the file and line.
 void WriteEpisodes(const std::string& path, const std::vector<Episode>& episodes);
 std::vector<Episode> ReadEpisodes(const std::string& path);
+// The same from a file's bytes (`where` names it in errors). The text is
+// decompressed up to `max_text` bytes: beyond is an error (a gzip bomb, or not
+// an episode file), as is a file that is not gzip or is cut short.
+constexpr size_t kMaxEpisodeText = size_t{256} << 20;  // 256 MiB: a million episodes
+std::vector<Episode> ParseEpisodes(const std::string& gz_bytes, const std::string& where,
+                                   size_t max_text = kMaxEpisodeText);
 
 struct EpisodeSpec {
   std::vector<api::ObjectCategory> targets;  // default: HM3D-6

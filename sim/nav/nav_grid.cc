@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "sim/api/error.h"
+#include "sim/api/grid_search.h"
 
 namespace zsn::sim {
 namespace {
@@ -54,8 +55,10 @@ NavGrid NavGrid::Build(const scenes::Layout& layout, const scenes::HouseMesh& me
   const double margin = 0.5;
   n.spec_.cell = config.cell;
   n.spec_.origin = scenes::Vec2(lo.x() - margin, lo.y() - margin);
-  n.spec_.cols = static_cast<int>(std::ceil((hi.x() - lo.x() + 2 * margin) / config.cell));
-  n.spec_.rows = static_cast<int>(std::ceil((hi.y() - lo.y() + 2 * margin) / config.cell));
+  const cv::Size size =
+      api::GridCells(hi.x() - lo.x() + 2 * margin, hi.y() - lo.y() + 2 * margin, config.cell, layout.name + ": the navigation grid");
+  n.spec_.cols = size.width;
+  n.spec_.rows = size.height;
   const scenes::GridSpec& g = n.spec_;
   n.floor_ = cv::Mat::zeros(g.rows, g.cols, CV_8U);
   n.obstacle_ = cv::Mat::zeros(g.rows, g.cols, CV_8U);

@@ -77,5 +77,19 @@ TEST(Safetensors, BadFilesAreErrorsNamingTheTensor) {
   fs::remove(path);
 }
 
+// Fuzzing's find: a shape whose element count overflows 64 bits passed the
+// size check (the product wrapped) and then read far past the data.
+TEST(Safetensors, AShapeThatOverflowsIsAnError) {
+  const std::string header = R"({"w":{"dtype":"F32","shape":[4294967296,4294967296],"data_offsets":[0,0]}})";
+  std::string bytes(8, '\0');
+  bytes[0] = static_cast<char>(header.size());
+  try {
+    ParseSafetensors(bytes + header, "big.safetensors");
+    FAIL();
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("more values than the file has bytes"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace zsn::agent::sbert

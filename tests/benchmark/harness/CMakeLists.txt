@@ -7,3 +7,4 @@ zsn_test(NAME progress_test SOURCES progress_test.cc DEPS zsn::benchmark::harnes
 zsn_test(NAME mpi_runner_test SOURCES mpi_runner_test.cc DEPS zsn::benchmark::harness LABELS integration)
 add_dependencies(mpi_runner_test zsonbench)
 target_compile_definitions(mpi_runner_test PRIVATE ZSN_CLI="$<TARGET_FILE:zsonbench>" ZSN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+zsn_test(NAME suite_test SOURCES suite_test.cc DEPS zsn::benchmark::harness)

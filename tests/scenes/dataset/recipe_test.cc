@@ -129,5 +129,26 @@ TEST_F(RecipeTest, SameRecipeSameBytes) {
   EXPECT_NE(BuildDataset(r, c).index_hash, ra.index_hash);
 }
 
+// Numbers were cast without range checks (a count past INT_MAX wrapped) and
+// NaN passed; a name could leave the cache.
+TEST_F(RecipeTest, OutOfRangeNumbersAndPathsAreErrors) {
+  auto error = [&](const std::string& text) {
+    try {
+      ReadRecipe(Write(dir_, "r.toml", text));
+    } catch (const FormatError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("[dataset]\nname='x'\nsource='procgen'\ncount=99999999999\n").find("dataset.count: 99999999999 is too large"),
+            std::string::npos);
+  EXPECT_NE(error("[dataset]\nname='x'\nsource='procgen'\ncount=2\n[furnish]\ndensity=nan\n").find("furnish.density: expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(error("[dataset]\nname='../x'\nsource='procgen'\ncount=2\n").find("dataset.name: '../x' leaves its folder"),
+            std::string::npos);
+  EXPECT_NE(error("[dataset]\nname='x'\nsource='r2v'\nplans='/etc'\n").find("dataset.plans: '/etc' is absolute"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace zsn::scenes

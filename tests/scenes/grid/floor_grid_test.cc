@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "sim/api/error.h"
 #include "tests/scenes/fixtures.h"
 
 namespace zsn::scenes {
@@ -86,6 +87,19 @@ TEST(FloorGrid, ReachabilityOnGridAndThroughDoors) {
   ASSERT_EQ(r.unreachable_rooms.size(), 1u);
   EXPECT_EQ(r.unreachable_rooms[0], 0);
   EXPECT_EQ(RoomsUnreachableThroughDoors(l), std::vector<int>{0});
+}
+
+// Grids were sized from coordinates with no cap: a house 10 km across asked
+// for gigabytes. Now a named error before any memory is taken.
+TEST(FloorGrid, AHouseTooLargeForAGridIsAnError) {
+  Layout l = testing::TwoRooms();
+  for (Vec2& p : l.rooms[0].polygon) p *= 2000.0;
+  try {
+    FloorGrid::Rasterize(l);
+    FAIL();
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 500 m a side"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -127,5 +127,29 @@ TEST_F(SceneFileTest, LoadsAUsersObjWithASidecar) {
   }
 }
 
+// A sidecar could name a mesh anywhere on disk, and a key of the wrong type
+// escaped as a JSON library exception.
+TEST_F(SceneFileTest, SidecarKeysOfTheWrongKindOrPlaceAreNamed) {
+  Layout l = GenerateHouse(6);
+  const std::string sidecar = ExportScene((dir_ / "k").string(), l, BuildHouseMesh(l));
+  const nlohmann::json good = nlohmann::json::parse(ReadFile(sidecar));
+  auto message = [&](const char* key, const nlohmann::json& value) {
+    nlohmann::json j = good;
+    j[key] = value;
+    WriteFileAtomic(sidecar, j.dump());
+    try {
+      LoadScene(sidecar);
+    } catch (const FormatError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("mesh", "../../k.glb").find("mesh: '../../k.glb' leaves its folder"), std::string::npos);
+  EXPECT_NE(message("mesh", "/tmp/k.glb").find("is absolute"), std::string::npos);
+  EXPECT_NE(message("mesh", 3).find("mesh: expected a string"), std::string::npos);
+  EXPECT_NE(message("up", nullptr).find("up: expected a string"), std::string::npos);
+  EXPECT_NE(message("nodes", "all").find("nodes: expected an array"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace zsn::scenes

@@ -86,5 +86,13 @@ TEST(R2vImporter, SharedPlansMostlyImport) {
   EXPECT_LT(FloorArea(out.layout), 150.0);
 }
 
+// A far coordinate overflowed the grid's int size before the size guard.
+TEST(R2vImporter, FarCoordinatesAreRejectedBeforeTheGridIsSized) {
+  const std::string plan = std::string(kPlan) + "0\t0\t1e300\t0\twall\t1\t1\n";
+  const ImportOutcome o = ImportR2v(plan, "far", "far.txt");
+  EXPECT_FALSE(o.ok);
+  EXPECT_NE(o.reason.find("larger than 200 m"), std::string::npos) << o.reason;
+}
+
 }  // namespace
 }  // namespace zsn::scenes

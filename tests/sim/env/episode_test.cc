@@ -80,5 +80,41 @@ TEST(Episodes, MalformedLinesNameTheLine) {
   }
 }
 
+// Episode files were decompressed with no limit (a gzip bomb filled memory),
+// and an episode could name a scene anywhere on disk.
+TEST(Episodes, BadFilesAreNamedErrors) {
+  const auto dir = std::filesystem::temp_directory_path() / ("zsn_episodes_bad_" + std::to_string(::getpid()));
+  Episode e;
+  e.id = "a";
+  e.scene = "h.scene.json";
+  e.target = api::ObjectCategory::kToilet;
+  std::vector<Episode> many(200, e);
+  WriteEpisodes((dir / "many.jsonl.gz").string(), many);
+  const std::string gz = scenes::ReadFile((dir / "many.jsonl.gz").string());
+  EXPECT_EQ(ParseEpisodes(gz, "many").size(), 200u);
+  auto message = [](const std::string& bytes, size_t cap) {
+    try {
+      ParseEpisodes(bytes, "e.jsonl.gz", cap);
+    } catch (const FormatError& err) {
+      return std::string(err.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(gz, 4096).find("e.jsonl.gz: decompresses to more than"), std::string::npos);
+  EXPECT_NE(message(gz.substr(0, gz.size() / 2), kMaxEpisodeText).find("cut short"), std::string::npos);
+  EXPECT_NE(message("plain text", kMaxEpisodeText).find("not a readable gzip"), std::string::npos);
+  EXPECT_NE(message("", kMaxEpisodeText).find("empty"), std::string::npos);
+  for (const char* scene : {"../../etc/h.scene.json", "/etc/h.scene.json"}) {
+    e.scene = scene;
+    try {
+      EpisodeFromJsonLine(EpisodeToJsonLine(e), "e.jsonl.gz:1");
+      FAIL() << scene;
+    } catch (const FormatError& err) {
+      EXPECT_NE(std::string(err.what()).find("e.jsonl.gz:1: scene:"), std::string::npos) << err.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace zsn::sim

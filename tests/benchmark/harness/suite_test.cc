@@ -1,0 +1,65 @@
+// Suite files: numbers out of range, NaN, a `params` that is not a table and
+// names that leave their folder are errors naming the key (they were cast
+// silently, or ignored).
+#include "benchmark/harness/suite.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "scenes/layout/file_io.h"
+#include "sim/api/error.h"
+
+namespace zsn::bench {
+namespace {
+
+constexpr const char* kConfig = "[[config]]\nname='a'\npolicy='frontier'\n";
+
+// ReadSuite's error for a suite of `suite_keys` under [suite] and `config`; "no error" when it reads.
+std::string Message(const std::string& suite_keys, const std::string& config = kConfig) {
+  const auto path = std::filesystem::temp_directory_path() / ("zsn_suite_" + std::to_string(::getpid()) + ".toml");
+  scenes::WriteFileAtomic(path.string(), "[suite]\n" + suite_keys + "\n" + config);
+  std::string message = "no error";
+  try {
+    ReadSuite(path.string());
+  } catch (const FormatError& e) {
+    message = e.what();
+  }
+  std::filesystem::remove(path);
+  return message;
+}
+
+// A suite named s on data set d with one more key.
+std::string KeyError(const std::string& key, const std::string& config = kConfig) {
+  return Message("name='s'\ndataset='d'\n" + key, config);
+}
+
+TEST(Suite, NumbersOutOfRangeAreErrors) {
+  EXPECT_EQ(KeyError(""), "no error");
+  EXPECT_NE(KeyError("max_steps = 1e20").find("suite.max_steps: expected a whole number in [1, 10000000]"), std::string::npos);
+  EXPECT_NE(KeyError("max_steps = 0").find("suite.max_steps: 0 is outside [1, 10000000]"), std::string::npos);
+  EXPECT_NE(KeyError("max_steps = 12.5").find("suite.max_steps: expected a whole number"), std::string::npos);
+  EXPECT_NE(KeyError("seed = -1").find("suite.seed: -1 is outside"), std::string::npos);
+  EXPECT_NE(KeyError("limit = nan").find("suite.limit: expected a finite number"), std::string::npos);
+  EXPECT_NE(KeyError("success_distance = inf").find("suite.success_distance: expected a finite number"), std::string::npos);
+  EXPECT_NE(KeyError("", "[[config]]\nname='a'\npolicy='frontier'\n[config.params]\nturn_penalty=nan\n")
+                .find("params.turn_penalty: expected a finite number"),
+            std::string::npos);
+}
+
+TEST(Suite, AParamsThatIsNotATableIsAnError) {
+  EXPECT_NE(KeyError("", "[[config]]\nname='a'\npolicy='frontier'\nparams=3\n").find("config[0].params: expected a table"),
+            std::string::npos);
+}
+
+TEST(Suite, NamesStayInsideTheirFolders) {
+  EXPECT_NE(Message("name='../../etc'\ndataset='d'").find("suite.name: '../../etc' leaves its folder"), std::string::npos);
+  EXPECT_NE(Message("name='/tmp/x'\ndataset='d'").find("suite.name: '/tmp/x' is absolute"), std::string::npos);
+  EXPECT_NE(Message("name='a/b'\ndataset='d'").find("holds a '/'"), std::string::npos);
+  EXPECT_NE(KeyError("episodes='../other/e.jsonl.gz'").find("suite.episodes:"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace zsn::bench

@@ -1,0 +1,21 @@
+# libFuzzer targets (configure with -DZSN_FUZZ=ON and clang; .ci/fuzz runs
+# them): every file format zsonbench reads, under ASan and UBSan.
+function(zsn_fuzz NAME)
+  cmake_parse_arguments(F "" "" "DEPS" ${ARGN})
+  add_executable(${NAME}_fuzz ${NAME}_fuzz.cc)
+  target_include_directories(${NAME}_fuzz PRIVATE ${ZSN_SOURCE_ROOT})
+  target_link_libraries(${NAME}_fuzz PRIVATE ${F_DEPS})
+  target_link_options(${NAME}_fuzz PRIVATE -fsanitize=fuzzer)
+  add_dependencies(zsn_fuzz_targets ${NAME}_fuzz)
+endfunction()
+
+add_custom_target(zsn_fuzz_targets)
+zsn_fuzz(layout_json DEPS zsn::scenes::layout)
+zsn_fuzz(scene_file DEPS zsn::scenes::mesh zsn::scenes::procgen)
+zsn_fuzz(suite_toml DEPS zsn::benchmark::harness)
+zsn_fuzz(recipe_toml DEPS zsn::scenes::dataset)
+zsn_fuzz(episodes DEPS zsn::sim::env)
+zsn_fuzz(safetensors DEPS zsn::agent::sbert)
+zsn_fuzz(r2v DEPS zsn::scenes::r2v)
+zsn_fuzz(rplan DEPS zsn::scenes::rplan)
+zsn_fuzz(reasoner_reply DEPS zsn::agent::reasoning)
