@@ -206,7 +206,7 @@ std::unique_ptr<DiffusionModel> DiffusionModel::Load(const std::string& dir) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(api::ReadFile(config_path));
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw FormatError(config_path + ": " + e.what());
   }
   const ModelConfig config = ConfigFromJson(j, config_path);

@@ -20,6 +20,7 @@
 #include "sim/api/error.h"
 #include "sim/env/env.h"
 #include "sim/env/episode.h"
+#include "sim/env/habitat_episodes.h"
 #include "sim/env/scene_model.h"
 #include "agent/policies/policy.h"
 #include "benchmark/metrics/metrics.h"
@@ -313,6 +314,33 @@ void AddSimCommands(CLI::App& app) {
   run->add_option("--limit", ra2->limit, "only the first N episodes");
   run->add_option("--seed", ra2->seed, "the agent's seed")->capture_default_str();
   run->callback([ra2] { RunEpisodesWithPolicy(*ra2); });
+
+  struct ConvertArgs {
+    std::string in, out, scene_prefix;
+    bool habitat = false;
+  };
+  auto xa = std::make_shared<ConvertArgs>();
+  auto* ex = eps->add_subcommand("export", "write an episode set in Habitat-Lab's ObjectNav format (docs/habitat.md)");
+  ex->add_option("FILE", xa->in, "a zsonbench episode file (.jsonl.gz)")->required();
+  ex->add_option("OUT", xa->out, "the Habitat dataset to write (.json.gz)")->required();
+  ex->add_flag("--habitat", xa->habitat, "Habitat-Lab's ObjectNavDatasetV1 format (the one format for now)")->required();
+  ex->add_option("--scene-prefix", xa->scene_prefix, "put before each scene's mesh name in scene_id (e.g. procgen-val/)");
+  ex->callback([xa] {
+    const std::vector<sim::Episode> e = sim::ReadEpisodes(xa->in);
+    sim::WriteHabitatEpisodes(xa->out, e, xa->scene_prefix);
+    std::printf("%s: %zu episodes in Habitat's ObjectNav format\n", xa->out.c_str(), e.size());
+  });
+  auto ia = std::make_shared<ConvertArgs>();
+  auto* im = eps->add_subcommand("import", "read a Habitat-Lab ObjectNav episode set into zsonbench's format");
+  im->add_option("FILE", ia->in, "a Habitat ObjectNav dataset (.json.gz or .json)")->required();
+  im->add_option("OUT", ia->out, "the zsonbench episode file to write (.jsonl.gz)")->required();
+  im->add_flag("--habitat", ia->habitat, "the input is Habitat-Lab's ObjectNavDatasetV1 format")->required();
+  im->callback([ia] {
+    const std::vector<sim::Episode> e = sim::ReadHabitatEpisodes(ia->in);
+    sim::WriteEpisodes(ia->out, e);
+    std::printf("%s: %zu episodes (scenes named X.scene.json beside the episode file's data set)\n", ia->out.c_str(),
+                e.size());
+  });
 }
 
 }  // namespace zsn::cli

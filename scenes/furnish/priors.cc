@@ -96,7 +96,7 @@ double RatingProbability(int rating) { return rating >= 2 ? 0.8 : rating == 1 ? 
 json ReadJson(const std::string& path) {
   try {
     return json::parse(ReadFile(path));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw FormatError(path + ": not valid JSON: " + e.what());
   }
 }
@@ -122,7 +122,7 @@ FurniturePriors ComputePriors(const std::string& data_dir) {
     json j;
     try {
       j = json::parse(line);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
       throw FormatError(mp3d + ":" + std::to_string(number) + ": not valid JSON: " + e.what());
     }
     if (!j.contains("room") || !j.contains("objects")) {
@@ -232,7 +232,7 @@ FurniturePriors FurniturePriors::FromJson(const std::string& text, const std::st
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw FormatError(where + ": not valid JSON: " + e.what());
   }
   for (const auto& [key, list] : root.items()) {

@@ -248,7 +248,7 @@ Layout ParseLayout(const std::string& text, const std::string& where) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw FormatError(where + ": not valid JSON: " + e.what());
   }
   return LayoutFromJson(root, where);

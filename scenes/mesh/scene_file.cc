@@ -145,7 +145,7 @@ SceneFile LoadScene(const std::string& sidecar_path) {
   json root;
   try {
     root = json::parse(ReadFile(sidecar_path));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw FormatError(sidecar_path + ": not valid JSON: " + e.what());
   }
   auto need = [&](const char* key) -> const json& {

@@ -29,6 +29,15 @@ ImportOutcome Reject(std::string reason) {
   return out;
 }
 
+// An array of at least `min` entries whose first `numbers` are numbers.
+bool AllNumbers(const json& a, size_t min, size_t numbers) {
+  if (!a.is_array() || a.size() < min) return false;
+  for (size_t i = 0; i < numbers && i < a.size(); ++i) {
+    if (!a[i].is_number()) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 ImportOutcome ImportRplan(const std::string& text, const std::string& name, const std::string& where,
@@ -36,7 +45,7 @@ ImportOutcome ImportRplan(const std::string& text, const std::string& name, cons
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw FormatError(where + ": not valid JSON: " + e.what());
   }
   for (const char* key : {"room_type", "boxes", "edges"}) {
@@ -54,10 +63,12 @@ ImportOutcome ImportRplan(const std::string& text, const std::string& name, cons
   std::vector<int> codes;
   std::vector<Box> bx;
   for (size_t i = 0; i < types.size(); ++i) {
-    if (!types[i].is_number_integer()) throw FormatError(where + ": room_type[" + std::to_string(i) + "]: expected an integer");
+    if (!types[i].is_number_integer() || types[i].get<int64_t>() < 0 || types[i].get<int64_t>() > 1000) {
+      throw FormatError(where + ": room_type[" + std::to_string(i) + "]: expected an RPLAN room code (an integer)");
+    }
     codes.push_back(types[i].get<int>());
     const json& b = boxes[i];
-    if (!b.is_array() || b.size() != 4 || !b[0].is_number()) {
+    if (!AllNumbers(b, 4, 4) || b.size() != 4) {
       throw FormatError(where + ": boxes[" + std::to_string(i) + "]: expected [x0, y0, x1, y1]");
     }
     bx.push_back({b[0].get<double>(), b[1].get<double>(), b[2].get<double>(), b[3].get<double>()});
@@ -67,7 +78,7 @@ ImportOutcome ImportRplan(const std::string& text, const std::string& name, cons
   std::vector<Vec2> current;
   for (size_t i = 0; i < edges.size(); ++i) {
     const json& e = edges[i];
-    if (!e.is_array() || e.size() < 4 || !e[0].is_number()) {
+    if (!AllNumbers(e, 4, 4)) {
       throw FormatError(where + ": edges[" + std::to_string(i) + "]: expected [x0, y0, x1, y1, ...]");
     }
     const Vec2 a(e[0].get<double>(), e[1].get<double>());

@@ -72,27 +72,23 @@ Episode EpisodeFromJsonLine(const std::string& line, const std::string& where) {
   return e;
 }
 
-void WriteEpisodes(const std::string& path, const std::vector<Episode>& episodes) {
-  std::string text;
-  for (const Episode& e : episodes) text += EpisodeToJsonLine(e) + "\n";
-  // gzip with a fixed header (no name, no time): the same episodes give the same bytes.
+std::string Gzip(const std::string& text, const std::string& where) {
+  // A fixed header (no name, no time): the same text gives the same bytes.
   z_stream zs{};
-  if (deflateInit2(&zs, 9, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK) throw IoError(path + ": zlib init failed");
+  if (deflateInit2(&zs, 9, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK) throw IoError(where + ": zlib init failed");
   std::string out(deflateBound(&zs, text.size()) + 64, '\0');
-  zs.next_in = reinterpret_cast<Bytef*>(text.data());
+  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
   zs.avail_in = static_cast<uInt>(text.size());
   zs.next_out = reinterpret_cast<Bytef*>(out.data());
   zs.avail_out = static_cast<uInt>(out.size());
   const int rc = deflate(&zs, Z_FINISH);
   out.resize(zs.total_out);
   deflateEnd(&zs);
-  if (rc != Z_STREAM_END) throw IoError(path + ": gzip compression failed");
-  api::WriteFileAtomic(path, out);
+  if (rc != Z_STREAM_END) throw IoError(where + ": gzip compression failed");
+  return out;
 }
 
-std::vector<Episode> ReadEpisodes(const std::string& path) { return ParseEpisodes(api::ReadFile(path), path); }
-
-std::vector<Episode> ParseEpisodes(const std::string& gz_bytes, const std::string& where, size_t max_text) {
+std::string Gunzip(const std::string& gz_bytes, const std::string& where, size_t max_text) {
   z_stream z{};
   if (inflateInit2(&z, 16 + MAX_WBITS) != Z_OK) throw Error(where + ": zlib would not start");
   std::string text;
@@ -117,6 +113,19 @@ std::vector<Episode> ParseEpisodes(const std::string& gz_bytes, const std::strin
   if (rc != Z_STREAM_END) {
     throw FormatError(where + (gz_bytes.empty() ? ": empty, not a gzip file" : ": not a readable gzip file (or cut short)"));
   }
+  return text;
+}
+
+void WriteEpisodes(const std::string& path, const std::vector<Episode>& episodes) {
+  std::string text;
+  for (const Episode& e : episodes) text += EpisodeToJsonLine(e) + "\n";
+  api::WriteFileAtomic(path, Gzip(text, path));
+}
+
+std::vector<Episode> ReadEpisodes(const std::string& path) { return ParseEpisodes(api::ReadFile(path), path); }
+
+std::vector<Episode> ParseEpisodes(const std::string& gz_bytes, const std::string& where, size_t max_text) {
+  const std::string text = Gunzip(gz_bytes, where, max_text);
   std::vector<Episode> out;
   std::istringstream in(text);
   std::string line;

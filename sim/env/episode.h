@@ -42,6 +42,10 @@ std::vector<Episode> ReadEpisodes(const std::string& path);
 constexpr size_t kMaxEpisodeText = size_t{256} << 20;  // 256 MiB: a million episodes
 std::vector<Episode> ParseEpisodes(const std::string& gz_bytes, const std::string& where,
                                    size_t max_text = kMaxEpisodeText);
+// gzip with a fixed header (the same text, the same bytes), and back with the
+// limit and errors of ParseEpisodes.
+std::string Gzip(const std::string& text, const std::string& where);
+std::string Gunzip(const std::string& gz_bytes, const std::string& where, size_t max_text = kMaxEpisodeText);
 
 struct EpisodeSpec {
   std::vector<api::ObjectCategory> targets;  // default: HM3D-6

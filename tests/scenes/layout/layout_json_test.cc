@@ -110,5 +110,16 @@ TEST(LayoutJson, BadFilesAreErrorsNamingThePath) {
   std::filesystem::remove(path);
 }
 
+// Fuzzing's first find: a number too large for a double is the JSON
+// library's out_of_range, not its parse_error; it escaped unnamed.
+TEST(LayoutJson, ANumberTooLargeIsANamedError) {
+  try {
+    ParseLayout("[1040e3709551615]", "big.layout.json");
+    FAIL();
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.layout.json: not valid JSON"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace zsn::scenes

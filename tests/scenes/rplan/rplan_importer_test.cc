@@ -212,5 +212,15 @@ TEST(RplanImporter, SharedSample) {
   EXPECT_GE(out.layout.rooms.size(), 4u);
 }
 
+// Fuzzing's find: only the first number of a box or an edge was checked, so
+// an array in its place escaped as the JSON library's type_error.
+TEST(RplanImporter, AnythingButNumbersInBoxesAndEdgesIsANamedError) {
+  for (const char* plan : {R"({"room_type": [1], "boxes": [[0, [1], 2, 3]], "edges": []})",
+                           R"({"room_type": [1], "boxes": [[0, 1, 2, 3]], "edges": [[0, 0, "x", 0]]})",
+                           R"({"room_type": [99999999999], "boxes": [[0, 1, 2, 3]], "edges": []})"}) {
+    EXPECT_THROW(ImportRplan(plan, "p", "x.json"), FormatError) << plan;
+  }
+}
+
 }  // namespace
 }  // namespace zsn::scenes
