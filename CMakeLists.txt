@@ -63,3 +63,14 @@ endif()
 if(ZSN_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# cmake --install build --prefix PREFIX: the command in PREFIX/bin, the files
+# it ships (models, prompts, tables, priors, recipes, suites) in
+# PREFIX/share/zsonbench, where it finds them (sim/api/shipped.h).
+install(TARGETS zsonbench RUNTIME DESTINATION bin)
+foreach(dir agent/sbert/models agent/diffusion/models agent/eam/models agent/reasoning/models agent/reasoning/prompts
+        scenes/recipes benchmark/suites)
+  get_filename_component(parent ${dir} DIRECTORY)
+  install(DIRECTORY ${dir} DESTINATION share/zsonbench/${parent})
+endforeach()
+install(FILES scenes/furnish/priors.json DESTINATION share/zsonbench/scenes/furnish)

@@ -1,5 +1,7 @@
 #include "agent/diffusion/model.h"
 
+#include "sim/api/shipped.h"
+
 #include <ATen/CPUGeneratorImpl.h>
 #include <malloc.h>
 
@@ -199,7 +201,8 @@ ModelConfig ConfigFromJson(const nlohmann::json& j, const std::string& where) {
 
 }  // namespace
 
-std::unique_ptr<DiffusionModel> DiffusionModel::Load(const std::string& dir) {
+std::unique_ptr<DiffusionModel> DiffusionModel::Load(const std::string& asked) {
+  const std::string dir = api::ShippedPath(asked);
   const fs::path d(dir);
   if (!fs::is_directory(d)) throw IoError(dir + ": not a model directory (config.json, model.safetensors)");
   const std::string config_path = (d / "config.json").string();

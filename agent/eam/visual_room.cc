@@ -1,5 +1,7 @@
 #include "agent/eam/visual_room.h"
 
+#include "sim/api/shipped.h"
+
 #include <filesystem>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -35,7 +37,8 @@ std::shared_ptr<VisualRoomClassifier> VisualRoomClassifier::Create(const VisualR
   return std::shared_ptr<VisualRoomClassifier>(new VisualRoomClassifier(std::move(impl)));
 }
 
-std::shared_ptr<VisualRoomClassifier> VisualRoomClassifier::Load(const std::string& dir) {
+std::shared_ptr<VisualRoomClassifier> VisualRoomClassifier::Load(const std::string& asked) {
+  const std::string dir = api::ShippedPath(asked);
   const std::string config_path = (fs::path(dir) / "config.json").string();
   VisualRoomConfig c;
   try {

@@ -1,5 +1,7 @@
 #include "agent/reasoning/commonsense.h"
 
+#include "sim/api/shipped.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -122,7 +124,10 @@ CommonsenseTables CommonsenseTables::FromJson(const std::string& text, const std
   return t;
 }
 
-CommonsenseTables CommonsenseTables::Load(const std::string& path) { return FromJson(api::ReadFile(path), path); }
+CommonsenseTables CommonsenseTables::Load(const std::string& path) {
+  const std::string found = api::ShippedPath(path);
+  return FromJson(api::ReadFile(found), found);
+}
 
 std::shared_ptr<const CommonsenseTables> CommonsenseTables::Shared(const std::string& path) {
   static std::mutex mutex;

@@ -1,5 +1,7 @@
 #include "agent/reasoning/prompts.h"
 
+#include "sim/api/shipped.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -128,7 +130,8 @@ std::vector<int> CandidateIds(const Request& request) {
   return ids;
 }
 
-PromptSet PromptSet::Load(const std::string& dir) {
+PromptSet PromptSet::Load(const std::string& asked) {
+  const std::string dir = api::ShippedPath(asked);
   PromptSet p;
   p.system = api::ReadFile(dir + "/system.txt");
   for (Question q : {Question::kRooms, Question::kFrontiers, Question::kObjects, Question::kClassify,

@@ -1,5 +1,7 @@
 #include "agent/sbert/bert.h"
 
+#include "sim/api/shipped.h"
+
 #include <cmath>
 #include <filesystem>
 
@@ -210,7 +212,8 @@ std::unique_ptr<SentenceEncoder> SentenceEncoder::Create(const BertConfig& confi
   return e;
 }
 
-std::unique_ptr<SentenceEncoder> SentenceEncoder::Load(const std::string& dir) {
+std::unique_ptr<SentenceEncoder> SentenceEncoder::Load(const std::string& asked) {
+  const std::string dir = api::ShippedPath(asked);
   const fs::path d(dir);
   if (!fs::is_directory(d)) throw IoError(dir + ": not a model directory (config.json, vocab.txt, model.safetensors)");
   BertConfig config = BertConfig::FromJsonFile((d / "config.json").string());

@@ -1,5 +1,7 @@
 #include "agent/sbert/classifier.h"
 
+#include "sim/api/shipped.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -167,7 +169,8 @@ void NaiveBayesClassifier::Save(const std::string& path) const {
   api::WriteFileAtomic(path, j.dump(1) + "\n");
 }
 
-NaiveBayesClassifier NaiveBayesClassifier::Load(const std::string& path) {
+NaiveBayesClassifier NaiveBayesClassifier::Load(const std::string& asked) {
+  const std::string path = api::ShippedPath(asked);
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(api::ReadFile(path));

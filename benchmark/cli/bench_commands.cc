@@ -21,6 +21,7 @@
 #include "benchmark/harness/tables.h"
 #include "scenes/layout/file_io.h"
 #include "sim/api/error.h"
+#include "sim/api/shipped.h"
 
 #include <nlohmann/json.hpp>
 
@@ -79,7 +80,7 @@ void AddBenchCommands(CLI::App& app) {
   rs->callback([ra] {
     std::unique_ptr<bench::MpiSession> mpi;
     if (ra->mpi) mpi = std::make_unique<bench::MpiSession>();
-    const bench::Suite suite = bench::ReadSuite(ra->suite);
+    const bench::Suite suite = bench::ReadSuite(api::ShippedPath(ra->suite));
     bench::RunOptions o = ra->options;
     if (!ra->shard.empty()) {
       std::tie(o.shard_index, o.shard_count) = bench::ParseShard(ra->shard);
@@ -129,7 +130,7 @@ void AddBenchCommands(CLI::App& app) {
   mg->add_option("SHARDS", ma->dirs, "the shard result folders")->required();
   mg->add_option("--out", ma->out, "merged folder (default results/<suite name>)");
   mg->callback([ma] {
-    const bench::Suite suite = bench::ReadSuite(ma->suite);
+    const bench::Suite suite = bench::ReadSuite(api::ShippedPath(ma->suite));
     const std::string out = ma->out.empty() ? (fs::path("results") / suite.name).string() : ma->out;
     const bench::MergeReport r = bench::MergeResults(suite, ma->dirs, out);
     std::printf("%s: %d rows from %d shards (%d failed)\n", r.out_dir.c_str(), r.written.rows, r.shards,

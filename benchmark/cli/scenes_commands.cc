@@ -19,6 +19,7 @@
 #include "scenes/layout/layout_json.h"
 #include "scenes/topdown/topdown.h"
 #include "sim/api/error.h"
+#include "sim/api/shipped.h"
 #include "sim/nav/reachability.h"
 
 namespace zsn::cli {
@@ -288,7 +289,7 @@ void AddScenesCommands(CLI::App& app, const ViewWriter& view) {
   b->add_option("--limit", bopt->limit, "make only the first N houses");
   b->callback([recipe, bopt] {
     std::string path = *recipe;
-    if (!fs::exists(path)) path = std::string(ZSN_SOURCE_DIR) + "/scenes/recipes/" + *recipe + ".toml";
+    if (!fs::exists(path)) path = api::ShippedPath("scenes/recipes/" + *recipe + ".toml");
     if (!fs::exists(path)) throw Error(*recipe + ": no such recipe file or name in scenes/recipes");
     scenes::BuildOptions options = *bopt;
     options.check = GeometricCheck();

@@ -1,5 +1,7 @@
 #include "scenes/furnish/priors.h"
 
+#include "sim/api/shipped.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -12,9 +14,6 @@
 #include "scenes/layout/file_io.h"
 #include "sim/api/error.h"
 
-#ifndef ZSN_SOURCE_DIR
-#define ZSN_SOURCE_DIR "."
-#endif
 
 namespace zsn::scenes {
 namespace {
@@ -269,7 +268,7 @@ FurniturePriors FurniturePriors::FromJson(const std::string& text, const std::st
 FurniturePriors FurniturePriors::Load(const std::string& path) { return FromJson(ReadFile(path), path); }
 
 const FurniturePriors& FurniturePriors::Default() {
-  static const FurniturePriors priors = Load(std::string(ZSN_SOURCE_DIR) + "/scenes/furnish/priors.json");
+  static const FurniturePriors priors = Load(api::ShippedPath("scenes/furnish/priors.json"));
   return priors;
 }
 

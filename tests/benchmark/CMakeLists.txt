@@ -1,2 +1,3 @@
 add_subdirectory(metrics)
 add_subdirectory(harness)
+add_subdirectory(cli)
