@@ -6,6 +6,7 @@
 
 #include "scenes/r2v/r2v_importer.h"
 #include "scenes/layout/file_io.h"
+#include "scenes/layout/layout_json.h"
 #include "scenes/rplan/rplan_importer.h"
 #include "sim/api/error.h"
 
@@ -80,9 +81,12 @@ std::vector<std::string> ListPlans(const std::string& source, const std::string&
   namespace fs = std::filesystem;
   if (!fs::is_directory(root)) throw IoError(root + ": no such folder of " + source + " plans");
   std::vector<std::string> out;
-  const std::string ext = source == "r2v" ? ".txt" : ".json";
+  const std::string ext = source == "r2v" ? ".txt" : source == "layouts" ? ".layout.json" : ".json";
   for (const auto& e : fs::recursive_directory_iterator(root)) {
-    if (!e.is_regular_file() || e.path().extension() != ext) continue;
+    const std::string file = e.path().filename().string();
+    if (!e.is_regular_file() || file.size() <= ext.size() || file.compare(file.size() - ext.size(), ext.size(), ext) != 0) {
+      continue;
+    }
     if (e.path().filename() == "list.txt") continue;
     out.push_back(fs::relative(e.path(), root).string());
   }
@@ -92,14 +96,17 @@ std::vector<std::string> ListPlans(const std::string& source, const std::string&
 
 std::string PlanName(const std::string& source, const std::string& relative) {
   std::string name = std::filesystem::path(relative).replace_extension().string();
+  if (source == "layouts" && std::filesystem::path(name).extension() == ".layout") {
+    name = std::filesystem::path(name).replace_extension().string();
+  }
   std::replace(name.begin(), name.end(), '/', '-');
   return source + "-" + name;
 }
 
 ImportReport ImportPlans(const std::string& source, const std::string& root,
                          const std::vector<std::string>& relative, const HouseCheck& check) {
-  if (source != "r2v" && source != "rplan") {
-    throw Error("unknown plan source '" + source + "' (wanted r2v or rplan)");
+  if (source != "r2v" && source != "rplan" && source != "layouts") {
+    throw Error("unknown plan source '" + source + "' (wanted r2v, rplan or layouts)");
   }
   ImportReport report;
   report.source = source;
@@ -107,8 +114,15 @@ ImportReport ImportPlans(const std::string& source, const std::string& root,
     const std::string path = (std::filesystem::path(root) / rel).string();
     ImportRow row{rel, "", ""};
     try {
-      const ImportOutcome out = source == "r2v" ? ImportR2vFile(path, PlanName(source, rel))
-                                                : ImportRplanFile(path, PlanName(source, rel));
+      ImportOutcome out;
+      if (source == "layouts") {  // a house in zsonbench's own format: read and validated as it is
+        out.layout = ReadLayoutFile(path);
+        out.layout.name = PlanName(source, rel);
+        out.layout.source_id = rel;
+        out.ok = true;
+      } else {
+        out = source == "r2v" ? ImportR2vFile(path, PlanName(source, rel)) : ImportRplanFile(path, PlanName(source, rel));
+      }
       row.status = out.ok ? "imported" : "rejected";
       row.reason = out.reason;
       row.added_doors = out.added_doors;

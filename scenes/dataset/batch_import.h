@@ -22,7 +22,7 @@ struct ImportRow {
 };
 
 struct ImportReport {
-  std::string source;  // "r2v", "rplan"
+  std::string source;  // "r2v", "rplan", "layouts"
   std::vector<ImportRow> rows;
   std::vector<Layout> layouts;  // the imported houses, in row order
   int imported() const;
@@ -32,7 +32,8 @@ struct ImportReport {
   std::string Summary() const;  // a few lines for the screen
 };
 
-// The plan files of a source under `root`, sorted: R2V `**/*.txt`, RPLAN `*.json`
+// The plan files of a source under `root`, sorted: R2V `**/*.txt`, RPLAN `*.json`,
+// layouts `**/*.layout.json`
 // (list.txt excluded).
 std::vector<std::string> ListPlans(const std::string& source, const std::string& root);
 

@@ -116,9 +116,8 @@ Recipe ParseRecipe(const std::string& text, const std::string& path) {
   if (r.name.empty()) throw FormatError(w + ".name: required");
   api::CheckInsidePath(r.name, w + ".name");  // the cache's folder <name>
   if (r.name.find('/') != std::string::npos) throw FormatError(w + ".name: '" + r.name + "' holds a '/'; expected one name");
-  if (!r.plans.empty()) api::CheckInsidePath(r.plans, w + ".plans");  // under the data folder
-  if (r.source != "procgen" && r.source != "r2v" && r.source != "rplan") {
-    throw FormatError(w + ".source: unknown source '" + r.source + "' (wanted procgen, r2v or rplan)");
+  if (r.source != "procgen" && r.source != "r2v" && r.source != "rplan" && r.source != "layouts") {
+    throw FormatError(w + ".source: unknown source '" + r.source + "' (wanted procgen, r2v, rplan or layouts)");
   }
   if (r.source == "procgen" && r.count <= 0) throw FormatError(w + ".count: a procgen data set needs count > 0");
   if (r.source != "procgen" && r.plans.empty()) throw FormatError(w + ".plans: required for " + r.source);
@@ -167,7 +166,8 @@ BuildReport BuildDataset(const Recipe& r, const BuildOptions& options) {
       houses.push_back(GenerateHouse(seed, r.procgen, r.name + "-" + std::to_string(i)));
     }
   } else {
-    const std::string root = (fs::path(options.data_dir) / r.plans).string();
+    // Relative to the data folder (--data); a folder of one's own layouts may be anywhere.
+    const std::string root = fs::path(r.plans).is_absolute() ? r.plans : (fs::path(options.data_dir) / r.plans).string();
     std::vector<std::string> plans;
     for (const std::string& p : ListPlans(r.source, root)) {
       if (r.split == "all" || PlanSplit(p) == r.split) plans.push_back(p);
@@ -187,7 +187,8 @@ BuildReport BuildDataset(const Recipe& r, const BuildOptions& options) {
   for (size_t i = 0; i < houses.size(); ++i) {
     Layout& l = houses[i];
     const uint64_t seed = r.seed * 1000003ULL + i;
-    Furnish(l, seed, FurniturePriors::Default(), r.furnish);
+    // Houses of one's own keep the furniture they hold; those without any are furnished.
+    if (r.source != "layouts" || l.objects.empty()) Furnish(l, seed, FurniturePriors::Default(), r.furnish);
     if (catalog) AssignModels(l, *catalog, seed);
     HouseMeshOptions mo;
     mo.models = catalog.get();

@@ -2,8 +2,9 @@
 // of and how, so that `zsonbench scenes build RECIPE` makes the same files from
 // the same recipe on any machine. Unknown keys are errors naming the file and key.
 //
-//   [dataset]  name, source = "procgen" | "r2v" | "rplan", seed, count (procgen),
-//              plans (r2v/rplan: folder under the data folder), split ("train",
+//   [dataset]  name, source = "procgen" | "r2v" | "rplan" | "layouts", seed, count (procgen),
+//              plans (r2v/rplan: folder under the data folder; layouts: a folder
+//              of .layout.json files, under the data folder or absolute), split ("train",
 //              "val", "all"), limit (0 = all)
 //   [procgen]  min_rooms, max_rooms, min_area, max_area
 //   [furnish]  density, robot_radius
@@ -25,7 +26,7 @@ struct Recipe {
   std::string source = "procgen";
   uint64_t seed = 0;
   int count = 0;
-  std::string plans;           // relative to the data folder
+  std::string plans;           // relative to the data folder, or absolute
   std::string split = "all";   // r2v / rplan: train, val or all
   int limit = 0;
   HouseGeneratorConfig procgen;

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "scenes/layout/file_io.h"
+#include "scenes/layout/layout_json.h"
 #include "sim/api/error.h"
 
 namespace zsn::scenes {
@@ -146,8 +147,43 @@ TEST_F(RecipeTest, OutOfRangeNumbersAndPathsAreErrors) {
             std::string::npos);
   EXPECT_NE(error("[dataset]\nname='../x'\nsource='procgen'\ncount=2\n").find("dataset.name: '../x' leaves its folder"),
             std::string::npos);
-  EXPECT_NE(error("[dataset]\nname='x'\nsource='r2v'\nplans='/etc'\n").find("dataset.plans: '/etc' is absolute"),
-            std::string::npos);
+}
+
+// Bring your own houses: a folder of .layout.json files; a house without
+// objects is furnished, one with objects kept as it is, a bad file named and
+// skipped; the rest as for the built-in sources.
+TEST_F(RecipeTest, AFolderOfLayoutsIsADataSet) {
+  const std::string two_rooms = ReadFile(std::string(ZSN_SOURCE_ROOT) + "/docs/examples/my-houses/two-rooms.layout.json");
+  const std::string with_bed = ReadFile(std::string(ZSN_SOURCE_ROOT) + "/docs/examples/my-houses/two-rooms-with-bed.layout.json");
+  Write(dir_ / "data" / "mine", "empty.layout.json", two_rooms);
+  Write(dir_ / "data" / "mine" / "more", "bed.layout.json", with_bed);
+  Write(dir_ / "data" / "mine", "broken.layout.json", "{\"format\": \"zsonbench-layout\"");
+  Write(dir_ / "data" / "mine", "notes.txt", "not a layout");
+  Recipe r = ReadRecipe(Write(dir_, "mine.toml", "[dataset]\nname='mine'\nsource='layouts'\nplans='mine'\n[mesh]\nmodels=false\n"));
+  BuildOptions o;
+  o.cache_dir = (dir_ / "cache").string();
+  o.data_dir = (dir_ / "data").string();
+  const BuildReport report = BuildDataset(r, o);
+  EXPECT_EQ(report.houses, 2);
+  EXPECT_EQ(report.skipped, 1);
+  const fs::path folder = dir_ / "cache" / "mine";
+  const std::string csv = ReadFile((folder / "import.csv").string());
+  EXPECT_NE(csv.find("broken.layout.json,error,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("empty.layout.json,imported,"), std::string::npos) << csv;
+  EXPECT_EQ(csv.find("notes.txt"), std::string::npos);
+  const Layout furnished = ReadLayoutFile((folder / "layouts-empty.layout.json").string());
+  EXPECT_GT(furnished.objects.size(), 1u);  // the furnisher's
+  const Layout kept = ReadLayoutFile((folder / "layouts-more-bed.layout.json").string());
+  ASSERT_EQ(kept.objects.size(), 1u);       // its own bed, as it was
+  EXPECT_EQ(kept.objects[0].category, api::ObjectCategory::kBed);
+  EXPECT_EQ(kept.source_id, "more/bed.layout.json");
+  EXPECT_TRUE(fs::exists(folder / "layouts-empty.scene.json"));
+  EXPECT_TRUE(fs::exists(folder / "layouts-more-bed.glb"));
+  // An absolute folder works as well.
+  r.plans = (dir_ / "data" / "mine").string();
+  o.cache_dir = (dir_ / "cache2").string();
+  o.data_dir = "/nonexistent";
+  EXPECT_EQ(BuildDataset(r, o).houses, 2);
 }
 
 }  // namespace
