@@ -159,10 +159,14 @@ void AddBenchCommands(CLI::App& app) {
   sh->add_option("--out", sa->options.out, "PNG path (default RESULTS/show/<config>__<episode>.png)");
   sh->add_option("--cache", sa->options.cache_dir, "where data sets live (default $ZSN_CACHE or .cache/zsonbench)");
   sh->add_option("--eam", sa->options.eam_step, "also draw the EAM's room map at this step (replays the episode)");
+  sh->add_flag("--video", sa->options.video,
+               "also write an MP4: the first-person view beside the top-down map with the path so far");
+  sh->add_option("--fps", sa->options.fps, "the video's steps a second")->capture_default_str();
   sh->callback([sa] {
-    std::string eam;
-    std::printf("%s\n", bench::ShowEpisode(sa->results, sa->episode, sa->options, &eam).c_str());
+    std::string eam, video;
+    std::printf("%s\n", bench::ShowEpisode(sa->results, sa->episode, sa->options, &eam, &video).c_str());
     if (!eam.empty()) std::printf("%s\n", eam.c_str());
+    if (!video.empty()) std::printf("%s\n", video.c_str());
   });
 
   auto* pol = app.add_subcommand("policies", "list the policies and their parameters with defaults");

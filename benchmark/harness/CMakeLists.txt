@@ -4,7 +4,7 @@ zsn_module(NAME benchmark_harness
   DEPS zsn::benchmark::metrics zsn::agent::policies zsn::agent::mapping zsn::agent::planning zsn::agent::sbert
     zsn::sim::env zsn::sim::physics zsn::sim::render zsn::scenes::mesh zsn::scenes::dataset zsn::scenes::topdown
     nlohmann_json::nlohmann_json
-  PRIVATE_DEPS tomlplusplus::tomlplusplus MPI::MPI_CXX)
+  PRIVATE_DEPS tomlplusplus::tomlplusplus MPI::MPI_CXX OpenCV::videoio)
 set_source_files_properties(${ZSN_GIT_REVISION_SOURCE} PROPERTIES GENERATED TRUE)
 add_dependencies(zsn_benchmark_harness zsn_git_revision)
 target_compile_definitions(zsn_benchmark_harness PRIVATE ZSN_VERSION="${PROJECT_VERSION}")

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "benchmark/harness/results.h"
 #include "benchmark/harness/run_episode.h"
@@ -17,8 +19,10 @@
 #include "scenes/topdown/topdown.h"
 #include "sim/api/error.h"
 #include "sim/api/palette.h"
+#include "sim/env/env.h"
 #include "sim/env/episode.h"
 #include "sim/env/scene_model.h"
+#include "sim/render/renderer.h"
 
 namespace zsn::bench {
 namespace {
@@ -116,10 +120,48 @@ cv::Mat DrawRoomMaps(const agent::RoomTypeMap& m, const sim::NavGrid& nav, const
   return out;
 }
 
+// The frames of the episode's video into `path` (see ShowOptions::video).
+void WriteVideo(const std::string& path, const sim::SceneModel& scene, const std::vector<api::Pose>& poses,
+                const cv::Mat& map, const std::function<cv::Point(double, double)>& px, const api::SensorSpec& sensor,
+                double fps) {
+  sim::RendererConfig rc;
+  rc.sensor = sensor;
+  rc.depth = false;
+  rc.instance = false;
+  const std::unique_ptr<sim::Renderer> renderer = sim::Renderer::Make(scene.mesh(), rc);
+  // The first-person panel as tall as the map (at least 240 px), the frame's sides even (codecs want them so).
+  const int view_h = std::max(240, map.rows);
+  const int view_w = static_cast<int>(std::lround(view_h * static_cast<double>(sensor.width) / sensor.height));
+  const cv::Size size((view_w + map.cols + 1) / 2 * 2, (view_h + 1) / 2 * 2);
+  const std::string tmp = path + ".tmp.mp4";
+  cv::VideoWriter writer(tmp, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, size);
+  if (!writer.isOpened()) throw IoError(path + ": OpenCV cannot write MP4 here (its FFmpeg video writer is missing)");
+  std::vector<cv::Point> path_px;
+  api::Observation o;
+  for (const api::Pose& pose : poses) {
+    renderer->Render(pose, &o);
+    const cv::Mat rgb(o.rgb.height, o.rgb.width, CV_8UC3, o.rgb.data.data());
+    cv::Mat frame(size, CV_8UC3, cv::Scalar(255, 255, 255)), view;
+    cv::cvtColor(rgb, view, cv::COLOR_RGB2BGR);
+    cv::resize(view, view, cv::Size(view_w, view_h), 0, 0, cv::INTER_NEAREST);
+    view.copyTo(frame(cv::Rect(0, 0, view_w, view_h)));
+    cv::Mat top = map.clone();
+    path_px.push_back(px(pose.x, pose.y));
+    cv::polylines(top, path_px, false, cv::Scalar(160, 60, 0), 2, cv::LINE_AA);
+    const cv::Point tip = px(pose.x + 0.5 * std::cos(pose.yaw), pose.y + 0.5 * std::sin(pose.yaw));
+    cv::circle(top, path_px.back(), 6, cv::Scalar(0, 120, 255), cv::FILLED, cv::LINE_AA);
+    cv::arrowedLine(top, path_px.back(), tip, cv::Scalar(0, 120, 255), 2, cv::LINE_AA, 0, 0.4);
+    top.copyTo(frame(cv::Rect(view_w, 0, top.cols, top.rows)));
+    writer.write(frame);
+  }
+  writer.release();
+  fs::rename(tmp, path);
+}
+
 }  // namespace
 
 std::string ShowEpisode(const std::string& results_dir, const std::string& episode_id, const ShowOptions& options,
-                        std::string* eam_png) {
+                        std::string* eam_png, std::string* video_path) {
   const fs::path dir(results_dir);
   const std::string run_path = (dir / "run.json").string();
   if (!fs::exists(run_path)) throw Error(results_dir + ": no run.json (not a results folder of zsonbench run)");
@@ -151,13 +193,17 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
 
   // Its trajectory.
   std::vector<cv::Point2d> poses;
+  std::vector<api::Pose> full;  // with the heading, for the video
   {
     std::istringstream in(scenes::ReadFile((dir / "trajectories.jsonl").string()));
     while (std::getline(in, line)) {
       if (line.find(episode_id) == std::string::npos) continue;
       const nlohmann::json j = nlohmann::json::parse(line);
       if (j.at("config") != config || j.at("episode_id") != episode_id) continue;
-      for (const auto& p : j.at("poses")) poses.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());
+      for (const auto& p : j.at("poses")) {
+        poses.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());
+        full.push_back({p.at(0).get<double>(), p.at(1).get<double>(), p.size() > 2 ? p.at(2).get<double>() : 0.0});
+      }
     }
   }
   if (poses.empty()) throw Error(results_dir + ": no trajectory for " + config + " / " + episode_id + " in trajectories.jsonl");
@@ -183,6 +229,7 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
       cv::circle(img, px(o.position.x(), o.position.y()), 16, cv::Scalar(200, 0, 200), 3, cv::LINE_AA);
     }
   }
+  const cv::Mat bare_map = img.clone();  // the video draws the path step by step
   std::vector<cv::Point> path;
   for (const cv::Point2d& p : poses) path.push_back(px(p.x, p.y));
   cv::polylines(img, path, false, cv::Scalar(160, 60, 0), 2, cv::LINE_AA);
@@ -209,6 +256,12 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
   std::vector<uint8_t> bytes;
   if (!cv::imencode(".png", out, bytes)) throw IoError(png + ": PNG encoding failed");
   scenes::WriteFileAtomic(png, std::string(bytes.begin(), bytes.end()));
+
+  if (options.video) {
+    const std::string mp4 = png.substr(0, png.size() - 4) + ".mp4";
+    WriteVideo(mp4, *scene, full, bare_map, px, sim::EnvConfig().sensor, options.fps);
+    if (video_path) *video_path = mp4;
+  }
 
   if (options.eam_step >= 0) {
     // Replay the row: the same policy, parameters, seed and sensor noise give the same steps.

@@ -13,6 +13,8 @@ struct ShowOptions {
   std::string out;        // PNG path (default RESULTS/show/<config>__<episode>.png)
   std::string cache_dir;  // where data sets live (default $ZSN_CACHE or .cache/zsonbench)
   int eam_step = -1;      // >= 0: also draw the policy's room map at this step (the episode is replayed)
+  bool video = false;     // also write an MP4 (<out without .png>.mp4): the first-person view beside the map
+  double fps = 10.0;      // frames (steps) a second of the video
 };
 
 // With eam_step: the episode is replayed (same policy, parameters, seed and
@@ -22,8 +24,14 @@ struct ShowOptions {
 // side on the agent's cells, with the path so far. Its path is returned in
 // `eam_png` when given.
 
+// With video: one frame per pose of the trajectory, the first-person RGB
+// rendered at that pose (the sensor of the run, scaled up) beside the
+// top-down map with the path so far and the robot's heading, as Habitat's
+// top-down map videos; H.264-free MP4 ('mp4v', OpenCV's FFmpeg writer),
+// written to a temporary name and renamed. Its path goes to `video_path`.
+
 // Returns the PNG path; errors name the folder, the episode and what is missing.
 std::string ShowEpisode(const std::string& results_dir, const std::string& episode_id, const ShowOptions& options,
-                        std::string* eam_png = nullptr);
+                        std::string* eam_png = nullptr, std::string* video_path = nullptr);
 
 }  // namespace zsn::bench

@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "benchmark/harness/plots.h"
 #include "benchmark/harness/results.h"
@@ -478,6 +479,46 @@ TEST_F(RunnerTest, TimingByPartAndTrajectoriesPerRow) {
     EXPECT_EQ(j.at("episode_id"), row[3]);
     EXPECT_EQ(j.at("poses").size(), static_cast<size_t>(std::stoi(row[10]) + 1));
   }
+}
+
+// An episode's video: a frame per pose, the first-person view beside the map.
+TEST_F(RunnerTest, AnEpisodeVideoHasAFramePerPose) {
+  const Suite suite = ReadSuite((dir_ / "suite.toml").string());
+  RunSuite(suite, Options("video", 1));
+  ShowOptions so;
+  so.cache_dir = (dir_ / "cache").string();
+  so.config = "frontier";
+  so.video = true;
+  const std::vector<std::string> row = SplitCsvLine(Lines(Read("video", "episodes.csv"))[1]);
+  std::string video;
+  ShowEpisode((dir_ / "video").string(), row[3], so, nullptr, &video);
+  ASSERT_TRUE(fs::exists(video)) << video;
+  EXPECT_EQ(video.substr(video.size() - 4), ".mp4");
+  cv::VideoCapture in(video);
+  ASSERT_TRUE(in.isOpened());
+  int frames = 0;
+  cv::Mat frame, first, last;
+  while (in.read(frame)) {
+    if (frames++ == 0) first = frame.clone();
+    last = frame.clone();
+  }
+  EXPECT_EQ(frames, std::stoi(row[10]) + 1);  // the start and one pose a step
+  ASSERT_FALSE(first.empty());
+  EXPECT_EQ(first.cols % 2, 0);
+  EXPECT_EQ(first.rows % 2, 0);
+  // The first-person half is rendered (not the white background), the map half
+  // shows the robot's marker (orange, within the codec's error).
+  const cv::Scalar view = cv::mean(first(cv::Rect(0, 0, first.rows * 4 / 3, first.rows)));
+  EXPECT_LT(view[0] + view[1] + view[2], 3 * 250.0);
+  int marker = 0;
+  for (int y = 0; y < last.rows; ++y) {
+    for (int x = first.rows * 4 / 3; x < last.cols; ++x) {
+      const cv::Vec3b p = last.at<cv::Vec3b>(y, x);
+      marker += std::abs(p[0] - 0) < 40 && std::abs(p[1] - 120) < 40 && p[2] > 200;
+    }
+  }
+  EXPECT_GT(marker, 10);
+  EXPECT_FALSE(fs::exists(video + ".tmp.mp4"));
 }
 
 TEST_F(RunnerTest, AFailingEpisodeIsARowAndTheSuiteGoesOn) {
