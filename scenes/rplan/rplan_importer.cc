@@ -29,10 +29,10 @@ ImportOutcome Reject(std::string reason) {
   return out;
 }
 
-// An array of at least `min` entries whose first `numbers` are numbers.
-bool AllNumbers(const json& a, size_t min, size_t numbers) {
-  if (!a.is_array() || a.size() < min) return false;
-  for (size_t i = 0; i < numbers && i < a.size(); ++i) {
+// An array whose first `n` entries (at least) are numbers.
+bool LeadingNumbers(const json& a, size_t n) {
+  if (!a.is_array() || a.size() < n) return false;
+  for (size_t i = 0; i < n; ++i) {
     if (!a[i].is_number()) return false;
   }
   return true;
@@ -68,7 +68,7 @@ ImportOutcome ImportRplan(const std::string& text, const std::string& name, cons
     }
     codes.push_back(types[i].get<int>());
     const json& b = boxes[i];
-    if (!AllNumbers(b, 4, 4) || b.size() != 4) {
+    if (!LeadingNumbers(b, 4) || b.size() != 4) {
       throw FormatError(where + ": boxes[" + std::to_string(i) + "]: expected [x0, y0, x1, y1]");
     }
     bx.push_back({b[0].get<double>(), b[1].get<double>(), b[2].get<double>(), b[3].get<double>()});
@@ -78,7 +78,7 @@ ImportOutcome ImportRplan(const std::string& text, const std::string& name, cons
   std::vector<Vec2> current;
   for (size_t i = 0; i < edges.size(); ++i) {
     const json& e = edges[i];
-    if (!AllNumbers(e, 4, 4)) {
+    if (!LeadingNumbers(e, 4)) {
       throw FormatError(where + ": edges[" + std::to_string(i) + "]: expected [x0, y0, x1, y1, ...]");
     }
     const Vec2 a(e[0].get<double>(), e[1].get<double>());

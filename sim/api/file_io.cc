@@ -32,7 +32,7 @@ void CheckInsidePath(const std::string& path, const std::string& where) {
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) throw FormatError(where + ": a control character in the name");
   }
   const fs::path p(path);
-  if (p.is_absolute() || path[0] == '/' || path[0] == '~') {
+  if (p.is_absolute() || path[0] == '~') {
     throw FormatError(where + ": '" + path + "' is absolute; expected a name inside its folder");
   }
   for (const fs::path& part : p) {

@@ -105,7 +105,7 @@ std::string Gunzip(const std::string& gz_bytes, const std::string& where, size_t
     if (text.size() > max_text) {
       inflateEnd(&z);
       throw FormatError(where + ": decompresses to more than " + std::to_string(max_text >> 20) +
-                        " MiB: not an episode file");
+                        " MiB (a gzip bomb, or not a file of episodes)");
     }
     if (rc == Z_OK && z.avail_in == 0 && z.avail_out != 0) break;  // input used up before the stream's end
   }
