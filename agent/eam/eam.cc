@@ -81,8 +81,11 @@ void EnvironmentalAttributesMap::Update(const api::Observation& o, const api::Se
                                         const std::vector<Detection>& detections,
                                         const std::function<MapFrame()>& occupancy) {
   Observe(o, sensor, detections);
-  const Eigen::Vector2d robot(o.pose.x, o.pose.y);
-  const bool propagate = stats_.frames % config_.propagate_every == 0;
+  Refresh(Eigen::Vector2d(o.pose.x, o.pose.y), occupancy);
+}
+
+void EnvironmentalAttributesMap::Refresh(const Eigen::Vector2d& robot, const std::function<MapFrame()>& occupancy) {
+  const bool propagate = stats_.frames - last_propagate_frame_ >= config_.propagate_every;
   bool predict = false;
   if (config_.diffusion && inpainter_ && stats_.frames - last_predict_frame_ >= config_.diffusion_min_gap) {
     const cv::Point rc = ToCell(robot);
@@ -93,7 +96,10 @@ void EnvironmentalAttributesMap::Update(const api::Observation& o, const api::Se
   }
   if (!propagate && !predict) return;
   SetOccupancy(occupancy());
-  if (propagate) Propagate(config_.iterations);
+  if (propagate) {
+    last_propagate_frame_ = stats_.frames;
+    Propagate(config_.iterations);
+  }
   if (predict) Predict(robot);
 }
 

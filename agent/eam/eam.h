@@ -116,11 +116,17 @@ class EnvironmentalAttributesMap {
                              std::shared_ptr<const sbert::SceneClassifier> classifier,
                              std::shared_ptr<const diffusion::Inpainter> inpainter);
 
-  // One frame: the view fan, the object layer and the room evidence. Every
-  // propagate_every frames (and when due, a prediction), `occupancy` is read;
-  // it is called only then (reading the occupancy map projects it).
+  // One frame: Observe, then Refresh.
   void Update(const api::Observation& observation, const api::SensorSpec& sensor,
               const std::vector<Detection>& detections, const std::function<MapFrame()>& occupancy);
+  // What needs the occupancy map, when due: the propagation once
+  // propagate_every frames have been observed since the last one, and a
+  // prediction (on the schedule above, the robot at `robot`). `occupancy` is
+  // called only then (reading the occupancy map projects it). A caller that
+  // reads the map on its own schedule (the navigation loop, at its plans)
+  // calls Observe every frame and Refresh after its own read, so the map is
+  // projected once.
+  void Refresh(const Eigen::Vector2d& robot, const std::function<MapFrame()>& occupancy);
 
   // A room classifier of whole frames (GLIP-EAM: agent/eam/visual_room.h):
   // when set, each frame's room vector comes from its pixels instead of C_t,
@@ -191,6 +197,7 @@ class EnvironmentalAttributesMap {
   cv::Rect known_;
   EamStats stats_;
   int last_predict_frame_ = 0;  // the episode start counts as a call: the first comes diffusion_min_gap frames in at the earliest
+  int last_propagate_frame_ = 0;
   int last_robot_room_ = -1;
   std::map<std::string, std::vector<double>> cache_;
   std::vector<RoomTypeMap::FrontierMark> frontiers_;

@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "agent/reasoning/embedded.h"
+#include "agent/sbert/rooms.h"
 #include "sim/api/error.h"
 
 namespace zsn::agent::eam {
@@ -45,6 +46,34 @@ class ReasonerRoomClassifier final : public sbert::SceneClassifier {
  private:
   mutable std::mutex mutex_;
   std::unique_ptr<reasoning::Reasoner> reasoner_;
+};
+
+// An encoder's answers kept for the whole process (the workers share it): a
+// scene description is classified once, however many episodes see it. The
+// encoder is deterministic, so the rows are those without the memo. At most
+// kMaxEntries descriptions are kept; beyond that new ones are computed each
+// time.
+class MemoClassifier final : public sbert::SceneClassifier {
+ public:
+  static constexpr size_t kMaxEntries = 1 << 16;
+  explicit MemoClassifier(std::shared_ptr<const sbert::SceneClassifier> inner) : inner_(std::move(inner)) {}
+  std::vector<double> Classify(const std::vector<std::string>& objects) const override {
+    const std::string key = sbert::Describe(objects);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (auto it = memo_.find(key); it != memo_.end()) return it->second;
+    }
+    std::vector<double> p = inner_->Classify(objects);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (memo_.size() < kMaxEntries) memo_.emplace(key, p);
+    return p;
+  }
+  std::string name() const override { return inner_->name(); }
+
+ private:
+  std::shared_ptr<const sbert::SceneClassifier> inner_;
+  mutable std::mutex mutex_;
+  mutable std::map<std::string, std::vector<double>> memo_;
 };
 
 }  // namespace
@@ -93,7 +122,7 @@ RoomClassifier LoadRoomClassifier(const std::string& name, const ClassifierPaths
   } else if (name == "visual") {
     c.visual = VisualRoomClassifier::Load(source);
   } else {
-    c.scene = LoadEmbeddingClassifier(source, name);
+    c.scene = std::make_shared<MemoClassifier>(LoadEmbeddingClassifier(source, name));
   }
   loaded.emplace(key, c);
   return c;

@@ -238,7 +238,7 @@ class NavigationLoop final : public Policy {
     times_.mapping += Seconds(t);
     if (eam_) {
       t = Clock::now();
-      eam_->Update(o, task_.sensor, detections, [this] { return map_->frame(); });
+      eam_->Observe(o, task_.sensor, detections);  // its propagation and predictions wait for a plan (Plan)
       times_.eam += Seconds(t);
     }
   }
@@ -302,6 +302,16 @@ class NavigationLoop final : public Policy {
   bool Plan(const api::Pose& pose) {
     steps_since_plan_ = 0;
     ++stats_.replans;
+    // The 2D map is projected once here (mapping); the plan views and the
+    // EAM's propagation and predictions read that projection.
+    auto t = Clock::now();
+    const MapFrame frame = map_->frame();
+    times_.mapping += Seconds(t);
+    if (eam_) {
+      t = Clock::now();
+      eam_->Refresh(Eigen::Vector2d(pose.x, pose.y), [&frame] { return frame; });
+      times_.eam += Seconds(t);
+    }
     for (int squeeze : {0, 1, 2}) {
       const PlanView v = View(pose, squeeze);
       if (!v.planner->start_ok()) {

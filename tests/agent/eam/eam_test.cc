@@ -253,6 +253,48 @@ TEST(EamPropagation, ADoorLetsLittleThroughAndTheBoundaryStaysAtIt) {
   EXPECT_LT(m.Rooms(probe)[kitchen], 0.9f * n.Rooms(probe)[kitchen]);
 }
 
+// Observe every frame and Refresh when the caller reads its map (the
+// navigation loop, at its plans) gives the propagation on that schedule:
+// once propagate_every frames were observed since the last, at the next
+// Refresh, reading the occupancy once; Update (Observe + Refresh each frame)
+// propagates every propagate_every frames.
+TEST(EamPropagation, RefreshPropagatesOnceEnoughFramesWereObserved) {
+  EamConfig config;
+  config.propagate_every = 5;
+  auto classifier = std::make_shared<FakeClassifier>();
+  EnvironmentalAttributesMap m = Map(config, classifier);
+  const api::Observation o = Frame(3.0);
+  const std::vector<Detection> bed{Box(ObjectCategory::kBed, o)};
+  int reads = 0;
+  auto occupancy = [&reads] {
+    ++reads;
+    return TwoRooms(/*door=*/true);
+  };
+  for (int i = 0; i < 4; ++i) m.Observe(o, api::SensorSpec{}, bed);
+  m.Refresh(Eigen::Vector2d::Zero(), occupancy);
+  EXPECT_EQ(m.stats().propagations, 0);  // four frames: not due
+  EXPECT_EQ(reads, 0);
+  for (int i = 0; i < 3; ++i) m.Observe(o, api::SensorSpec{}, bed);
+  m.Refresh(Eigen::Vector2d::Zero(), occupancy);
+  EXPECT_EQ(m.stats().propagations, 1);  // seven frames since the start
+  EXPECT_EQ(reads, 1);
+  m.Refresh(Eigen::Vector2d::Zero(), occupancy);
+  EXPECT_EQ(m.stats().propagations, 1);  // none observed since
+  EXPECT_EQ(reads, 1);
+  EXPECT_EQ(m.state(m.ToCell(Eigen::Vector2d(0.05, 1.0))), 2);  // the read frame's wall
+
+  EnvironmentalAttributesMap u = Map(config, classifier);
+  int update_reads = 0;
+  for (int i = 0; i < 12; ++i) {
+    u.Update(o, api::SensorSpec{}, bed, [&update_reads] {
+      ++update_reads;
+      return TwoRooms(/*door=*/true);
+    });
+  }
+  EXPECT_EQ(u.stats().propagations, 2);  // frames 5 and 10
+  EXPECT_EQ(update_reads, 2);
+}
+
 TEST(EamPrediction, UnseenCellsTakeTheModelsRoomSeenOnesKeepTheirs) {
   auto inpainter = std::make_shared<FakeInpainter>(RoomType::kHallway);
   EnvironmentalAttributesMap m = Map({}, nullptr, inpainter);

@@ -34,6 +34,19 @@ TEST(RoomClassifiers, EachShippedOneLoadsByNameAndClassifies) {
   }
 }
 
+// The loaded encoders keep their answers for the process (a memo shared by
+// the workers): asked again, or asked after other descriptions, they answer
+// exactly what the bare encoder does.
+TEST(RoomClassifiers, TheSharedMemoAnswersWhatTheEncoderDoes) {
+  const auto memo = LoadRoomClassifier("sbert").scene;
+  const auto bare = LoadEmbeddingClassifier(ClassifierPaths{}.sbert, "sbert");
+  const std::vector<std::vector<std::string>> scenes = {
+      {"bed", "chest of drawers"}, {"refrigerator", "stove", "counter"}, {"toilet"}, {"bed", "chest of drawers"}};
+  for (int round = 0; round < 2; ++round) {
+    for (const auto& s : scenes) EXPECT_EQ(memo->Classify(s), bare->Classify(s));
+  }
+}
+
 TEST(RoomClassifiers, UnknownNamesAndMissingFilesAreErrors) {
   try {
     LoadRoomClassifier("glip");
