@@ -14,6 +14,7 @@
 #include "benchmark/harness/mpi_runner.h"
 #include "benchmark/harness/paired.h"
 #include "benchmark/harness/plots.h"
+#include "benchmark/harness/report.h"
 #include "benchmark/harness/results.h"
 #include "benchmark/harness/runner.h"
 #include "benchmark/harness/show.h"
@@ -56,6 +57,11 @@ struct MergeArgs {
 struct ShowArgs {
   std::string results, episode;
   bench::ShowOptions options;
+};
+
+struct ReportArgs {
+  std::string results;
+  bench::ReportOptions options;
 };
 
 }  // namespace
@@ -167,6 +173,23 @@ void AddBenchCommands(CLI::App& app) {
     std::printf("%s\n", bench::ShowEpisode(sa->results, sa->episode, sa->options, &eam, &video).c_str());
     if (!eam.empty()) std::printf("%s\n", eam.c_str());
     if (!video.empty()) std::printf("%s\n", video.c_str());
+  });
+
+  auto rep = std::make_shared<ReportArgs>();
+  auto* rp = app.add_subcommand("report", "write the report of a results folder: report.md (and with --html, report.html)");
+  rp->add_option("RESULTS", rep->results, "a results folder")->required();
+  rp->add_flag("--html", rep->options.html,
+               "also write report.html: one self-contained page with the tables, the plots and a sortable table of the "
+               "episodes with their trajectory pictures");
+  rp->add_option("--cache", rep->options.cache_dir, "where data sets live (default $ZSN_CACHE or .cache/zsonbench)");
+  rp->add_option("--pictures", rep->options.max_pictures, "at most this many episode pictures in the page")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  rp->callback([rep] {
+    const bench::ReportFiles f = bench::WriteReport(rep->results, rep->options);
+    std::printf("report: %s\n", f.markdown.c_str());
+    if (!f.html.empty()) std::printf("page: %s (%d episode pictures)\n", f.html.c_str(), f.embedded_pictures);
+    if (!f.note.empty()) std::printf("note: %s\n", f.note.c_str());
   });
 
   auto* pol = app.add_subcommand("policies", "list the policies and their parameters with defaults");

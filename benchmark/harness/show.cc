@@ -160,6 +160,51 @@ void WriteVideo(const std::string& path, const sim::SceneModel& scene, const std
 
 }  // namespace
 
+cv::Mat TrajectoryPicture(const scenes::Layout& layout, const std::vector<std::string>& row,
+                          const std::vector<cv::Point2d>& poses, cv::Mat* bare_map) {
+  if (row.size() < 20) throw FormatError("a trajectory picture needs a row of episodes.csv (20 columns or more)");
+  if (poses.empty()) throw Error("a trajectory picture needs at least one pose");
+  const std::string& config = row[0];
+  const std::string& episode_id = row[3];
+  scenes::TopDownOptions td;
+  cv::Mat img = scenes::DrawTopDown(layout, td);
+  auto px = [&](double x, double y) {
+    const cv::Point2d q = scenes::TopDownPixel(layout, td, {x, y});
+    return cv::Point(cvRound(q.x), cvRound(q.y));
+  };
+  // The target category's objects.
+  const auto target = api::ObjectCategoryFromName(row[5]);
+  for (const scenes::ObjectInstance& o : layout.objects) {
+    if (target && o.category == *target) {
+      cv::circle(img, px(o.position.x(), o.position.y()), 16, cv::Scalar(200, 0, 200), 3, cv::LINE_AA);
+    }
+  }
+  if (bare_map) *bare_map = img.clone();
+  std::vector<cv::Point> path;
+  for (const cv::Point2d& p : poses) path.push_back(px(p.x, p.y));
+  cv::polylines(img, path, false, cv::Scalar(160, 60, 0), 2, cv::LINE_AA);
+  cv::circle(img, path.front(), 7, cv::Scalar(0, 160, 0), cv::FILLED, cv::LINE_AA);
+  const bool success = row[12] == "1";
+  cv::circle(img, path.back(), 7, success ? cv::Scalar(0, 160, 0) : cv::Scalar(0, 0, 210), 3, cv::LINE_AA);
+  // Caption band on top.
+  char caption[512];
+  try {
+    std::snprintf(caption, sizeof caption, "%s | %s | find %s | d0 %.1f m | %s | SPL %.2f | %s steps, path %.1f m | %s",
+                  config.c_str(), episode_id.c_str(), row[5].c_str(), std::stod(row[9]), success ? "success" : "failure",
+                  std::stod(row[13]), row[10].c_str(), std::stod(row[16]),
+                  !row[19].empty() ? ("error: " + row[19]).c_str() : (row[18].empty() ? "step budget spent" : row[18].c_str()));
+  } catch (const std::exception&) {
+    throw FormatError("episodes.csv row " + config + " / " + episode_id + ": d0, spl or path_length is not a number");
+  }
+  int base = 0;
+  const double scale = 0.5;
+  const cv::Size ts = cv::getTextSize(caption, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &base);
+  cv::Mat out(img.rows + ts.height + 16, std::max(img.cols, ts.width + 16), CV_8UC3, cv::Scalar(255, 255, 255));
+  img.copyTo(out(cv::Rect(0, ts.height + 16, img.cols, img.rows)));
+  cv::putText(out, caption, {8, ts.height + 6}, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  return out;
+}
+
 std::string ShowEpisode(const std::string& results_dir, const std::string& episode_id, const ShowOptions& options,
                         std::string* eam_png, std::string* video_path) {
   const fs::path dir(results_dir);
@@ -215,39 +260,14 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
                 dataset + ")");
   }
   const auto scene = sim::SceneModel::Load(scene_path);
+  cv::Mat bare_map;  // the video draws the path step by step
+  const cv::Mat out = TrajectoryPicture(scene->layout(), row, poses, &bare_map);
   const scenes::Layout& layout = scene->layout();
-  scenes::TopDownOptions td;
-  cv::Mat img = scenes::DrawTopDown(layout, td);
+  const scenes::TopDownOptions td;
   auto px = [&](double x, double y) {
     const cv::Point2d q = scenes::TopDownPixel(layout, td, {x, y});
     return cv::Point(cvRound(q.x), cvRound(q.y));
   };
-  // The target category's objects.
-  const auto target = api::ObjectCategoryFromName(row[5]);
-  for (const scenes::ObjectInstance& o : layout.objects) {
-    if (target && o.category == *target) {
-      cv::circle(img, px(o.position.x(), o.position.y()), 16, cv::Scalar(200, 0, 200), 3, cv::LINE_AA);
-    }
-  }
-  const cv::Mat bare_map = img.clone();  // the video draws the path step by step
-  std::vector<cv::Point> path;
-  for (const cv::Point2d& p : poses) path.push_back(px(p.x, p.y));
-  cv::polylines(img, path, false, cv::Scalar(160, 60, 0), 2, cv::LINE_AA);
-  cv::circle(img, path.front(), 7, cv::Scalar(0, 160, 0), cv::FILLED, cv::LINE_AA);
-  const bool success = row[12] == "1";
-  cv::circle(img, path.back(), 7, success ? cv::Scalar(0, 160, 0) : cv::Scalar(0, 0, 210), 3, cv::LINE_AA);
-  // Caption band on top.
-  char caption[512];
-  std::snprintf(caption, sizeof caption, "%s | %s | find %s | d0 %.1f m | %s | SPL %.2f | %s steps, path %.1f m | %s",
-                config.c_str(), episode_id.c_str(), row[5].c_str(), std::stod(row[9]), success ? "success" : "failure",
-                std::stod(row[13]), row[10].c_str(), std::stod(row[16]),
-                !row[19].empty() ? ("error: " + row[19]).c_str() : (row[18].empty() ? "step budget spent" : row[18].c_str()));
-  int base = 0;
-  const double scale = 0.5;
-  const cv::Size ts = cv::getTextSize(caption, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &base);
-  cv::Mat out(img.rows + ts.height + 16, std::max(img.cols, ts.width + 16), CV_8UC3, cv::Scalar(255, 255, 255));
-  img.copyTo(out(cv::Rect(0, ts.height + 16, img.cols, img.rows)));
-  cv::putText(out, caption, {8, ts.height + 6}, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
 
   const std::string png = options.out.empty()
                               ? (dir / "show" / (SafeName(config) + "__" + SafeName(episode_id) + ".png")).string()

@@ -5,6 +5,11 @@
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "scenes/layout/layout.h"
 
 namespace zsn::bench {
 
@@ -33,5 +38,12 @@ struct ShowOptions {
 // Returns the PNG path; errors name the folder, the episode and what is missing.
 std::string ShowEpisode(const std::string& results_dir, const std::string& episode_id, const ShowOptions& options,
                         std::string* eam_png = nullptr, std::string* video_path = nullptr);
+
+// The top-down picture of one row (`row`: its episodes.csv fields) on its
+// house: rooms, walls, doors, furniture, the target category's objects
+// ringed, the path through `poses` (plan x, y), start and end, and the caption
+// band. `bare_map`, when given, gets the picture before the path is drawn.
+cv::Mat TrajectoryPicture(const scenes::Layout& layout, const std::vector<std::string>& row,
+                          const std::vector<cv::Point2d>& poses, cv::Mat* bare_map = nullptr);
 
 }  // namespace zsn::bench

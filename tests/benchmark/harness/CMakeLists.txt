@@ -8,3 +8,4 @@ zsn_test(NAME mpi_runner_test SOURCES mpi_runner_test.cc DEPS zsn::benchmark::ha
 add_dependencies(mpi_runner_test zsonbench)
 target_compile_definitions(mpi_runner_test PRIVATE ZSN_CLI="$<TARGET_FILE:zsonbench>" ZSN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 zsn_test(NAME suite_test SOURCES suite_test.cc DEPS zsn::benchmark::harness)
+zsn_test(NAME report_test SOURCES report_test.cc DEPS zsn::benchmark::harness LABELS integration)

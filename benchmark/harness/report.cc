@@ -1,0 +1,550 @@
+#include "benchmark/harness/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "agent/reasoning/openai.h"
+#include "benchmark/harness/plots.h"
+#include "benchmark/harness/results.h"
+#include "benchmark/harness/show.h"
+#include "scenes/dataset/recipe.h"
+#include "scenes/layout/file_io.h"
+#include "scenes/layout/layout_json.h"
+#include "sim/api/error.h"
+
+namespace zsn::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A CSV file of the results folder: its header and rows, columns by name.
+struct Csv {
+  std::string where;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+
+  int Column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  }
+  int Need(const std::string& name) const {
+    const int c = Column(name);
+    if (c < 0) throw FormatError(where + ": no column '" + name + "'");
+    return c;
+  }
+};
+
+Csv ReadCsv(const fs::path& path) {
+  Csv t;
+  t.where = path.string();
+  std::istringstream in(scenes::ReadFile(t.where));
+  std::string line;
+  if (!std::getline(in, line)) throw FormatError(t.where + ": empty (no header)");
+  t.header = SplitCsvLine(line);
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    std::vector<std::string> f = SplitCsvLine(line);
+    if (f.size() != t.header.size()) {
+      throw FormatError(t.where + ":" + std::to_string(number) + ": " + std::to_string(f.size()) + " fields where the header has " +
+                        std::to_string(t.header.size()));
+    }
+    t.rows.push_back(std::move(f));
+  }
+  return t;
+}
+
+double Number(const std::string& s, const std::string& where) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(s, &used);
+    if (used != s.size()) throw std::invalid_argument(s);
+    return v;
+  } catch (const std::exception&) {
+    throw FormatError(where + ": '" + s + "' is not a number");
+  }
+}
+
+std::string Format(const char* format, double a) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, a);
+  return buf;
+}
+
+// "mean [lo, hi]" of columns name, name_lo, name_hi, scaled; "" where empty.
+std::string WithInterval(const Csv& t, const std::vector<std::string>& row, const std::string& name, double scale,
+                         int decimals, bool sign = false) {
+  const int c = t.Column(name);
+  if (c < 0 || row[c].empty()) return "";
+  // paired.csv names the difference sr_diff and its interval sr_lo, sr_hi.
+  const bool diff = name.size() > 5 && name.compare(name.size() - 5, 5, "_diff") == 0;
+  const std::string base = diff ? name.substr(0, name.size() - 5) : name;
+  const int lo = t.Need(base + "_lo"), hi = t.Need(base + "_hi");
+  const std::string f = std::string(sign ? "%+." : "%.") + std::to_string(decimals) + "f";
+  const std::string g = "%." + std::to_string(decimals) + "f";
+  return Format(f.c_str(), scale * Number(row[c], t.where)) + " [" + Format(g.c_str(), scale * Number(row[lo], t.where)) +
+         ", " + Format(g.c_str(), scale * Number(row[hi], t.where)) + "]";
+}
+
+// One table for both outputs: a header and rows of cell text.
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<bool> numeric;  // per column: sorted as numbers in the page
+};
+
+std::string Markdown(const Table& t) {
+  auto cell = [](std::string s) {
+    std::string out;
+    for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+    return out;
+  };
+  std::string out = "|";
+  for (const std::string& h : t.header) out += " " + cell(h) + " |";
+  out += "\n|";
+  for (size_t i = 0; i < t.header.size(); ++i) out += i < t.numeric.size() && t.numeric[i] ? "---:|" : "---|";
+  out += "\n";
+  for (const auto& r : t.rows) {
+    out += "|";
+    for (const std::string& c : r) out += " " + cell(c) + " |";
+    out += "\n";
+  }
+  return out;
+}
+
+std::string Escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// `extra`: per row, HTML appended as a last cell (the pictures).
+std::string Html(const Table& t, const std::string& id, const std::vector<std::string>& extra = {},
+                 const std::string& extra_title = "") {
+  std::string out = "<table class=\"sortable\" id=\"" + id + "\"><thead><tr>";
+  for (size_t i = 0; i < t.header.size(); ++i) {
+    const bool num = i < t.numeric.size() && t.numeric[i];
+    out += "<th data-type=\"" + std::string(num ? "number" : "text") + "\">" + Escape(t.header[i]) + "</th>";
+  }
+  if (!extra.empty()) out += "<th data-type=\"none\">" + Escape(extra_title) + "</th>";
+  out += "</tr></thead><tbody>\n";
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    out += "<tr>";
+    for (size_t i = 0; i < t.rows[r].size(); ++i) {
+      const bool num = i < t.numeric.size() && t.numeric[i];
+      out += num ? "<td class=\"num\">" : "<td>";
+      out += Escape(t.rows[r][i]) + "</td>";
+    }
+    if (!extra.empty()) out += "<td>" + (r < extra.size() ? extra[r] : "") + "</td>";
+    out += "</tr>\n";
+  }
+  return out + "</tbody></table>\n";
+}
+
+Table SummaryTable(const Csv& s) {
+  Table t{{"configuration", "n", "SR %", "SPL %", "SoftSPL %", "DTG m", "SUC %", "EPP %", "forward share %", "out of steps %"},
+          {},
+          {false, true, true, true, true, true, true, true, true, true}};
+  const int config = s.Need("config"), target = s.Need("target"), n = s.Need("n");
+  for (const auto& r : s.rows) {
+    if (r[target] != "all") continue;
+    auto plain = [&](const std::string& name) {
+      const int c = s.Column(name);
+      return c < 0 || r[c].empty() ? std::string() : Format("%.1f", 100.0 * Number(r[c], s.where));
+    };
+    t.rows.push_back({r[config], r[n], WithInterval(s, r, "sr", 100, 1), WithInterval(s, r, "spl", 100, 1),
+                      WithInterval(s, r, "soft_spl", 100, 1), WithInterval(s, r, "dtg", 1, 2), plain("suc"), plain("epp"),
+                      plain("forward_share"), plain("out_of_steps")});
+  }
+  return t;
+}
+
+Table CategoryTable(const Csv& s) {
+  Table t{{"configuration", "target", "n", "SR %", "SPL %"}, {}, {false, false, true, true, true}};
+  const int config = s.Need("config"), target = s.Need("target"), n = s.Need("n");
+  for (const auto& r : s.rows) {
+    if (r[target] == "all") continue;
+    t.rows.push_back({r[config], r[target], r[n], WithInterval(s, r, "sr", 100, 1), WithInterval(s, r, "spl", 100, 1)});
+  }
+  return t;
+}
+
+Table PairedTable(const Csv& p) {
+  Table t{{"configuration", "reference", "n", "SR diff (pts)", "SPL diff", "SoftSPL diff", "SUC diff", "EPP diff",
+           "solved only by it / only by the reference", "McNemar p"},
+          {},
+          {false, false, true, true, true, true, true, true, false, true}};
+  const int config = p.Need("config"), ref = p.Need("reference"), n = p.Need("n");
+  const int only_a = p.Need("sr_config_only"), only_b = p.Need("sr_reference_only"), mc = p.Need("mcnemar_p");
+  for (const auto& r : p.rows) {
+    t.rows.push_back({r[config], r[ref], r[n], WithInterval(p, r, "sr_diff", 100, 1, true),
+                      WithInterval(p, r, "spl_diff", 100, 1, true), WithInterval(p, r, "soft_spl_diff", 100, 1, true),
+                      WithInterval(p, r, "suc_diff", 100, 1, true), WithInterval(p, r, "epp_diff", 100, 1, true),
+                      r[only_a] + " / " + r[only_b], r[mc].empty() ? "" : Format("%.3f", Number(r[mc], p.where))});
+  }
+  return t;
+}
+
+// Per configuration: the slowest row (all parts, from timing.csv), and how the
+// episodes ended (stop reasons; "step budget spent"; errors).
+Table WorstCases(const Csv& episodes, const Csv* timing) {
+  Table t{{"configuration", "episodes", "slowest episode", "its seconds (sim + agent)", "of it planning", "how episodes ended"},
+          {},
+          {false, true, false, true, true, false}};
+  const int config = episodes.Need("config"), stop = episodes.Need("stop_reason"), failure = episodes.Need("failure_reason");
+  const int called = episodes.Need("called_stop");
+  std::vector<std::string> order;
+  std::map<std::string, std::map<std::string, int>> ends;
+  std::map<std::string, int> count;
+  for (const auto& r : episodes.rows) {
+    if (!count.count(r[config])) order.push_back(r[config]);
+    ++count[r[config]];
+    std::string why = !r[failure].empty() ? "error: " + r[failure]
+                      : r[called] == "1"  ? (r[stop].empty() ? "stopped" : r[stop])
+                                          : "step budget spent";
+    ++ends[r[config]][why];
+  }
+  std::map<std::string, std::pair<double, std::string>> slowest;
+  std::map<std::string, double> slowest_planning;
+  if (timing) {
+    const int tc = timing->Need("config"), te = timing->Need("episode_id"), plan = timing->Need("planning_s");
+    for (const auto& r : timing->rows) {
+      double total = 0.0;
+      for (const char* part : {"physics_s", "render_s", "detect_s", "agent_s"}) {
+        const int c = timing->Column(part);
+        if (c >= 0 && !r[c].empty()) total += Number(r[c], timing->where);
+      }
+      auto& best = slowest[r[tc]];
+      if (total > best.first) {
+        best = {total, r[te]};
+        slowest_planning[r[tc]] = Number(r[plan], timing->where);
+      }
+    }
+  }
+  for (const std::string& c : order) {
+    std::vector<std::pair<int, std::string>> sorted;
+    for (const auto& [why, k] : ends[c]) sorted.push_back({-k, why});
+    std::sort(sorted.begin(), sorted.end());
+    std::string text;
+    for (const auto& [k, why] : sorted) text += (text.empty() ? "" : "; ") + why + " " + std::to_string(-k);
+    const auto s = slowest.find(c);
+    t.rows.push_back({c, std::to_string(count[c]), s == slowest.end() ? "" : s->second.second,
+                      s == slowest.end() ? "" : Format("%.2f", s->second.first),
+                      s == slowest.end() ? "" : Format("%.2f", slowest_planning[c]), text});
+  }
+  return t;
+}
+
+Table EpisodeTable(const Csv& e) {
+  Table t{{"configuration", "episode", "target", "d0 m", "success", "SPL", "SoftSPL", "DTG m", "steps", "collisions",
+           "forward share %", "end"},
+          {},
+          {false, false, false, true, true, true, true, true, true, true, true, false}};
+  const int config = e.Need("config"), id = e.Need("episode_id"), target = e.Need("target"), d0 = e.Need("d0");
+  const int success = e.Need("success"), spl = e.Need("spl"), soft = e.Need("soft_spl"), dtg = e.Need("dtg");
+  const int steps = e.Need("steps"), coll = e.Need("collisions"), stop = e.Need("stop_reason"), fail = e.Need("failure_reason");
+  const int called = e.Need("called_stop"), fwd = e.Column("forward_steps");
+  for (const auto& r : e.rows) {
+    const double n = Number(r[steps], e.where);
+    const std::string share = fwd < 0 || n <= 0 ? "" : Format("%.1f", 100.0 * Number(r[fwd], e.where) / n);
+    const std::string end = !r[fail].empty() ? "error: " + r[fail] : r[called] == "1" ? r[stop] : "step budget spent";
+    t.rows.push_back({r[config], r[id], r[target], Format("%.1f", Number(r[d0], e.where)), r[success],
+                      Format("%.3f", Number(r[spl], e.where)), Format("%.3f", Number(r[soft], e.where)),
+                      Format("%.2f", Number(r[dtg], e.where)), r[steps], r[coll], share, end});
+  }
+  return t;
+}
+
+// The poses of every row of trajectories.jsonl.
+std::map<RowKey, std::vector<cv::Point2d>> ReadTrajectories(const fs::path& path) {
+  std::map<RowKey, std::vector<cv::Point2d>> out;
+  if (!fs::exists(path)) return out;
+  std::istringstream in(scenes::ReadFile(path.string()));
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    try {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      std::vector<cv::Point2d>& poses = out[{j.at("config").get<std::string>(), j.at("episode_id").get<std::string>()}];
+      for (const auto& p : j.at("poses")) poses.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());
+    } catch (const nlohmann::json::exception& e) {
+      throw FormatError(path.string() + ":" + std::to_string(number) + ": " + e.what());
+    }
+  }
+  return out;
+}
+
+// The houses' layouts, read from the scene sidecars once each.
+class Houses {
+ public:
+  Houses(std::string folder) : folder_(std::move(folder)) {}
+  const scenes::Layout* Get(const std::string& scene) {
+    auto it = layouts_.find(scene);
+    if (it != layouts_.end()) return it->second.get();
+    std::unique_ptr<scenes::Layout> layout;
+    const fs::path path = fs::path(folder_) / scene;
+    if (fs::exists(path)) {
+      const nlohmann::json j = nlohmann::json::parse(scenes::ReadFile(path.string()), nullptr, false);
+      if (!j.is_discarded() && j.contains("layout")) {
+        layout = std::make_unique<scenes::Layout>(scenes::LayoutFromJson(j.at("layout"), path.string() + " (layout)"));
+      }
+    }
+    if (!layout) missing_.insert(path.string());
+    return (layouts_[scene] = std::move(layout)).get();
+  }
+  const std::set<std::string>& missing() const { return missing_; }
+
+ private:
+  std::string folder_;
+  std::map<std::string, std::unique_ptr<scenes::Layout>> layouts_;
+  std::set<std::string> missing_;
+};
+
+std::string SafeName(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  return out;
+}
+
+std::vector<unsigned char> Png(const cv::Mat& img, const std::string& what) {
+  std::vector<unsigned char> bytes;
+  if (!cv::imencode(".png", img, bytes)) throw IoError(what + ": PNG encoding failed");
+  return bytes;
+}
+
+// The inline SVG of a plot: the file without its XML prolog.
+std::string InlineSvg(const fs::path& path) {
+  const std::string text = scenes::ReadFile(path.string());
+  const size_t at = text.find("<svg");
+  if (at == std::string::npos) throw FormatError(path.string() + ": no <svg> element");
+  return text.substr(at);
+}
+
+const char* kStyle = R"(body{font-family:sans-serif;margin:2em;max-width:1400px;color:#222}
+table{border-collapse:collapse;margin:1em 0;font-size:13px}
+th,td{border:1px solid #ccc;padding:3px 8px;text-align:left;vertical-align:top}
+td.num{text-align:right;font-variant-numeric:tabular-nums}
+th{background:#eef;cursor:pointer;user-select:none}
+th[data-type=none]{cursor:default}
+th.asc::after{content:" \25B2"}th.desc::after{content:" \25BC"}
+img.traj{width:360px;height:auto}
+.plot svg{max-width:100%;height:auto}
+code{background:#f4f4f4;padding:0 3px})";
+
+// Sorting on a header click (numbers as numbers, the interval's mean first);
+// errors are recorded on <body> and ready is set when the script has run.
+const char* kErrorScript = R"(window.zsnErrors=[];
+window.addEventListener('error',function(e){window.zsnErrors.push(String(e.message));document.documentElement.setAttribute('data-errors',window.zsnErrors.join(' | '));});)";
+
+const char* kScript = R"((function(){
+function key(td,type){var t=td?td.textContent.trim():'';if(type!=='number')return t.toLowerCase();var v=parseFloat(t);return isNaN(v)?-Infinity:v;}
+document.querySelectorAll('table.sortable').forEach(function(table){
+  var heads=table.querySelectorAll('th');
+  heads.forEach(function(th,i){
+    var type=th.getAttribute('data-type');if(type==='none')return;
+    th.addEventListener('click',function(){
+      var asc=!th.classList.contains('asc');
+      heads.forEach(function(h){h.classList.remove('asc','desc');});
+      th.classList.add(asc?'asc':'desc');
+      var body=table.tBodies[0];var rows=Array.prototype.slice.call(body.rows);
+      rows.sort(function(a,b){var x=key(a.cells[i],type),y=key(b.cells[i],type);return (x<y?-1:x>y?1:0)*(asc?1:-1);});
+      rows.forEach(function(r){body.appendChild(r);});
+    });
+  });
+});
+document.body.setAttribute('data-ready','1');
+})();)";
+
+}  // namespace
+
+ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& options) {
+  const fs::path dir(results_dir);
+  const fs::path run_path = dir / "run.json";
+  if (!fs::exists(run_path)) throw Error(results_dir + ": no run.json (not a results folder of zsonbench run)");
+  if (!fs::exists(dir / "summary.csv") || !fs::exists(dir / "episodes.csv")) {
+    throw Error(results_dir + ": no summary.csv or episodes.csv (the run has not finished: zsonbench run resumes it)");
+  }
+  nlohmann::json run;
+  try {
+    run = nlohmann::json::parse(scenes::ReadFile(run_path.string()));
+  } catch (const nlohmann::json::exception& e) {
+    throw FormatError(run_path.string() + ": " + e.what());
+  }
+  const nlohmann::json suite = run.value("suite", nlohmann::json::object());
+  const std::string name = suite.value("name", dir.filename().string());
+  const std::string dataset = suite.value("dataset", "");
+  const Csv summary = ReadCsv(dir / "summary.csv");
+  const Csv episodes = ReadCsv(dir / "episodes.csv");
+  std::optional<Csv> paired, timing;
+  if (fs::exists(dir / "paired.csv")) paired = ReadCsv(dir / "paired.csv");
+  if (fs::exists(dir / "timing.csv")) timing = ReadCsv(dir / "timing.csv");
+
+  ReportFiles files;
+  std::vector<std::string> notes;
+  // Plots: drawn when missing.
+  if (!fs::exists(dir / "plots" / "sr_spl.svg")) {
+    const PlotReport p = WritePlots(results_dir);
+    if (!p.note.empty()) notes.push_back(p.note);
+  }
+  std::vector<fs::path> svgs;
+  for (const char* plot : {"sr_spl", "spl_d0"}) {
+    if (fs::exists(dir / "plots" / (std::string(plot) + ".svg"))) svgs.push_back(dir / "plots" / (std::string(plot) + ".svg"));
+  }
+
+  const Table summary_table = SummaryTable(summary);
+  const Table category_table = CategoryTable(summary);
+  const Table worst = WorstCases(episodes, timing ? &*timing : nullptr);
+  const Table episode_table = EpisodeTable(episodes);
+  std::optional<Table> paired_table;
+  if (paired && !paired->rows.empty()) paired_table = PairedTable(*paired);
+
+  // Trajectory pictures: one per configuration on the first episode every
+  // configuration ran (report.md), and one per row in the page.
+  const auto trajectories = ReadTrajectories(dir / "trajectories.jsonl");
+  const std::string cache = options.cache_dir.empty() ? scenes::DefaultCacheDir() : options.cache_dir;
+  Houses houses(dataset.empty() ? std::string() : scenes::DatasetFolder(dataset, cache));
+  const int config_col = episodes.Need("config"), id_col = episodes.Need("episode_id"), scene_col = episodes.Need("scene");
+  std::vector<std::string> configs;
+  std::map<std::string, std::set<std::string>> ran;
+  for (const auto& r : episodes.rows) {
+    if (!ran.count(r[config_col])) configs.push_back(r[config_col]);
+    ran[r[config_col]].insert(r[id_col]);
+  }
+  std::string common;
+  for (const auto& r : episodes.rows) {
+    bool all = true;
+    for (const std::string& c : configs) all = all && ran[c].count(r[id_col]);
+    if (all) {
+      common = r[id_col];
+      break;
+    }
+  }
+  auto picture = [&](const std::vector<std::string>& row) -> std::optional<cv::Mat> {
+    const auto t = trajectories.find({row[config_col], row[id_col]});
+    if (t == trajectories.end() || t->second.empty()) return std::nullopt;
+    const scenes::Layout* layout = houses.Get(row[scene_col]);
+    if (!layout) return std::nullopt;
+    return TrajectoryPicture(*layout, row, t->second);
+  };
+  std::vector<std::pair<std::string, std::string>> md_pictures;  // (configuration, relative path)
+  if (!common.empty()) {
+    fs::create_directories(dir / "report");
+    for (const auto& r : episodes.rows) {
+      if (r[id_col] != common) continue;
+      const std::optional<cv::Mat> img = picture(r);
+      if (!img) continue;
+      const std::string rel = "report/" + SafeName(r[config_col]) + "__" + SafeName(common) + ".png";
+      const std::vector<unsigned char> png = Png(*img, rel);
+      scenes::WriteFileAtomic((dir / rel).string(), std::string(png.begin(), png.end()));
+      files.pictures.push_back((dir / rel).string());
+      md_pictures.push_back({r[config_col], rel});
+    }
+  }
+
+  // report.md
+  std::string md = "# Results: " + name + "\n\n";
+  md += "Made by `zsonbench report " + results_dir + "` from the files of the folder. Data set `" + dataset + "`, " +
+        std::to_string(episodes.rows.size()) + " rows, " + std::to_string(configs.size()) + " configurations; revision `" +
+        run.value("git_revision", std::string("?")) + "`, " + std::to_string(run.value("workers", 0)) + " workers on `" +
+        run.value("host", std::string("?")) + "`.\n\n";
+  md += "## Summary\n\nMeans with 95% bootstrap intervals over the episodes; SUC and EPP for policies that keep a room map.\n\n" +
+        Markdown(summary_table) + "\n";
+  if (paired_table) {
+    md += "## Paired differences\n\nEach configuration minus the reference on the episodes both ran (percentage points, paired "
+          "bootstrap 95% intervals; McNemar's exact test on success).\n\n" +
+          Markdown(*paired_table) + "\n";
+  }
+  md += "## Worst cases\n\n" + Markdown(worst) + "\n";
+  md += "## Per target category\n\n" + Markdown(category_table) + "\n";
+  if (!svgs.empty()) {
+    md += "## Plots\n\n";
+    for (const fs::path& s : svgs) md += "![" + s.stem().string() + "](plots/" + s.stem().string() + ".png)\n\n";
+  }
+  if (!md_pictures.empty()) {
+    md += "## Trajectories on episode " + common + "\n\n";
+    for (const auto& [c, rel] : md_pictures) md += "**" + c + "**\n\n![" + c + "](" + rel + ")\n\n";
+  }
+  if (!houses.missing().empty()) {
+    notes.push_back("no trajectory pictures for the rows of " + std::to_string(houses.missing().size()) +
+                    " houses whose scene files are not here (first: " + *houses.missing().begin() +
+                    "; make them with zsonbench scenes build " + dataset + ")");
+  }
+  for (const std::string& n : notes) md += "_" + n + "_\n\n";
+  files.markdown = (dir / "report.md").string();
+  scenes::WriteFileAtomic(files.markdown, md);
+
+  if (options.html) {
+    std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + Escape(name) +
+                    " - zsonbench report</title><style>" + kStyle + "</style><script>" + kErrorScript +
+                    "</script></head><body>\n";
+    h += "<h1>Results: " + Escape(name) + "</h1>\n<p>Data set <code>" + Escape(dataset) + "</code>, " +
+         std::to_string(episodes.rows.size()) + " rows, " + std::to_string(configs.size()) + " configurations; revision <code>" +
+         Escape(run.value("git_revision", std::string("?"))) + "</code>, " + std::to_string(run.value("workers", 0)) +
+         " workers. Click a column's title to sort.</p>\n";
+    h += "<h2>Summary</h2><p>Means with 95% bootstrap intervals.</p>\n" + Html(summary_table, "summary");
+    if (paired_table) {
+      h += "<h2>Paired differences</h2><p>Each configuration minus the reference on the episodes both ran (percentage "
+           "points; paired bootstrap 95% intervals; McNemar's exact test on success).</p>\n" +
+           Html(*paired_table, "paired");
+    }
+    h += "<h2>Worst cases</h2>\n" + Html(worst, "worst");
+    h += "<h2>Per target category</h2>\n" + Html(category_table, "categories");
+    if (!svgs.empty()) {
+      h += "<h2>Plots</h2>\n";
+      for (const fs::path& s : svgs) h += "<div class=\"plot\">" + InlineSvg(s) + "</div>\n";
+    }
+    std::vector<std::string> cells;
+    int embedded = 0;
+    for (const auto& r : episodes.rows) {
+      std::string cell;
+      if (embedded < options.max_pictures) {
+        if (std::optional<cv::Mat> img = picture(r)) {
+          if (options.thumbnail_width > 0 && img->cols > options.thumbnail_width * 2) {
+            const double f = 2.0 * options.thumbnail_width / img->cols;  // twice the shown width: sharp when enlarged
+            cv::resize(*img, *img, cv::Size(), f, f, cv::INTER_AREA);
+          }
+          std::vector<unsigned char> jpeg;
+          if (!cv::imencode(".jpg", *img, jpeg, {cv::IMWRITE_JPEG_QUALITY, 80})) throw IoError(r[id_col] + ": JPEG encoding failed");
+          cell = "<img class=\"traj\" loading=\"lazy\" alt=\"trajectory of " + Escape(r[config_col] + " " + r[id_col]) +
+                 "\" src=\"data:image/jpeg;base64," + agent::reasoning::Base64(jpeg) + "\">";
+          ++embedded;
+        }
+      } else if (embedded == options.max_pictures) {
+        cell = "(picture left out: at most " + std::to_string(options.max_pictures) + ")";
+      }
+      cells.push_back(cell);
+    }
+    files.embedded_pictures = embedded;
+    h += "<h2>Episodes</h2>\n" + Html(episode_table, "episodes", cells, "trajectory");
+    for (const std::string& n : notes) h += "<p><em>" + Escape(n) + "</em></p>\n";
+    h += "<script>" + std::string(kScript) + "</script>\n</body></html>\n";
+    files.html = (dir / "report.html").string();
+    scenes::WriteFileAtomic(files.html, h);
+  }
+  for (const std::string& n : notes) files.note += (files.note.empty() ? "" : "; ") + n;
+  return files;
+}
+
+}  // namespace zsn::bench
