@@ -129,7 +129,7 @@ class MhrSelector final : public GoalSelector {
   bool Likely(api::RoomType r) const { return std::find(likely_.begin(), likely_.end(), r) != likely_.end(); }
 
   void Update(const GoalContext& ctx) {
-    if (!asked_rooms_) AskRooms();
+    if (!asked_rooms_ && !config_.text_only) AskRooms();
     const std::optional<api::RoomType> room = RobotRoom(ctx);
     const int room_id = room ? static_cast<int>(*room) : -1;
     // Events: nothing planned, the first frontier gone, a new room type, time.
@@ -156,7 +156,7 @@ class MhrSelector final : public GoalSelector {
 
   void Decide(const GoalContext& ctx, const std::optional<api::RoomType>& room) {
     const Eigen::Vector2d robot(ctx.pose.x, ctx.pose.y);
-    const bool pictures = (reasoner_->wants_pictures() || !config_.picture_dir.empty()) && ctx.eam;
+    const bool pictures = (reasoner_->wants_pictures() || !config_.picture_dir.empty()) && ctx.eam && !config_.text_only;
     RoomTypeMap picture_map;
     if (pictures) picture_map = ctx.eam->Export();
     std::vector<Stop> picks;
@@ -165,7 +165,7 @@ class MhrSelector final : public GoalSelector {
     const std::vector<Frontier>& fs = *ctx.frontiers;
     if (!fs.empty()) {
       rs::Request q;
-      q.question = rs::Question::kFrontiers;
+      q.question = config_.text_only ? rs::Question::kChooseText : rs::Question::kFrontiers;
       q.target = target_;
       q.likely_rooms = likely_;
       q.robot_room = room;
@@ -174,7 +174,7 @@ class MhrSelector final : public GoalSelector {
         c.id = static_cast<int>(i) + 1;  // numbered from 1 on the picture
         c.position = fs[i].centroid;
         c.path_length = fs[i].path_length;
-        if (ctx.eam) {
+        if (ctx.eam && !config_.text_only) {
           const eam::RoomVector v = ctx.eam->FrontierRooms(fs[i], *ctx.map);
           double sum = 0.0;
           for (float x : v) sum += x;
@@ -205,7 +205,7 @@ class MhrSelector final : public GoalSelector {
       }
     }
     // Object level: in a room of a likely type.
-    if (room && Likely(*room) && config_.object_picks > 0) {
+    if (room && Likely(*room) && config_.object_picks > 0 && !config_.text_only) {
       rs::Request q;
       q.question = rs::Question::kObjects;
       q.target = target_;
@@ -280,6 +280,18 @@ class MhrSelector final : public GoalSelector {
       for (const Stop& s : Order(from, rest, false)) out.push_back(s);
       return out;
     }
+    if (!config_.tsp) {
+      // No tour: the nearest chosen point by path first, then the next nearest from the robot.
+      std::vector<Eigen::Vector2d> where;
+      for (const Stop& s : picks) where.push_back(s.position);
+      const std::vector<double> d = ctx.path_lengths(Eigen::Vector2d(ctx.pose.x, ctx.pose.y), where);
+      std::vector<size_t> order(picks.size());
+      for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(), [&d](size_t a, size_t b) { return d[a] < d[b]; });
+      std::vector<Stop> out;
+      for (size_t i : order) out.push_back(picks[i]);
+      return out;
+    }
     std::vector<Eigen::Vector2d> points{Eigen::Vector2d(ctx.pose.x, ctx.pose.y)};
     for (const Stop& s : picks) points.push_back(s.position);
     std::vector<std::vector<double>> cost;
@@ -348,6 +360,10 @@ std::vector<ParamSpec> BuildMhrParams() {
       {"llm_backoff_s", o.backoff_s, "openai: the first wait before a retry (doubles)"},
       {"llm_images", 1, "openai: 1 sends the EAM and object pictures"},
       {"picture_dir", "", "a folder: every EAM and object picture drawn for a question is also written there"},
+      {"tsp", 1, "1: the chosen frontiers and object points in a TSP tour; 0: nearest by path first (the ablation)"},
+      {"text_only", 0,
+       "1: the LLM ablation: the environment level only, frontiers as text (path length, objects near), no EAM rooms, "
+       "pictures, commonsense or object level"},
   };
   p.insert(p.end(), mhr.begin(), mhr.end());
   return p;
@@ -385,6 +401,8 @@ void RegisterMhrPolicies(PolicyRegistry& registry) {
                   m.max_likely = static_cast<int>(Param(p, s, "max_likely"));
                   m.room_confidence = Param(p, s, "room_confidence");
                   m.picture_dir = TextParam(p, s, "picture_dir");
+                  m.tsp = Param(p, s, "tsp") != 0.0;
+                  m.text_only = Param(p, s, "text_only") != 0.0;
                   if (m.reason_every < 1 || m.max_candidates < 1 || m.frontier_picks < 1 || m.max_likely < 1) {
                     throw Error("eam-mhr: reason_every, max_candidates, frontier_picks and max_likely must be >= 1");
                   }

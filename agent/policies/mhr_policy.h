@@ -42,6 +42,10 @@ struct MhrConfig {
   double room_confidence = 0.4;   // the EAM's type under the robot counts when this probable
   double near_distance = 2.0;     // m: objects this near a frontier are listed with it
   std::string picture_dir;        // when set: every EAM / object picture is also written there (PNG)
+  bool tsp = true;                // false: the chosen points in order of path length from the robot (no tour)
+  bool text_only = false;         // the LLM ablation: only the environment level, asked as text (kChooseText:
+                                  // each frontier's path length and the objects seen near it; no room vectors,
+                                  // no pictures, no commonsense or object level)
 };
 
 // A GoalSelector asking `reasoner` (owned) the paper's three questions.

@@ -119,6 +119,65 @@ TEST(MhrSelector, TheKeptFrontiersAreVisitedInTourOrder) {
   EXPECT_EQ(s->Choose(ctx), std::optional<size_t>(0));
 }
 
+// Without the TSP (the ablation) the kept points go nearest by path first.
+// From the origin to A (1, 1), B (1.5, 0), C (2, 2): nearest first goes to A
+// (1.41 m) and on (4.59 m in all); the tour goes B, A, C (4.03 m).
+TEST(MhrSelector, WithoutTheTspTheNearestKeptFrontierComesFirst) {
+  auto script = [](const rs::Request& q) {
+    rs::Reply r;
+    if (q.question == rs::Question::kRooms) {
+      r.ranked = {{static_cast<int>(api::RoomType::kBathroom), 0.9}};
+    } else {
+      r.ranked = {{3, 0.8}, {2, 0.75}, {1, 0.7}};
+    }
+    return r;
+  };
+  World w({{1.0, 1.0}, {1.5, 0.05}, {2.0, 2.0}});
+  for (bool tsp : {true, false}) {
+    SCOPED_TRACE(tsp);
+    MhrConfig c;
+    c.frontier_picks = 3;
+    c.tsp = tsp;
+    auto s = MakeMhrSelector(c, std::make_unique<rs::ScriptedReasoner>(script));
+    s->Reset(api::ObjectCategory::kToilet, 1);
+    GoalContext ctx = w.Context(0);
+    s->SearchPoint(ctx);
+    EXPECT_EQ(s->Choose(ctx), std::optional<size_t>(tsp ? 1 : 0));
+  }
+}
+
+// The LLM ablation asks only the environment level, as text: no commonsense
+// question, no room vectors, the objects seen near each frontier listed.
+TEST(MhrSelector, TextOnlyAsksTheFrontiersAsTextAndNothingElse) {
+  std::vector<rs::Request> asked;
+  auto reasoner = std::make_unique<rs::ScriptedReasoner>([&asked](const rs::Request& q) {
+    asked.push_back(q);
+    rs::Reply r;
+    r.ranked = {{2, 0.9}, {1, 0.1}};
+    return r;
+  });
+  MhrConfig c;
+  c.text_only = true;
+  auto s = MakeMhrSelector(c, std::move(reasoner));
+  s->Reset(api::ObjectCategory::kToilet, 1);
+  World w({{2, 0}, {4, 0}});
+  Detection sink;
+  sink.category = api::ObjectCategory::kSink;
+  sink.score = 1.0f;
+  sink.position = Eigen::Vector3d(4.5, 0.5, 0.8);
+  for (int k = 0; k < 3; ++k) w.objects.Add({sink}, k);
+  GoalContext ctx = w.Context(0);
+  EXPECT_FALSE(s->SearchPoint(ctx));
+  EXPECT_EQ(s->Choose(ctx), std::optional<size_t>(1));
+  ASSERT_EQ(asked.size(), 1u);
+  EXPECT_EQ(asked[0].question, rs::Question::kChooseText);
+  ASSERT_EQ(asked[0].candidates.size(), 2u);
+  for (const rs::Candidate& k : asked[0].candidates) EXPECT_TRUE(k.rooms.empty());
+  EXPECT_TRUE(asked[0].candidates[0].objects.empty());
+  EXPECT_EQ(asked[0].candidates[1].objects, std::vector<api::ObjectCategory>{api::ObjectCategory::kSink});
+  EXPECT_TRUE(asked[0].pictures.empty());
+}
+
 // A furnished generated house and a start a third of the way through its
 // navigable cells (the bed not in view at the start).
 struct House {
