@@ -15,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "agent/reasoning/openai.h"
+#include "benchmark/harness/paired.h"
 #include "benchmark/harness/plots.h"
 #include "benchmark/harness/results.h"
 #include "benchmark/harness/show.h"
@@ -22,6 +23,7 @@
 #include "scenes/layout/file_io.h"
 #include "scenes/layout/layout_json.h"
 #include "sim/api/error.h"
+#include "sim/api/shipped.h"
 
 namespace zsn::bench {
 namespace {
@@ -377,6 +379,115 @@ document.querySelectorAll('table.sortable').forEach(function(table){
 document.body.setAttribute('data-ready','1');
 })();)";
 
+// The paper's tables beside ours (the rows whose configuration names the
+// tables file lists), and one sentence per ordering of the paper: reproduced
+// when our means are in its order, with the paired differences of each
+// neighbouring pair (bootstrap 95% intervals over the episodes both ran).
+struct PaperSection {
+  std::vector<std::pair<std::string, Table>> tables;  // title, table
+  std::vector<std::string> orderings;
+};
+
+PaperSection PaperTables(const nlohmann::json& paper, const Csv& summary, const std::string& episodes_text,
+                         const std::string& episodes_where, uint64_t seed) {
+  PaperSection out;
+  std::map<std::string, std::vector<std::string>> ours;  // configuration -> its "all" row
+  const int config = summary.Need("config"), target = summary.Need("target");
+  for (const auto& r : summary.rows) {
+    if (r[target] == "all") ours[r[config]] = r;
+  }
+  const auto scores = ReadScores(episodes_text, episodes_where);
+  auto title_of = [](const std::string& m) {
+    return m == "sr" ? std::string("SR %") : m == "spl" ? std::string("SPL %") : m == "suc" ? std::string("SUC %") : std::string("EPP %");
+  };
+  try {
+    for (const auto& t : paper.at("tables")) {
+      Table table;
+      table.header = {"row", "configuration"};
+      table.numeric = {false, false};
+      const std::vector<std::string> metrics = t.at("metrics").get<std::vector<std::string>>();
+      const std::vector<std::string> datasets = t.at("datasets").get<std::vector<std::string>>();
+      for (const std::string& m : metrics) {
+        table.header.push_back(title_of(m) + " here");
+        table.numeric.push_back(true);
+        for (const std::string& d : datasets) {
+          table.header.push_back(title_of(m) + " paper " + d);
+          table.numeric.push_back(true);
+        }
+      }
+      int present = 0;
+      for (const auto& row : t.at("rows")) {
+        const std::string c = row.at("config").get<std::string>();
+        std::vector<std::string> cells = {row.at("label").get<std::string>(), c};
+        const auto it = ours.find(c);
+        present += it != ours.end();
+        for (const std::string& m : metrics) {
+          std::string here = "(not run)";
+          if (it != ours.end()) {
+            here = m == "suc" || m == "epp" ? (summary.Column(m) >= 0 && !it->second[summary.Column(m)].empty()
+                                                   ? Format("%.1f", 100.0 * Number(it->second[summary.Column(m)], summary.where))
+                                                   : "")
+                                            : WithInterval(summary, it->second, m, 100, 1);
+          }
+          cells.push_back(here);
+          for (const std::string& d : datasets) cells.push_back(Format("%.1f", row.at(d).at(m).get<double>()));
+        }
+        table.rows.push_back(cells);
+      }
+      if (present >= 2) out.tables.push_back({t.at("title").get<std::string>(), table});
+    }
+    for (const auto& o : paper.at("orderings")) {
+      const std::string claim = o.at("claim").get<std::string>(), metric = o.at("metric").get<std::string>();
+      const std::vector<std::string> cs = o.at("configs").get<std::vector<std::string>>();
+      bool all = true;
+      for (const std::string& c : cs) all = all && ours.count(c) && scores.count(c);
+      if (!all) continue;
+      const int col = summary.Need(metric);
+      std::vector<double> means;
+      bool missing = false;
+      for (const std::string& c : cs) {
+        const std::string& v = ours[c][col];
+        if (v.empty()) missing = true;
+        means.push_back(v.empty() ? 0.0 : Number(v, summary.where));
+      }
+      if (missing) {
+        out.orderings.push_back(claim + ": not measured here (no " + metric + " for some of " + cs.front() + "...)");
+        continue;
+      }
+      bool ordered = true;
+      std::string diffs;
+      int clear = 0;
+      for (size_t i = 0; i + 1 < cs.size(); ++i) {
+        ordered = ordered && means[i] > means[i + 1];
+        const PairedComparison pc = ComparePaired(cs[i], scores.at(cs[i]), cs[i + 1], scores.at(cs[i + 1]), seed);
+        const MeanInterval& d = metric == "sr"         ? pc.sr
+                                : metric == "spl"      ? pc.spl
+                                : metric == "soft_spl" ? pc.soft_spl
+                                : metric == "suc"      ? pc.suc
+                                : metric == "epp"      ? pc.epp
+                                                       : throw FormatError("the paper's tables file: ordering metric '" + metric +
+                                                                           "' (known: sr, spl, soft_spl, suc, epp)");
+        clear += d.n > 0 && d.lo > 0.0;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%s%s - %s %+.1f [%+.1f, %+.1f] pts (n %d)", diffs.empty() ? "" : "; ", cs[i].c_str(),
+                      cs[i + 1].c_str(), 100.0 * d.mean, 100.0 * d.lo, 100.0 * d.hi, d.n);
+        diffs += buf;
+      }
+      std::string means_text;
+      for (size_t i = 0; i < cs.size(); ++i) {
+        means_text += (i ? ", " : "") + cs[i] + " " + Format("%.1f", 100.0 * means[i]);
+      }
+      const int pairs = static_cast<int>(cs.size()) - 1;
+      std::string verdict = ordered ? (clear == pairs ? "reproduced" : "reproduced in the means, not clearly (a paired interval includes 0)")
+                                    : "not reproduced";
+      out.orderings.push_back(claim + " (" + metric + "): " + verdict + ". Means " + means_text + "; paired " + diffs + ".");
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw FormatError(std::string("the paper's tables file: ") + e.what());
+  }
+  return out;
+}
+
 }  // namespace
 
 ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& options) {
@@ -419,6 +530,18 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
   const Table episode_table = EpisodeTable(episodes);
   std::optional<Table> paired_table;
   if (paired && !paired->rows.empty()) paired_table = PairedTable(*paired);
+  PaperSection paper;
+  if (!options.paper_tables.empty()) {
+    const std::string path = api::ShippedPath(options.paper_tables);
+    nlohmann::json tables;
+    try {
+      tables = nlohmann::json::parse(scenes::ReadFile(path));
+    } catch (const nlohmann::json::exception& e) {
+      throw FormatError(path + ": " + e.what());
+    }
+    const uint64_t seed = suite.value("seed", uint64_t{0}) + 11;  // the bootstrap seed paired.csv used
+    paper = PaperTables(tables, summary, scenes::ReadFile((dir / "episodes.csv").string()), (dir / "episodes.csv").string(), seed);
+  }
 
   // Trajectory pictures: one per configuration on the first episode every
   // configuration ran (report.md), and one per row in the page.
@@ -476,6 +599,17 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
           "bootstrap 95% intervals; McNemar's exact test on success).\n\n" +
           Markdown(*paired_table) + "\n";
   }
+  if (!paper.tables.empty()) {
+    md += "## Beside the paper\n\nOur rows (95% bootstrap intervals) beside the paper's (its HM3D and MP3D numbers; " +
+          std::string("benchmark/paper/tables.json). The houses, sensor, detector and models differ (docs/), so the ") +
+          "orderings are what can reproduce, not the numbers.\n\n";
+    for (const auto& [title, table] : paper.tables) md += "### " + title + "\n\n" + Markdown(table) + "\n";
+    if (!paper.orderings.empty()) {
+      md += "### The paper's orderings\n\n";
+      for (const std::string& o : paper.orderings) md += "- " + o + "\n";
+      md += "\n";
+    }
+  }
   md += "## Worst cases\n\n" + Markdown(worst) + "\n";
   md += "## Per target category\n\n" + Markdown(category_table) + "\n";
   if (!svgs.empty()) {
@@ -508,6 +642,17 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
       h += "<h2>Paired differences</h2><p>Each configuration minus the reference on the episodes both ran (percentage "
            "points; paired bootstrap 95% intervals; McNemar's exact test on success).</p>\n" +
            Html(*paired_table, "paired");
+    }
+    if (!paper.tables.empty()) {
+      h += "<h2>Beside the paper</h2><p>Our rows (95% bootstrap intervals) beside the paper's HM3D and MP3D numbers; the "
+           "houses, sensor, detector and models differ, so the orderings are what can reproduce.</p>\n";
+      int k = 0;
+      for (const auto& [title, table] : paper.tables) h += "<h3>" + Escape(title) + "</h3>\n" + Html(table, "paper" + std::to_string(k++));
+      if (!paper.orderings.empty()) {
+        h += "<h3>The paper's orderings</h3><ul>\n";
+        for (const std::string& o : paper.orderings) h += "<li>" + Escape(o) + "</li>\n";
+        h += "</ul>\n";
+      }
     }
     h += "<h2>Worst cases</h2>\n" + Html(worst, "worst");
     h += "<h2>Per target category</h2>\n" + Html(category_table, "categories");

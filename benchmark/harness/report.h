@@ -9,8 +9,13 @@
 //                episode they all ran (report/, PNG);
 //   report.html  (with `html`) one self-contained page: the same tables, the
 //                plots as inline SVG, and a sortable per-episode table with each
-//                row's trajectory picture (PNG data URLs; at most
+//                row's trajectory picture (JPEG data URLs; at most
 //                `max_pictures` of them, the rest say so).
+// Both have "Beside the paper" when some configurations carry the names of
+// the paper's rows (benchmark/paper/tables.json; benchmark/suites/paper.toml
+// uses them): our numbers beside the paper's, and per ordering the paper
+// claims (ours > ESC > Frontier, ...) whether ours are in that order, with
+// the paired differences of neighbouring rows.
 // Pictures need the houses (the data set's scene files under the cache);
 // without them the report says so and has none. Missing plots are drawn
 // first (plots.h). The page runs one small script (sorting) and marks
@@ -28,6 +33,10 @@ struct ReportOptions {
   std::string cache_dir;   // where data sets live (default $ZSN_CACHE or .cache/zsonbench)
   int max_pictures = 300;  // per-episode pictures in the page (0: none)
   int thumbnail_width = 360;
+  // The paper's numbers (a shipped path): rows whose configuration names it
+  // lists are set beside them, with a sentence per ordering it claims. Empty:
+  // no such section.
+  std::string paper_tables = "benchmark/paper/tables.json";
 };
 
 struct ReportFiles {

@@ -125,6 +125,37 @@ TEST_F(ReportTest, BadFoldersAreNamedErrors) {
   }
 }
 
+// The paper's rows beside ours by configuration name, and a sentence per
+// ordering: here a made-up table and two orderings of the two rows, one of
+// which must hold and the other not (they are opposites), unless the means tie.
+TEST_F(ReportTest, ThePapersRowsStandBesideOursWithAVerdictPerOrdering) {
+  const fs::path tables = dir_ / "tables.json";
+  scenes::WriteFileAtomic(tables.string(), R"({"tables": [{"title": "Table 9: made up", "metrics": ["sr", "spl"],
+    "datasets": ["HM3D"], "rows": [{"label": "Frontier", "config": "frontier", "HM3D": {"sr": 33.7, "spl": 15.3}},
+                                   {"label": "Random", "config": "random <b>", "HM3D": {"sr": 30.0, "spl": 12.0}},
+                                   {"label": "Absent", "config": "absent", "HM3D": {"sr": 1.0, "spl": 1.0}}]}],
+    "orderings": [{"claim": "frontier > random", "metric": "soft_spl", "configs": ["frontier", "random <b>"]},
+                  {"claim": "random > frontier", "metric": "soft_spl", "configs": ["random <b>", "frontier"]},
+                  {"claim": "absent > frontier", "metric": "spl", "configs": ["absent", "frontier"]}]})");
+  ReportOptions o = Options(false);
+  o.paper_tables = tables.string();
+  const std::string md = scenes::ReadFile(WriteReport(Results(), o).markdown);
+  EXPECT_NE(md.find("### Table 9: made up"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Frontier | frontier |"), std::string::npos);
+  EXPECT_NE(md.find("| 33.7 |"), std::string::npos);
+  EXPECT_NE(md.find("| Absent | absent | (not run) |"), std::string::npos);
+  const size_t a = md.find("- frontier > random (soft_spl): "), b = md.find("- random > frontier (soft_spl): ");
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  const bool first = md.compare(a + 32, 4, "repr") == 0, second = md.compare(b + 32, 4, "repr") == 0;
+  EXPECT_NE(first, second) << md.substr(a, 400);
+  EXPECT_NE(md.find("paired frontier - random <b>"), std::string::npos);
+  EXPECT_EQ(md.find("absent > frontier"), std::string::npos);  // an ordering with a row not run is left out
+  // A broken tables file is a named error.
+  scenes::WriteFileAtomic(tables.string(), R"({"tables": [{"title": 3}]})");
+  EXPECT_THROW(WriteReport(Results(), o), FormatError);
+}
+
 // The page in a real browser (Debian's chromium, headless): it loads without a
 // console message or script error, its script ran (data-ready), its tables,
 // plots and pictures are in the DOM, and what came from the rows is escaped.
