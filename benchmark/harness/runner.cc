@@ -108,6 +108,54 @@ std::string SuiteRun::progress_label() const {
   return suite_.name + " " + std::to_string(options_.shard_index) + "/" + std::to_string(options_.shard_count);
 }
 
+std::string SuiteRun::EstimateLine(int workers) const {
+  // Seconds a row of each configuration: the mean of its rows already in the
+  // folder (all parts of timing.csv), else a guess from the policy's time a
+  // step on the project's 2-core VM with both workers busy
+  // (docs/performance.md) and 20 steps per metre of d0, within max_steps.
+  std::map<std::string, std::pair<double, int>> measured;  // configuration -> (seconds, rows)
+  for (const auto& [key, line] : done_.timing) {
+    const std::vector<std::string> f = SplitCsvLine(line);
+    if (f.size() < 14) continue;
+    double total = 0.0;
+    try {
+      for (size_t i : {5u, 6u, 7u, 13u}) total += std::stod(f[i]);  // physics, render, detect, agent
+    } catch (const std::exception&) {
+      continue;
+    }
+    auto& m = measured[key.first];
+    m.first += total;
+    ++m.second;
+  }
+  auto guess_ms = [](const std::string& policy) {
+    if (policy == "eam-frontier") return 14.0;
+    if (policy == "eam-mhr") return 11.0;
+    if (policy == "esc") return 9.0;
+    return 8.0;
+  };
+  double seconds = 0.0;
+  int guessed = 0;
+  for (const RowItem& item : todo_) {
+    const SuiteConfig& c = suite_.configs[item.config];
+    const auto m = measured.find(c.name);
+    if (m != measured.end() && m->second.second > 0) {
+      seconds += m->second.first / m->second.second;
+    } else {
+      const double steps = std::min<double>(suite_.max_steps, 20.0 * episodes_[item.episode].d0 + 10.0);
+      seconds += guess_ms(c.policy) * 1e-3 * steps;
+      ++guessed;
+    }
+  }
+  seconds /= std::max(1, std::min<int>(workers, static_cast<int>(std::max<size_t>(1, todo_.size()))));
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s: %zu rows to run (%d resumed), estimated %.0f min with %d worker%s (%s)",
+                progress_label().c_str(), todo_.size(), report_.resumed, seconds / 60.0, workers, workers == 1 ? "" : "s",
+                guessed == 0                               ? "from the times of the rows already here"
+                : guessed == static_cast<int>(todo_.size()) ? "a guess per policy and d0: no rows here yet"
+                                                           : "from the rows here where there are some, else a guess per policy");
+  return buf;
+}
+
 void SuiteRun::Prepare() {
   fs::create_directories(report_.out_dir);
   // Resume: rows already done, if made under the settings of now.
@@ -246,6 +294,7 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
   std::atomic<size_t> next{0};
   size_t finished = 0;
   std::string write_error;  // the first failed append (guarded by `mutex`)
+  if (options.progress) std::fprintf(stderr, "%s\n", run.EstimateLine(options.workers).c_str());
   Progress progress(run.progress_label(), todo.size(), options.progress);
   auto work = [&] {
     for (;;) {

@@ -60,6 +60,10 @@ class SuiteRun {
 
   const RunReport& report() const { return report_; }
   std::string progress_label() const;
+  // After Prepare: "NAME: N rows to run (M resumed), estimated T min with W
+  // workers (basis)": from the mean time of each configuration's rows already
+  // in the folder, else a guess from its policy and the episodes' d0.
+  std::string EstimateLine(int workers) const;
 
  private:
   const Suite& suite_;

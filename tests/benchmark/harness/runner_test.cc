@@ -21,6 +21,7 @@
 #include "benchmark/harness/results.h"
 #include "benchmark/harness/show.h"
 #include "benchmark/harness/suite.h"
+#include "benchmark/harness/suite_run.h"
 #include "tests/benchmark/harness/tiny_dataset.h"
 #include "scenes/dataset/recipe.h"
 #include "scenes/layout/file_io.h"
@@ -171,6 +172,39 @@ TEST_F(RunnerTest, ResumesWithoutRedoingRows) {
   const RunReport fourth = RunSuite(suite, Options("resume", 1));
   EXPECT_EQ(fourth.ran, 0);
   EXPECT_EQ(scenes::ReadFile((dir_ / "resume" / "episodes.csv").string()), before);
+}
+
+// The estimate printed before a run: a guess per policy and d0 for a new
+// folder; once half the rows are there, their mean times for the rest (the
+// line says which).
+TEST_F(RunnerTest, TheEstimateUsesTheRowsAlreadyThere) {
+  const Suite suite = ReadSuite((dir_ / "suite.toml").string());
+  RunOptions o = Options("estimate", 1);
+  {
+    SuiteRun fresh(suite, o);
+    fresh.Prepare();
+    const std::string line = fresh.EstimateLine(2);
+    EXPECT_NE(line.find("tiny: 8 rows to run (0 resumed), estimated "), std::string::npos) << line;
+    EXPECT_NE(line.find("with 2 workers (a guess per policy and d0"), std::string::npos) << line;
+  }
+  RunSuite(suite, o);
+  // Keep the first two rows of each configuration (episodes.csv order).
+  for (const char* name : {"rows.partial.csv", "timing.partial.csv", "trajectories.partial.jsonl"}) {
+    const std::vector<std::string> lines = Lines(Read("estimate", name));
+    const bool header = std::string(name) != "trajectories.partial.jsonl";
+    std::string kept = header ? lines[0] + "\n" : "";
+    int per_config[2] = {0, 0};
+    for (size_t i = header ? 1 : 0; i < lines.size(); ++i) {
+      const int c = lines[i].rfind("frontier", 0) == 0 || lines[i].find("\"frontier\"") != std::string::npos ? 0 : 1;
+      if (per_config[c]++ < 2) kept += lines[i] + "\n";
+    }
+    scenes::WriteFileAtomic((dir_ / "estimate" / name).string(), kept);
+  }
+  SuiteRun half(suite, o);
+  half.Prepare();
+  const std::string line = half.EstimateLine(1);
+  EXPECT_NE(line.find("4 rows to run (4 resumed)"), std::string::npos) << line;
+  EXPECT_NE(line.find("(from the times of the rows already here)"), std::string::npos) << line;
 }
 
 // kill -9 three times during a run with two workers (once 2, 4 and 6 of the
