@@ -572,12 +572,13 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
     return TrajectoryPicture(*layout, row, t->second);
   };
   std::vector<std::pair<std::string, std::string>> md_pictures;  // (configuration, relative path)
+  if (trajectories.empty()) notes.push_back("no trajectory pictures: the folder has no trajectories.jsonl");
   if (!common.empty()) {
-    fs::create_directories(dir / "report");
     for (const auto& r : episodes.rows) {
       if (r[id_col] != common) continue;
       const std::optional<cv::Mat> img = picture(r);
       if (!img) continue;
+      fs::create_directories(dir / "report");
       const std::string rel = "report/" + SafeName(r[config_col]) + "__" + SafeName(common) + ".png";
       const std::vector<unsigned char> png = Png(*img, rel);
       scenes::WriteFileAtomic((dir / rel).string(), std::string(png.begin(), png.end()));
