@@ -1,5 +1,6 @@
 #include "benchmark/harness/plots.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -137,12 +138,45 @@ PlotReport WritePlots(const std::string& results_dir) {
       (block > 0 ? plot + "\n" : "plot NaN notitle\n");
   scenes::WriteFileAtomic((plots / "spl_d0.gp").string(), gp2);
 
+  // SUC and EPP per configuration that keeps a room map (the "all" rows).
+  std::vector<std::string> names = {"sr_spl", "spl_d0"};
+  {
+    std::istringstream in(scenes::ReadFile((dir / "summary.csv").string()));
+    std::string header;
+    std::getline(in, header);
+    const std::vector<std::string> h = SplitCsvLine(header);
+    const auto suc = std::find(h.begin(), h.end(), "suc"), epp = std::find(h.begin(), h.end(), "epp");
+    std::string room = "# config suc epp (percent; policies with a room map)\n";
+    int with = 0;
+    if (suc != h.end() && epp != h.end()) {
+      const size_t a = static_cast<size_t>(suc - h.begin()), b = static_cast<size_t>(epp - h.begin());
+      for (const auto& f : summary) {
+        if (f.size() != h.size() || f[1] != "all" || f[a].empty() || f[b].empty()) continue;
+        room += GpString(f[0]) + " " + Pct(f[a]) + " " + Pct(f[b]) + "\n";
+        ++with;
+      }
+    }
+    if (with > 0) {
+      scenes::WriteFileAtomic((plots / "suc_epp.dat").string(), room);
+      scenes::WriteFileAtomic((plots / "suc_epp.gp").string(),
+                              ScriptHead("suc_epp", "SUC and EPP per configuration with a room map") +
+                                  "set title 'Room maps: SUC and EPP per configuration (episode ends)'\n"
+                                  "set ylabel 'percent'\nset yrange [0:100]\nset grid ytics\n"
+                                  "set style data histogram\nset style histogram clustered gap 2\n"
+                                  "set style fill solid 0.75 border -1\nset boxwidth 0.9\nset key top right\n"
+                                  "set xtics noenhanced rotate by -30\n"
+                                  "plot 'suc_epp.dat' using 2:xtic(1) title 'SUC' lc rgb '#50a050', \\\n"
+                                  "     '' using 3 title 'EPP' lc rgb '#8c64b4'\n");
+      names.push_back("suc_epp");
+    }
+  }
+
   PlotReport report;
   if (!HaveGnuplot()) {
     report.note = "gnuplot not found: the data and scripts are in " + plots.string();
     return report;
   }
-  for (const char* name : {"sr_spl", "spl_d0"}) {
+  for (const std::string& name : names) {
     for (const auto& t : kTerminals) {
       const fs::path out = plots / (std::string(name) + "." + t[0]);
       const std::string tmp = out.string() + ".tmp." + t[0];

@@ -1,7 +1,8 @@
 // Plots of a results folder with gnuplot (PNG and SVG, under plots/):
 //   sr_spl   SR and SPL per configuration, bars with 95% bootstrap intervals;
 //   spl_d0   SPL against the start geodesic d0, one point per episode and a
-//            line through the means of 2 m bins, per configuration.
+//            line through the means of 2 m bins, per configuration;
+//   suc_epp  SUC and EPP per configuration that keeps a room map (when any does).
 // The data (.dat) and the gnuplot scripts (.gp) stay beside the pictures, so a
 // figure can be restyled and redrawn by hand. Without gnuplot on the PATH the
 // data and scripts are still written and the report says so.

@@ -520,7 +520,7 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
     if (!p.note.empty()) notes.push_back(p.note);
   }
   std::vector<fs::path> svgs;
-  for (const char* plot : {"sr_spl", "spl_d0"}) {
+  for (const char* plot : {"sr_spl", "spl_d0", "suc_epp"}) {
     if (fs::exists(dir / "plots" / (std::string(plot) + ".svg"))) svgs.push_back(dir / "plots" / (std::string(plot) + ".svg"));
   }
 

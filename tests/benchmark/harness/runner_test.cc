@@ -651,6 +651,13 @@ diffusion = 0
   RunSuite(suite, Options("eam", 1));
   const auto rows = Lines(Read("eam", "episodes.csv"));
   ASSERT_EQ(rows.size(), 7u);
+  // The room maps' plot: a bar pair per configuration with a room map, none for frontier.
+  WritePlots((dir_ / "eam").string());
+  ASSERT_TRUE(fs::exists(dir_ / "eam" / "plots" / "suc_epp.dat")) << Read("eam", "summary.csv");
+  const std::string room_bars = Read("eam", "plots/suc_epp.dat");
+  EXPECT_NE(room_bars.find("\"mhr\""), std::string::npos) << room_bars;
+  EXPECT_EQ(room_bars.find("\"frontier\""), std::string::npos) << room_bars;
+  EXPECT_TRUE(fs::exists(dir_ / "eam" / "plots" / "suc_epp.png"));
   const auto header = SplitCsvLine(rows[0]);
   const size_t suc = std::find(header.begin(), header.end(), "suc") - header.begin();
   ASSERT_LT(suc, header.size());
