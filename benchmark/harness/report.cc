@@ -324,12 +324,6 @@ class Houses {
   std::set<std::string> missing_;
 };
 
-std::string SafeName(const std::string& s) {
-  std::string out;
-  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
-  return out;
-}
-
 std::vector<unsigned char> Png(const cv::Mat& img, const std::string& what) {
   std::vector<unsigned char> bytes;
   if (!cv::imencode(".png", img, bytes)) throw IoError(what + ": PNG encoding failed");

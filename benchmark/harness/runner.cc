@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -114,12 +115,17 @@ std::string SuiteRun::EstimateLine(int workers) const {
   // step on the project's 2-core VM with both workers busy
   // (docs/performance.md) and 20 steps per metre of d0, within max_steps.
   std::map<std::string, std::pair<double, int>> measured;  // configuration -> (seconds, rows)
+  const std::vector<std::string> header = SplitCsvLine(kTimingHeader);
+  std::vector<size_t> parts;  // all of a row: the simulator's parts and the agent's
+  for (const char* name : {"physics_s", "render_s", "detect_s", "agent_s"}) {
+    parts.push_back(static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin()));
+  }
   for (const auto& [key, line] : done_.timing) {
     const std::vector<std::string> f = SplitCsvLine(line);
-    if (f.size() < 14) continue;
+    if (f.size() != header.size()) continue;
     double total = 0.0;
     try {
-      for (size_t i : {5u, 6u, 7u, 13u}) total += std::stod(f[i]);  // physics, render, detect, agent
+      for (size_t i : parts) total += std::stod(f[i]);
     } catch (const std::exception&) {
       continue;
     }

@@ -1,5 +1,6 @@
 #include "benchmark/harness/show.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -28,12 +29,6 @@ namespace zsn::bench {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string SafeName(const std::string& s) {
-  std::string out;
-  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
-  return out;
-}
 
 cv::Scalar RoomColour(int t) { return api::RoomTypeColour(t); }
 
@@ -159,6 +154,12 @@ void WriteVideo(const std::string& path, const sim::SceneModel& scene, const std
 }
 
 }  // namespace
+
+std::string SafeName(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  return out;
+}
 
 cv::Mat TrajectoryPicture(const scenes::Layout& layout, const std::vector<std::string>& row,
                           const std::vector<cv::Point2d>& poses, cv::Mat* bare_map) {

@@ -39,6 +39,10 @@ struct ShowOptions {
 std::string ShowEpisode(const std::string& results_dir, const std::string& episode_id, const ShowOptions& options,
                         std::string* eam_png = nullptr, std::string* video_path = nullptr);
 
+// `s` with every character but letters, digits, '-', '_' and '.' made '_'
+// (configuration names and episode ids in file names).
+std::string SafeName(const std::string& s);
+
 // The top-down picture of one row (`row`: its episodes.csv fields) on its
 // house: rooms, walls, doors, furniture, the target category's objects
 // ringed, the path through `poses` (plan x, y), start and end, and the caption
