@@ -16,13 +16,22 @@
 // (weighted rule satisfactions) is this weighted sum. The probabilities come
 // from the same commonsense tables as the embedded reasoner
 // (agent/reasoning/commonsense.h, counted from MP3D train rooms and ProcTHOR).
-// docs/agents.md says what differs from ESC.
+//
+// With a Reasoner (flag `reasoner` = embedded, openai or random instead of
+// "tables") the same rules take their probabilities from its answers, as ESC
+// asks its LLM: the room rule's P(target | r) is the reply to kRooms (asked
+// once an episode), P(r | objects near a frontier) the reply to kClassify for
+// those objects (uniform when none; asked once an episode per set of
+// objects), and the object rule's score of an object the reply to kObjects
+// (asked for the categories not yet scored). A failed reply scores 0 (uniform
+// for kClassify). docs/agents.md says what differs from ESC.
 #pragma once
 
 #include <memory>
 #include <string>
 
 #include "agent/policies/goal_selector.h"
+#include "agent/reasoning/reasoner.h"
 
 namespace zsn::agent {
 
@@ -36,7 +45,10 @@ struct EscConfig {
   std::string commonsense;      // tables (default agent/reasoning/models/commonsense.json)
 };
 
+// The rules over the commonsense tables.
 std::unique_ptr<GoalSelector> MakeEscSelector(const EscConfig& config);
+// The rules over a Reasoner's answers (config.commonsense unused).
+std::unique_ptr<GoalSelector> MakeEscSelector(const EscConfig& config, std::unique_ptr<reasoning::Reasoner> reasoner);
 void RegisterEscPolicies(class PolicyRegistry& registry);
 
 }  // namespace zsn::agent

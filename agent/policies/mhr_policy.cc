@@ -9,6 +9,7 @@
 #include "agent/eam/eam.h"
 #include "agent/planning/tsp.h"
 #include "agent/policies/eam_policy.h"
+#include "agent/policies/reasoner_params.h"
 #include "agent/reasoning/pictures.h"
 #include "agent/reasoning/registry.h"
 #include "sim/api/error.h"
@@ -329,8 +330,6 @@ std::vector<ParamSpec> BuildMhrParams() {
     p.push_back(s);
   }
   const MhrConfig m;
-  const rs::OpenAiConfig o;
-  const rs::EmbeddedConfig e;
   const std::vector<ParamSpec> mhr = {
       {"reason_every", m.reason_every, "steps between environment-level decisions when nothing else calls for one"},
       {"max_candidates", m.max_candidates, "frontiers (cheapest first) shown to the reasoner"},
@@ -344,21 +343,6 @@ std::vector<ParamSpec> BuildMhrParams() {
       {"likely_mass", m.likely_mass, "E_Q: the likeliest room types up to this probability"},
       {"max_likely", m.max_likely, "E_Q: at most this many room types"},
       {"room_confidence", m.room_confidence, "the EAM's type under the robot counts when this probable"},
-      {"reasoner", "embedded", "embedded, openai or random"},
-      {"commonsense_tables", e.tables, "the embedded reasoner's tables"},
-      {"distance_scale", e.distance_scale, "embedded: m at which a candidate's value falls to 1/e"},
-      {"prompts", o.prompts, "the prompt templates' folder"},
-      {"reasoner_cache", "", "a response cache file (JSONL; empty: none)"},
-      {"reasoner_cache_mode", "replay", "record, replay or replay-only"},
-      {"llm_base_url", "", "openai: the endpoint up to /chat/completions"},
-      {"llm_model", "", "openai: the model name"},
-      {"llm_temperature", o.temperature, "openai: sampling temperature"},
-      {"llm_max_tokens", o.max_tokens, "openai: the most tokens of a reply"},
-      {"llm_api_key_env", "", "openai: the NAME of the environment variable holding the key (never the key)"},
-      {"llm_timeout_s", o.timeout_s, "openai: seconds per attempt"},
-      {"llm_retries", o.max_retries, "openai: retries after a timeout, 429 or 5xx"},
-      {"llm_backoff_s", o.backoff_s, "openai: the first wait before a retry (doubles)"},
-      {"llm_images", 1, "openai: 1 sends the EAM and object pictures"},
       {"picture_dir", "", "a folder: every EAM and object picture drawn for a question is also written there"},
       {"tsp", 1, "1: the chosen frontiers and object points in a TSP tour; 0: nearest by path first (the ablation)"},
       {"text_only", 0,
@@ -366,6 +350,8 @@ std::vector<ParamSpec> BuildMhrParams() {
        "pictures, commonsense or object level"},
   };
   p.insert(p.end(), mhr.begin(), mhr.end());
+  const std::vector<ParamSpec> reasoner = ReasonerParams("embedded", "embedded, openai or random");
+  p.insert(p.end(), reasoner.begin(), reasoner.end());
   return p;
 }
 
@@ -406,22 +392,7 @@ void RegisterMhrPolicies(PolicyRegistry& registry) {
                   if (m.reason_every < 1 || m.max_candidates < 1 || m.frontier_picks < 1 || m.max_likely < 1) {
                     throw Error("eam-mhr: reason_every, max_candidates, frontier_picks and max_likely must be >= 1");
                   }
-                  rs::ReasonerConfig r;
-                  r.backend = TextParam(p, s, "reasoner");
-                  r.embedded.tables = TextParam(p, s, "commonsense_tables");
-                  r.embedded.distance_scale = Param(p, s, "distance_scale");
-                  r.cache = TextParam(p, s, "reasoner_cache");
-                  r.cache_mode = TextParam(p, s, "reasoner_cache_mode");
-                  r.openai.base_url = TextParam(p, s, "llm_base_url");
-                  r.openai.model = TextParam(p, s, "llm_model");
-                  r.openai.temperature = Param(p, s, "llm_temperature");
-                  r.openai.max_tokens = static_cast<int>(Param(p, s, "llm_max_tokens"));
-                  r.openai.api_key_env = TextParam(p, s, "llm_api_key_env");
-                  r.openai.timeout_s = Param(p, s, "llm_timeout_s");
-                  r.openai.max_retries = static_cast<int>(Param(p, s, "llm_retries"));
-                  r.openai.backoff_s = Param(p, s, "llm_backoff_s");
-                  r.openai.images = Param(p, s, "llm_images") != 0.0;
-                  r.openai.prompts = TextParam(p, s, "prompts");
+                  const rs::ReasonerConfig r = ReasonerConfigFrom(p, s);
                   return MakeNavigationLoop(LoopConfigFrom(p), MakeMhrSelector(m, rs::MakeReasoner(r)), nullptr,
                                             EamFactoryFrom(p, s));
                 }});

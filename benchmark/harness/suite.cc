@@ -1,6 +1,7 @@
 #include "benchmark/harness/suite.h"
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <set>
 
@@ -78,7 +79,7 @@ Suite ParseSuite(const std::string& text, const std::string& path) {
   if (!t) throw FormatError(path + ": missing table [suite]");
   const std::string w = path + ": suite";
   CheckKeys(*t, w, {"name", "dataset", "episodes", "limit", "seed", "max_steps", "success_distance",
-                    "detector_recall", "detector_false_positives", "detector_confusion", "reference"});
+                    "detector_recall", "detector_false_positives", "detector_confusion", "reference", "configs"});
   s.name = String(*t, "name", w, true);
   api::CheckInsidePath(s.name, w + ".name");  // results/<name>
   if (s.name.find('/') != std::string::npos) throw FormatError(w + ".name: '" + s.name + "' holds a '/'; expected one name");
@@ -98,10 +99,30 @@ Suite ParseSuite(const std::string& text, const std::string& path) {
   }
   if (s.max_steps <= 0) throw FormatError(w + ".max_steps: expected a positive number");
   if (s.success_distance <= 0) throw FormatError(w + ".success_distance: expected a positive number");
+  const std::string configs_from = String(*t, "configs", w, false);
   const toml::array* configs = root["config"].as_array();
-  if (!configs || configs->empty()) throw FormatError(path + ": no [[config]] rows");
+  if (!configs_from.empty()) {
+    // Another suite's configuration table, for the same rows on other episodes.
+    if (configs) throw FormatError(w + ".configs: a suite takes its [[config]] rows from another file or has its own, not both");
+    const std::string other = (std::filesystem::path(path).parent_path() / configs_from).string();
+    if (!std::filesystem::is_regular_file(other)) throw FormatError(w + ".configs: no suite file '" + other + "'");
+    const std::string other_text = api::ReadFile(other);
+    toml::table o;
+    try {
+      o = toml::parse(other_text, other);
+    } catch (const toml::parse_error&) {
+      // ParseSuite below names the error.
+    }
+    if (o["suite"]["configs"]) {
+      throw FormatError(w + ".configs: '" + other + "' takes its configurations from a third file; name that one");
+    }
+    s.configs = ParseSuite(other_text, other).configs;
+  } else if (!configs || configs->empty()) {
+    throw FormatError(path + ": no [[config]] rows");
+  }
   std::set<std::string> names;
-  for (size_t i = 0; i < configs->size(); ++i) {
+  for (const SuiteConfig& c : s.configs) names.insert(c.name);
+  for (size_t i = 0; configs && i < configs->size(); ++i) {
     const std::string cw = path + ": config[" + std::to_string(i) + "]";
     const toml::table* c = configs->get(i)->as_table();
     if (!c) throw FormatError(cw + ": expected a table");

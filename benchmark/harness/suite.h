@@ -8,7 +8,9 @@
 //             detector_recall (0.95), detector_false_positives (0.02),
 //             detector_confusion (0.05): the simulated semantic sensor,
 //             reference (the configuration paired.csv compares the others
-//             with; default the first)
+//             with; default the first), configs (another suite file, relative
+//             to this one's folder, whose [[config]] rows this suite runs:
+//             the same configurations on other episodes)
 //   [[config]] name, policy, and [config.params] NAME = number or "text"
 #pragma once
 

@@ -61,5 +61,59 @@ TEST(Suite, NamesStayInsideTheirFolders) {
   EXPECT_NE(KeyError("episodes='../other/e.jsonl.gz'").find("suite.episodes:"), std::string::npos);
 }
 
+// `configs` takes another suite's configuration table: the same rows on other episodes.
+TEST(Suite, ConfigurationsFromAnotherSuite) {
+  const auto dir = std::filesystem::temp_directory_path() / ("zsn_suites_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    scenes::WriteFileAtomic((dir / name).string(), text);
+    return (dir / name).string();
+  };
+  auto error = [&](const std::string& path) -> std::string {
+    try {
+      ReadSuite(path);
+    } catch (const FormatError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  write("base.toml", "[suite]\nname='b'\ndataset='d'\n[[config]]\nname='f'\npolicy='frontier'\n"
+                     "[[config]]\nname='r'\npolicy='random'\nparams={turn_penalty=0.2}\n");
+  const Suite other = ReadSuite(write("other.toml", "[suite]\nname='o'\ndataset='e'\nconfigs='base.toml'\nreference='r'\n"));
+  EXPECT_EQ(other.dataset, "e");
+  ASSERT_EQ(other.configs.size(), 2u);
+  EXPECT_EQ(other.configs[0].name, "f");
+  EXPECT_EQ(other.configs[1].policy, "random");
+  EXPECT_EQ(other.configs[1].params.at("turn_penalty").number(), 0.2);
+  EXPECT_EQ(other.reference, "r");
+  EXPECT_NE(error(write("both.toml", "[suite]\nname='o'\ndataset='e'\nconfigs='base.toml'\n" + std::string(kConfig)))
+                .find("from another file or has its own, not both"),
+            std::string::npos);
+  EXPECT_NE(error(write("none.toml", "[suite]\nname='o'\ndataset='e'\nconfigs='missing.toml'\n")).find("no suite file"),
+            std::string::npos);
+  EXPECT_NE(error(write("chain.toml", "[suite]\nname='o'\ndataset='e'\nconfigs='other.toml'\n")).find("from a third file"),
+            std::string::npos);
+  EXPECT_NE(error(write("self.toml", "[suite]\nname='o'\ndataset='e'\nconfigs='self.toml'\n")).find("from a third file"),
+            std::string::npos);
+  EXPECT_NE(error(write("ref.toml", "[suite]\nname='o'\ndataset='e'\nconfigs='base.toml'\nreference='x'\n"))
+                .find("no configuration named 'x'"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+// The paper's R2V set runs every configuration of the paper suite.
+TEST(Suite, ThePapersR2vSetRunsThePaperSuitesRows) {
+  const Suite paper = ReadSuite("benchmark/suites/paper.toml");
+  const Suite r2v = ReadSuite("benchmark/suites/paper-r2v.toml");
+  EXPECT_EQ(r2v.dataset, "r2v-val");
+  ASSERT_EQ(r2v.configs.size(), paper.configs.size());
+  for (size_t i = 0; i < paper.configs.size(); ++i) {
+    EXPECT_EQ(r2v.configs[i].name, paper.configs[i].name);
+    EXPECT_EQ(r2v.configs[i].policy, paper.configs[i].policy);
+    EXPECT_EQ(r2v.configs[i].params, paper.configs[i].params);
+  }
+  EXPECT_EQ(r2v.reference, paper.reference);
+}
+
 }  // namespace
 }  // namespace zsn::bench
