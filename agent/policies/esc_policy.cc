@@ -136,15 +136,8 @@ class ReasonerCommonsense final : public Commonsense {
 
   rs::Reply Ask(const rs::Request& q) {
     const auto t0 = Clock::now();
-    rs::Reply r = reasoner_->Ask(q);
+    rs::Reply r = AskCounted(*reasoner_, q, &stats_, *log_, "esc ");
     stats_.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
-    ++stats_.calls;
-    stats_.failures += r.failed;
-    stats_.fallbacks += r.fallback;
-    stats_.cache_hits += r.cache_hit;
-    stats_.tokens += r.prompt_tokens + r.completion_tokens;
-    log_->debug("esc {} {}: {}{}", reasoner_->name(), rs::QuestionName(q.question), r.reason,
-                r.failed ? " (failed: " + r.status + ")" : "");
     return r;
   }
 

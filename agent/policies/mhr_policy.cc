@@ -85,15 +85,7 @@ class MhrSelector final : public GoalSelector {
   }
 
   rs::Reply Ask(const rs::Request& q) {
-    rs::Reply r = reasoner_->Ask(q);
-    ++stats_.calls;
-    stats_.failures += r.failed;
-    stats_.fallbacks += r.fallback;
-    stats_.cache_hits += r.cache_hit;
-    stats_.tokens += r.prompt_tokens + r.completion_tokens;
-    log_->debug("{} {}: {}{}", reasoner_->name(), rs::QuestionName(q.question), r.reason,
-                r.failed ? " (failed: " + r.status + ")" : "");
-    return r;
+    return AskCounted(*reasoner_, q, &stats_, *log_, "");
   }
 
   // Commonsense level: E_Q.

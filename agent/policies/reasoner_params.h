@@ -8,6 +8,7 @@
 
 #include "agent/policies/policy.h"
 #include "agent/reasoning/registry.h"
+#include "sim/api/log.h"
 
 namespace zsn::agent {
 
@@ -17,5 +18,10 @@ std::vector<ParamSpec> ReasonerParams(const std::string& default_backend, const 
 
 // The configuration those flags give (`specs` holds ReasonerParams' entries).
 reasoning::ReasonerConfig ReasonerConfigFrom(const Params& p, const std::vector<ParamSpec>& specs);
+
+// Asks `reasoner`, counts the reply into `stats` (calls, failures, fallbacks,
+// cache hits, tokens) and logs its reason at debug level under `who`.
+reasoning::Reply AskCounted(reasoning::Reasoner& reasoner, const reasoning::Request& request, ReasoningStats* stats,
+                            spdlog::logger& log, const char* who);
 
 }  // namespace zsn::agent
