@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 
 #include "agent/policies/navigation_loop.h"
@@ -49,11 +50,15 @@ class TableCommonsense final : public Commonsense {
   api::ObjectCategory target_ = api::ObjectCategory::kChair;
 };
 
-// The scores a reply gives its candidates (0 for those it leaves out or when it failed).
-std::map<int, double> Scores(const rs::Reply& reply) {
+// The scores a reply gives the request's candidates, in [0, 1] (none for
+// those it leaves out, for ids that are no candidate, or when it failed).
+std::map<int, double> Scores(const rs::Request& request, const rs::Reply& reply) {
   std::map<int, double> s;
   if (reply.failed) return s;
-  for (const rs::Ranked& r : reply.ranked) s[r.id] = std::clamp(r.score, 0.0, 1.0);
+  const std::vector<int> ids = rs::CandidateIds(request);
+  for (const rs::Ranked& r : reply.ranked) {
+    if (std::find(ids.begin(), ids.end(), r.id) != ids.end() && !s.count(r.id)) s[r.id] = std::isfinite(r.score) ? std::clamp(r.score, 0.0, 1.0) : 0.0;
+  }
   return s;
 }
 
@@ -91,7 +96,7 @@ class ReasonerCommonsense final : public Commonsense {
     if (in_room_.empty()) {
       rs::Request q = Question(rs::Question::kRooms);
       q.candidates = RoomCandidates();
-      const std::map<int, double> s = Scores(Ask(q));
+      const std::map<int, double> s = Scores(q, Ask(q));
       in_room_.assign(api::kNumRoomTypes, 0.0);
       for (const auto& [id, v] : s) in_room_[id] = v;
     }
@@ -107,7 +112,7 @@ class ReasonerCommonsense final : public Commonsense {
       q.candidates.push_back(c);
     }
     if (q.candidates.empty()) return;
-    const std::map<int, double> s = Scores(Ask(q));
+    const std::map<int, double> s = Scores(q, Ask(q));
     for (const rs::Candidate& c : q.candidates) objects_[c.objects[0]] = s.count(c.id) ? s.at(c.id) : 0.0;
   }
 
@@ -148,7 +153,7 @@ class ReasonerCommonsense final : public Commonsense {
       rs::Request q = Question(rs::Question::kClassify);
       q.objects = objects;
       q.candidates = RoomCandidates();
-      for (const auto& [id, v] : Scores(Ask(q))) p[id] = v;
+      for (const auto& [id, v] : Scores(q, Ask(q))) p[id] = v;
     }
     double sum = 0.0;
     for (double v : p) sum += v;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "agent/policies/policy.h"
@@ -172,6 +173,20 @@ TEST(EscSelector, FailedRepliesLeaveTheDistanceToDecide) {
   EXPECT_EQ(s->Choose(w.Context(api::ObjectCategory::kToilet)), std::optional<size_t>(0));
   EXPECT_EQ(s->reasoning().failures, s->reasoning().calls);
   EXPECT_GT(s->reasoning().calls, 0);
+}
+
+// Ids that are no candidate (a room type or category out of range) and scores
+// that are not numbers are left out, not indexed.
+TEST(EscSelector, RepliesOutsideTheCandidatesAreLeftOut) {
+  World w({{4, 0}, {0, 5}});
+  w.See(api::ObjectCategory::kSink, {0.5, 5.5});
+  auto s = MakeEscSelector({}, std::make_unique<reasoning::ScriptedReasoner>([](const reasoning::Request&) {
+                              reasoning::Reply r;
+                              r.ranked = {{100000, 1.0}, {-7, 1.0}, {0, std::nan("")}};
+                              return r;
+                            }));
+  s->Reset(api::ObjectCategory::kToilet, 1);
+  EXPECT_EQ(s->Choose(w.Context(api::ObjectCategory::kToilet)), std::optional<size_t>(0));
 }
 
 // The embedded reasoner answers from the same tables: it also sends the
