@@ -33,17 +33,6 @@ std::string GpString(const std::string& s) {
   return out + "\"";
 }
 
-std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(scenes::ReadFile(path));
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    if (!line.empty()) rows.push_back(SplitCsvLine(line));
-  }
-  return rows;
-}
-
 std::string Pct(const std::string& v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f", 100.0 * std::stod(v));
@@ -69,17 +58,21 @@ PlotReport WritePlots(const std::string& results_dir) {
   const fs::path dir(results_dir);
   const fs::path plots = dir / "plots";
   fs::create_directories(plots);
-  const auto summary = ReadCsv((dir / "summary.csv").string());
-  const auto rows = ReadCsv((dir / "episodes.csv").string());
+  const CsvTable summary = ReadCsvTable((dir / "summary.csv").string());
+  const CsvTable episodes = ReadCsvTable((dir / "episodes.csv").string());
+  const int s_config = summary.Need("config"), s_target = summary.Need("target");
 
   // SR and SPL per configuration (the "all" rows), in percent.
   std::string bars = "# config sr sr_lo sr_hi spl spl_lo spl_hi (percent; 95% bootstrap intervals)\n";
   std::vector<std::string> configs;
-  for (const auto& f : summary) {
-    if (f.size() < 9 || f[1] != "all") continue;
-    configs.push_back(f[0]);
-    bars += GpString(f[0]) + " " + Pct(f[3]) + " " + Pct(f[4]) + " " + Pct(f[5]) + " " + Pct(f[6]) + " " + Pct(f[7]) +
-            " " + Pct(f[8]) + "\n";
+  std::vector<int> bar_columns;
+  for (const char* name : {"sr", "sr_lo", "sr_hi", "spl", "spl_lo", "spl_hi"}) bar_columns.push_back(summary.Need(name));
+  for (const auto& f : summary.rows) {
+    if (f[s_target] != "all") continue;
+    configs.push_back(f[s_config]);
+    bars += GpString(f[s_config]);
+    for (const int c : bar_columns) bars += " " + Pct(f[c]);
+    bars += "\n";
   }
   if (configs.empty()) throw Error(results_dir + ": summary.csv has no rows to plot");
   scenes::WriteFileAtomic((plots / "sr_spl.dat").string(), bars);
@@ -94,10 +87,8 @@ PlotReport WritePlots(const std::string& results_dir) {
 
   // SPL against d0: points per configuration, and the means of 2 m bins.
   std::map<std::string, std::vector<std::pair<double, double>>> points;
-  for (const auto& f : rows) {
-    if (f.size() < 20) continue;
-    points[f[0]].push_back({std::stod(f[9]), std::stod(f[13])});
-  }
+  const int e_config = episodes.Need("config"), e_d0 = episodes.Need("d0"), e_spl = episodes.Need("spl");
+  for (const auto& f : episodes.rows) points[f[e_config]].push_back({std::stod(f[e_d0]), std::stod(f[e_spl])});
   std::string pts, bins;
   std::string plot = "plot ";
   const char* colours[] = {"#3c78b4", "#e69632", "#50a050", "#c83c3c", "#8c64b4", "#8c5a46", "#d278be", "#7f7f7f"};
@@ -141,18 +132,13 @@ PlotReport WritePlots(const std::string& results_dir) {
   // SUC and EPP per configuration that keeps a room map (the "all" rows).
   std::vector<std::string> names = {"sr_spl", "spl_d0"};
   {
-    std::istringstream in(scenes::ReadFile((dir / "summary.csv").string()));
-    std::string header;
-    std::getline(in, header);
-    const std::vector<std::string> h = SplitCsvLine(header);
-    const auto suc = std::find(h.begin(), h.end(), "suc"), epp = std::find(h.begin(), h.end(), "epp");
+    const int suc = summary.Column("suc"), epp = summary.Column("epp");
     std::string room = "# config suc epp (percent; policies with a room map)\n";
     int with = 0;
-    if (suc != h.end() && epp != h.end()) {
-      const size_t a = static_cast<size_t>(suc - h.begin()), b = static_cast<size_t>(epp - h.begin());
-      for (const auto& f : summary) {
-        if (f.size() != h.size() || f[1] != "all" || f[a].empty() || f[b].empty()) continue;
-        room += GpString(f[0]) + " " + Pct(f[a]) + " " + Pct(f[b]) + "\n";
+    if (suc >= 0 && epp >= 0) {
+      for (const auto& f : summary.rows) {
+        if (f[s_target] != "all" || f[suc].empty() || f[epp].empty()) continue;
+        room += GpString(f[s_config]) + " " + Pct(f[suc]) + " " + Pct(f[epp]) + "\n";
         ++with;
       }
     }

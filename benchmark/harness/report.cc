@@ -30,43 +30,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A CSV file of the results folder: its header and rows, columns by name.
-struct Csv {
-  std::string where;
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
+using Csv = CsvTable;
 
-  int Column(const std::string& name) const {
-    const auto it = std::find(header.begin(), header.end(), name);
-    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
-  }
-  int Need(const std::string& name) const {
-    const int c = Column(name);
-    if (c < 0) throw FormatError(where + ": no column '" + name + "'");
-    return c;
-  }
-};
-
-Csv ReadCsv(const fs::path& path) {
-  Csv t;
-  t.where = path.string();
-  std::istringstream in(scenes::ReadFile(t.where));
-  std::string line;
-  if (!std::getline(in, line)) throw FormatError(t.where + ": empty (no header)");
-  t.header = SplitCsvLine(line);
-  int number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    std::vector<std::string> f = SplitCsvLine(line);
-    if (f.size() != t.header.size()) {
-      throw FormatError(t.where + ":" + std::to_string(number) + ": " + std::to_string(f.size()) + " fields where the header has " +
-                        std::to_string(t.header.size()));
-    }
-    t.rows.push_back(std::move(f));
-  }
-  return t;
-}
+Csv ReadCsv(const fs::path& path) { return ReadCsvTable(path.string()); }
 
 double Number(const std::string& s, const std::string& where) {
   try {

@@ -2,10 +2,12 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
 #include <opencv2/core/version.hpp>
 
 #include "agent/mapping/occupancy_map.h"
@@ -176,6 +178,40 @@ std::vector<std::string> SplitCsvLine(const std::string& line) {
   fields.push_back(cur);
   return fields;
 }
+
+int CsvTable::Column(const std::string& name) const {
+  const auto it = std::find(header.begin(), header.end(), name);
+  return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+}
+
+int CsvTable::Need(const std::string& name) const {
+  const int c = Column(name);
+  if (c < 0) throw FormatError(where + ": no column '" + name + "'");
+  return c;
+}
+
+CsvTable ParseCsvTable(const std::string& text, const std::string& where) {
+  CsvTable t;
+  t.where = where;
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) throw FormatError(where + ": empty (no header)");
+  t.header = SplitCsvLine(line);
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    std::vector<std::string> f = SplitCsvLine(line);
+    if (f.size() != t.header.size()) {
+      throw FormatError(where + ":" + std::to_string(number) + ": " + std::to_string(f.size()) +
+                        " fields where the header has " + std::to_string(t.header.size()));
+    }
+    t.rows.push_back(std::move(f));
+  }
+  return t;
+}
+
+CsvTable ReadCsvTable(const std::string& path) { return ParseCsvTable(scenes::ReadFile(path), path); }
 
 void ReadPartials(const std::string& dir, ResultSet& into) {
   // The headers' first fields (rows of a configuration named "config" start with "config," too).

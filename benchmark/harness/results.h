@@ -54,6 +54,23 @@ std::string TrajectoryLine(const SuiteConfig& config, const sim::Episode& episod
 // The fields of one CSV line as scenes::CsvField writes them.
 std::vector<std::string> SplitCsvLine(const std::string& line);
 
+// A results CSV file (summary.csv, episodes.csv, paired.csv, timing.csv): its
+// header and rows, columns found by name, for the readers of a folder
+// (report, plots, tables).
+struct CsvTable {
+  std::string where;  // the file, for errors
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  // The column's index; -1 when the header has none.
+  int Column(const std::string& name) const;
+  // The same, or a FormatError naming the file and the column.
+  int Need(const std::string& name) const;
+};
+// Every row has the header's width (else a FormatError naming the line);
+// blank lines are skipped; no header is an error.
+CsvTable ParseCsvTable(const std::string& text, const std::string& where);
+CsvTable ReadCsvTable(const std::string& path);
+
 // Reads the partial files of `dir` into `into` (whole lines only: a line cut
 // short by a crash is dropped, and the file made to end with a newline again).
 void ReadPartials(const std::string& dir, ResultSet& into);

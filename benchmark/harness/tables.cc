@@ -13,15 +13,8 @@
 namespace zsn::bench {
 
 std::string SummaryTable(const std::string& text, const std::string& where) {
-  std::istringstream in(text);
-  std::string line;
-  if (!std::getline(in, line)) throw FormatError(where + ": empty (no header)");
-  const std::vector<std::string> header = SplitCsvLine(line);
-  auto column = [&](const std::string& name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw FormatError(where + ": no column '" + name + "'");
-    return static_cast<size_t>(it - header.begin());
-  };
+  const CsvTable t = ParseCsvTable(text, where);
+  auto column = [&](const std::string& name) { return static_cast<size_t>(t.Need(name)); };
   const size_t config = column("config"), target = column("target"), n = column("n");
   struct Metric {
     const char* name;
@@ -40,11 +33,8 @@ std::string SummaryTable(const std::string& text, const std::string& where) {
     columns.push_back({column(m.name), column(std::string(m.name) + "_lo"), column(std::string(m.name) + "_hi")});
   }
   int number = 1;
-  while (std::getline(in, line)) {
+  for (const std::vector<std::string>& f : t.rows) {
     ++number;
-    if (line.empty()) continue;
-    const std::vector<std::string> f = SplitCsvLine(line);
-    if (f.size() != header.size()) throw FormatError(where + ":" + std::to_string(number) + ": a row of another width");
     if (f[target] != "all") continue;
     std::vector<std::string> row = {f[config], f[n]};
     for (size_t k = 0; k < std::size(metrics); ++k) {

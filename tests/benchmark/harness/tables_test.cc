@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "benchmark/harness/results.h"
 #include "sim/api/error.h"
 
 namespace zsn::bench {
@@ -24,6 +25,28 @@ TEST(Tables, SummaryTableShowsTheAllRowsAligned) {
   } catch (const FormatError& e) {
     EXPECT_NE(std::string(e.what()).find("old.csv: no column 'sr'"), std::string::npos) << e.what();
   }
+}
+
+// The one reader of a results folder's CSV files (report, plots, tables).
+TEST(Tables, ACsvTableFindsColumnsByNameAndChecksEveryRowsWidth) {
+  const CsvTable t = ParseCsvTable("config,d0,spl\nfrontier,15.5,0.3\n\n\"a,b\",16,0\n", "e.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.Column("spl"), 2);
+  EXPECT_EQ(t.Column("sr"), -1);
+  EXPECT_EQ(t.rows[1][t.Need("config")], "a,b");
+  auto error = [](const std::string& text) -> std::string {
+    try {
+      const CsvTable x = ParseCsvTable(text, "e.csv");
+      x.Need("sr");
+    } catch (const FormatError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(error("config,sr\nfrontier,1\nrandom\n").find("e.csv:3: 1 fields where the header has 2"), std::string::npos);
+  EXPECT_NE(error("").find("e.csv: empty (no header)"), std::string::npos);
+  EXPECT_NE(error("config,spl\n").find("e.csv: no column 'sr'"), std::string::npos);
+  EXPECT_EQ(error("config,sr\nfrontier,1\n"), "no error");
 }
 
 }  // namespace
