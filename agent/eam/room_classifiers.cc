@@ -21,12 +21,7 @@ class ReasonerRoomClassifier final : public sbert::SceneClassifier {
     for (const std::string& o : objects) {
       if (const auto k = api::ObjectCategoryFromName(api::NormalizeLabel(o))) q.objects.push_back(*k);
     }
-    for (api::RoomType r : api::AllRoomTypes()) {
-      reasoning::Candidate c;
-      c.id = static_cast<int>(r);
-      c.room = r;
-      q.candidates.push_back(c);
-    }
+    q.candidates = reasoning::RoomCandidates();
     std::vector<double> p(api::kNumRoomTypes, 0.0);
     reasoning::Reply a;
     {

@@ -62,17 +62,6 @@ std::map<int, double> Scores(const rs::Request& request, const rs::Reply& reply)
   return s;
 }
 
-std::vector<rs::Candidate> RoomCandidates() {
-  std::vector<rs::Candidate> c;
-  for (api::RoomType r : api::AllRoomTypes()) {
-    rs::Candidate x;
-    x.id = static_cast<int>(r);
-    x.room = r;
-    c.push_back(x);
-  }
-  return c;
-}
-
 class ReasonerCommonsense final : public Commonsense {
  public:
   explicit ReasonerCommonsense(std::unique_ptr<rs::Reasoner> reasoner)
@@ -95,7 +84,7 @@ class ReasonerCommonsense final : public Commonsense {
     if (target != target_) Reset(target, seed_);
     if (in_room_.empty()) {
       rs::Request q = Question(rs::Question::kRooms);
-      q.candidates = RoomCandidates();
+      q.candidates = rs::RoomCandidates();
       const std::map<int, double> s = Scores(q, Ask(q));
       in_room_.assign(api::kNumRoomTypes, 0.0);
       for (const auto& [id, v] : s) in_room_[id] = v;
@@ -152,7 +141,7 @@ class ReasonerCommonsense final : public Commonsense {
     if (!objects.empty()) {
       rs::Request q = Question(rs::Question::kClassify);
       q.objects = objects;
-      q.candidates = RoomCandidates();
+      q.candidates = rs::RoomCandidates();
       for (const auto& [id, v] : Scores(q, Ask(q))) p[id] = v;
     }
     double sum = 0.0;

@@ -94,12 +94,7 @@ class MhrSelector final : public GoalSelector {
     rs::Request q;
     q.question = rs::Question::kRooms;
     q.target = target_;
-    for (api::RoomType r : api::AllRoomTypes()) {
-      rs::Candidate c;
-      c.id = static_cast<int>(r);
-      c.room = r;
-      q.candidates.push_back(c);
-    }
+    q.candidates = rs::RoomCandidates();
     const rs::Reply a = Ask(q);
     double mass = 0.0;
     for (const rs::Ranked& x : a.ranked) {

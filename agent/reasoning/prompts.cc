@@ -130,6 +130,17 @@ std::vector<int> CandidateIds(const Request& request) {
   return ids;
 }
 
+std::vector<Candidate> RoomCandidates() {
+  std::vector<Candidate> candidates;
+  for (api::RoomType r : api::AllRoomTypes()) {
+    Candidate c;
+    c.id = static_cast<int>(r);
+    c.room = r;
+    candidates.push_back(c);
+  }
+  return candidates;
+}
+
 PromptSet PromptSet::Load(const std::string& asked) {
   const std::string dir = api::ShippedPath(asked);
   PromptSet p;

@@ -99,4 +99,7 @@ class ScriptedReasoner final : public Reasoner {
 // The candidate ids of a request, in order.
 std::vector<int> CandidateIds(const Request& request);
 
+// One candidate per room type (id = the room type), for kRooms and kClassify.
+std::vector<Candidate> RoomCandidates();
+
 }  // namespace zsn::agent::reasoning

@@ -61,11 +61,10 @@ int64_t Whole(const toml::table& t, const char* key, const std::string& where, i
   return static_cast<int64_t>(v);
 }
 
-}  // namespace
 
-Suite ReadSuite(const std::string& path) { return ParseSuite(api::ReadFile(path), path); }
-
-Suite ParseSuite(const std::string& text, const std::string& path) {
+// `taken_by`: the suite ("FILE: suite") whose `configs` names this file, which
+// may not name a third; empty for a suite read on its own.
+Suite Parse(const std::string& text, const std::string& path, const std::string& taken_by) {
   toml::table root;
   try {
     root = toml::parse(text, path);
@@ -103,20 +102,13 @@ Suite ParseSuite(const std::string& text, const std::string& path) {
   const toml::array* configs = root["config"].as_array();
   if (!configs_from.empty()) {
     // Another suite's configuration table, for the same rows on other episodes.
+    if (!taken_by.empty()) {
+      throw FormatError(taken_by + ".configs: '" + path + "' takes its configurations from a third file; name that one");
+    }
     if (configs) throw FormatError(w + ".configs: a suite takes its [[config]] rows from another file or has its own, not both");
     const std::string other = (std::filesystem::path(path).parent_path() / configs_from).string();
     if (!std::filesystem::is_regular_file(other)) throw FormatError(w + ".configs: no suite file '" + other + "'");
-    const std::string other_text = api::ReadFile(other);
-    toml::table o;
-    try {
-      o = toml::parse(other_text, other);
-    } catch (const toml::parse_error&) {
-      // ParseSuite below names the error.
-    }
-    if (o["suite"]["configs"]) {
-      throw FormatError(w + ".configs: '" + other + "' takes its configurations from a third file; name that one");
-    }
-    s.configs = ParseSuite(other_text, other).configs;
+    s.configs = Parse(api::ReadFile(other), other, w).configs;
   } else if (!configs || configs->empty()) {
     throw FormatError(path + ": no [[config]] rows");
   }
@@ -158,5 +150,11 @@ Suite ParseSuite(const std::string& text, const std::string& path) {
   }
   return s;
 }
+
+}  // namespace
+
+Suite ReadSuite(const std::string& path) { return ParseSuite(api::ReadFile(path), path); }
+
+Suite ParseSuite(const std::string& text, const std::string& path) { return Parse(text, path, ""); }
 
 }  // namespace zsn::bench
