@@ -8,10 +8,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }
 
-void FieldFollower::SetField(cv::Mat cost_to_go, cv::Mat traversable, const Eigen::Vector2d& origin) {
+void FieldFollower::SetField(cv::Mat cost_to_go, cv::Mat traversable, const Eigen::Vector2d& origin,
+                             const Eigen::Vector2d& goal) {
   cost_ = std::move(cost_to_go);
   traversable_ = std::move(traversable);
   origin_ = origin;
+  goal_ = goal;
   needs_replan_ = false;
 }
 
@@ -63,12 +65,19 @@ double FieldFollower::Value(const api::Pose& pose, double heading) const {
   return value;
 }
 
+bool FieldFollower::Reached(const Eigen::Vector2d& here, bool collided) const {
+  const double cost = CostAt(here);
+  if (cost < config_.goal_tolerance) return true;
+  const bool within_a_step = cost < config_.goal_tolerance + config_.step;
+  return within_a_step && (collided || (here - goal_).norm() < config_.goal_tolerance);
+}
+
 std::optional<api::Action> FieldFollower::Next(const api::Pose& pose, bool collided) {
   if (collided) needs_replan_ = true;
+  const Eigen::Vector2d here(pose.x, pose.y);
+  if (!recovery_.active() && Reached(here, collided)) return std::nullopt;
   if (const std::optional<api::Action> a = recovery_.Next(collided)) return a;
   if (cost_.empty()) return std::nullopt;
-  const Eigen::Vector2d here(pose.x, pose.y);
-  if (CostAt(here) < config_.goal_tolerance) return std::nullopt;
   const double now = CostAt(here);
   // Every heading the robot can turn to: k turns left (k > 0) or right
   // (k < 0), worth its look-ahead value plus k turn penalties, if its first

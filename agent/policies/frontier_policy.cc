@@ -47,8 +47,8 @@ class RandomFrontier final : public GoalSelector {
 
 std::vector<ParamSpec> NearestParams() {
   std::vector<ParamSpec> p = LoopParams();
-  p.push_back({"switch_margin", 6.0, "m: another frontier must be this much cheaper to replace the current one"});
-  p.push_back({"turn_cost", 0.5, "m added per 30-degree turn needed to set off toward a frontier"});
+  p.push_back({"switch_margin", kSwitchMargin, "m: another frontier must be this much cheaper to replace the current one"});
+  p.push_back({"turn_cost", kTurnCost, "m added per 30-degree turn needed to set off toward a frontier"});
   return p;
 }
 

@@ -13,7 +13,12 @@
 
 namespace zsn::agent {
 
-std::unique_ptr<GoalSelector> MakeNearestFrontierSelector(double switch_margin = 6.0, double turn_cost = 0.5);
+// The nearest-frontier selector's defaults (tuned on procgen-val long episodes: docs/agents.md).
+constexpr double kSwitchMargin = 6.0;  // m
+constexpr double kTurnCost = 1.0;      // m per 30-degree turn to set off
+
+std::unique_ptr<GoalSelector> MakeNearestFrontierSelector(double switch_margin = kSwitchMargin,
+                                                          double turn_cost = kTurnCost);
 std::unique_ptr<GoalSelector> MakeRandomFrontierSelector(bool keep_goal = false);
 void RegisterFrontierPolicies(class PolicyRegistry& registry);
 

@@ -548,7 +548,7 @@ class NavigationLoop final : public Policy {
       return false;
     }
     api::DistanceField to_goal = api::WeightedDistances(v.traversable, {cell}, v.frame.resolution, v.weight, v.max_settled);
-    follower_.SetField(std::move(to_goal.cost), v.steppable, v.frame.origin);
+    follower_.SetField(std::move(to_goal.cost), v.steppable, v.frame.origin, v.frame.Center(cell));
     goal_ = goal;
     return true;
   }
@@ -579,9 +579,9 @@ class NavigationLoop final : public Policy {
   int facing_turns_ = 0;                      // turns made to face the frontier reached
   static constexpr double kFaceTolerance = M_PI / 4;  // a frontier within 45 degrees of the heading is in view
   static constexpr int kSmallestFrontier = 3;  // cells: a frontier segment smaller than this is noise
-  static constexpr int kMaxRegionVisits = 4;
-  static constexpr double kPointReach = 1.2;
-  static constexpr int kMaxPointTries = 8;   // unreachable search points dropped in one plan, at most  // m: a search point is approached at a reached cell this near it  // goals at unknown regions without a frontier, an episode
+  static constexpr int kMaxRegionVisits = 4;  // goals at unknown regions without a frontier, an episode
+  static constexpr double kPointReach = 1.2;  // m: a search point is approached at a reached cell this near it
+  static constexpr int kMaxPointTries = 8;    // unreachable search points dropped in one plan, at most
   std::vector<Eigen::Vector2d> spent_;  // waypoints reached while their frontier stayed
   std::string stop_reason_, no_plan_reason_;
   PartTimes times_;
@@ -607,7 +607,7 @@ const std::vector<ParamSpec>& LoopParams() {
       {"face_turns", 6, "turns at most to face a frontier whose waypoint was reached, before it is spent"},
       {"look_again", 3, "full looks around when nothing is left to go to, before stopping"},
       {"min_frontier_cells", 15, "frontier segments smaller than this (0.1 m cells) are goals only when no bigger one is left"},
-      {"turn_penalty", 0.3, "m of cost-to-go a turn must save (the follower)"},
+      {"turn_penalty", 0.4, "m of cost-to-go a turn must save (the follower)"},
       {"lookahead", 3, "forward steps the follower looks ahead on each heading"},
       {"clearance_cost", 2.0, "grid planner: extra step weight at the traversable edge"},
       {"min_unexplored_area", 2.0, "m^2: an unknown region this big next to reachable space forbids a stop"},

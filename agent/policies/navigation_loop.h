@@ -40,7 +40,7 @@ struct LoopConfig {
   double spent_radius = 0.5;       // m: frontiers with a waypoint this near a spent one are skipped
   double min_unexplored_area = 2.0;  // m^2: a bigger unknown region next to reachable space forbids a stop
   double clearance_cost = 2.0;     // grid planner: extra step weight at the traversable edge
-  double turn_penalty = 0.3;       // follower: m of cost-to-go a turn must save
+  double turn_penalty = 0.4;       // follower: m of cost-to-go a turn must save
   int lookahead = 3;               // follower: forward steps looked ahead on each heading
   double robot_radius = 0.18;      // m
   size_t max_planner_cells = 250000;  // work cap of one grid search

@@ -12,6 +12,8 @@ namespace {
 
 using testing::Apply;
 
+Eigen::Vector2d Centre(const cv::Point& c) { return {(c.x + 0.5) * 0.1, (c.y + 0.5) * 0.1}; }
+
 struct Walk {
   int forward = 0, turns = 0;
   api::Pose end;
@@ -20,7 +22,7 @@ struct Walk {
 
 Walk Follow(const cv::Mat& free, const cv::Point& goal, api::Pose start, int max_steps = 200) {
   FieldFollower f;
-  f.SetField(api::WeightedDistances(free, {goal}, 0.1).cost, free, {0, 0});
+  f.SetField(api::WeightedDistances(free, {goal}, 0.1).cost, free, {0, 0}, Centre(goal));
   Walk w;
   api::Pose p = start;
   for (int i = 0; i < max_steps; ++i) {
@@ -54,7 +56,7 @@ TEST(FieldFollower, FewTurnsToAGoalOffTheHeading) {
 TEST(FieldFollower, TurnsTheShortWayRound) {
   const cv::Mat open(60, 60, CV_8U, cv::Scalar(255));
   FieldFollower f;
-  f.SetField(api::WeightedDistances(open, {{30, 50}}, 0.1).cost, open, {0, 0});  // straight up (+y) from (3, 1)
+  f.SetField(api::WeightedDistances(open, {{30, 50}}, 0.1).cost, open, {0, 0}, Centre({30, 50}));  // straight up (+y) from (3, 1)
   EXPECT_EQ(f.Next({3.05, 1.05, 0.0}, false), api::Action::kTurnLeft);    // facing +x: a quarter turn left
   EXPECT_EQ(f.Next({3.05, 1.05, M_PI}, false), api::Action::kTurnRight);  // facing -x: a quarter turn right
   EXPECT_EQ(f.Next({3.05, 1.05, M_PI / 2}, false), api::Action::kMoveForward);
@@ -74,7 +76,7 @@ TEST(FieldFollower, GoesThroughTheGap) {
 TEST(FieldFollower, CollisionsStartARecovery) {
   const cv::Mat open(60, 60, CV_8U, cv::Scalar(255));
   FieldFollower f;
-  f.SetField(api::WeightedDistances(open, {{50, 30}}, 0.1).cost, open, {0, 0});
+  f.SetField(api::WeightedDistances(open, {{50, 30}}, 0.1).cost, open, {0, 0}, Centre({50, 30}));
   const api::Pose p{1.05, 3.05, 0.0};
   EXPECT_EQ(f.Next(p, true), api::Action::kMoveForward);
   EXPECT_TRUE(f.needs_replan());
@@ -87,5 +89,34 @@ TEST(FieldFollower, CollisionsStartARecovery) {
   EXPECT_EQ(f.Next(p, false), api::Action::kMoveForward);
 }
 
+// The field is weighted (three times a cell's length by a wall): a goal cell
+// by a wall costs 0.3 m from the next cell, above the tolerance of 0.2 m, so
+// a robot standing next to it found no heading nearer and turned to and fro
+// on the spot (the whole of one procgen-val episode, 460 steps). Standing
+// within the tolerance of the goal's point it is reached; one step away it is not.
+TEST(FieldFollower, StandingAtAGoalByAWallReachesIt) {
+  const cv::Mat open(60, 60, CV_8U, cv::Scalar(255));
+  const cv::Mat by_a_wall(60, 60, CV_32F, cv::Scalar(3.0f));
+  FieldFollower f;
+  f.SetField(api::WeightedDistances(open, {{50, 30}}, 0.1, by_a_wall).cost, open, {0, 0}, Centre({50, 30}));
+  const api::Pose next_cell{4.95, 3.05, M_PI / 2};  // 0.1 m from the goal's point, on a cell costing 0.3
+  EXPECT_GT(f.CostAt({next_cell.x, next_cell.y}), 0.2);
+  EXPECT_FALSE(f.Next(next_cell, false).has_value());
+  EXPECT_TRUE(f.Next({4.75, 3.05, M_PI / 2}, false).has_value());
+}
+
+// A bump within a step of the goal ends the path: the goal is as near as the
+// robot gets (pressing on, it slides to and fro along what the map does not
+// show). Further away a bump does not.
+TEST(FieldFollower, ABumpWithinAStepOfTheGoalReachesIt) {
+  const cv::Mat open(60, 60, CV_8U, cv::Scalar(255));
+  FieldFollower f;
+  f.SetField(api::WeightedDistances(open, {{50, 30}}, 0.1).cost, open, {0, 0}, Centre({50, 30}));
+  const api::Pose near{4.75, 3.05, M_PI / 2};  // 0.3 m from the goal's point, facing away
+  EXPECT_TRUE(f.Next(near, false).has_value());
+  EXPECT_FALSE(f.Next(near, true).has_value());
+  const api::Pose far{4.35, 3.05, 0.0};
+  EXPECT_EQ(f.Next(far, true), api::Action::kMoveForward);
+}
 }  // namespace
 }  // namespace zsn::agent

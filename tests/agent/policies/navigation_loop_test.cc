@@ -104,5 +104,25 @@ TEST(NavigationLoop, StopsWhenTheStrategyChoosesNothing) {
   EXPECT_EQ(r.steps, 12 + 11 + 1);  // the start's turn, one more look, the stop
 }
 
+// The declared flags (what `zsonbench policies` lists and a suite row is
+// keyed by) give the defaults of LoopConfig, one by one.
+TEST(NavigationLoop, TheDeclaredFlagsGiveTheConfigsDefaults) {
+  const LoopConfig d, c = LoopConfigFrom(Params{});
+  EXPECT_EQ(c.stop_distance, d.stop_distance);
+  EXPECT_EQ(c.min_confidence, d.min_confidence);
+  EXPECT_EQ(c.min_share, d.min_share);
+  EXPECT_EQ(c.candidate_confidence, d.candidate_confidence);
+  EXPECT_EQ(c.replan_every, d.replan_every);
+  EXPECT_EQ(c.initial_spin, d.initial_spin);
+  EXPECT_EQ(c.look_again, d.look_again);
+  EXPECT_EQ(c.face_turns, d.face_turns);
+  EXPECT_EQ(c.min_frontier_cells, d.min_frontier_cells);
+  EXPECT_EQ(c.clearance_cost, d.clearance_cost);
+  EXPECT_EQ(c.turn_penalty, d.turn_penalty);
+  EXPECT_EQ(c.lookahead, d.lookahead);
+  EXPECT_EQ(c.min_unexplored_area, d.min_unexplored_area);
+  EXPECT_EQ(c.explore_only, d.explore_only);
+}
+
 }  // namespace
 }  // namespace zsn::agent

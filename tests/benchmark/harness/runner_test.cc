@@ -330,7 +330,7 @@ stop_distance = 0.5
   const std::vector<std::string> before = Lines(Read("changed", "episodes.csv"));
   // The record: every declared parameter, defaults filled in, and the data.
   const nlohmann::json recorded = nlohmann::json::parse(Read("changed", "configs.json"));
-  EXPECT_DOUBLE_EQ(recorded["frontier"]["params"]["turn_penalty"].get<double>(), 0.3);
+  EXPECT_DOUBLE_EQ(recorded["frontier"]["params"]["turn_penalty"].get<double>(), 0.4);
   EXPECT_DOUBLE_EQ(recorded["random-close"]["params"]["stop_distance"].get<double>(), 0.5);
   EXPECT_EQ(recorded["frontier"]["max_steps"], 20);
   EXPECT_EQ(recorded["frontier"]["dataset"]["fnv1a64"].get<std::string>().size(), 16u);
@@ -468,7 +468,7 @@ TEST_F(RunnerTest, ShardsMergeIntoTheRowsOfOneRun) {
   // settings of a configuration is refused, naming it.
   EXPECT_EQ(nlohmann::json::parse(Read("merged", "configs.json")), nlohmann::json::parse(Read("whole", "configs.json")));
   nlohmann::json tampered = nlohmann::json::parse(Read("shard2", "configs.json"));
-  tampered["frontier"]["params"]["turn_penalty"] = 0.45;
+  tampered["frontier"]["params"]["turn_penalty"] = 0.5;
   scenes::WriteFileAtomic((dir_ / "shard2" / "configs.json").string(), tampered.dump());
   try {
     MergeResults(suite, dirs, (dir_ / "merged4").string());
@@ -476,7 +476,7 @@ TEST_F(RunnerTest, ShardsMergeIntoTheRowsOfOneRun) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("configuration 'frontier' was run under other settings"), std::string::npos)
         << e.what();
-    EXPECT_NE(std::string(e.what()).find("params.turn_penalty: 0.3 -> 0.45"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("params.turn_penalty: 0.4 -> 0.5"), std::string::npos) << e.what();
   }
   EXPECT_THROW(ParseShard("3/2"), Error);
   EXPECT_THROW(ParseShard("1-2"), Error);
