@@ -92,6 +92,9 @@ RunReport Coordinate(const Suite& suite, const RunOptions& options, int ranks) {
   }
   const std::vector<RowItem> none;
   const std::vector<RowItem>& todo = run && error.empty() ? run->todo() : none;
+  if (run && error.empty()) {
+    for (const std::string& w : run->report().warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  }
   Progress progress(run ? run->progress_label() + " (MPI)" : suite.name, todo.size(), options.progress && error.empty());
   size_t next = 0, finished = 0;
   int active = workers;

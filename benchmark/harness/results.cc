@@ -458,11 +458,14 @@ MergeReport MergeResults(const Suite& suite, const std::vector<std::string>& dir
     // Every shard's rows of a configuration made under the same settings.
     for (const auto& [name, got_settings] : ReadRecordedSettings(dir)) {
       auto [it, inserted] = settings.emplace(name, got_settings);
-      if (!inserted && it->second != got_settings) {
-        std::string what;
-        for (const std::string& c : SettingsChanges(it->second, got_settings)) what += "; " + c;
+      if (inserted) continue;
+      std::string what;
+      for (const std::string& c : SettingsChanges(it->second, got_settings)) what += "; " + c;
+      if (!what.empty()) {
         throw Error(dir + ": configuration '" + name + "' was run under other settings than in the other shards" + what);
       }
+      // The builds of the shards' rows, all of them.
+      it->second[kBuildsKey] = JoinBuilds(RecordedBuilds(it->second), RecordedBuilds(got_settings));
     }
     using Lines = std::map<RowKey, std::string>;
     const std::pair<Lines*, Lines*> parts[] = {

@@ -1,5 +1,6 @@
 #include "benchmark/harness/row_settings.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "agent/policies/policy.h"
@@ -39,6 +40,7 @@ void Changes(const nlohmann::json& before, const nlohmann::json& now, const std:
 }  // namespace
 
 const char* const kSettingsFile = "configs.json";
+const char* const kBuildsKey = "builds";
 
 nlohmann::json RowSettings(const Suite& suite, const SuiteConfig& config, const std::string& dataset_hash,
                            const std::string& episodes_hash) {
@@ -62,9 +64,32 @@ nlohmann::json RowSettings(const Suite& suite, const SuiteConfig& config, const 
 }
 
 std::vector<std::string> SettingsChanges(const nlohmann::json& before, const nlohmann::json& now) {
+  auto settings = [](nlohmann::json j) {
+    if (j.is_object()) j.erase(kBuildsKey);
+    return j;
+  };
   std::vector<std::string> out;
-  Changes(before, now, "", out);
+  Changes(settings(before), settings(now), "", out);
   return out;
+}
+
+std::vector<std::string> RecordedBuilds(const nlohmann::json& record) {
+  std::vector<std::string> out;
+  if (!record.is_object() || !record.contains(kBuildsKey)) return out;
+  const nlohmann::json& b = record.at(kBuildsKey);
+  if (!b.is_array()) throw FormatError(std::string(kSettingsFile) + ": '" + kBuildsKey + "' must be a list of revisions");
+  for (const nlohmann::json& r : b) {
+    if (!r.is_string()) throw FormatError(std::string(kSettingsFile) + ": '" + kBuildsKey + "' must be a list of revisions");
+    out.push_back(r.get<std::string>());
+  }
+  return out;
+}
+
+std::vector<std::string> JoinBuilds(std::vector<std::string> a, const std::vector<std::string>& b) {
+  for (const std::string& r : b) {
+    if (std::find(a.begin(), a.end(), r) == a.end()) a.push_back(r);
+  }
+  return a;
 }
 
 std::map<std::string, nlohmann::json> ReadRecordedSettings(const std::string& dir) {

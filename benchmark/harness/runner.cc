@@ -12,6 +12,7 @@
 #include <set>
 #include <thread>
 
+#include "benchmark/harness/build_info.h"
 #include "benchmark/harness/progress.h"
 #include "benchmark/harness/results.h"
 #include "benchmark/harness/row_settings.h"
@@ -212,17 +213,42 @@ void SuiteRun::Prepare() {
     }
     WritePartials(report_.out_dir, done_);
   }
-  for (const auto& [name, s] : now_) recorded[name] = s;
-  WriteRecordedSettings(report_.out_dir, recorded);
   size_t index = 0;
+  std::set<std::string> to_run;
   for (size_t c = 0; c < suite_.configs.size(); ++c) {
     for (size_t e = 0; e < episodes_.size(); ++e, ++index) {
       if (options_.shard_count > 1 && static_cast<int>(index % options_.shard_count) != options_.shard_index - 1) {
         continue;
       }
-      if (!done_.rows.count({suite_.configs[c].name, episodes_[e].id})) todo_.push_back({c, e});
+      if (!done_.rows.count({suite_.configs[c].name, episodes_[e].id})) {
+        todo_.push_back({c, e});
+        to_run.insert(suite_.configs[c].name);
+      }
     }
   }
+  // The builds of each configuration's rows: those of the rows kept, and this one if it runs rows.
+  for (auto& [name, s] : now_) {
+    int kept = 0;
+    for (const auto& [key, row] : done_.rows) kept += key.first == name;
+    std::vector<std::string> builds;
+    if (kept > 0) {
+      const auto it = recorded.find(name);
+      if (it != recorded.end()) builds = RecordedBuilds(it->second);
+      if (builds.empty()) builds.push_back("(not recorded)");
+    }
+    if (to_run.count(name)) builds = JoinBuilds(builds, {GitRevision()});
+    if (builds.size() > 1) {
+      std::string list;
+      for (const std::string& b : builds) list += (list.empty() ? "" : ", ") + b;
+      report_.warnings.push_back("configuration '" + name + "': its rows come from more than one build (" + list +
+                                 "; " + std::to_string(kept) +
+                                 " kept from before). The code revision is not a setting, so they were kept; if "
+                                 "the code changed what they do, run into a new folder (--out)");
+    }
+    s[kBuildsKey] = builds;
+    recorded[name] = s;
+  }
+  WriteRecordedSettings(report_.out_dir, recorded);
   report_.resumed = static_cast<int>(done_.rows.size());
   writer_ = std::make_unique<PartialWriter>(report_.out_dir);
 }
@@ -300,6 +326,7 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
   std::atomic<size_t> next{0};
   size_t finished = 0;
   std::string write_error;  // the first failed append (guarded by `mutex`)
+  for (const std::string& w : run.report().warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   if (options.progress) std::fprintf(stderr, "%s\n", run.EstimateLine(options.workers).c_str());
   Progress progress(run.progress_label(), todo.size(), options.progress);
   auto work = [&] {

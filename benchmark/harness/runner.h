@@ -40,6 +40,9 @@ struct RunReport {
   int dropped = 0;    // rows of changed configurations dropped (force)
   int failures = 0;   // rows with a failure_reason
   int missing = 0;    // pairs of the suite not in this folder (other shards')
+  // Said before the run (stderr): configurations whose rows come from more
+  // than one build (row_settings.h).
+  std::vector<std::string> warnings;
 };
 
 // A row's seed (its agent's and its simulated sensors' randomness): the

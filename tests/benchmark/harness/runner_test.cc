@@ -17,6 +17,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "benchmark/harness/build_info.h"
 #include "benchmark/harness/plots.h"
 #include "benchmark/harness/results.h"
 #include "benchmark/harness/show.h"
@@ -334,6 +335,8 @@ stop_distance = 0.5
   EXPECT_DOUBLE_EQ(recorded["random-close"]["params"]["stop_distance"].get<double>(), 0.5);
   EXPECT_EQ(recorded["frontier"]["max_steps"], 20);
   EXPECT_EQ(recorded["frontier"]["dataset"]["fnv1a64"].get<std::string>().size(), 16u);
+  EXPECT_EQ(recorded["frontier"]["builds"], nlohmann::json::array({GitRevision()}));  // the build that made its rows
+  EXPECT_TRUE(first.warnings.empty());
   const nlohmann::json run = nlohmann::json::parse(Read("changed", "run.json"));
   EXPECT_EQ(run["settings"], recorded);
   // The libraries that make the rows, each with a version.
@@ -400,6 +403,32 @@ stop_distance = 0.5
   }
 }
 
+// The code revision is not a setting: a resumed run keeps rows an older build
+// made, and says so when one configuration's rows come from two builds.
+TEST_F(RunnerTest, RowsOfTwoBuildsInOneConfigurationAreSaid) {
+  Suite suite = ReadSuite((dir_ / "suite.toml").string());
+  suite.limit = 1;
+  const RunReport first = RunSuite(suite, Options("builds", 1));
+  EXPECT_TRUE(first.warnings.empty());
+  // As if an older build had made them.
+  nlohmann::json recorded = nlohmann::json::parse(Read("builds", "configs.json"));
+  for (auto& [name, record] : recorded.items()) record["builds"] = {"0123456789ab"};
+  scenes::WriteFileAtomic((dir_ / "builds" / "configs.json").string(), recorded.dump(1));
+  const RunReport same = RunSuite(suite, Options("builds", 1));  // nothing to run: nothing mixed
+  EXPECT_EQ(same.ran, 0);
+  EXPECT_TRUE(same.warnings.empty());
+  suite.limit = 2;
+  const RunReport more = RunSuite(suite, Options("builds", 1));
+  EXPECT_GT(more.ran, 0);
+  ASSERT_EQ(more.warnings.size(), suite.configs.size());
+  EXPECT_NE(more.warnings[0].find("0123456789ab, " + std::string(GitRevision())), std::string::npos) << more.warnings[0];
+  EXPECT_NE(more.warnings[0].find("--out"), std::string::npos) << more.warnings[0];
+  const nlohmann::json now = nlohmann::json::parse(Read("builds", "configs.json"));
+  EXPECT_EQ(now[suite.configs[0].name]["builds"], nlohmann::json::array({"0123456789ab", GitRevision()}));
+  // The settings are unchanged: nothing was dropped.
+  EXPECT_EQ(more.dropped, 0);
+}
+
 TEST_F(RunnerTest, BadSuitesStopBeforeAnyWork) {
   auto error = [&](const std::string& text) {
     scenes::WriteFileAtomic((dir_ / "bad.toml").string(), text);
@@ -444,6 +473,9 @@ TEST_F(RunnerTest, ShardsMergeIntoTheRowsOfOneRun) {
   EXPECT_EQ(m.written.rows, 8);
   EXPECT_EQ(m.written.missing, 0);
   for (const char* f : {"episodes.csv", "summary.csv", "trajectories.jsonl"}) EXPECT_EQ(Read("merged", f), Read("whole", f)) << f;
+  // The builds of the shards' rows: one build here, so one.
+  EXPECT_EQ(nlohmann::json::parse(Read("merged", "configs.json"))["frontier"]["builds"],
+            nlohmann::json::array({GitRevision()}));
   // Two shards of three: the rows there are, and how many are missing.
   const MergeReport part = MergeResults(suite, {dirs[0], dirs[1]}, (dir_ / "part").string());
   EXPECT_GT(part.written.missing, 0);
