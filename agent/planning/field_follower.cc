@@ -65,8 +65,7 @@ double FieldFollower::Value(const api::Pose& pose, double heading) const {
   return value;
 }
 
-bool FieldFollower::Reached(const Eigen::Vector2d& here, bool collided) const {
-  const double cost = CostAt(here);
+bool FieldFollower::Reached(const Eigen::Vector2d& here, double cost, bool collided) const {
   if (cost < config_.goal_tolerance) return true;
   const bool within_a_step = cost < config_.goal_tolerance + config_.step;
   return within_a_step && (collided || (here - goal_).norm() < config_.goal_tolerance);
@@ -75,10 +74,10 @@ bool FieldFollower::Reached(const Eigen::Vector2d& here, bool collided) const {
 std::optional<api::Action> FieldFollower::Next(const api::Pose& pose, bool collided) {
   if (collided) needs_replan_ = true;
   const Eigen::Vector2d here(pose.x, pose.y);
-  if (!recovery_.active() && Reached(here, collided)) return std::nullopt;
+  const double now = CostAt(here);  // +inf without a field
+  if (!recovery_.active() && Reached(here, now, collided)) return std::nullopt;
   if (const std::optional<api::Action> a = recovery_.Next(collided)) return a;
   if (cost_.empty()) return std::nullopt;
-  const double now = CostAt(here);
   // Every heading the robot can turn to: k turns left (k > 0) or right
   // (k < 0), worth its look-ahead value plus k turn penalties, if its first
   // step gets nearer the goal. Turn toward the best one (forward when it is

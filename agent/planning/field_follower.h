@@ -61,7 +61,7 @@ class FieldFollower {
  private:
   bool Passable(const Eigen::Vector2d& p) const;
   double Value(const api::Pose& pose, double heading) const;
-  bool Reached(const Eigen::Vector2d& here, bool collided) const;
+  bool Reached(const Eigen::Vector2d& here, double cost, bool collided) const;  // cost: CostAt(here)
   FieldFollowerConfig config_;
   cv::Mat cost_, traversable_;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero(), goal_ = Eigen::Vector2d::Zero();
