@@ -3,10 +3,12 @@
 #include <octomap/OcTree.h>
 
 #include <cmath>
+#include <limits>
 
 #include <opencv2/imgproc.hpp>
 
 #include "agent/perception/detector.h"
+#include "sim/api/error.h"
 
 namespace zsn::agent {
 
@@ -22,6 +24,20 @@ struct OccupancyMap::Impl {
   cv::Rect dirty;  // cells whose voxels changed since the 2D grid was last projected
   void Touch(const cv::Rect& r) { known = known.empty() ? r : (known | r); }
   explicit Impl(const OccupancyMapConfig& c) : config(c), tree(c.resolution) {}
+
+  // The incremental projection (config.incremental). The height band is the
+  // voxel levels the projection reads; each band voxel over the grid keeps its
+  // log-odds here (NaN: no leaf yet), as the tree holds it.
+  int n = 0;                                   // grid side, cells
+  int levels = 0;                              // band levels
+  octomap::key_type key_x0 = 0, key_y0 = 0, key_z0 = 0;  // the voxel of cell (0, 0), the band's lowest level
+  std::vector<uint8_t> floor_level;            // per band level: the floor (free whatever its voxel says)
+  std::vector<float> band;                     // [level][row][col] log-odds
+  std::vector<uint8_t> known_count;            // per cell: band voxels with a leaf
+  std::vector<uint8_t> occupied_count;         // per cell: occupied band voxels above the floor
+  mutable std::vector<int> pending;            // cells whose counts changed since they were written
+  mutable std::vector<uint8_t> is_pending;
+  float hit = 0, miss = 0, clamp_min = 0, clamp_max = 0, occupied_at = 0;  // the tree's log-odds settings
 };
 
 OccupancyMap::OccupancyMap(const api::Pose& start, const OccupancyMapConfig& config)
@@ -35,6 +51,112 @@ OccupancyMap::OccupancyMap(const api::Pose& start, const OccupancyMapConfig& con
   const double r = config.resolution;
   impl_->origin = Eigen::Vector2d(std::floor((start.x - 0.5 * config.size) / r) * r,
                                   std::floor((start.y - 0.5 * config.size) / r) * r);
+  if (config.incremental) InitBand();
+}
+
+void OccupancyMap::InitBand() {
+  Impl& m = *impl_;
+  const OccupancyMapConfig& c = m.config;
+  octomap::OcTree& t = m.tree;
+  m.n = m.grid.cols;
+  // The band: the levels the projection's box query reaches that pass its
+  // height test (see Project), with the same conversions.
+  octomap::OcTreeKey lo, hi;
+  if (!t.coordToKeyChecked(octomap::point3d(0.0f, 0.0f, -0.05f), lo) ||
+      !t.coordToKeyChecked(octomap::point3d(0.0f, 0.0f, static_cast<float>(c.robot_height)), hi)) {
+    throw Error("occupancy map: the height band is outside the octree");
+  }
+  const double half = 0.5 * t.getResolution();
+  int first = -1;
+  for (int k = lo[2]; k <= hi[2]; ++k) {
+    const double z = t.keyToCoord(static_cast<octomap::key_type>(k));
+    if (z + half < -0.05 || z - half > c.robot_height) continue;
+    if (first < 0) first = k;
+    if (k != first + static_cast<int>(m.floor_level.size())) throw Error("occupancy map: the height band has a gap");
+    m.floor_level.push_back(z < c.min_obstacle_z);
+  }
+  if (first < 0) throw Error("occupancy map: the height band holds no voxel level");
+  m.key_z0 = static_cast<octomap::key_type>(first);
+  m.levels = static_cast<int>(m.floor_level.size());
+  // The voxel column of a cell: the projection maps a voxel to the cells its
+  // square covers; on this grid (edges on multiples of the resolution) that is
+  // one cell, the same for every column: check both ends of both axes.
+  const Eigen::Vector2d c0 = Center(cv::Point(0, 0));
+  m.key_x0 = t.coordToKey(c0.x());
+  m.key_y0 = t.coordToKey(c0.y());
+  for (int i : {0, m.n - 1}) {
+    const double x = t.keyToCoord(static_cast<octomap::key_type>(m.key_x0 + i));
+    const double y = t.keyToCoord(static_cast<octomap::key_type>(m.key_y0 + i));
+    if (ToCell(x - half + 1e-6, y - half + 1e-6) != cv::Point(i, i) ||
+        ToCell(x + half - 1e-6, y + half - 1e-6) != cv::Point(i, i)) {
+      throw Error("occupancy map: the grid's cells are not the octree's voxel columns");
+    }
+  }
+  const size_t cells = static_cast<size_t>(m.n) * m.n;
+  m.band.assign(cells * m.levels, std::numeric_limits<float>::quiet_NaN());
+  m.known_count.assign(cells, 0);
+  m.occupied_count.assign(cells, 0);
+  m.is_pending.assign(cells, 0);
+  m.hit = static_cast<float>(t.getProbHitLog());
+  m.miss = static_cast<float>(t.getProbMissLog());
+  m.clamp_min = static_cast<float>(t.getClampingThresMinLog());
+  m.clamp_max = static_cast<float>(t.getClampingThresMaxLog());
+  m.occupied_at = static_cast<float>(t.getOccupancyThresLog());
+}
+
+void OccupancyMap::Update(const void* key, bool occupied) {
+  Impl& m = *impl_;
+  const auto& k = *static_cast<const octomap::OcTreeKey*>(key);
+  if (!m.config.incremental) {
+    m.tree.updateNode(k, occupied, true);
+    return;
+  }
+  const int x = static_cast<int>(k[0]) - static_cast<int>(m.key_x0);
+  const int y = static_cast<int>(k[1]) - static_cast<int>(m.key_y0);
+  const int level = static_cast<int>(k[2]) - static_cast<int>(m.key_z0);
+  if (x < 0 || y < 0 || x >= m.n || y >= m.n || level < 0 || level >= m.levels) {
+    m.tree.updateNode(k, occupied, true);  // outside the band: the projection never reads it
+    return;
+  }
+  const size_t cell = static_cast<size_t>(y) * m.n + x;
+  float& v = m.band[static_cast<size_t>(level) * m.n * m.n + cell];
+  const float update = occupied ? m.hit : m.miss;
+  const bool had = !std::isnan(v);
+  // OcTree::updateNode's own early abort (a leaf at the bound the update
+  // pushes toward does not change), without its search.
+  if (had && ((update >= 0 && v >= m.clamp_max) || (update <= 0 && v <= m.clamp_min))) return;
+  const bool was_occupied = had && v >= m.occupied_at;
+  const octomap::OcTreeNode* node = m.tree.updateNode(k, occupied, true);
+  v = node->getLogOdds();
+  const bool now_occupied = m.tree.isNodeOccupied(node);
+  if (!had) ++m.known_count[cell];
+  if (!m.floor_level[level] && was_occupied != now_occupied) {
+    m.occupied_count[cell] = static_cast<uint8_t>(m.occupied_count[cell] + (now_occupied ? 1 : -1));
+  }
+  if ((!had || was_occupied != now_occupied) && !m.is_pending[cell]) {
+    m.is_pending[cell] = 1;
+    m.pending.push_back(static_cast<int>(cell));
+  }
+}
+
+void OccupancyMap::ApplyPending(const cv::Rect& window) const {
+  Impl& m = *impl_;
+  size_t kept = 0;
+  for (const int cell : m.pending) {
+    const int x = cell % m.n, y = cell / m.n;
+    if (!window.contains(cv::Point(x, y))) {  // as re-projecting: a cell outside the window waits for one
+      m.pending[kept++] = cell;
+      continue;
+    }
+    m.is_pending[cell] = 0;
+    uint8_t& g = m.grid.at<uint8_t>(y, x);
+    if (m.occupied_count[cell] > 0 || m.bumps.at<uint8_t>(y, x)) {
+      g = static_cast<uint8_t>(Cell::kObstacle);
+    } else if (m.known_count[cell] > 0) {
+      g = static_cast<uint8_t>(Cell::kFree);
+    }
+  }
+  m.pending.resize(kept);
 }
 
 OccupancyMap::~OccupancyMap() = default;
@@ -138,8 +260,17 @@ void OccupancyMap::Integrate(const api::Observation& o, const api::SensorSpec& s
   // Lazy updates and no updateInnerOccupancy(): the projection reads only
   // leaves (their own log-odds), so the inner nodes' summaries are never needed,
   // and refreshing them walked the whole tree every frame.
-  for (const auto& k : free_cells) m.tree.updateNode(k, false, true);
-  m.tree.insertPointCloud(hits, eye, -1.0, true, true);
+  for (const auto& k : free_cells) Update(&k, false);
+  if (c.incremental) {
+    // OcTree::insertPointCloud(hits, eye, -1, lazy, discretize), its updates
+    // one by one.
+    octomap::KeySet free_keys, occupied_keys;
+    m.tree.computeDiscreteUpdate(hits, eye, free_keys, occupied_keys, -1.0);
+    for (const auto& k : free_keys) Update(&k, false);
+    for (const auto& k : occupied_keys) Update(&k, true);
+  } else {
+    m.tree.insertPointCloud(hits, eye, -1.0, true, true);
+  }
   if (c.project_window) {
     // Only voxels within `reach` of the eye changed: re-project that square
     // (with a margin of two voxels), clipped to the map.
@@ -181,9 +312,16 @@ void OccupancyMap::MarkCollision(const api::Pose& before, const api::Pose& after
 
 void OccupancyMap::Flush() const {
   if (impl_->dirty.empty()) return;
-  const cv::Rect window = impl_->dirty;
+  cv::Rect window = impl_->dirty;
   impl_->dirty = cv::Rect();
-  Project(window);
+  if (!impl_->config.incremental) {
+    Project(window);
+    return;
+  }
+  window &= cv::Rect(0, 0, impl_->grid.cols, impl_->grid.rows);
+  if (window.empty()) return;
+  impl_->Touch(window);
+  ApplyPending(window);
 }
 
 void OccupancyMap::Project(cv::Rect window) const {

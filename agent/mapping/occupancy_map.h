@@ -23,6 +23,13 @@ struct OccupancyMapConfig {
   double min_obstacle_z = 0.15;
   double max_range = 4.9;      // depth beyond this (clamped far readings) only clears space
   bool project_window = true;  // re-project only the square a frame's rays reach (false: the whole octree)
+  // Keep the 2D grid from the octree's changes as they are made: a column
+  // count of the height band's known and occupied voxels per cell, and the
+  // band's log-odds beside the tree (updates the tree would leave unchanged,
+  // at a clamping bound, skip its search). false: re-project the octree's
+  // leaves in the window when the grid is read (the reference; the same grid,
+  // cell for cell, a test checks).
+  bool incremental = true;
 };
 
 enum class Cell : uint8_t { kUnknown = 0, kFree = 1, kObstacle = 2 };
@@ -101,6 +108,9 @@ class OccupancyMap {
   // next read (a planner reads it every few steps, not every frame).
   void Flush() const;
   void Project(cv::Rect window) const;
+  void InitBand();
+  void Update(const void* key, bool occupied);  // an octomap::OcTreeKey
+  void ApplyPending(const cv::Rect& window) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,10 +1,12 @@
 // Speed of the agent's mapping (issue: navigation stack, section 7), on the
 // frames of a real drive: the frontier policy's first 200 steps of an episode
 // in a furnished procedural house (Sweet Home 3D models), at 160x120.
-//   BM_MapIntegrate/1/1 OccupancyMap::Integrate per frame, the 2D grid read
-//                       (re-projecting only the squares the rays reached) every frame
-//   BM_MapIntegrate/1/5 the same, the grid read every 5 frames (as the loop plans)
-//   BM_MapIntegrate/0/1 re-projecting the whole octree at every read
+//   BM_MapIntegrate/1/1/1 OccupancyMap::Integrate per frame, the 2D grid kept
+//                       from the octree's changes (the default) and read every frame
+//   BM_MapIntegrate/1/5/1 the same, the grid read every 5 frames (as the loop plans)
+//   BM_MapIntegrate/1/R/0 the grid re-projected from the octree's leaves in the
+//                       squares the rays reached when it is read (every R frames)
+//   BM_MapIntegrate/0/1/0 re-projecting the whole octree at every read
 //   BM_Frontiers        FindFrontiers on the map after the drive
 // Items are frames; the map is rebuilt from empty in every iteration, so a
 // figure is the mean over a drive whose map grows from nothing.
@@ -83,6 +85,7 @@ void BM_MapIntegrate(benchmark::State& state) {
   const Drive& d = TheDrive();
   agent::OccupancyMapConfig c;
   c.project_window = state.range(0) != 0;
+  c.incremental = state.range(2) != 0;
   for (auto _ : state) {
     agent::OccupancyMap map(d.frames.front().pose, c);
     const int read_every = static_cast<int>(state.range(1));
@@ -95,9 +98,15 @@ void BM_MapIntegrate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(d.frames.size()));
   state.counters["frames"] = static_cast<double>(d.frames.size());
 }
-// {window projection, frames between reads of the 2D grid}: the loop reads it
-// when it plans (every 5 steps by default).
-BENCHMARK(BM_MapIntegrate)->Args({1, 1})->Args({1, 5})->Args({0, 1})->Unit(benchmark::kMillisecond);
+// {window projection, frames between reads of the 2D grid, incremental}: the
+// loop reads the grid when it plans (every 5 steps by default).
+BENCHMARK(BM_MapIntegrate)
+    ->Args({1, 1, 1})
+    ->Args({1, 5, 1})
+    ->Args({1, 1, 0})
+    ->Args({1, 5, 0})
+    ->Args({0, 1, 0})
+    ->Unit(benchmark::kMillisecond);
 
 // The EAM's update per frame without inpainter calls (issue: EAM, section 6):
 // the object layer, the scene description classified by the shipped

@@ -1,6 +1,7 @@
 // Speed of the simulator (issue: simulator, section 8). Each figure is run
 // beside its bare limit in the same process:
-//   BM_Render/<w>/<h>       our frame: RGB + instance ids + depth, with readbacks
+//   BM_Render/<w>/<h>/<cull> our frame: RGB + instance ids + depth, with readbacks
+//                           (cull 1: parts outside the frustum left out, the default; 0: all drawn)
 //   BM_BareDraw/<w>/<h>     the same triangles, constant colour, RGBA + depth readback
 //   BM_EnvStep              Env::Step at 160x120 (physics + render), one thread
 //   BM_EnvStepWorkers/N     N Envs stepping at once in N threads of one process (items/s = total steps/s)
@@ -11,6 +12,7 @@
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -67,18 +69,50 @@ void BM_Render(benchmark::State& state) {
   const House& h = TheHouse();
   sim::RendererConfig c;
   c.sensor = Size(state);
+  c.cull = state.range(2) != 0;
   auto r = sim::Renderer::Make(h.mesh, c);
   api::Observation o;
   api::Pose p = h.view;
+  double drawn = 0.0;
   for (auto _ : state) {
     p.yaw += 0.01;
     r->Render(p, &o);
+    drawn += static_cast<double>(r->drawn_triangles());
     benchmark::DoNotOptimize(o.depth.data.data());
   }
   state.counters["triangles"] = static_cast<double>(r->triangles());
+  state.counters["drawn"] = drawn / static_cast<double>(std::max<int64_t>(1, state.iterations()));
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Render)->Args({160, 120})->Args({640, 480})->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Render)->Args({80, 60, 1})->Args({160, 120, 1})->Args({160, 120, 0})->Args({640, 480, 1})->Args({640, 480, 0})->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// What an episode pays before its first frame: a context, the program (and
+// llvmpipe's JIT of its shaders at the first draw), the mesh upload.
+void BM_RendererMakeAndFirstFrame(benchmark::State& state) {
+  const House& h = TheHouse();
+  sim::RendererConfig c;
+  api::Observation o;
+  for (auto _ : state) {
+    auto r = sim::Renderer::Make(h.mesh, c);
+    r->Render(h.view, &o);
+    benchmark::DoNotOptimize(o.depth.data.data());
+  }
+}
+BENCHMARK(BM_RendererMakeAndFirstFrame)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// An Env for an episode (renderer, physics world, detector) and its Reset.
+void BM_EnvMakeAndReset(benchmark::State& state) {
+  const House& h = TheHouse();
+  sim::Episode e;
+  e.id = "bench";
+  e.start = h.view;
+  for (auto _ : state) {
+    sim::Env env(h.scene, sim::EnvConfig{});
+    const api::Observation o = env.Reset(e);
+    benchmark::DoNotOptimize(o.depth.data.data());
+  }
+}
+BENCHMARK(BM_EnvMakeAndReset)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void BM_BareDraw(benchmark::State& state) {
   const House& h = TheHouse();

@@ -10,7 +10,9 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -76,6 +78,35 @@ Eigen::Vector3f Lit(const Eigen::Vector3f& colour, const Eigen::Vector3f& normal
   return (colour * light).cwiseMin(Eigen::Vector3f::Ones());
 }
 
+// A run of the index buffer (one part, or neighbouring parts merged) and the
+// bounding box of its vertices.
+struct Chunk {
+  GLsizei first = 0;  // in indices
+  GLsizei count = 0;
+  Eigen::Vector3f lo, hi;
+};
+
+// True if no point of the box can be inside the clip volume: all eight
+// corners lie outside one of its six planes. Conservative (a box outside the
+// frustum but across no single plane is drawn).
+bool OutsideFrustum(const Eigen::Matrix4f& vp, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
+  int outside[6] = {0, 0, 0, 0, 0, 0};
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector4f p(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z(), 1.0f);
+    const Eigen::Vector4f c = vp * p;
+    outside[0] += c.x() < -c.w();
+    outside[1] += c.x() > c.w();
+    outside[2] += c.y() < -c.w();
+    outside[3] += c.y() > c.w();
+    outside[4] += c.z() < -c.w();
+    outside[5] += c.z() > c.w();
+  }
+  for (int n : outside) {
+    if (n == 8) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -86,6 +117,10 @@ struct Renderer::Impl {
   GLint view_projection_loc = -1;
   GLsizei index_count = 0;
   size_t triangles = 0;
+  size_t drawn_triangles = 0;
+  std::vector<Chunk> chunks;            // in index order
+  std::vector<GLsizei> draw_counts;     // per visible run, reused
+  std::vector<const void*> draw_starts;
   std::vector<float> depth_buffer;
   std::vector<uint8_t> rgba_buffer;
 
@@ -114,6 +149,7 @@ Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Renderer::~Renderer() = default;
 const RendererConfig& Renderer::config() const { return impl_->config; }
 size_t Renderer::triangles() const { return impl_->triangles; }
+size_t Renderer::drawn_triangles() const { return impl_->drawn_triangles; }
 
 std::unique_ptr<Renderer> Renderer::Make(const scenes::HouseMesh& mesh, const RendererConfig& config) {
   auto impl = std::make_unique<Impl>();
@@ -152,6 +188,18 @@ std::unique_ptr<Renderer> Renderer::Make(const scenes::HouseMesh& mesh, const Re
   for (const scenes::MeshPart& part : mesh.parts) {
     if (!config.ceilings && part.kind == scenes::MeshKind::kCeiling) continue;
     const uint32_t base = static_cast<uint32_t>(vertices.size());
+    if (!part.indices.empty()) {
+      Chunk c;
+      c.first = static_cast<GLsizei>(indices.size());
+      c.count = static_cast<GLsizei>(part.indices.size());
+      c.lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity());
+      c.hi = -c.lo;
+      for (uint32_t i : part.indices) {
+        c.lo = c.lo.cwiseMin(part.vertices[i]);
+        c.hi = c.hi.cwiseMax(part.vertices[i]);
+      }
+      impl->chunks.push_back(c);
+    }
     for (size_t i = 0; i < part.vertices.size(); ++i) {
       Vertex v;
       const Eigen::Vector3f lit = Lit(part.colour, part.normals[i]);
@@ -223,7 +271,40 @@ void Renderer::Render(const api::Pose& pose, api::Observation* out) {
   glUseProgram(r.program);
   glUniformMatrix4fv(r.view_projection_loc, 1, GL_FALSE, vp.data());
   glBindVertexArray(r.vao);
-  glDrawElements(GL_TRIANGLES, r.index_count, GL_UNSIGNED_INT, nullptr);
+  if (!r.config.cull) {
+    glDrawElements(GL_TRIANGLES, r.index_count, GL_UNSIGNED_INT, nullptr);
+    r.drawn_triangles = r.triangles;
+  } else {
+    // The visible parts in their order in the buffer (so equal depths resolve
+    // as in one draw of everything), neighbouring ones as one run.
+    r.draw_counts.clear();
+    r.draw_starts.clear();
+    GLsizei run_first = 0, run_count = 0;
+    size_t drawn = 0;
+    for (const Chunk& c : r.chunks) {
+      if (OutsideFrustum(vp, c.lo, c.hi)) continue;
+      drawn += static_cast<size_t>(c.count);
+      if (run_count > 0 && run_first + run_count == c.first) {
+        run_count += c.count;
+        continue;
+      }
+      if (run_count > 0) {
+        r.draw_counts.push_back(run_count);
+        r.draw_starts.push_back(reinterpret_cast<const void*>(static_cast<uintptr_t>(run_first) * sizeof(uint32_t)));
+      }
+      run_first = c.first;
+      run_count = c.count;
+    }
+    if (run_count > 0) {
+      r.draw_counts.push_back(run_count);
+      r.draw_starts.push_back(reinterpret_cast<const void*>(static_cast<uintptr_t>(run_first) * sizeof(uint32_t)));
+    }
+    if (!r.draw_counts.empty()) {
+      glMultiDrawElements(GL_TRIANGLES, r.draw_counts.data(), GL_UNSIGNED_INT, r.draw_starts.data(),
+                          static_cast<GLsizei>(r.draw_counts.size()));
+    }
+    r.drawn_triangles = drawn / 3;
+  }
 
   const int w = s.width, h = s.height;
   const size_t n = static_cast<size_t>(w) * h;

@@ -20,6 +20,11 @@ struct RendererConfig {
   bool depth = true;      // read back depth
   bool instance = true;   // read back instance ids
   bool ceilings = true;   // draw ceiling parts
+  // Leave out of the draw the parts whose bounding box lies wholly outside the
+  // view frustum (they could give no fragment). The images are the same with
+  // it off (a test checks byte for byte); vertex work dominates on llvmpipe at
+  // small images and a view sees about a fifth of a house.
+  bool cull = true;
   // llvmpipe's rasterizer threads (LP_NUM_THREADS), process-wide and read when
   // the first context is made; an LP_NUM_THREADS already in the environment
   // wins. 0 rasterizes in the calling thread: per worker that is about twice as
@@ -42,6 +47,8 @@ class Renderer {
 
   const RendererConfig& config() const;
   size_t triangles() const;
+  // Triangles handed to the last Render's draw (all of them without culling).
+  size_t drawn_triangles() const;
 
  private:
   struct Impl;

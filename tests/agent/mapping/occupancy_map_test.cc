@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "agent/mapping/frontiers.h"
+#include "scenes/furnish/furnisher.h"
+#include "scenes/procgen/house_generator.h"
+#include "sim/api/rng.h"
 #include "sim/env/env.h"
 #include "tests/scenes/fixtures.h"
 
@@ -123,6 +126,60 @@ TEST(OccupancyMap, WindowedProjectionEqualsProjectingTheWholeTree) {
     if (i < actions.size()) o = s.env->Step(*api::ActionFromLetter(actions[i]));
   }
   EXPECT_GT(cv::countNonZero(windowed.grid() == static_cast<int>(Cell::kFree)), 1000);
+}
+
+// The grid kept from the octree's changes as they are made is the grid
+// re-projected from the octree's leaves, cell for cell, after every frame of a
+// 300-step seeded random walk through a furnished generated house (bumps and
+// slides marked as the loop marks them), the grid read every frame or every
+// third one (the windows then pile up before they are projected).
+TEST(OccupancyMap, IncrementalProjectionEqualsReprojectingTheOctree) {
+  scenes::Layout layout = scenes::GenerateHouse(1002);
+  scenes::Furnish(layout, 1002);
+  auto scene = sim::SceneModel::FromLayout(layout, scenes::BuildHouseMesh(layout));
+  std::vector<cv::Point> cells;
+  cv::findNonZero(scene->nav().navigable(), cells);
+  ASSERT_FALSE(cells.empty());
+  for (const int read_every : {1, 3}) {
+    sim::EnvConfig ec;
+    ec.max_steps = 1000;
+    sim::Env env(scene, ec);
+    sim::Episode e;
+    const scenes::Vec2 p = scene->nav().spec().Center(cells[cells.size() / 3].x, cells[cells.size() / 3].y);
+    e.start = {p.x(), p.y(), 0.5};
+    api::Observation o = env.Reset(e);
+    OccupancyMapConfig reference_config;
+    reference_config.incremental = false;
+    OccupancyMap incremental(o.pose), reference(o.pose, reference_config);
+    ASSERT_TRUE(incremental.config().incremental);
+    const api::SensorSpec sensor;
+    Rng rng(7);
+    int bumps = 0;
+    for (int i = 0; i < 300; ++i) {
+      incremental.Integrate(o, sensor);
+      reference.Integrate(o, sensor);
+      if (i % read_every == 0) {
+        ASSERT_EQ(cv::countNonZero(incremental.grid() != reference.grid()), 0) << "after frame " << i;
+        ASSERT_EQ(incremental.known_bounds(), reference.known_bounds()) << "after frame " << i;
+      }
+      const double u = rng.Uniform();
+      const api::Action a = u < 0.6 ? api::Action::kMoveForward : u < 0.8 ? api::Action::kTurnLeft : api::Action::kTurnRight;
+      const api::Pose before = o.pose;
+      o = env.Step(a);
+      if (a == api::Action::kMoveForward && o.collided) {
+        incremental.MarkCollision(before, o.pose, 0.18);
+        reference.MarkCollision(before, o.pose, 0.18);
+        ++bumps;
+      }
+      incremental.MarkVisited(o.pose);
+      reference.MarkVisited(o.pose);
+    }
+    ASSERT_EQ(cv::countNonZero(incremental.grid() != reference.grid()), 0);
+    EXPECT_EQ(incremental.octree_leaves(), reference.octree_leaves());
+    EXPECT_GT(bumps, 3);
+    EXPECT_GT(cv::countNonZero(incremental.grid() == static_cast<int>(Cell::kObstacle)), 200);
+    EXPECT_GT(cv::countNonZero(incremental.grid() == static_cast<int>(Cell::kFree)), 1000);
+  }
 }
 
 TEST(OccupancyMap, ABumpIsAnObstacleThatLaterFramesKeep) {

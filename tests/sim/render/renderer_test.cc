@@ -6,7 +6,9 @@
 #include <set>
 #include <thread>
 
+#include "scenes/furnish/furnisher.h"
 #include "scenes/mesh/house_mesh.h"
+#include "scenes/procgen/house_generator.h"
 #include "tests/scenes/fixtures.h"
 
 namespace zsn::sim {
@@ -79,6 +81,40 @@ TEST(Renderer, ParallelContextsAgree) {
   EXPECT_EQ(a.rgb.data, b.rgb.data);
   EXPECT_EQ(a.depth.data, b.depth.data);
   EXPECT_NEAR(a.depth.at(60, 80), 2.0, 0.01);
+}
+
+// Culling leaves out only parts that could give no fragment, in the buffer's
+// order: every image is the same byte for byte as the draw of everything, from
+// views all over a furnished generated house (each room's centre, 8 headings).
+TEST(Renderer, CullingGivesTheSameImagesAsDrawingEverything) {
+  scenes::Layout layout = scenes::GenerateHouse(1002);
+  scenes::Furnish(layout, 1002);
+  const scenes::HouseMesh mesh = scenes::BuildHouseMesh(layout);
+  RendererConfig all = Config();
+  all.cull = false;
+  auto culled = Renderer::Make(mesh, Config());
+  auto full = Renderer::Make(mesh, all);
+  ASSERT_TRUE(culled->config().cull);
+  size_t views = 0, fewer = 0;
+  for (const scenes::Room& room : layout.rooms) {
+    scenes::Vec2 c(0, 0);
+    for (const scenes::Vec2& p : room.polygon) c += p;
+    c /= static_cast<double>(room.polygon.size());
+    for (int k = 0; k < 8; ++k) {
+      const api::Pose pose{c.x(), c.y(), 0.3 + k * M_PI / 4};
+      api::Observation a, b;
+      culled->Render(pose, &a);
+      full->Render(pose, &b);
+      ASSERT_EQ(a.rgb.data, b.rgb.data) << room.id << " " << k;
+      ASSERT_EQ(a.instance.data, b.instance.data) << room.id << " " << k;
+      ASSERT_EQ(a.depth.data, b.depth.data) << room.id << " " << k;
+      EXPECT_EQ(full->drawn_triangles(), full->triangles());
+      ++views;
+      fewer += culled->drawn_triangles() < culled->triangles() / 2;
+    }
+  }
+  EXPECT_GE(views, 40u);
+  EXPECT_GE(fewer, views / 2);  // most views draw less than half the house
 }
 
 TEST(Renderer, BadSizesAreErrors) {
