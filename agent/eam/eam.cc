@@ -119,13 +119,14 @@ void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::S
   };
   std::vector<cv::Point> fan{local_point(eye)}, near{local_point(eye)};
   const int stride = config_.stride;
+  const api::BackProjector back_project(o.pose, s);
   for (int col = stride / 2; col < o.depth.width; col += stride) {
     double best = 0.0;
     Eigen::Vector2d far = eye;
     for (int row = stride / 2; row < o.depth.height; row += stride) {
       const double z = o.depth.at(row, col);
       if (z <= s.min_depth + 1e-3) continue;
-      const Eigen::Vector3d p = api::BackProject(o.pose, s, row, col, z);
+      const Eigen::Vector3d p = back_project(row, col, z);
       const double d = std::hypot(p.x() - eye.x(), p.y() - eye.y());
       if (d > best) {
         best = d;
@@ -172,7 +173,7 @@ void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::S
       const int row = d.pixels[j] / o.depth.width, col = d.pixels[j] % o.depth.width;
       const double z = o.depth.at(row, col);
       if (z <= s.min_depth + 1e-3 || z >= s.max_depth - 1e-3) continue;
-      const cv::Point c = ToCell(api::BackProject(o.pose, s, row, col, z).head<2>());
+      const cv::Point c = ToCell(back_project(row, col, z).head<2>());
       if (InBounds(c)) hit.push_back(Index(c));
     }
     std::sort(hit.begin(), hit.end());

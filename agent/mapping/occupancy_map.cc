@@ -11,10 +11,33 @@
 #include "sim/api/error.h"
 
 namespace zsn::agent {
+namespace {
+
+// The octree, with OcTree::updateNode's recursive part reachable: where the
+// band's log-odds already tell that the update changes the leaf (none yet, or
+// one off the bound the update pushes toward), the search updateNode starts
+// with (its early abort) is not needed.
+class BandTree : public octomap::OcTree {
+ public:
+  explicit BandTree(double resolution) : octomap::OcTree(resolution) {}
+  // updateNode(key, occupied, lazy_eval = true) past its early abort.
+  octomap::OcTreeNode* UpdateChanging(const octomap::OcTreeKey& key, bool occupied) {
+    const float update = occupied ? prob_hit_log : prob_miss_log;
+    bool created_root = false;
+    if (root == nullptr) {
+      root = new octomap::OcTreeNode();
+      ++tree_size;
+      created_root = true;
+    }
+    return updateNodeRecurs(root, created_root, key, 0, update, true);
+  }
+};
+
+}  // namespace
 
 struct OccupancyMap::Impl {
   OccupancyMapConfig config;
-  octomap::OcTree tree;
+  BandTree tree;
   cv::Mat grid;
   cv::Mat trail;  // 255 where the robot's centre has been
   cv::Point last_visited{-1, -1};
@@ -123,10 +146,10 @@ void OccupancyMap::Update(const void* key, bool occupied) {
   const float update = occupied ? m.hit : m.miss;
   const bool had = !std::isnan(v);
   // OcTree::updateNode's own early abort (a leaf at the bound the update
-  // pushes toward does not change), without its search.
+  // pushes toward does not change), told by the band, not by a search.
   if (had && ((update >= 0 && v >= m.clamp_max) || (update <= 0 && v <= m.clamp_min))) return;
   const bool was_occupied = had && v >= m.occupied_at;
-  const octomap::OcTreeNode* node = m.tree.updateNode(k, occupied, true);
+  const octomap::OcTreeNode* node = m.tree.UpdateChanging(k, occupied);
   v = node->getLogOdds();
   const bool now_occupied = m.tree.isNodeOccupied(node);
   if (!had) ++m.known_count[cell];
@@ -209,11 +232,12 @@ bool OccupancyMap::InBounds(const cv::Point& c) const {
 std::vector<Eigen::Vector3d> OccupancyMap::PointCloud(const api::Observation& o, const api::SensorSpec& s, int stride) {
   std::vector<Eigen::Vector3d> out;
   const int step = std::max(1, stride);
+  const api::BackProjector back_project(o.pose, s);
   for (int r = step / 2; r < o.depth.height; r += step) {
     for (int c = step / 2; c < o.depth.width; c += step) {
       const double z = o.depth.at(r, c);
       if (z <= s.min_depth + 1e-3 || z >= s.max_depth - 1e-3) continue;  // clamped: no surface at a known depth
-      out.push_back(BackProject(o.pose, s, r, c, z));
+      out.push_back(back_project(r, c, z));
     }
   }
   return out;
@@ -239,11 +263,12 @@ void OccupancyMap::Integrate(const api::Observation& o, const api::SensorSpec& s
   octomap::KeySet free_cells;
   const int step = std::max(1, c.stride);
   double reach = 0.0;  // how far from the eye (x or y) this frame's rays go
+  const api::BackProjector back_project(o.pose, s);
   for (int r = step / 2; r < o.depth.height; r += step) {
     for (int col = step / 2; col < o.depth.width; col += step) {
       const double z = o.depth.at(r, col);
       if (z <= too_near) continue;
-      const Eigen::Vector3d p = BackProject(o.pose, s, r, col, z);
+      const Eigen::Vector3d p = back_project(r, col, z);
       if (eye_at_top && p.z() > s.camera_height) continue;
       reach = std::max({reach, std::abs(p.x() - o.pose.x), std::abs(p.y() - o.pose.y)});
       const octomap::point3d end(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));

@@ -17,13 +17,14 @@ void CoverageTracker::Add(const api::Observation& o, const api::SensorSpec& s) {
   // The view fan: the eye, then each column's farthest point left to right
   // (star-shaped from the eye, so one filled polygon).
   std::vector<cv::Point> fan{eye};
+  const api::BackProjector back_project(o.pose, s);
   for (int col = stride_ / 2; col < o.depth.width; col += stride_) {
     double best = 0.0;
     Eigen::Vector3d far = Eigen::Vector3d::Zero();
     for (int row = stride_ / 2; row < o.depth.height; row += stride_) {
       const double z = o.depth.at(row, col);
       if (z <= s.min_depth + 1e-3) continue;  // too near: no known extent
-      const Eigen::Vector3d p = api::BackProject(o.pose, s, row, col, z);
+      const Eigen::Vector3d p = back_project(row, col, z);
       const double d = std::hypot(p.x() - o.pose.x, p.y() - o.pose.y);
       if (d > best) {
         best = d;

@@ -138,6 +138,7 @@ void Work(const Suite& suite, const RunOptions& options) {
   }
   std::deque<std::pair<std::string, std::shared_ptr<const sim::SceneModel>>> scenes;
   constexpr size_t kScenesKept = 3;
+  sim::RendererCache renderers;  // for the last scene's rows
   MPI_Send(nullptr, 0, MPI_BYTE, 0, kReady, MPI_COMM_WORLD);
   for (;;) {
     MPI_Status status;
@@ -172,7 +173,7 @@ void Work(const Suite& suite, const RunOptions& options) {
     } catch (const std::exception& e) {
       load_error = e.what();
     }
-    Send(Encode(item, run->Run(item, scene, load_error)), 0, kResult);
+    Send(Encode(item, run->Run(item, scene, load_error, &renderers)), 0, kResult);
   }
 }
 

@@ -17,7 +17,7 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
     sim::EnvConfig ec;
     ec.max_steps = settings.max_steps;
     ec.detector = settings.detector;
-    sim::Env env(scene, ec);
+    sim::Env env(scene, ec, settings.renderers);
     api::Observation o = env.Reset(episode, settings.seed ^ 0x6a09e667f3bcc909ULL);
     auto policy = agent::PolicyRegistry::Default().Make(settings.policy, settings.params);
     agent::Task task;

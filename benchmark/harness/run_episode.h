@@ -13,6 +13,7 @@
 #include "benchmark/metrics/metrics.h"
 #include "benchmark/metrics/room_map_metrics.h"
 #include "sim/api/types.h"
+#include "sim/env/env.h"
 #include "sim/env/episode.h"
 #include "sim/env/scene_model.h"
 #include "sim/perception/instance_detector.h"
@@ -30,6 +31,9 @@ struct EpisodeSettings {
   // Called after every step with the step count and the policy (pictures of
   // the agent's maps); it must not change the episode.
   std::function<void(int step, const agent::Policy& policy)> observer;
+  // The calling thread's renderers, kept between episodes (null: one made for
+  // this episode); the images are the same either way.
+  sim::RendererCache* renderers = nullptr;
 };
 
 // A policy's room-type map scored at one step (SUC / EPP against the truth).

@@ -258,7 +258,7 @@ std::string SuiteRun::ScenePath(const RowItem& item) const {
 }
 
 RowOutput SuiteRun::Run(const RowItem& item, const std::shared_ptr<const sim::SceneModel>& scene,
-                        const std::string& load_error) const {
+                        const std::string& load_error, sim::RendererCache* renderers) const {
   const SuiteConfig& cfg = suite_.configs.at(item.config);
   const sim::Episode& ep = episodes_.at(item.episode);
   EpisodeSettings settings;
@@ -268,6 +268,7 @@ RowOutput SuiteRun::Run(const RowItem& item, const std::shared_ptr<const sim::Sc
   settings.max_steps = suite_.max_steps;
   settings.success_distance = suite_.success_distance;
   settings.detector = suite_.detector;
+  settings.renderers = renderers;
   EpisodeResult result;
   if (!scene) {  // the scene would not load
     result.failure = load_error.empty() ? "the scene would not load" : load_error;
@@ -330,6 +331,7 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
   if (options.progress) std::fprintf(stderr, "%s\n", run.EstimateLine(options.workers).c_str());
   Progress progress(run.progress_label(), todo.size(), options.progress);
   auto work = [&] {
+    sim::RendererCache renderers;  // this worker's: rows of one house follow each other (config-major order)
     for (;;) {
       const size_t i = next.fetch_add(1);
       if (i >= todo.size()) return;
@@ -343,7 +345,7 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
       } catch (const std::exception& e) {
         load_error = e.what();
       }
-      const RowOutput out = run.Run(todo[i], scene, load_error);
+      const RowOutput out = run.Run(todo[i], scene, load_error, &renderers);
       scene.reset();
       {
         std::lock_guard<std::mutex> lock(slot.mutex);

@@ -16,6 +16,7 @@
 
 #include "benchmark/harness/results.h"
 #include "benchmark/harness/runner.h"
+#include "sim/env/env.h"
 #include "sim/env/episode.h"
 #include "sim/env/scene_model.h"
 
@@ -49,9 +50,10 @@ class SuiteRun {
   // The scene file of a row's episode.
   std::string ScenePath(const RowItem& item) const;
   // Runs one row on its (loaded) scene; a null scene is a row whose scene
-  // would not load (`load_error`). Safe to call from many threads.
+  // would not load (`load_error`). Safe to call from many threads, each with
+  // its own `renderers` (or none: a renderer made for the row).
   RowOutput Run(const RowItem& item, const std::shared_ptr<const sim::SceneModel>& scene,
-                const std::string& load_error = "") const;
+                const std::string& load_error = "", sim::RendererCache* renderers = nullptr) const;
   // Appends a finished row to the partial files (not thread-safe: the caller
   // holds a lock); an append error (a full disk) throws, and what is on disk stays.
   void Record(const RowItem& item, const RowOutput& out);

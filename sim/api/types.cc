@@ -5,13 +5,18 @@
 namespace zsn::api {
 
 Eigen::Vector3d BackProject(const Pose& pose, const SensorSpec& s, int row, int col, double z) {
-  const double f = s.focal();
-  const double right = (col + 0.5 - 0.5 * s.width) / f * z;
-  const double up = -(row + 0.5 - 0.5 * s.height) / f * z;
-  const double c = std::cos(pose.yaw), sn = std::sin(pose.yaw);
-  // forward (c, sn), right (sn, -c)
-  return {pose.x + c * z + sn * right, pose.y + sn * z - c * right, s.camera_height + up};
+  return BackProjector(pose, s)(row, col, z);
 }
+
+BackProjector::BackProjector(const Pose& pose, const SensorSpec& s)
+    : f_(s.focal()),
+      half_width_(0.5 * s.width),
+      half_height_(0.5 * s.height),
+      c_(std::cos(pose.yaw)),
+      sn_(std::sin(pose.yaw)),
+      x_(pose.x),
+      y_(pose.y),
+      camera_height_(s.camera_height) {}
 
 std::string_view ActionName(Action a) {
   switch (a) {

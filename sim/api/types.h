@@ -69,6 +69,23 @@ struct Detection {
 // The plan-frame point seen at pixel (row, col) with depth z (metres along the axis).
 Eigen::Vector3d BackProject(const Pose& pose, const SensorSpec& sensor, int row, int col, double z);
 
+// BackProject for the pixels of one frame: the focal length and the
+// heading's cosine and sine worked out once; the same arithmetic, so the same
+// points to the bit.
+class BackProjector {
+ public:
+  BackProjector(const Pose& pose, const SensorSpec& sensor);
+  Eigen::Vector3d operator()(int row, int col, double z) const {
+    const double right = (col + 0.5 - half_width_) / f_ * z;
+    const double up = -(row + 0.5 - half_height_) / f_ * z;
+    // forward (c, sn), right (sn, -c)
+    return {x_ + c_ * z + sn_ * right, y_ + sn_ * z - c_ * right, camera_height_ + up};
+  }
+
+ private:
+  double f_, half_width_, half_height_, c_, sn_, x_, y_, camera_height_;
+};
+
 struct Observation {
   Image<uint8_t> rgb;        // 3 channels
   // Metres along the optical axis, clamped to [min_depth, max_depth] as

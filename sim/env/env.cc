@@ -12,16 +12,45 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+bool SameRendering(const RendererConfig& a, const RendererConfig& b) {
+  const api::SensorSpec &s = a.sensor, &t = b.sensor;
+  return s.width == t.width && s.height == t.height && s.hfov_deg == t.hfov_deg && s.camera_height == t.camera_height &&
+         s.min_depth == t.min_depth && s.max_depth == t.max_depth && a.rgb == b.rgb && a.depth == b.depth &&
+         a.instance == b.instance && a.ceilings == b.ceilings && a.cull == b.cull &&
+         a.rasterizer_threads == b.rasterizer_threads;
+}
+
 }  // namespace
 
-Env::Env(std::shared_ptr<const SceneModel> scene, const EnvConfig& config)
-    : scene_(std::move(scene)), config_(config) {
+std::unique_ptr<Renderer> RendererCache::Take(const std::shared_ptr<const SceneModel>& scene,
+                                              const RendererConfig& config) {
+  ZSN_CHECK(scene != nullptr);
+  std::unique_ptr<Renderer> held = std::move(renderer_);
+  const std::shared_ptr<const SceneModel> last = scene_.lock();
+  scene_.reset();
+  if (held && last == scene && SameRendering(held->config(), config)) return held;
+  held.reset();  // its context goes before the new one is made
+  ++made_;
+  return Renderer::Make(scene->mesh(), config);
+}
+
+void RendererCache::GiveBack(const std::shared_ptr<const SceneModel>& scene, std::unique_ptr<Renderer> renderer) {
+  renderer_ = std::move(renderer);
+  scene_ = scene;
+}
+
+Env::Env(std::shared_ptr<const SceneModel> scene, const EnvConfig& config, RendererCache* renderers)
+    : scene_(std::move(scene)), config_(config), renderers_(renderers) {
   ZSN_CHECK(scene_ != nullptr);
   RendererConfig rc;
   rc.sensor = config.sensor;
-  renderer_ = Renderer::Make(scene_->mesh(), rc);
+  renderer_ = renderers_ ? renderers_->Take(scene_, rc) : Renderer::Make(scene_->mesh(), rc);
   world_ = RobotWorld::Make(scene_->mesh(), scene_->layout(), config.robot);
   if (config.detect) detector_ = InstanceDetector::Make(config.detector);
+}
+
+Env::~Env() {
+  if (renderers_ && renderer_) renderers_->GiveBack(scene_, std::move(renderer_));
 }
 
 api::Observation Env::Reset(const Episode& episode, uint64_t sensor_seed) {

@@ -33,9 +33,34 @@ struct EnvTiming {
   double detect = 0.0;  // the simulated semantic sensor
 };
 
+// The renderer one worker keeps between its episodes in one house: making
+// one costs a GL context, llvmpipe's JIT of the shaders and the mesh's upload
+// (about 55 ms, the time of 20-25 frames), so a worker pays it once per house
+// instead of once per episode. A renderer is a function of the mesh, its
+// config and the pose (every frame clears every target), so the images are
+// the same as a fresh one's. Holds one renderer, for the last house and
+// config given back; one cache per thread (renderers are not shared).
+class RendererCache {
+ public:
+  // The held renderer if it was made for this scene and config, else a new one.
+  std::unique_ptr<Renderer> Take(const std::shared_ptr<const SceneModel>& scene, const RendererConfig& config);
+  void GiveBack(const std::shared_ptr<const SceneModel>& scene, std::unique_ptr<Renderer> renderer);
+  size_t made() const { return made_; }  // renderers made by Take
+
+ private:
+  std::weak_ptr<const SceneModel> scene_;  // expired when the house was dropped: a new one at its address is not it
+  std::unique_ptr<Renderer> renderer_;
+  size_t made_ = 0;
+};
+
 class Env {
  public:
-  Env(std::shared_ptr<const SceneModel> scene, const EnvConfig& config);
+  // `renderers`, if given, lends the renderer and gets it back when the Env
+  // is destroyed (it must outlive the Env).
+  Env(std::shared_ptr<const SceneModel> scene, const EnvConfig& config, RendererCache* renderers = nullptr);
+  ~Env();
+  Env(const Env&) = delete;
+  Env& operator=(const Env&) = delete;
 
   // Throws zsn::Error when the start is not on the navigable area.
   // `sensor_seed` seeds the detector's noise for this episode.
@@ -57,6 +82,7 @@ class Env {
   api::Observation Observe(bool collided);
   std::shared_ptr<const SceneModel> scene_;
   EnvConfig config_;
+  RendererCache* renderers_ = nullptr;
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<RobotWorld> world_;
   std::unique_ptr<InstanceDetector> detector_;

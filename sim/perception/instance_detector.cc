@@ -86,6 +86,7 @@ std::vector<api::Detection> InstanceDetector::Detect(const api::Observation& o, 
   for (const auto& [id, d] : by_instance) ids.push_back(id);
   std::sort(ids.begin(), ids.end());  // a fixed order for the random draws
   std::vector<api::Detection> out;
+  const api::BackProjector back_project(o.pose, s);
   for (uint32_t id : ids) {
     api::Detection& d = by_instance[id];
     auto sem = semantics_.find(static_cast<int>(id));
@@ -95,7 +96,7 @@ std::vector<api::Detection> InstanceDetector::Detect(const api::Observation& o, 
     for (size_t k = 0; k < d.pixels.size(); k += static_cast<size_t>(std::max(1, config_.stride))) {
       const int p = d.pixels[k];
       const double z = o.depth.data[static_cast<size_t>(p)];
-      const Eigen::Vector3d q = api::BackProject(o.pose, s, p / w, p % w, z);
+      const Eigen::Vector3d q = back_project(p / w, p % w, z);
       xs.push_back(q.x());
       ys.push_back(q.y());
       zs.push_back(q.z());

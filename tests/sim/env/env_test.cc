@@ -64,6 +64,38 @@ TEST(Env, TheStepBudgetEndsTheEpisode) {
   EXPECT_FALSE(env.called_stop());
 }
 
+// A worker's renderer cache: the second episode in the house takes the first
+// one's renderer and sees what a fresh Env sees, byte for byte; another
+// house, or another sensor, gets a new renderer.
+TEST(Env, ARendererKeptBetweenEpisodesGivesTheSameImages) {
+  const auto house = TwoRooms();
+  const std::string walk = "FFLFFRFFFLLF";
+  auto drive = [&](Env& env, const Episode& e) {
+    std::vector<api::Observation> seen{env.Reset(e)};
+    for (char a : walk) seen.push_back(env.Step(*api::ActionFromLetter(a)));
+    return seen;
+  };
+  RendererCache cache;
+  { Env first(house, {}, &cache); drive(first, At(6.0, 1.5, M_PI)); }
+  EXPECT_EQ(cache.made(), 1u);
+  std::vector<api::Observation> kept, fresh;
+  { Env second(house, {}, &cache); kept = drive(second, At(3.1, 1.5, M_PI)); }
+  EXPECT_EQ(cache.made(), 1u);  // the same renderer
+  { Env alone(house, {}); fresh = drive(alone, At(3.1, 1.5, M_PI)); }
+  ASSERT_EQ(kept.size(), fresh.size());
+  for (size_t i = 0; i < kept.size(); ++i) {
+    EXPECT_EQ(kept[i].rgb.data, fresh[i].rgb.data) << i;
+    EXPECT_EQ(kept[i].depth.data, fresh[i].depth.data) << i;
+    EXPECT_EQ(kept[i].instance.data, fresh[i].instance.data) << i;
+  }
+  { Env other(TwoRooms(), {}, &cache); }  // another house (the same plan, another SceneModel)
+  EXPECT_EQ(cache.made(), 2u);
+  EnvConfig big;
+  big.sensor = api::SensorSpec::Habitat();
+  { Env wide(house, big, &cache); EXPECT_EQ(wide.Reset(At(6.0, 1.5, M_PI)).rgb.width, 640); }
+  EXPECT_EQ(cache.made(), 3u);
+}
+
 TEST(Env, BadInputIsAnError) {
   Env env(TwoRooms(), {});
   try {
