@@ -25,8 +25,9 @@ struct OccupancyMapConfig {
   bool project_window = true;  // re-project only the square a frame's rays reach (false: the whole octree)
   // Keep the 2D grid from the octree's changes as they are made: a column
   // count of the height band's known and occupied voxels per cell, and the
-  // band's log-odds beside the tree (updates the tree would leave unchanged,
-  // at a clamping bound, skip its search). false: re-project the octree's
+  // band's log-odds beside the tree (they tell OcTree::updateNode's early
+  // abort, at a clamping bound, without its search; the tree is updated past
+  // it). false: re-project the octree's
   // leaves in the window when the grid is read (the reference; the same grid,
   // cell for cell, a test checks).
   bool incremental = true;
