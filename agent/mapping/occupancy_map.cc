@@ -20,9 +20,8 @@ namespace {
 class BandTree : public octomap::OcTree {
  public:
   explicit BandTree(double resolution) : octomap::OcTree(resolution) {}
-  // updateNode(key, occupied, lazy_eval = true) past its early abort.
-  octomap::OcTreeNode* UpdateChanging(const octomap::OcTreeKey& key, bool occupied) {
-    const float update = occupied ? prob_hit_log : prob_miss_log;
+  // updateNode(key, log_odds_update, lazy_eval = true) past its early abort.
+  octomap::OcTreeNode* UpdateChanging(const octomap::OcTreeKey& key, float update) {
     bool created_root = false;
     if (root == nullptr) {
       root = new octomap::OcTreeNode();
@@ -149,7 +148,7 @@ void OccupancyMap::Update(const void* key, bool occupied) {
   // pushes toward does not change), told by the band, not by a search.
   if (had && ((update >= 0 && v >= m.clamp_max) || (update <= 0 && v <= m.clamp_min))) return;
   const bool was_occupied = had && v >= m.occupied_at;
-  const octomap::OcTreeNode* node = m.tree.UpdateChanging(k, occupied);
+  const octomap::OcTreeNode* node = m.tree.UpdateChanging(k, update);
   v = node->getLogOdds();
   const bool now_occupied = m.tree.isNodeOccupied(node);
   if (!had) ++m.known_count[cell];

@@ -39,6 +39,10 @@ struct SensorSpec {
   static SensorSpec Fast() { return {160, 120}; }
   // Focal length in pixels along x (square pixels).
   double focal() const;
+  bool operator==(const SensorSpec& o) const {
+    return width == o.width && height == o.height && hfov_deg == o.hfov_deg && camera_height == o.camera_height &&
+           min_depth == o.min_depth && max_depth == o.max_depth;
+  }
 };
 
 // An image stored row-major, row 0 at the top.

@@ -12,14 +12,6 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-bool SameRendering(const RendererConfig& a, const RendererConfig& b) {
-  const api::SensorSpec &s = a.sensor, &t = b.sensor;
-  return s.width == t.width && s.height == t.height && s.hfov_deg == t.hfov_deg && s.camera_height == t.camera_height &&
-         s.min_depth == t.min_depth && s.max_depth == t.max_depth && a.rgb == b.rgb && a.depth == b.depth &&
-         a.instance == b.instance && a.ceilings == b.ceilings && a.cull == b.cull &&
-         a.rasterizer_threads == b.rasterizer_threads;
-}
-
 }  // namespace
 
 std::unique_ptr<Renderer> RendererCache::Take(const std::shared_ptr<const SceneModel>& scene,
@@ -28,7 +20,7 @@ std::unique_ptr<Renderer> RendererCache::Take(const std::shared_ptr<const SceneM
   std::unique_ptr<Renderer> held = std::move(renderer_);
   const std::shared_ptr<const SceneModel> last = scene_.lock();
   scene_.reset();
-  if (held && last == scene && SameRendering(held->config(), config)) return held;
+  if (held && last == scene && held->config() == config) return held;
   held.reset();  // its context goes before the new one is made
   ++made_;
   return Renderer::Make(scene->mesh(), config);

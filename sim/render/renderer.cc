@@ -78,8 +78,7 @@ Eigen::Vector3f Lit(const Eigen::Vector3f& colour, const Eigen::Vector3f& normal
   return (colour * light).cwiseMin(Eigen::Vector3f::Ones());
 }
 
-// A run of the index buffer (one part, or neighbouring parts merged) and the
-// bounding box of its vertices.
+// One part's run of the index buffer and the bounding box of its vertices.
 struct Chunk {
   GLsizei first = 0;  // in indices
   GLsizei count = 0;
@@ -279,25 +278,18 @@ void Renderer::Render(const api::Pose& pose, api::Observation* out) {
     // as in one draw of everything), neighbouring ones as one run.
     r.draw_counts.clear();
     r.draw_starts.clear();
-    GLsizei run_first = 0, run_count = 0;
+    GLsizei next = -1;  // the index after the last run
     size_t drawn = 0;
     for (const Chunk& c : r.chunks) {
       if (OutsideFrustum(vp, c.lo, c.hi)) continue;
       drawn += static_cast<size_t>(c.count);
-      if (run_count > 0 && run_first + run_count == c.first) {
-        run_count += c.count;
-        continue;
+      if (c.first == next) {
+        r.draw_counts.back() += c.count;
+      } else {
+        r.draw_counts.push_back(c.count);
+        r.draw_starts.push_back(reinterpret_cast<const void*>(static_cast<uintptr_t>(c.first) * sizeof(uint32_t)));
       }
-      if (run_count > 0) {
-        r.draw_counts.push_back(run_count);
-        r.draw_starts.push_back(reinterpret_cast<const void*>(static_cast<uintptr_t>(run_first) * sizeof(uint32_t)));
-      }
-      run_first = c.first;
-      run_count = c.count;
-    }
-    if (run_count > 0) {
-      r.draw_counts.push_back(run_count);
-      r.draw_starts.push_back(reinterpret_cast<const void*>(static_cast<uintptr_t>(run_first) * sizeof(uint32_t)));
+      next = c.first + c.count;
     }
     if (!r.draw_counts.empty()) {
       glMultiDrawElements(GL_TRIANGLES, r.draw_counts.data(), GL_UNSIGNED_INT, r.draw_starts.data(),

@@ -31,6 +31,10 @@ struct RendererConfig {
   // fast for small frames on 2 cores (docs/performance.md), and workers scale.
   // -1 leaves llvmpipe's default (one per core).
   int rasterizer_threads = 0;
+  bool operator==(const RendererConfig& o) const {
+    return sensor == o.sensor && rgb == o.rgb && depth == o.depth && instance == o.instance && ceilings == o.ceilings &&
+           cull == o.cull && rasterizer_threads == o.rasterizer_threads;
+  }
 };
 
 class Renderer {
