@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
+#include <ATen/Version.h>
 #include <torch/version.h>
 
 #include "agent/sbert/bert_module.h"
@@ -293,6 +294,15 @@ float Dot(const std::vector<float>& a, const std::vector<float>& b) {
   float s = 0.0f;
   for (size_t i = 0; i < a.size() && i < b.size(); ++i) s += a[i] * b[i];
   return s;
+}
+
+std::string TorchCpuCapability() {
+  const std::string config = at::show_config();
+  const std::string key = "CPU capability usage: ";
+  const size_t at = config.find(key);
+  if (at == std::string::npos) return "unknown";
+  const size_t end = config.find('\n', at);
+  return config.substr(at + key.size(), end == std::string::npos ? std::string::npos : end - at - key.size());
 }
 
 std::string TorchVersion() {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -108,9 +109,15 @@ void AddBenchCommands(CLI::App& app) {
   });
 
   auto ca = std::make_shared<std::vector<std::string>>();
+  auto want = std::make_shared<std::pair<double, double>>(0.0, 0.0);  // SR, SPL points to detect
   auto* cp = app.add_subcommand("compare", "paired differences of two configurations of a results folder (A - B)");
   cp->add_option("RESULTS", *ca, "RESULTS A B: the folder and two configuration names")->required()->expected(3);
-  cp->callback([ca] {
+  cp->add_option("--detect-sr", want->first,
+                 "also say how many houses a set needs to detect an SR difference of this many points (80% power, 5% "
+                 "level), from this set's variance and clustering")
+      ->check(CLI::PositiveNumber);
+  cp->add_option("--detect-spl", want->second, "the same for an SPL difference")->check(CLI::PositiveNumber);
+  cp->callback([ca, want] {
     const std::string& dir = (*ca)[0];
     const std::string path = (fs::path(dir) / "episodes.csv").string();
     const auto scores = bench::ReadScores(scenes::ReadFile(path), path);
@@ -125,9 +132,20 @@ void AddBenchCommands(CLI::App& app) {
     uint64_t seed = 11;
     const std::string run = (fs::path(dir) / "run.json").string();
     if (fs::exists(run)) seed += nlohmann::json::parse(scenes::ReadFile(run)).at("suite").value("seed", uint64_t{0});
-    std::printf("%s", bench::FormatComparison(
-                          bench::ComparePaired((*ca)[1], scores.at((*ca)[1]), (*ca)[2], scores.at((*ca)[2]), seed))
-                          .c_str());
+    const bench::PairedComparison c =
+        bench::ComparePaired((*ca)[1], scores.at((*ca)[1]), (*ca)[2], scores.at((*ca)[2]), seed);
+    std::printf("%s", bench::FormatComparison(c).c_str());
+    for (const auto& [points, power, name] : {std::make_tuple(want->first, &c.sr_power, "SR"),
+                                              std::make_tuple(want->second, &c.spl_power, "SPL")}) {
+      if (points <= 0.0) continue;
+      std::printf("  to detect %.1f %s pts (measured: variance %.4f, ICC %.3f over %d houses of %.1f episodes):", points, name,
+                  power->variance, power->icc, power->clusters, power->clusters ? double(power->n) / power->clusters : 0.0);
+      for (int m : {1, 2, 3, 5}) {
+        const double k = bench::HousesNeeded(*power, points / 100.0, m);
+        std::printf(" %d a house: %.0f houses (%.0f episodes);", m, k, k * m);
+      }
+      std::printf("\n");
+    }
   });
 
   auto ma = std::make_shared<MergeArgs>();

@@ -1,9 +1,13 @@
 // Paired comparisons of configurations that ran the same episodes: per pair of
 // configurations (A against a reference B), over the episodes both ran, the
 // mean difference A - B of SR, SPL, SoftSPL, SUC and EPP with a paired
-// bootstrap 95% interval (episodes resampled, seeded), and McNemar's exact test
-// of the SR difference. `paired.csv` holds every configuration against the
-// suite's reference; `zsonbench compare RESULTS A B` prints one pair.
+// bootstrap 95% interval that resamples houses (the episodes of a house go
+// together: benchmark/metrics/clustered.h), seeded; McNemar's exact test of the
+// SR difference as a second opinion; and for SR, SPL and SoftSPL the minimum
+// detectable difference (80% power, 5% level) from the observed discordance
+// and the clustering. A difference whose interval holds 0 is "cannot tell"
+// below that size, not "no effect". `paired.csv` holds every configuration
+// against the suite's reference; `zsonbench compare RESULTS A B` prints one pair.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include "benchmark/metrics/clustered.h"
 #include "benchmark/metrics/metrics.h"
 
 namespace zsn::bench {
@@ -21,6 +26,7 @@ struct EpisodeScores {
   double soft_spl = 0.0;
   std::optional<double> suc;  // policies with a room map only
   std::optional<double> epp;
+  std::string house;  // the cluster: the episode's scene (empty: its own)
 };
 using ScoresByEpisode = std::map<std::string, EpisodeScores>;  // episode id -> scores
 
@@ -28,16 +34,26 @@ struct PairedComparison {
   std::string config;     // A
   std::string reference;  // B
   int n = 0;              // episodes both ran
+  int houses = 0;         // their houses (the bootstrap's clusters)
   MeanInterval sr, spl, soft_spl;  // of A - B; n as above
   MeanInterval suc, epp;           // over the episodes where both have one (n = 0: none)
   McNemar mcnemar;                 // a_only: A succeeded and B did not
+  Power sr_power, spl_power, soft_spl_power;  // of the differences: .mdd the minimum detectable difference
+  Power suc_power, epp_power;
 };
+
+// Whether a paired difference can be told: "differs" when its interval lies
+// clear of 0; otherwise "cannot tell" (the set could not have seen a difference
+// below `mdd`, whatever it found inside it).
+std::string Verdict(const MeanInterval& difference, const Power& power);
 
 PairedComparison ComparePaired(const std::string& config, const ScoresByEpisode& a, const std::string& reference,
                                const ScoresByEpisode& b, uint64_t seed);
 
 // The scores of episodes.csv text (columns found by header name): configuration
-// -> episode -> scores. A file without the columns is a FormatError naming `where`.
+// -> episode -> scores; the house from the `scene` column (without one, the
+// episode id before its last ':'). A file without the score columns is a
+// FormatError naming `where`.
 std::map<std::string, ScoresByEpisode> ReadScores(const std::string& episodes_csv, const std::string& where);
 
 extern const char* const kPairedHeader;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -157,18 +158,35 @@ Table CategoryTable(const Csv& s) {
   return t;
 }
 
+// "differs" when the interval of `name`_diff lies clear of 0, else "cannot tell"
+// with the minimum detectable difference `name`_mdd (paired.h's Verdict); ""
+// for a paired.csv of a build before the power columns.
+std::string PairedVerdict(const Csv& p, const std::vector<std::string>& r, const std::string& name) {
+  const int d = p.Column(name + "_diff"), lo = p.Column(name + "_lo"), hi = p.Column(name + "_hi"), mdd = p.Column(name + "_mdd");
+  if (d < 0 || lo < 0 || hi < 0 || mdd < 0 || r[d].empty() || r[mdd].empty()) return "";
+  MeanInterval m;
+  m.n = 1;
+  m.mean = Number(r[d], p.where);
+  m.lo = Number(r[lo], p.where);
+  m.hi = Number(r[hi], p.where);
+  Power power;
+  power.mdd = r[mdd] == "inf" ? std::numeric_limits<double>::infinity() : Number(r[mdd], p.where);
+  return Verdict(m, power);
+}
+
 Table PairedTable(const Csv& p) {
-  Table t{{"configuration", "reference", "n", "SR diff (pts)", "SPL diff", "SoftSPL diff", "SUC diff", "EPP diff",
-           "solved only by it / only by the reference", "McNemar p"},
+  Table t{{"configuration", "reference", "n", "houses", "SR diff (pts)", "SR: can it tell", "SPL diff", "SPL: can it tell",
+           "SoftSPL diff", "SUC diff", "EPP diff", "solved only by it / only by the reference", "McNemar p"},
           {},
-          {false, false, true, true, true, true, true, true, false, true}};
-  const int config = p.Need("config"), ref = p.Need("reference"), n = p.Need("n");
+          {false, false, true, true, true, false, true, false, true, true, true, false, true}};
+  const int config = p.Need("config"), ref = p.Need("reference"), n = p.Need("n"), houses = p.Column("houses");
   const int only_a = p.Need("sr_config_only"), only_b = p.Need("sr_reference_only"), mc = p.Need("mcnemar_p");
   for (const auto& r : p.rows) {
-    t.rows.push_back({r[config], r[ref], r[n], WithInterval(p, r, "sr_diff", 100, 1, true),
-                      WithInterval(p, r, "spl_diff", 100, 1, true), WithInterval(p, r, "soft_spl_diff", 100, 1, true),
-                      WithInterval(p, r, "suc_diff", 100, 1, true), WithInterval(p, r, "epp_diff", 100, 1, true),
-                      r[only_a] + " / " + r[only_b], r[mc].empty() ? "" : Format("%.3f", Number(r[mc], p.where))});
+    t.rows.push_back({r[config], r[ref], r[n], houses < 0 ? "" : r[houses], WithInterval(p, r, "sr_diff", 100, 1, true),
+                      PairedVerdict(p, r, "sr"), WithInterval(p, r, "spl_diff", 100, 1, true), PairedVerdict(p, r, "spl"),
+                      WithInterval(p, r, "soft_spl_diff", 100, 1, true), WithInterval(p, r, "suc_diff", 100, 1, true),
+                      WithInterval(p, r, "epp_diff", 100, 1, true), r[only_a] + " / " + r[only_b],
+                      r[mc].empty() ? "" : Format("%.3f", Number(r[mc], p.where))});
   }
   return t;
 }
@@ -416,21 +434,28 @@ PaperSection PaperTables(const nlohmann::json& paper, const Csv& summary, const 
       }
       bool ordered = true;
       std::string diffs;
-      int clear = 0;
+      int clear = 0, against = 0;
       for (size_t i = 0; i + 1 < cs.size(); ++i) {
         ordered = ordered && means[i] > means[i + 1];
         const PairedComparison pc = ComparePaired(cs[i], scores.at(cs[i]), cs[i + 1], scores.at(cs[i + 1]), seed);
-        const MeanInterval& d = metric == "sr"         ? pc.sr
-                                : metric == "spl"      ? pc.spl
-                                : metric == "soft_spl" ? pc.soft_spl
-                                : metric == "suc"      ? pc.suc
-                                : metric == "epp"      ? pc.epp
-                                                       : throw FormatError("the paper's tables file: ordering metric '" + metric +
-                                                                           "' (known: sr, spl, soft_spl, suc, epp)");
+        const std::pair<const MeanInterval*, const Power*> dp =
+            metric == "sr"         ? std::make_pair(&pc.sr, &pc.sr_power)
+            : metric == "spl"      ? std::make_pair(&pc.spl, &pc.spl_power)
+            : metric == "soft_spl" ? std::make_pair(&pc.soft_spl, &pc.soft_spl_power)
+            : metric == "suc"      ? std::make_pair(&pc.suc, &pc.suc_power)
+            : metric == "epp"      ? std::make_pair(&pc.epp, &pc.epp_power)
+                                   : throw FormatError("the paper's tables file: ordering metric '" + metric +
+                                                       "' (known: sr, spl, soft_spl, suc, epp)");
+        const MeanInterval& d = *dp.first;
         clear += d.n > 0 && d.lo > 0.0;
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "%s%s - %s %+.1f [%+.1f, %+.1f] pts (n %d)", diffs.empty() ? "" : "; ", cs[i].c_str(),
-                      cs[i + 1].c_str(), 100.0 * d.mean, 100.0 * d.lo, 100.0 * d.hi, d.n);
+        // A pair the wrong way round counts against the claim only where the set could have seen the claim's
+        // order: its interval lies clear of 0 (below it), or the difference is as large as the detectable one.
+        const bool seen_against = d.n > 0 && (d.hi < 0.0 || -d.mean >= dp.second->mdd);
+        against += means[i] <= means[i + 1] && seen_against;
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "%s%s - %s %+.1f [%+.1f, %+.1f] pts (n %d, %d houses; detectable %.1f)",
+                      diffs.empty() ? "" : "; ", cs[i].c_str(), cs[i + 1].c_str(), 100.0 * d.mean, 100.0 * d.lo,
+                      100.0 * d.hi, d.n, pc.houses, 100.0 * dp.second->mdd);
         diffs += buf;
       }
       std::string means_text;
@@ -439,7 +464,9 @@ PaperSection PaperTables(const nlohmann::json& paper, const Csv& summary, const 
       }
       const int pairs = static_cast<int>(cs.size()) - 1;
       std::string verdict = ordered ? (clear == pairs ? "reproduced" : "reproduced in the means, not clearly (a paired interval includes 0)")
-                                    : "not reproduced";
+                            : against > 0 ? "not reproduced"
+                                          : "cannot tell (out of order in the means, but each such difference is inside what "
+                                            "the set could detect)";
       out.orderings.push_back(claim + " (" + metric + "): " + verdict + ". Means " + means_text + "; paired " + diffs + ".");
     }
   } catch (const nlohmann::json::exception& e) {
@@ -553,11 +580,15 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
         std::to_string(episodes.rows.size()) + " rows, " + std::to_string(configs.size()) + " configurations; revision `" +
         run.value("git_revision", std::string("?")) + "`, " + std::to_string(run.value("workers", 0)) + " workers on `" +
         run.value("host", std::string("?")) + "`.\n\n";
-  md += "## Summary\n\nMeans with 95% bootstrap intervals over the episodes; SUC and EPP for policies that keep a room map.\n\n" +
+  md += "## Summary\n\nMeans with 95% bootstrap intervals over houses (the episodes of a house resampled together); SUC and EPP "
+        "for policies that keep a room map.\n\n" +
         Markdown(summary_table) + "\n";
   if (paired_table) {
-    md += "## Paired differences\n\nEach configuration minus the reference on the episodes both ran (percentage points, paired "
-          "bootstrap 95% intervals; McNemar's exact test on success).\n\n" +
+    md += "## Paired differences\n\nEach configuration minus the reference on the episodes both ran (percentage points; "
+          "paired bootstrap 95% intervals over houses; McNemar's exact test on success as a second opinion). \"Can it "
+          "tell\": \"differs\" where the interval lies clear of 0, else \"cannot tell\" with the minimum detectable "
+          "difference (80% power at the 5% level, from the observed discordance and the clustering by house): a true "
+          "difference below it would often go unseen, so a tie there is no evidence of no effect.\n\n" +
           Markdown(*paired_table) + "\n";
   }
   if (!paper.tables.empty()) {
@@ -598,10 +629,11 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
          std::to_string(episodes.rows.size()) + " rows, " + std::to_string(configs.size()) + " configurations; revision <code>" +
          Escape(run.value("git_revision", std::string("?"))) + "</code>, " + std::to_string(run.value("workers", 0)) +
          " workers. Click a column's title to sort.</p>\n";
-    h += "<h2>Summary</h2><p>Means with 95% bootstrap intervals.</p>\n" + Html(summary_table, "summary");
+    h += "<h2>Summary</h2><p>Means with 95% bootstrap intervals over houses.</p>\n" + Html(summary_table, "summary");
     if (paired_table) {
       h += "<h2>Paired differences</h2><p>Each configuration minus the reference on the episodes both ran (percentage "
-           "points; paired bootstrap 95% intervals; McNemar's exact test on success).</p>\n" +
+           "points; paired bootstrap 95% intervals over houses; McNemar's exact test on success; \"cannot tell\" below the "
+           "minimum detectable difference, 80% power at the 5% level).</p>\n" +
            Html(*paired_table, "paired");
     }
     if (!paper.tables.empty()) {

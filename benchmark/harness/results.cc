@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <sstream>
 #include <opencv2/core/version.hpp>
 
@@ -14,8 +15,10 @@
 #include "agent/planning/path_planner.h"
 #include "agent/sbert/bert.h"
 #include "benchmark/harness/build_info.h"
+#include "benchmark/harness/machine_info.h"
 #include "benchmark/harness/paired.h"
 #include "benchmark/harness/row_settings.h"
+#include "benchmark/metrics/clustered.h"
 #include "scenes/layout/file_io.h"
 #include "scenes/mesh/scene_file.h"
 #include "sim/physics/robot_world.h"
@@ -115,10 +118,10 @@ std::string EpisodeRow(const Suite& suite, const SuiteConfig& cfg, const sim::Ep
   std::string row;
   row += Field(cfg.name) + ',' + Field(cfg.policy) + ',' + Field(ParamsText(cfg)) + ',' + Field(ep.id) + ',';
   row += Field(ep.scene) + ',' + std::string(api::ObjectCategoryName(ep.target)) + ',' + std::to_string(seed) + ',';
-  row += std::to_string(suite.max_steps) + ',' + Num(suite.success_distance) + ',' + Num(ep.d0) + ',';
+  row += std::to_string(suite.max_steps) + ',' + Num(suite.success_distance) + ',' + Num(r.outcome.d0) + ',';
   row += std::to_string(r.outcome.steps) + ',' + (r.outcome.called_stop ? "1" : "0") + ',';
   row += std::string(ok && m.success ? "1" : "0") + ',' + Num(ok ? m.spl : 0.0) + ',' + Num(ok ? m.soft_spl : 0.0) + ',';
-  row += Num(ok ? m.dtg : ep.d0) + ',' + Num(r.outcome.path_length) + ',' + std::to_string(r.outcome.collisions) + ',';
+  row += Num(ok ? m.dtg : r.outcome.d0) + ',' + Num(r.outcome.path_length) + ',' + std::to_string(r.outcome.collisions) + ',';
   row += Field(r.stop_reason) + ',' + Field(r.failure);
   const EpisodeTelemetry& t = r.telemetry;
   for (int v : {t.forward_steps, t.turn_steps, t.policy.look_around_steps, t.policy.replans, t.policy.recoveries,
@@ -281,7 +284,7 @@ nlohmann::json SuiteJson(const Suite& suite) {
     configs.push_back({{"name", c.name}, {"policy", c.policy}, {"params", params}});
   }
   return {{"file", suite.path},         {"name", suite.name},       {"dataset", suite.dataset},
-          {"episodes", suite.episodes}, {"limit", suite.limit},     {"seed", suite.seed},
+          {"episodes", suite.episodes}, {"limit", suite.limit},     {"seed", suite.seed}, {"seeds", suite.seeds},
           {"max_steps", suite.max_steps}, {"success_distance", suite.success_distance},
           {"detector", {{"recall", suite.detector.recall}, {"false_positives", suite.detector.false_positive_rate},
                         {"confusion", suite.detector.confusion}}},
@@ -294,6 +297,7 @@ nlohmann::json Provenance() {
   ::gethostname(host, sizeof host - 1);
   return {{"git_revision", GitRevision()},
           {"host", host},
+          {"machine", MachineInfo()},
           {"versions",
            {{"zsonbench", ZSN_VERSION},
             {"compiler", __VERSION__},
@@ -314,8 +318,30 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
   fs::create_directories(dir);
   WrittenResults w;
   std::string csv = std::string(kEpisodesHeader) + "\n", tcsv = std::string(kTimingHeader) + "\n", traj;
-  std::map<std::string, std::map<std::string, std::vector<double>>> per_config;  // config -> metric -> values
-  std::map<RowKey, std::map<std::string, std::vector<double>>> per_category;     // (config, target) -> ...
+  // Per bucket (a configuration, or a configuration and target): metric -> values, and the house of each
+  // value of the metrics with intervals (sr, spl, soft_spl, dtg: one a row).
+  struct Bucket {
+    std::map<std::string, std::vector<double>> values;
+    std::vector<std::string> houses;
+  };
+  std::map<std::string, Bucket> per_config;
+  std::map<RowKey, Bucket> per_category;  // (config, target)
+  const CsvTable columns = ParseCsvTable(std::string(kEpisodesHeader) + "\n", "episodes.csv");
+  const int c_scene = columns.Need("scene"), c_target = columns.Need("target"), c_d0 = columns.Need("d0");
+  const int c_steps = columns.Need("steps"), c_called = columns.Need("called_stop"), c_success = columns.Need("success");
+  const int c_spl = columns.Need("spl"), c_soft = columns.Need("soft_spl"), c_dtg = columns.Need("dtg");
+  const int c_failure = columns.Need("failure_reason"), c_forward = columns.Need("forward_steps");
+  const int c_look = columns.Need("look_around_steps"), c_replans = columns.Need("replans");
+  const int c_recoveries = columns.Need("recoveries"), c_frontiers = columns.Need("frontiers_chosen");
+  const int c_after = columns.Need("path_after_seen"), c_observed = columns.Need("observed_share");
+  const std::pair<const char*, int> room_columns[] = {
+      {"suc", columns.Need("suc")}, {"epp", columns.Need("epp")}, {"suc_no_living", columns.Need("suc_no_living")}};
+  int last_used = 0;  // rows of older builds may have fewer columns after the ones read here
+  for (int c : {c_scene, c_target, c_d0, c_steps, c_called, c_success, c_spl, c_soft, c_dtg, c_failure, c_forward, c_look,
+                c_replans, c_recoveries, c_frontiers, c_after, c_observed}) {
+    last_used = std::max(last_used, c);
+  }
+  for (const auto& rc : room_columns) last_used = std::max(last_used, rc.second);
   for (const SuiteConfig& cfg : suite.configs) {
     for (const std::string& id : episode_ids) {
       const RowKey key{cfg.name, id};
@@ -328,27 +354,32 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
       if (auto t = set.timing.find(key); t != set.timing.end()) tcsv += t->second + "\n";
       if (auto t = set.trajectories.find(key); t != set.trajectories.end()) traj += t->second + "\n";
       ++w.rows;
-      // Metrics back from the row: target (6), d0 (10), success, spl, soft_spl, dtg (13..16), failure (20).
+      // Metrics back from the row, by the header's column names.
       const std::vector<std::string> f = SplitCsvLine(it->second);
-      if (f.size() < 33) throw FormatError(dir + ": a row with " + std::to_string(f.size()) + " fields: " + it->second);
-      if (!f[19].empty()) ++w.failures;
-      const double dtg = f[15] == "inf" ? std::stod(f[9]) : std::stod(f[15]);
-      for (auto* bucket : {&per_config[cfg.name], &per_category[{cfg.name, f[5]}]}) {
-        (*bucket)["sr"].push_back(std::stod(f[12]));
-        (*bucket)["spl"].push_back(std::stod(f[13]));
-        (*bucket)["soft_spl"].push_back(std::stod(f[14]));
-        (*bucket)["dtg"].push_back(dtg);
-        const double steps = std::max(1.0, std::stod(f[10]));
-        (*bucket)["forward_share"].push_back(std::stod(f[20]) / steps);
-        (*bucket)["look_around_share"].push_back(std::stod(f[22]) / steps);
-        (*bucket)["replans"].push_back(std::stod(f[23]));
-        (*bucket)["recoveries"].push_back(std::stod(f[24]));
-        (*bucket)["frontiers_chosen"].push_back(std::stod(f[25]));
-        if (std::stod(f[27]) >= 0.0) (*bucket)["path_after_seen"].push_back(std::stod(f[27]));
-        (*bucket)["observed_share"].push_back(std::stod(f[28]));
-        (*bucket)["max_steps"].push_back(f[11] == "0" ? 1.0 : 0.0);
-        for (auto [k, col] : {std::pair<const char*, int>{"suc", 29}, {"epp", 30}, {"suc_no_living", 31}}) {
-          if (!f[col].empty()) (*bucket)[k].push_back(std::stod(f[col]));
+      if (static_cast<int>(f.size()) <= last_used) {
+        throw FormatError(dir + ": a row with " + std::to_string(f.size()) + " fields (at least " +
+                          std::to_string(last_used + 1) + " wanted): " + it->second);
+      }
+      if (!f[c_failure].empty()) ++w.failures;
+      const double dtg = f[c_dtg] == "inf" ? std::stod(f[c_d0]) : std::stod(f[c_dtg]);
+      for (Bucket* bucket : {&per_config[cfg.name], &per_category[{cfg.name, f[c_target]}]}) {
+        auto& m = bucket->values;
+        bucket->houses.push_back(f[c_scene]);
+        m["sr"].push_back(std::stod(f[c_success]));
+        m["spl"].push_back(std::stod(f[c_spl]));
+        m["soft_spl"].push_back(std::stod(f[c_soft]));
+        m["dtg"].push_back(dtg);
+        const double steps = std::max(1.0, std::stod(f[c_steps]));
+        m["forward_share"].push_back(std::stod(f[c_forward]) / steps);
+        m["look_around_share"].push_back(std::stod(f[c_look]) / steps);
+        m["replans"].push_back(std::stod(f[c_replans]));
+        m["recoveries"].push_back(std::stod(f[c_recoveries]));
+        m["frontiers_chosen"].push_back(std::stod(f[c_frontiers]));
+        if (std::stod(f[c_after]) >= 0.0) m["path_after_seen"].push_back(std::stod(f[c_after]));
+        m["observed_share"].push_back(std::stod(f[c_observed]));
+        m["max_steps"].push_back(f[c_called] == "0" ? 1.0 : 0.0);
+        for (auto [k, col] : room_columns) {
+          if (!f[col].empty()) m[k].push_back(std::stod(f[col]));
         }
       }
     }
@@ -366,11 +397,13 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
                                    "path_after_seen", "observed_share", "max_steps", "suc", "epp", "suc_no_living"};
   std::string summary = "config,target,n,sr,sr_lo,sr_hi,spl,spl_lo,spl_hi,soft_spl,soft_spl_lo,soft_spl_hi,dtg,dtg_lo,dtg_hi,"
                         "forward_share,look_around_share,replans,recoveries,frontiers_chosen,path_after_seen,"
-                        "observed_share,out_of_steps,suc,epp,suc_no_living\n";
-  auto add = [&](const std::string& config, const std::string& target, std::map<std::string, std::vector<double>>& m) {
+                        "observed_share,out_of_steps,suc,epp,suc_no_living,houses\n";
+  // Intervals: the bootstrap over houses (an episode's scene), the episodes of a house drawn together.
+  auto add = [&](const std::string& config, const std::string& target, Bucket& bucket) {
+    auto& m = bucket.values;
     summary += Field(config) + "," + target + "," + std::to_string(m["sr"].size());
     for (const char* k : {"sr", "spl", "soft_spl", "dtg"}) {
-      const MeanInterval mi = BootstrapMean(m[k], suite.seed + 7);
+      const MeanInterval mi = ClusterBootstrapMean(m[k], bucket.houses, suite.seed + 7);
       summary += "," + Num(mi.mean) + "," + Num(mi.lo) + "," + Num(mi.hi);
     }
     for (const char* k : telemetry) {
@@ -380,7 +413,7 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
       const bool room = std::string(k).rfind("suc", 0) == 0 || std::string(k) == "epp";
       summary += "," + (v.empty() ? (room ? std::string() : Num(0.0)) : Num(sum / v.size()));
     }
-    summary += "\n";
+    summary += "," + std::to_string(std::set<std::string>(bucket.houses.begin(), bucket.houses.end()).size()) + "\n";
   };
   for (const SuiteConfig& cfg : suite.configs) {
     if (per_config.count(cfg.name)) add(cfg.name, "all", per_config[cfg.name]);
@@ -440,9 +473,11 @@ MergeReport MergeResults(const Suite& suite, const std::vector<std::string>& dir
       throw FormatError(run_path + ": " + e.what());
     }
     nlohmann::json got = run.value("suite", nlohmann::json::object());
-    for (const char* key : {"name", "dataset", "episodes", "limit", "seed", "max_steps", "success_distance", "configs"}) {
-      if (got.value(key, nlohmann::json()) != want.at(key)) {
-        throw Error(run_path + ": suite." + key + " is " + got.value(key, nlohmann::json()).dump() + ", but " +
+    for (const char* key : {"name", "dataset", "episodes", "limit", "seed", "seeds", "max_steps", "success_distance", "configs"}) {
+      // "seeds": absent in the run.json of builds before it, the same as none.
+      const nlohmann::json none = std::string(key) == "seeds" ? nlohmann::json::array() : nlohmann::json();
+      if (got.value(key, none) != want.at(key)) {
+        throw Error(run_path + ": suite." + key + " is " + got.value(key, none).dump() + ", but " +
                     suite.path + " has " + want.at(key).dump() + ": a shard of another suite");
       }
     }

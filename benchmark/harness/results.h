@@ -11,9 +11,11 @@
 //   trajectories.jsonl  the pose at every step of every row, in suite order;
 //   summary.csv   per configuration, and per configuration and target
 //                 category: n and means of SR, SPL, SoftSPL, DTG with 95%
-//                 bootstrap intervals;
+//                 bootstrap intervals over houses (the episodes of a house
+//                 resampled together), and the number of houses;
 //   paired.csv    every configuration against the suite's reference on the
-//                 episodes both ran (paired.h);
+//                 episodes both ran, with house-level intervals and the
+//                 minimum detectable differences (paired.h);
 //   run.json      the suite as read, the settings of each configuration
 //                 (row_settings.h), the episode ids in order, git revision (at
 //                 build time), versions, host, workers, shard;

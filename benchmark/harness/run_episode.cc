@@ -14,6 +14,9 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
   EpisodeResult r;
   r.outcome.d0 = episode.d0;
   try {
+    // d0 by today's geodesic (the episode file's may be of another build); the file's where the start is off the grid.
+    const double d0 = scene->nav().GeodesicToCategory(episode.start.x, episode.start.y, episode.target);
+    if (std::isfinite(d0)) r.outcome.d0 = d0;
     sim::EnvConfig ec;
     ec.max_steps = settings.max_steps;
     ec.detector = settings.detector;
@@ -76,7 +79,7 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
   } catch (const std::exception& e) {
     r.failure = e.what();
     r.metrics = EpisodeMetrics{};
-    r.metrics.dtg = episode.d0;
+    r.metrics.dtg = r.outcome.d0;
   }
   return r;
 }

@@ -30,8 +30,21 @@ namespace fs = std::filesystem;
 
 }  // namespace
 
+std::string SeededEpisodeId(const std::string& episode_id, uint64_t seed) {
+  return episode_id + "@s" + std::to_string(seed);
+}
+
+std::pair<std::string, std::optional<uint64_t>> SplitSeededEpisodeId(const std::string& row_id) {
+  const size_t at = row_id.rfind("@s");
+  if (at == std::string::npos || at + 2 >= row_id.size()) return {row_id, std::nullopt};
+  const std::string digits = row_id.substr(at + 2);
+  if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 19) return {row_id, std::nullopt};
+  return {row_id.substr(0, at), std::stoull(digits)};
+}
+
 uint64_t RowSeed(const Suite& suite, const std::string& episode_id) {
-  return suite.seed ^ scenes::Fnv1a64(episode_id);
+  const auto [id, seed] = SplitSeededEpisodeId(episode_id);
+  return seed.value_or(suite.seed) ^ scenes::Fnv1a64(id);
 }
 
 std::pair<int, int> ParseShard(const std::string& text) {
@@ -94,6 +107,16 @@ SuiteRun::SuiteRun(const Suite& suite, const RunOptions& options) : suite_(suite
   }
   episodes_ = sim::ReadEpisodes(episodes_path);
   if (suite.limit > 0 && static_cast<int>(episodes_.size()) > suite.limit) episodes_.resize(suite.limit);
+  if (!suite.seeds.empty()) {  // every episode once under each seed, its seeds side by side
+    std::vector<sim::Episode> seeded;
+    for (const sim::Episode& e : episodes_) {
+      for (uint64_t seed : suite.seeds) {
+        seeded.push_back(e);
+        seeded.back().id = SeededEpisodeId(e.id, seed);
+      }
+    }
+    episodes_ = std::move(seeded);
+  }
   for (const sim::Episode& e : episodes_) ids_.push_back(e.id);
   report_.out_dir = options.out_dir;
   if (report_.out_dir.empty()) {
@@ -272,6 +295,7 @@ RowOutput SuiteRun::Run(const RowItem& item, const std::shared_ptr<const sim::Sc
   EpisodeResult result;
   if (!scene) {  // the scene would not load
     result.failure = load_error.empty() ? "the scene would not load" : load_error;
+    result.outcome.d0 = ep.d0;
     result.metrics.dtg = ep.d0;
   } else {
     try {
@@ -279,6 +303,7 @@ RowOutput SuiteRun::Run(const RowItem& item, const std::shared_ptr<const sim::Sc
     } catch (const std::exception& e) {
       result = EpisodeResult();
       result.failure = e.what();
+      result.outcome.d0 = ep.d0;
       result.metrics.dtg = ep.d0;
     }
   }

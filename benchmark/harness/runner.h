@@ -50,7 +50,12 @@ struct RunReport {
 // so configurations compared on an episode see the same detector noise
 // (common random numbers: paired differences measure the configurations, not
 // the noise). The rule is recorded in configs.json ("seeding").
+// A row of a suite with `seeds` has the id "<episode id>@s<seed>", and that
+// seed stands in for the suite's.
 uint64_t RowSeed(const Suite& suite, const std::string& episode_id);
+std::string SeededEpisodeId(const std::string& episode_id, uint64_t seed);
+// (the episode file's id, the seed) of a row's id; no seed for a plain id.
+std::pair<std::string, std::optional<uint64_t>> SplitSeededEpisodeId(const std::string& row_id);
 
 // "K/N" -> (K, N); errors name the text.
 std::pair<int, int> ParseShard(const std::string& text);

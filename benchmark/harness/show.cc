@@ -1,5 +1,7 @@
 #include "benchmark/harness/show.h"
 
+#include "benchmark/harness/runner.h"
+
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -303,8 +305,9 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
     s.detector.confusion = suite.at("detector").at("confusion").get<double>();
     const std::string episodes_path = (fs::path(scenes::DatasetFolder(dataset, cache)) / suite.at("episodes").get<std::string>()).string();
     std::optional<sim::Episode> episode;
+    const std::string file_id = SplitSeededEpisodeId(episode_id).first;  // a suite with seeds: "<id>@s<seed>"
     for (const sim::Episode& e : sim::ReadEpisodes(episodes_path)) {
-      if (e.id == episode_id) episode = e;
+      if (e.id == file_id) episode = e;
     }
     if (!episode) throw Error(episodes_path + ": no episode " + episode_id);
     agent::RoomTypeMap map;

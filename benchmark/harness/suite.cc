@@ -77,7 +77,7 @@ Suite Parse(const std::string& text, const std::string& path, const std::string&
   const toml::table* t = root["suite"].as_table();
   if (!t) throw FormatError(path + ": missing table [suite]");
   const std::string w = path + ": suite";
-  CheckKeys(*t, w, {"name", "dataset", "episodes", "limit", "seed", "max_steps", "success_distance",
+  CheckKeys(*t, w, {"name", "dataset", "episodes", "limit", "seed", "seeds", "max_steps", "success_distance",
                     "detector_recall", "detector_false_positives", "detector_confusion", "reference", "configs"});
   s.name = String(*t, "name", w, true);
   api::CheckInsidePath(s.name, w + ".name");  // results/<name>
@@ -88,6 +88,21 @@ Suite Parse(const std::string& text, const std::string& path, const std::string&
   s.reference = String(*t, "reference", w, false);
   s.limit = static_cast<int>(Whole(*t, "limit", w, 0, 0, 100000000));
   s.seed = static_cast<uint64_t>(Whole(*t, "seed", w, 0, 0, std::numeric_limits<int64_t>::max()));
+  if (const toml::node* seeds = t->get("seeds")) {
+    const toml::array* a = seeds->as_array();
+    if (!a || a->empty()) throw FormatError(w + ".seeds: expected a list of whole numbers, such as [0, 1, 2]");
+    std::set<uint64_t> seen;
+    for (size_t i = 0; i < a->size(); ++i) {
+      const std::optional<int64_t> v = a->get(i)->value<int64_t>();
+      if (!v || *v < 0 || !a->get(i)->is_integer()) {
+        throw FormatError(w + ".seeds[" + std::to_string(i) + "]: expected a whole number >= 0");
+      }
+      if (!seen.insert(static_cast<uint64_t>(*v)).second) {
+        throw FormatError(w + ".seeds: " + std::to_string(*v) + " is listed twice");
+      }
+      s.seeds.push_back(static_cast<uint64_t>(*v));
+    }
+  }
   s.max_steps = static_cast<int>(Whole(*t, "max_steps", w, 500, 1, 10000000));
   s.success_distance = Number(*t, "success_distance", w, 0.1);
   s.detector.recall = Number(*t, "detector_recall", w, s.detector.recall);

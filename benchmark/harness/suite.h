@@ -4,7 +4,9 @@
 //
 //   [suite]   name, dataset (a data set name in the cache or a folder),
 //             episodes (file in the data set folder, default episodes.jsonl.gz),
-//             limit (0 = all), seed, max_steps (500), success_distance (0.1),
+//             limit (0 = all), seed, seeds (a list: every episode runs once
+//             under each, its rows' ids "<id>@s<seed>"; summaries pool the
+//             seeds of a house), max_steps (500), success_distance (0.1),
 //             detector_recall (0.95), detector_false_positives (0.02),
 //             detector_confusion (0.05): the simulated semantic sensor,
 //             reference (the configuration paired.csv compares the others
@@ -37,6 +39,7 @@ struct Suite {
   std::string episodes = "episodes.jsonl.gz";
   int limit = 0;
   uint64_t seed = 0;
+  std::vector<uint64_t> seeds;  // empty: each episode once, under `seed`
   int max_steps = 500;
   double success_distance = 0.1;
   sim::InstanceDetectorConfig detector;

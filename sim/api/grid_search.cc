@@ -87,6 +87,77 @@ cv::Mat GeodesicDistances(const cv::Mat& mask, const std::vector<cv::Point>& sou
   return dist;
 }
 
+cv::Mat AnyAngleDistances(const cv::Mat& mask, const std::vector<cv::Point>& sources, double cell) {
+  const int cols = mask.cols, rows = mask.rows;
+  const size_t count = static_cast<size_t>(rows) * cols;
+  std::vector<double> g(count, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(count, -1);
+  std::vector<uint8_t> closed(count, 0);
+  auto point = [cols](int index) { return cv::Point(index % cols, index / cols); };
+  auto length = [&](int a, int b) {
+    const cv::Point p = point(a), q = point(b);
+    return cell * std::hypot(static_cast<double>(p.x - q.x), static_cast<double>(p.y - q.y));
+  };
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (const cv::Point& p : sources) {
+    if (!Inside(mask, p.x, p.y) || !mask.at<uint8_t>(p)) continue;
+    const int index = p.y * cols + p.x;
+    g[index] = 0.0;
+    parent[index] = index;
+    queue.push({0.0, index});
+  }
+  // The 8 neighbours a step may reach: passable, and a diagonal not cutting a blocked corner.
+  auto neighbours = [&](int index, auto&& visit) {
+    const int x = index % cols, y = index / cols;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!dx && !dy) continue;
+        const int nx = x + dx, ny = y + dy;
+        if (!Inside(mask, nx, ny) || !mask.at<uint8_t>(ny, nx)) continue;
+        if (dx && dy && (!mask.at<uint8_t>(y, nx) || !mask.at<uint8_t>(ny, x))) continue;
+        visit(ny * cols + nx);
+      }
+    }
+  };
+  while (!queue.empty()) {
+    const auto [d, s] = queue.top();
+    queue.pop();
+    if (closed[s] || d > g[s]) continue;
+    // Lazy Theta*: the segment from the parent was assumed in sight when s was
+    // reached; where it is not, s takes the best closed neighbour instead.
+    if (parent[s] != s && !LineOfSight(mask, point(parent[s]), point(s))) {
+      double best = std::numeric_limits<double>::infinity();
+      int best_parent = -1;
+      neighbours(s, [&](int n) {
+        if (!closed[n]) return;
+        const double via = g[n] + length(n, s);
+        if (via < best) {
+          best = via;
+          best_parent = n;
+        }
+      });
+      ZSN_CHECK(best_parent >= 0);  // s was reached from a closed neighbour
+      g[s] = best;
+      parent[s] = best_parent;
+    }
+    closed[s] = 1;
+    const int from = parent[s];
+    neighbours(s, [&](int n) {
+      if (closed[n]) return;
+      const double via = g[from] + length(from, n);  // the segment's sight is checked when n is taken
+      if (via < g[n]) {
+        g[n] = via;
+        parent[n] = from;
+        queue.push({via, n});
+      }
+    });
+  }
+  cv::Mat dist(rows, cols, CV_32F);
+  for (size_t i = 0; i < count; ++i) dist.at<float>(static_cast<int>(i / cols), static_cast<int>(i % cols)) = static_cast<float>(g[i]);
+  return dist;
+}
+
 DistanceField WeightedDistances(const cv::Mat& mask, const std::vector<cv::Point>& sources, double cell,
                                 const cv::Mat& weight, size_t max_settled) {
   DistanceField f;

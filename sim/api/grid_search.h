@@ -7,6 +7,11 @@
 //   - WeightedDistances: the same with a per-cell step-cost multiplier (>= 1),
 //     a work cap, and the parent of every reached cell, so a shortest path can
 //     be read back (PathTo);
+//   - AnyAngleDistances: multi-source shortest path lengths in metres where a
+//     path may run at any angle between cell centres (Lazy Theta*: a cell's
+//     path is a straight segment from the farthest ancestor it can see), for
+//     the ground truth's d0, DTG and SoftSPL: the 8-connected lengths
+//     overestimate a straight run by up to 8.2% depending on its heading;
 //   - NearestPassable: the passable cell nearest a point, within a radius.
 // Every result depends only on the inputs (ties broken by cell index), never on
 // time: the work cap counts cells settled.
@@ -45,6 +50,13 @@ struct DistanceField {
            cost.at<float>(c) < std::numeric_limits<float>::infinity();
   }
 };
+
+// CV_32F, metres, +inf where unreachable: the length of a shortest path from
+// the nearest source made of straight segments between the centres of passable
+// cells, each segment in LineOfSight. Exact (to float rounding) wherever a
+// source is in sight; around corners and through doors within about a cell of
+// the shortest polyline (Nash, Koenig and Tovey's Lazy Theta*, h = 0).
+cv::Mat AnyAngleDistances(const cv::Mat& mask, const std::vector<cv::Point>& sources, double cell);
 
 // `weight`: CV_32F multiplier of each step's length by the cost of the cell
 // stepped into (empty: all 1). `max_settled`: at most this many cells settled

@@ -165,7 +165,7 @@ const cv::Mat& NavGrid::GeodesicField(api::ObjectCategory category) const {
     const auto& v = ViewPoints(id);
     sources.insert(sources.end(), v.begin(), v.end());
   }
-  return (*fields_)[category] = api::GeodesicDistances(navigable_, sources, spec_.cell);
+  return (*fields_)[category] = api::AnyAngleDistances(navigable_, sources, spec_.cell);
 }
 
 double NavGrid::GeodesicToCategory(double x, double y, api::ObjectCategory category) const {

@@ -42,7 +42,9 @@ class NavGrid {
   // View points of one object instance (cells), empty if it cannot be seen.
   const std::vector<cv::Point>& ViewPoints(int instance_id) const;
   // Geodesic distance (metres, CV_32F, +inf unreachable) to the nearest view
-  // point of any instance of the category; computed once and cached.
+  // point of any instance of the category, as the robot walks it: any-angle
+  // shortest paths over the navigable cells (api::AnyAngleDistances), not
+  // 8-connected steps; computed once and cached.
   const cv::Mat& GeodesicField(api::ObjectCategory category) const;
   // Geodesic distance from a point to the category's nearest view point; a
   // point just off the navigable cells is snapped to the nearest one within

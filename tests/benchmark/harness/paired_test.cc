@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "sim/api/error.h"
 
 namespace zsn::bench {
@@ -47,8 +50,57 @@ TEST(Paired, RowOfAConstantDifference) {
   const PairedComparison c = ComparePaired("ours", a, "frontier", b, 1);
   EXPECT_EQ(PairedRow(c),
             "ours,frontier,4,1.000000,1.000000,1.000000,0.500000,0.500000,0.500000,0.250000,0.250000,0.250000,"
-            "0,,,,,,,4,0,0.125000");
+            "0,,,,,,,4,0,0.125000,4,0.000000,0.000000,0.000000,1.000000,1.000000");
   EXPECT_NE(FormatComparison(c).find("exact p = 0.125"), std::string::npos) << FormatComparison(c);
+}
+
+// Four houses of five episodes; A - B in success: house 1 +1 on every
+// episode, house 2 -1, house 3 +1, house 4 0: mean 0.25. By house the residual
+// sums are 3.75, -6.25, 3.75, -1.25: SE^2 = 4/3 * 68.75 / 400, MDD 2.80158 *
+// 0.478714 = 1.3412. The house bootstrap's interval is wider than the episode
+// bootstrap's, and neither can tell.
+TEST(Paired, IntervalsAndPowerByHouse) {
+  ScoresByEpisode a, b;
+  const double diff[] = {1.0, -1.0, 1.0, 0.0};
+  std::vector<double> episode_diffs;
+  for (int h = 0; h < 4; ++h) {
+    for (int e = 0; e < 5; ++e) {
+      const std::string id = "h" + std::to_string(h) + ":" + std::to_string(e);
+      const double sa = diff[h] > 0 ? 1.0 : 0.0, sb = diff[h] < 0 ? 1.0 : 0.0;
+      a[id] = {sa, 0.5 * sa, 0.5 * sa, std::nullopt, std::nullopt, "h" + std::to_string(h)};
+      b[id] = {sb, 0.5 * sb, 0.5 * sb, std::nullopt, std::nullopt, "h" + std::to_string(h)};
+      episode_diffs.push_back(sa - sb);
+    }
+  }
+  const PairedComparison c = ComparePaired("a", a, "b", b, 9);
+  EXPECT_EQ(c.n, 20);
+  EXPECT_EQ(c.houses, 4);
+  EXPECT_DOUBLE_EQ(c.sr.mean, 0.25);
+  EXPECT_NEAR(c.sr_power.se, std::sqrt(4.0 / 3.0 * 68.75 / 400.0), 1e-12);
+  EXPECT_NEAR(c.sr_power.mdd, 1.3412, 1e-4);
+  EXPECT_NEAR(c.spl_power.mdd, 0.5 * 1.3412, 1e-4);
+  const MeanInterval episodes = BootstrapMean(episode_diffs, 9);
+  EXPECT_GT(c.sr.hi - c.sr.lo, 1.5 * (episodes.hi - episodes.lo));
+  EXPECT_EQ(Verdict(c.sr, c.sr_power), "cannot tell (under 134.1 pts)");
+  EXPECT_EQ(c.mcnemar.a_only, 10);
+  EXPECT_EQ(c.mcnemar.b_only, 5);
+  EXPECT_NE(FormatComparison(c).find("in 4 houses"), std::string::npos) << FormatComparison(c);
+  EXPECT_NE(FormatComparison(c).find("smallest detectable 134.1 pts"), std::string::npos) << FormatComparison(c);
+}
+
+TEST(Paired, VerdictSaysDiffersOnlyClearOfZero) {
+  Power p;
+  p.mdd = 0.08;
+  MeanInterval d;
+  d.n = 10;
+  d.mean = 0.1;
+  d.lo = 0.02;
+  d.hi = 0.18;
+  EXPECT_EQ(Verdict(d, p), "differs");
+  d.lo = -0.01;
+  EXPECT_EQ(Verdict(d, p), "cannot tell (under 8.0 pts)");
+  d.n = 0;
+  EXPECT_EQ(Verdict(d, p), "");
 }
 
 TEST(Paired, ReadsScoresByHeaderAndNamesBadFiles) {
@@ -61,6 +113,12 @@ TEST(Paired, ReadsScoresByHeaderAndNamesBadFiles) {
   EXPECT_DOUBLE_EQ(scores.at("frontier").at("h:0").spl, 0.5);
   EXPECT_FALSE(scores.at("frontier").at("h:0").suc.has_value());
   EXPECT_DOUBLE_EQ(*scores.at("eam").at("h:0").suc, 0.8);
+  EXPECT_EQ(scores.at("eam").at("h:0").house, "h");  // no scene column: the id before its last ':'
+  EXPECT_EQ(ReadScores("config,episode_id,scene,success,spl,soft_spl,suc,epp\nf,a:b:3,s.json,1,0.5,0.6,,\n", "s.csv")
+                .at("f")
+                .at("a:b:3")
+                .house,
+            "s.json");
   try {
     ReadScores("config,episode_id,success\nf,h:0,1\n", "old.csv");
     FAIL();

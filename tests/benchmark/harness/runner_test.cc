@@ -94,6 +94,111 @@ TEST_F(RunnerTest, OneAndTwoWorkersGiveIdenticalRows) {
   EXPECT_TRUE(fs::exists(dir_ / "j1" / "timing.csv"));
 }
 
+// The paper's agent and ESC too (the EAM, its diffusion sampling, the
+// reasoner, the TSP): one and two workers give byte-identical rows.
+TEST_F(RunnerTest, OneAndTwoWorkersGiveIdenticalRowsForEamMhrAndEsc) {
+  scenes::WriteFileAtomic((dir_ / "agents.toml").string(), R"([suite]
+name = "tiny-agents"
+dataset = "tiny"
+seed = 4
+max_steps = 60
+
+[[config]]
+name = "eam-mhr"
+policy = "eam-mhr"
+
+[[config]]
+name = "esc"
+policy = "esc"
+)");
+  const Suite suite = ReadSuite((dir_ / "agents.toml").string());
+  const RunReport a = RunSuite(suite, Options("agents-j1", 1));
+  const RunReport b = RunSuite(suite, Options("agents-j2", 2));
+  EXPECT_EQ(a.rows, 8);
+  EXPECT_EQ(a.failures, 0);
+  EXPECT_EQ(b.failures, 0);
+  const std::string rows = Read("agents-j1", "episodes.csv");
+  EXPECT_EQ(rows, Read("agents-j2", "episodes.csv"));
+  EXPECT_EQ(Read("agents-j1", "trajectories.jsonl"), Read("agents-j2", "trajectories.jsonl"));
+  // Both policies ran their own parts: eam-mhr has a room map (SUC) and reasoner calls.
+  const CsvTable t = ParseCsvTable(rows, "episodes.csv");
+  int eam_rows = 0;
+  for (const auto& r : t.rows) {
+    if (r[t.Need("config")] != "eam-mhr") continue;
+    ++eam_rows;
+    EXPECT_FALSE(r[t.Need("suc")].empty());
+    EXPECT_FALSE(r[t.Need("reasoner_calls")].empty());
+  }
+  EXPECT_EQ(eam_rows, 4);
+}
+
+// seeds = [4, 9]: every episode twice, ids "<id>@s4" and "<id>@s9"; the rows
+// under seed 4 are the suite's own rows with seed = 4 (the same seed column,
+// steps and scores; only the id differs), those under 9 carry 9 ^ fnv1a64(id).
+TEST_F(RunnerTest, SeedsRunEveryEpisodeUnderEachSeed) {
+  scenes::WriteFileAtomic((dir_ / "seeds.toml").string(), R"([suite]
+name = "tiny-seeds"
+dataset = "tiny"
+seed = 4
+seeds = [4, 9]
+max_steps = 40
+
+[[config]]
+name = "frontier"
+policy = "frontier"
+
+[[config]]
+name = "random-close"
+policy = "random"
+[config.params]
+stop_distance = 0.5
+)");
+  const Suite suite = ReadSuite((dir_ / "seeds.toml").string());
+  const RunReport r = RunSuite(suite, Options("seeds", 2));
+  EXPECT_EQ(r.rows, 16);
+  RunSuite(ReadSuite((dir_ / "suite.toml").string()), Options("seeds-base", 1));  // seed = 4, no seeds
+  const CsvTable seeded = ParseCsvTable(Read("seeds", "episodes.csv"), "seeds");
+  const CsvTable base = ParseCsvTable(Read("seeds-base", "episodes.csv"), "seeds-base");
+  const int id = seeded.Need("episode_id"), seed = seeded.Need("seed"), config = seeded.Need("config");
+  int under4 = 0, under9 = 0;
+  for (const auto& row : seeded.rows) {
+    const auto [file_id, s] = SplitSeededEpisodeId(row[id]);
+    ASSERT_TRUE(s.has_value()) << row[id];
+    EXPECT_EQ(std::stoull(row[seed]), *s ^ scenes::Fnv1a64(file_id));
+    if (*s == 9) {
+      ++under9;
+      continue;
+    }
+    ++under4;
+    bool found = false;
+    for (auto b : base.rows) {
+      if (b[config] != row[config] || b[id] != file_id) continue;
+      b[id] = row[id];
+      EXPECT_EQ(b, row);
+      found = true;
+    }
+    EXPECT_TRUE(found) << row[id];
+  }
+  EXPECT_EQ(under4, 8);
+  EXPECT_EQ(under9, 8);
+  // A house's seeds are pooled: the summary counts 2 houses.
+  const CsvTable summary = ParseCsvTable(Read("seeds", "summary.csv"), "summary");
+  EXPECT_EQ(summary.rows.front()[summary.Need("houses")], "2");
+  EXPECT_EQ(summary.rows.front()[summary.Need("n")], "8");
+}
+
+TEST(RunnerSeeds, SeededIdsSplitBack) {
+  EXPECT_EQ(SeededEpisodeId("h:3", 12), "h:3@s12");
+  EXPECT_EQ(SplitSeededEpisodeId("h:3@s12").first, "h:3");
+  EXPECT_EQ(SplitSeededEpisodeId("h:3@s12").second, std::optional<uint64_t>(12));
+  EXPECT_FALSE(SplitSeededEpisodeId("h:3").second.has_value());
+  EXPECT_FALSE(SplitSeededEpisodeId("h@sx").second.has_value());
+  Suite s;
+  s.seed = 5;
+  EXPECT_EQ(RowSeed(s, "h:3"), 5 ^ scenes::Fnv1a64("h:3"));
+  EXPECT_EQ(RowSeed(s, "h:3@s7"), 7 ^ scenes::Fnv1a64("h:3"));
+}
+
 // No decision depends on time: with two other processes burning both cores,
 // one and two workers still give the same rows as an unloaded run (longer
 // episodes than the other tests, so the agents plan and replan many times).

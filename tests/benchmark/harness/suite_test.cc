@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <vector>
 
 #include "scenes/layout/file_io.h"
 #include "sim/api/error.h"
@@ -47,6 +48,19 @@ TEST(Suite, NumbersOutOfRangeAreErrors) {
   EXPECT_NE(KeyError("", "[[config]]\nname='a'\npolicy='frontier'\n[config.params]\nturn_penalty=nan\n")
                 .find("params.turn_penalty: expected a finite number"),
             std::string::npos);
+}
+
+TEST(Suite, SeedsAreAListOfDistinctWholeNumbers) {
+  EXPECT_EQ(KeyError("seeds = [0, 1, 7]"), "no error");
+  const auto path = std::filesystem::temp_directory_path() / ("zsn_seeds_" + std::to_string(::getpid()) + ".toml");
+  scenes::WriteFileAtomic(path.string(), std::string("[suite]\nname='s'\ndataset='d'\nseeds = [3, 1]\n") + kConfig);
+  EXPECT_EQ(ReadSuite(path.string()).seeds, (std::vector<uint64_t>{3, 1}));
+  std::filesystem::remove(path);
+  EXPECT_NE(KeyError("seeds = []").find("suite.seeds: expected a list of whole numbers"), std::string::npos);
+  EXPECT_NE(KeyError("seeds = [1, -2]").find("suite.seeds[1]: expected a whole number >= 0"), std::string::npos);
+  EXPECT_NE(KeyError("seeds = [1, 1.5]").find("suite.seeds[1]: expected a whole number >= 0"), std::string::npos);
+  EXPECT_NE(KeyError("seeds = [4, 4]").find("suite.seeds: 4 is listed twice"), std::string::npos);
+  EXPECT_NE(KeyError("seeds = 3").find("suite.seeds: expected a list"), std::string::npos);
 }
 
 TEST(Suite, AParamsThatIsNotATableIsAnError) {

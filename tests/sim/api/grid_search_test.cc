@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace zsn::api {
@@ -78,6 +79,74 @@ TEST(LineOfSight, BlockedCellsAndCorners) {
   s.at<uint8_t>(0, 2) = 0;
   s.at<uint8_t>(1, 2) = 0;
   EXPECT_FALSE(LineOfSight(s, {0, 0}, {4, 1}));
+}
+
+
+// Open floor, one source in the middle: at every heading (each degree) a cell
+// 180 cells (9 m at 5 cm) away has its straight-line length, where the
+// 8-connected search is up to 8.2% long (at 22.5 degrees).
+TEST(AnyAngleDistances, StraightRunsAtEveryHeading) {
+  const cv::Mat mask(401, 401, CV_8U, cv::Scalar(255));
+  const double cell = 0.05;
+  const cv::Mat d = AnyAngleDistances(mask, {{200, 200}}, cell);
+  const cv::Mat octile = GeodesicDistances(mask, {{200, 200}}, cell);
+  double worst = 0.0, worst_octile = 0.0;
+  for (int deg = 0; deg < 360; ++deg) {
+    const double a = deg * M_PI / 180.0;
+    const cv::Point p(200 + static_cast<int>(std::lround(180.0 * std::cos(a))),
+                      200 + static_cast<int>(std::lround(180.0 * std::sin(a))));
+    const double exact = cell * std::hypot(p.x - 200.0, p.y - 200.0);
+    worst = std::max(worst, std::abs(d.at<float>(p) - exact) / exact);
+    worst_octile = std::max(worst_octile, std::abs(octile.at<float>(p) - exact) / exact);
+  }
+  EXPECT_LT(worst, 1e-5);  // float rounding only
+  EXPECT_GT(worst_octile, 0.07);
+  EXPECT_FLOAT_EQ(d.at<float>(200, 200), 0.0f);
+}
+
+// A wall one cell thick (column 200, rows 0-239) between a source at (120,
+// 120) and a cell at (280, 120): the shortest path bends round the wall's end,
+// the corners (199.5, 239.5) and (200.5, 239.5) of the blocked cells.
+TEST(AnyAngleDistances, AroundOneCorner) {
+  cv::Mat mask(401, 401, CV_8U, cv::Scalar(255));
+  mask(cv::Rect(200, 0, 1, 240)).setTo(0);
+  const double cell = 0.05;
+  const cv::Mat d = AnyAngleDistances(mask, {{120, 120}}, cell);
+  const double exact = cell * (std::hypot(79.5, 119.5) + 1.0 + std::hypot(79.5, 119.5));
+  EXPECT_NEAR(d.at<float>(120, 280), exact, 0.01 * exact);
+  EXPECT_GE(d.at<float>(120, 280), exact - 1e-4);  // never shorter than the true path
+  const double octile = GeodesicDistances(mask, {{120, 120}}, cell).at<float>(120, 280);
+  EXPECT_GT(octile, 1.03 * exact);
+}
+
+// Two rooms, a wall five cells thick (columns 198-202) with a door of rows
+// 150-170: from (100, 50) to (300, 60) the path passes the door's lower jamb,
+// (197.5, 149.5) then (202.5, 149.5).
+TEST(AnyAngleDistances, ThroughADoor) {
+  cv::Mat mask(301, 401, CV_8U, cv::Scalar(255));
+  mask(cv::Rect(198, 0, 5, 301)).setTo(0);
+  mask(cv::Rect(198, 150, 5, 21)).setTo(255);
+  const double cell = 0.05;
+  const cv::Mat d = AnyAngleDistances(mask, {{100, 50}}, cell);
+  const double exact = cell * (std::hypot(97.5, 99.5) + 5.0 + std::hypot(97.5, 89.5));
+  EXPECT_NEAR(d.at<float>(60, 300), exact, 0.01 * exact);
+  EXPECT_GE(d.at<float>(60, 300), exact - 1e-4);
+}
+
+// Several sources: the nearest one's straight line; a closed-off cell: +inf;
+// the corner rule of the 8-connected search (no diagonal between two blocked cells).
+TEST(AnyAngleDistances, NearestSourceUnreachableAndCorners) {
+  cv::Mat mask(50, 50, CV_8U, cv::Scalar(255));
+  mask(cv::Rect(40, 40, 10, 1)).setTo(0);
+  mask(cv::Rect(40, 40, 1, 10)).setTo(0);  // (41..49, 41..49) walled off
+  const cv::Mat d = AnyAngleDistances(mask, {{0, 0}, {30, 0}}, 1.0);
+  EXPECT_FLOAT_EQ(d.at<float>(10, 10), static_cast<float>(std::hypot(10.0, 10.0)));
+  EXPECT_FLOAT_EQ(d.at<float>(20, 30), 20.0f);
+  EXPECT_TRUE(std::isinf(d.at<float>(45, 45)));
+  cv::Mat diagonal(2, 2, CV_8U, cv::Scalar(255));
+  diagonal.at<uint8_t>(0, 1) = 0;
+  diagonal.at<uint8_t>(1, 0) = 0;
+  EXPECT_TRUE(std::isinf(AnyAngleDistances(diagonal, {{0, 0}}, 1.0).at<float>(1, 1)));
 }
 
 }  // namespace
