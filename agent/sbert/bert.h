@@ -80,7 +80,7 @@ float Dot(const std::vector<float>& a, const std::vector<float>& b);
 
 // The libtorch version compiled against (its header's), for run.json.
 std::string TorchVersion();
-// The CPU kernels libtorch dispatches to in this process ("DEFAULT", "AVX2",
+// The CPU kernels libtorch dispatches to in this process ("NO AVX", "AVX2",
 // "AVX512": its configuration's "CPU capability usage"; ATEN_CPU_CAPABILITY
 // lowers it), for run.json; "unknown" if the configuration does not say.
 std::string TorchCpuCapability();

@@ -146,7 +146,7 @@ std::string FormatComparison(const PairedComparison& c) {
                     std::to_string(c.houses) + " houses (paired, 95% bootstrap over houses)\n";
   auto line = [&](const char* name, const MeanInterval& m, double scale, const char* unit, const Power* power) {
     if (m.n == 0) {
-      std::snprintf(buf, sizeof buf, "  %-8s  (no episodes with both)\n", name);
+      std::snprintf(buf, sizeof buf, "  %-8s  (no episodes with both)", name);
     } else {
       std::snprintf(buf, sizeof buf, "  %-8s %+7.1f%s [%+.1f, %+.1f]  (n %d)", name, scale * m.mean, unit, scale * m.lo,
                     scale * m.hi, m.n);

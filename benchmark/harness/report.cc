@@ -131,17 +131,18 @@ std::string Html(const Table& t, const std::string& id, const std::vector<std::s
 }
 
 Table SummaryTable(const Csv& s) {
-  Table t{{"configuration", "n", "SR %", "SPL %", "SoftSPL %", "DTG m", "SUC %", "EPP %", "forward share %", "out of steps %"},
+  Table t{{"configuration", "n", "houses", "SR %", "SPL %", "SoftSPL %", "DTG m", "SUC %", "EPP %", "forward share %",
+           "out of steps %"},
           {},
-          {false, true, true, true, true, true, true, true, true, true}};
-  const int config = s.Need("config"), target = s.Need("target"), n = s.Need("n");
+          {false, true, true, true, true, true, true, true, true, true, true}};
+  const int config = s.Need("config"), target = s.Need("target"), n = s.Need("n"), houses = s.Column("houses");
   for (const auto& r : s.rows) {
     if (r[target] != "all") continue;
     auto plain = [&](const std::string& name) {
       const int c = s.Column(name);
       return c < 0 || r[c].empty() ? std::string() : Format("%.1f", 100.0 * Number(r[c], s.where));
     };
-    t.rows.push_back({r[config], r[n], WithInterval(s, r, "sr", 100, 1), WithInterval(s, r, "spl", 100, 1),
+    t.rows.push_back({r[config], r[n], houses < 0 ? "" : r[houses], WithInterval(s, r, "sr", 100, 1), WithInterval(s, r, "spl", 100, 1),
                       WithInterval(s, r, "soft_spl", 100, 1), WithInterval(s, r, "dtg", 1, 2), plain("suc"), plain("epp"),
                       plain("forward_share"), plain("out_of_steps")});
   }

@@ -36,7 +36,7 @@ TEST(MachineInfo, ReadsTheModelAndTheSimdFlags) {
 TEST(MachineInfo, SaysTheDispatchLevelsInForce) {
   const nlohmann::json m = MachineInfo();
   const std::string torch = m["dispatch"]["libtorch"];
-  EXPECT_TRUE(torch == "DEFAULT" || torch == "AVX2" || torch == "AVX512") << torch;
+  EXPECT_TRUE(torch == "NO AVX" || torch == "AVX2" || torch == "AVX512") << torch;  // libtorch's names
   EXPECT_FALSE(m["dispatch"]["openblas"].get<std::string>().empty());
   EXPECT_TRUE(m["environment"].contains("ATEN_CPU_CAPABILITY"));
   EXPECT_GE(m["cpu"]["cores"].get<int>(), 1);
@@ -87,7 +87,7 @@ name = "eam-mhr"
 policy = "eam-mhr"
 )");
   const std::string flags = MachineInfo()["cpu"]["simd_flags"];
-  std::vector<std::pair<std::string, std::string>> levels = {{"default", "DEFAULT"}};
+  std::vector<std::pair<std::string, std::string>> levels = {{"default", "NO AVX"}};  // (forced, libtorch's name)
   if (Supports(flags, {"avx2", "fma"})) levels.push_back({"avx2", "AVX2"});
   if (Supports(flags, {"avx512f", "avx512bw", "avx512vl", "avx512dq"})) levels.push_back({"avx512", "AVX512"});
   std::string reference;

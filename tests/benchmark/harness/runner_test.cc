@@ -800,12 +800,14 @@ diffusion = 0
   ASSERT_LT(suc, header.size());
   const size_t calls = std::find(header.begin(), header.end(), "reasoner_calls") - header.begin();
   ASSERT_EQ(header.size(), calls + 5) << "reasoner_calls, _failures, _fallbacks, _cache_hits, _tokens come last";
+  int mhr_calls = 0;
   for (size_t i = 1; i < rows.size(); ++i) {
     const auto f = SplitCsvLine(rows[i]);
     ASSERT_EQ(f.size(), header.size());
     if (f[0] == "mhr") {
-      // The embedded reasoner: asked at least the commonsense question, never failing, no tokens.
-      EXPECT_GE(std::stoi(f[calls]), 1) << rows[i];
+      // The embedded reasoner: never failing, no tokens; asked in the episodes that needed a decision
+      // (one that sees its target from the start stops before any: counted below over all rows).
+      mhr_calls += std::stoi(f[calls]);
       EXPECT_EQ(f[calls + 1], "0");
       EXPECT_EQ(f[calls + 2], "0");
       EXPECT_EQ(f[calls + 3], "0");
@@ -822,6 +824,7 @@ diffusion = 0
       EXPECT_TRUE(f[suc].empty()) << rows[i];
     }
   }
+  EXPECT_GE(mhr_calls, 1) << "the embedded reasoner was asked in none of the mhr rows";
   const auto timing = Lines(Read("eam", "timing.csv"));
   for (size_t i = 1; i < timing.size(); ++i) {
     const auto t = SplitCsvLine(timing[i]);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 
@@ -51,10 +53,18 @@ TEST_F(NavGridTest, GeodesicThroughTheDoor) {
   // From (6, 1.5) straight west through the door (y 1..2) to the nearest view
   // point, 1 m east of the bed's east side (x = 3.1): 2.9 m.
   EXPECT_NEAR(nav_.GeodesicToCategory(6.0, 1.5, api::ObjectCategory::kBed), 2.9, 0.1);
-  // From the far corner of the living room the path bends through the door:
-  // longer than the straight line.
+  // From the far corner of the living room the straight line to the nearest
+  // view point crosses the partition above the door (y > 2): the path bends
+  // through the door, longer than that line, but by less than a tenth (an
+  // any-angle path, not 8-connected steps, which were up to 8% long).
   const double g = nav_.GeodesicToCategory(7.6, 2.6, api::ObjectCategory::kBed);
-  EXPECT_GT(g, std::hypot(7.6 - 3.1, 2.6 - 1.5));
+  double straight = std::numeric_limits<double>::infinity();
+  for (const cv::Point& c : nav_.ViewPoints(1)) {
+    const scenes::Vec2 p = nav_.spec().Center(c.x, c.y);
+    straight = std::min(straight, std::hypot(7.6 - p.x(), 2.6 - p.y()));
+  }
+  EXPECT_GT(g, straight + 0.01);
+  EXPECT_LT(g, 1.1 * straight);
   EXPECT_TRUE(std::isinf(nav_.GeodesicToCategory(6.0, 1.5, api::ObjectCategory::kToilet)));
 }
 
