@@ -1,8 +1,9 @@
 // What a run's numbers were computed on, for run.json: the CPU (model, cores,
 // the SIMD flags that select kernels), the dispatch level of each numeric
 // library in this process (libtorch's CPU capability, OpenBLAS's core), and the
-// environment variables that change those levels. Rows do not depend on any of
-// it (a test forces each libtorch level and compares rows); it is recorded so
+// environment variables that change those levels. Rows do not depend on
+// libtorch's level (a test forces each level the CPU has and compares rows);
+// OpenBLAS's core is recorded, not forced by any test. All of it is there so
 // that a difference between machines can be traced.
 #pragma once
 

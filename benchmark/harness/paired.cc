@@ -73,6 +73,8 @@ std::string Verdict(const MeanInterval& d, const Power& power) {
   if (d.n == 0) return "";
   if (d.lo > 0.0 || d.hi < 0.0) return "differs";
   if (!std::isfinite(power.mdd)) return "cannot tell (too few houses for any power)";
+  if (power.mdd == 0.0) return "no difference in any episode";  // every paired difference 0
+  if (power.mdd >= 1.0) return "cannot tell (even 100 pts could go unseen)";
   char buf[96];
   std::snprintf(buf, sizeof buf, "cannot tell (under %.1f pts)", 100.0 * power.mdd);
   return buf;

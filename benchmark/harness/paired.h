@@ -5,8 +5,9 @@
 // together: benchmark/metrics/clustered.h), seeded; McNemar's exact test of the
 // SR difference as a second opinion; and for SR, SPL and SoftSPL the minimum
 // detectable difference (80% power, 5% level) from the observed discordance
-// and the clustering. A difference whose interval holds 0 is "cannot tell"
-// below that size, not "no effect". `paired.csv` holds every configuration
+// and the clustering (Student's t with houses - 1 degrees of freedom). A
+// difference whose interval holds 0 is "cannot tell" below that size, not
+// "no effect". `paired.csv` holds every configuration
 // against the suite's reference; `zsonbench compare RESULTS A B` prints one pair.
 #pragma once
 
@@ -43,8 +44,9 @@ struct PairedComparison {
 };
 
 // Whether a paired difference can be told: "differs" when its interval lies
-// clear of 0; otherwise "cannot tell" (the set could not have seen a difference
-// below `mdd`, whatever it found inside it).
+// clear of 0; otherwise "cannot tell (under X pts)": a true difference below
+// `mdd` would often go unseen (80% power at it), so the tie is no evidence of no
+// effect; "no difference in any episode" when every paired difference is 0.
 std::string Verdict(const MeanInterval& difference, const Power& power);
 
 PairedComparison ComparePaired(const std::string& config, const ScoresByEpisode& a, const std::string& reference,

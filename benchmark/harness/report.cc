@@ -177,15 +177,17 @@ std::string PairedVerdict(const Csv& p, const std::vector<std::string>& r, const
 
 Table PairedTable(const Csv& p) {
   Table t{{"configuration", "reference", "n", "houses", "SR diff (pts)", "SR: can it tell", "SPL diff", "SPL: can it tell",
-           "SoftSPL diff", "SUC diff", "EPP diff", "solved only by it / only by the reference", "McNemar p"},
+           "SoftSPL diff", "SoftSPL: can it tell", "SUC diff", "EPP diff", "solved only by it / only by the reference",
+           "McNemar p"},
           {},
-          {false, false, true, true, true, false, true, false, true, true, true, false, true}};
+          {false, false, true, true, true, false, true, false, true, false, true, true, false, true}};
   const int config = p.Need("config"), ref = p.Need("reference"), n = p.Need("n"), houses = p.Column("houses");
   const int only_a = p.Need("sr_config_only"), only_b = p.Need("sr_reference_only"), mc = p.Need("mcnemar_p");
   for (const auto& r : p.rows) {
     t.rows.push_back({r[config], r[ref], r[n], houses < 0 ? "" : r[houses], WithInterval(p, r, "sr_diff", 100, 1, true),
                       PairedVerdict(p, r, "sr"), WithInterval(p, r, "spl_diff", 100, 1, true), PairedVerdict(p, r, "spl"),
-                      WithInterval(p, r, "soft_spl_diff", 100, 1, true), WithInterval(p, r, "suc_diff", 100, 1, true),
+                      WithInterval(p, r, "soft_spl_diff", 100, 1, true), PairedVerdict(p, r, "soft_spl"),
+                      WithInterval(p, r, "suc_diff", 100, 1, true),
                       WithInterval(p, r, "epp_diff", 100, 1, true), r[only_a] + " / " + r[only_b],
                       r[mc].empty() ? "" : Format("%.3f", Number(r[mc], p.where))});
   }
@@ -451,7 +453,7 @@ PaperSection PaperTables(const nlohmann::json& paper, const Csv& summary, const 
         clear += d.n > 0 && d.lo > 0.0;
         // A pair the wrong way round counts against the claim only where the set could have seen the claim's
         // order: its interval lies clear of 0 (below it), or the difference is as large as the detectable one.
-        const bool seen_against = d.n > 0 && (d.hi < 0.0 || -d.mean >= dp.second->mdd);
+        const bool seen_against = d.n > 0 && (d.hi < 0.0 || -d.mean > dp.second->mdd);
         against += means[i] <= means[i + 1] && seen_against;
         char buf[200];
         std::snprintf(buf, sizeof buf, "%s%s - %s %+.1f [%+.1f, %+.1f] pts (n %d, %d houses; detectable %.1f)",

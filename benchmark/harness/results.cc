@@ -463,6 +463,7 @@ MergeReport MergeResults(const Suite& suite, const std::vector<std::string>& dir
   std::map<std::string, nlohmann::json> settings;  // configuration -> the settings its rows were made under
   std::vector<std::string> episode_ids;
   std::vector<std::string> shards;
+  nlohmann::json machines = nlohmann::json::array();  // each shard's host and machine (run.json "machine" is the merger's)
   for (const std::string& dir : dirs) {
     const std::string run_path = (fs::path(dir) / "run.json").string();
     if (!fs::exists(run_path)) throw Error(dir + ": no run.json (not a results folder of zsonbench run)");
@@ -488,6 +489,8 @@ MergeReport MergeResults(const Suite& suite, const std::vector<std::string>& dir
       throw Error(run_path + ": its episode list differs from the other shards' (another episode file?)");
     }
     shards.push_back(run.value("shard", std::string("all")));
+    machines.push_back({{"shard", shards.back()}, {"host", run.value("host", std::string("?"))},
+                        {"machine", run.value("machine", nlohmann::json())}});
     ResultSet one;
     ReadPartials(dir, one);
     // Every shard's rows of a configuration made under the same settings.
@@ -526,7 +529,7 @@ MergeReport MergeResults(const Suite& suite, const std::vector<std::string>& dir
     if (settings.count(c.name)) recorded[c.name] = settings.at(c.name);
   }
   report.written = WriteResults(suite, episode_ids, merged, out_dir,
-                                {{"merged_from", dirs}, {"shards", shards}, {"settings", recorded}});
+                                {{"merged_from", dirs}, {"shards", shards}, {"shard_machines", machines}, {"settings", recorded}});
   return report;
 }
 

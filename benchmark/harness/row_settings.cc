@@ -49,18 +49,26 @@ nlohmann::json RowSettings(const Suite& suite, const SuiteConfig& config, const 
     for (const agent::ParamSpec& spec : entry->params) params[spec.name] = Value(spec.default_value);
   }
   for (const auto& [k, v] : config.params) params[k] = Value(v);
-  return {{"policy", config.policy},
-          {"params", params},
-          {"seed", suite.seed},
-          {"seeding", "suite seed ^ fnv1a64(episode id), every configuration alike"},
-          {"max_steps", suite.max_steps},
-          {"success_distance", suite.success_distance},
-          {"detector",
-           {{"recall", suite.detector.recall},
-            {"false_positives", suite.detector.false_positive_rate},
-            {"confusion", suite.detector.confusion}}},
-          {"dataset", {{"name", suite.dataset}, {"fnv1a64", dataset_hash}}},
-          {"episodes", {{"file", suite.episodes}, {"fnv1a64", episodes_hash}}}};
+  nlohmann::json settings = {
+      {"policy", config.policy},
+      {"params", params},
+      {"seed", suite.seed},
+      {"seeding", "suite seed ^ fnv1a64(episode id), every configuration alike"},
+      // How d0, DTG and success are measured (issue 28): rows of the 8-connected distances are not these.
+      {"geodesic", "any-angle (Lazy Theta*) over the navigable 5 cm cells"},
+      {"max_steps", suite.max_steps},
+      {"success_distance", suite.success_distance},
+      {"detector",
+       {{"recall", suite.detector.recall},
+        {"false_positives", suite.detector.false_positive_rate},
+        {"confusion", suite.detector.confusion}}},
+      {"dataset", {{"name", suite.dataset}, {"fnv1a64", dataset_hash}}},
+      {"episodes", {{"file", suite.episodes}, {"fnv1a64", episodes_hash}}}};
+  if (!suite.seeds.empty()) {  // the rows' seeds are the listed ones, not the suite's
+    settings["seeds"] = suite.seeds;
+    settings["seeding"] = "each listed seed ^ fnv1a64(episode id), the row id '<id>@s<seed>', every configuration alike";
+  }
+  return settings;
 }
 
 std::vector<std::string> SettingsChanges(const nlohmann::json& before, const nlohmann::json& now) {

@@ -14,7 +14,8 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
   EpisodeResult r;
   r.outcome.d0 = episode.d0;
   try {
-    // d0 by today's geodesic (the episode file's may be of another build); the file's where the start is off the grid.
+    // d0 by today's geodesic (the episode file's may be of another build); the file's where today's is not finite
+    // (the start off the grid, the target absent or unreachable).
     const double d0 = scene->nav().GeodesicToCategory(episode.start.x, episode.start.y, episode.target);
     if (std::isfinite(d0)) r.outcome.d0 = d0;
     sim::EnvConfig ec;

@@ -43,6 +43,7 @@ std::pair<std::string, std::optional<uint64_t>> SplitSeededEpisodeId(const std::
 }
 
 uint64_t RowSeed(const Suite& suite, const std::string& episode_id) {
+  if (suite.seeds.empty()) return suite.seed ^ scenes::Fnv1a64(episode_id);  // any id as it is, '@s' or not
   const auto [id, seed] = SplitSeededEpisodeId(episode_id);
   return seed.value_or(suite.seed) ^ scenes::Fnv1a64(id);
 }
@@ -110,6 +111,10 @@ SuiteRun::SuiteRun(const Suite& suite, const RunOptions& options) : suite_(suite
   if (!suite.seeds.empty()) {  // every episode once under each seed, its seeds side by side
     std::vector<sim::Episode> seeded;
     for (const sim::Episode& e : episodes_) {
+      if (SplitSeededEpisodeId(e.id).second) {
+        throw Error(episodes_path + ": episode '" + e.id + "' ends like a seeded row id (@s<number>); with suite.seeds " +
+                    "its rows could not be told apart: rename it or run without seeds");
+      }
       for (uint64_t seed : suite.seeds) {
         seeded.push_back(e);
         seeded.back().id = SeededEpisodeId(e.id, seed);

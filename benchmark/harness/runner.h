@@ -51,7 +51,7 @@ struct RunReport {
 // (common random numbers: paired differences measure the configurations, not
 // the noise). The rule is recorded in configs.json ("seeding").
 // A row of a suite with `seeds` has the id "<episode id>@s<seed>", and that
-// seed stands in for the suite's.
+// seed stands in for the suite's; without `seeds` an id is taken as it is.
 uint64_t RowSeed(const Suite& suite, const std::string& episode_id);
 std::string SeededEpisodeId(const std::string& episode_id, uint64_t seed);
 // (the episode file's id, the seed) of a row's id; no seed for a plain id.

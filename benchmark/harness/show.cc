@@ -305,7 +305,9 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
     s.detector.confusion = suite.at("detector").at("confusion").get<double>();
     const std::string episodes_path = (fs::path(scenes::DatasetFolder(dataset, cache)) / suite.at("episodes").get<std::string>()).string();
     std::optional<sim::Episode> episode;
-    const std::string file_id = SplitSeededEpisodeId(episode_id).first;  // a suite with seeds: "<id>@s<seed>"
+    // A suite with seeds names its rows "<id>@s<seed>".
+    const bool seeded = suite.contains("seeds") && suite.at("seeds").is_array() && !suite.at("seeds").empty();
+    const std::string file_id = seeded ? SplitSeededEpisodeId(episode_id).first : episode_id;
     for (const sim::Episode& e : sim::ReadEpisodes(episodes_path)) {
       if (e.id == file_id) episode = e;
     }

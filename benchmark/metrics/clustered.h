@@ -8,14 +8,17 @@
 //   - Power: the cluster-robust standard error of a mean (CR1: k / (k - 1) of
 //     the sum over clusters of (S_c - n_c * mean)^2, over N^2), the design effect
 //     (that variance over the independent-episode one), the intra-class
-//     correlation it implies, and the minimum detectable difference: the
-//     smallest true mean a two-sided test at level alpha finds with the given
-//     power, (z(1 - alpha / 2) + z(power)) * SE. Over paired per-episode
-//     differences (A - B) the SE holds the observed discordance (for success)
-//     and the clustering.
+//     correlation it implies ((design effect - 1) / (mean cluster size - 1),
+//     which takes the clusters as of equal size), and the minimum detectable
+//     difference: the smallest true mean a two-sided test at level alpha finds
+//     with the given power, (t(1 - alpha / 2) + t(power)) * SE with k - 1
+//     degrees of freedom (2.80 * SE for many clusters; 4.16 with 4). Over
+//     paired per-episode differences (A - B) the SE holds the observed
+//     discordance (for success) and the clustering.
 //   - HousesNeeded: from a Power measured on one set, the houses a set of m
 //     episodes per house needs for a wanted minimum detectable difference
-//     (variance sigma^2 (1 + (m - 1) rho) / (k m), rho clamped at 0).
+//     (variance sigma^2 (1 + (m - 1) rho) / (k m), rho clamped at 0; the ICC
+//     carried over to another cluster size is an approximation).
 #pragma once
 
 #include <cstdint>
@@ -40,7 +43,7 @@ struct Power {
   double se_independent = 0.0; // the same as if every value were its own cluster
   double design_effect = 1.0;  // (se / se_independent)^2; 1 where either is 0
   double icc = 0.0;            // (design_effect - 1) / (mean cluster size - 1); 0 with one value a cluster
-  double mdd = 0.0;            // minimum detectable difference (same units as the values); +inf as se
+  double mdd = 0.0;            // minimum detectable difference (same units as the values); +inf as se, 0 when se is
 };
 
 inline constexpr double kPowerAlpha = 0.05;
@@ -51,6 +54,8 @@ Power ClusteredPower(const std::vector<double>& values, const std::vector<std::s
 
 // z with P[Z <= z] = p for a standard normal Z, 0 < p < 1.
 double NormalQuantile(double p);
+// t with P[T <= t] = p for Student's T with `dof` degrees of freedom.
+double StudentQuantile(double p, double dof);
 
 // Houses (whole, rounded up) for a minimum detectable difference `mdd` with
 // `per_house` episodes in each, from the variance and intra-class correlation

@@ -6,7 +6,8 @@
 //   BM_EnvStep              Env::Step at 160x120 (physics + render), one thread
 //   BM_EnvStepWorkers/N     N Envs stepping at once in N threads of one process (items/s = total steps/s)
 //   BM_PhysicsStep          RobotWorld::Act(move_forward / turn) alone
-//   BM_GeodesicField        one multi-source geodesic field over the house grid
+//   BM_GeodesicField        one multi-source geodesic field over the house grid (8-connected)
+//   BM_AnyAngleField        the same field any-angle (the ground truth's since issue 28)
 //   BM_NavGridBuild         the whole ground-truth grid (navigable, view points)
 // on a furnished procedural house with Sweet Home 3D models at about 60k triangles.
 #include <benchmark/benchmark.h>
@@ -22,6 +23,7 @@
 #include "scenes/furnish/furnisher.h"
 #include "scenes/mesh/furniture_models.h"
 #include "scenes/procgen/house_generator.h"
+#include "sim/api/grid_search.h"
 #include "sim/env/env.h"
 #include "sim/render/bare_draw.h"
 #include "sim/render/renderer.h"
@@ -204,6 +206,22 @@ void BM_GeodesicField(benchmark::State& state) {
   state.counters["cells"] = static_cast<double>(nav.navigable().total());
 }
 BENCHMARK(BM_GeodesicField)->Unit(benchmark::kMillisecond);
+
+// The ground truth's field since issue 28: any-angle (Lazy Theta*) from the same view points.
+void BM_AnyAngleField(benchmark::State& state) {
+  const House& h = TheHouse();
+  const sim::NavGrid& nav = h.scene->nav();
+  std::vector<cv::Point> sources;
+  for (int id : nav.Instances(api::ObjectCategory::kChair)) {
+    const auto& v = nav.ViewPoints(id);
+    sources.insert(sources.end(), v.begin(), v.end());
+  }
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(api::AnyAngleDistances(nav.navigable(), sources, nav.spec().cell).data);
+  }
+  state.counters["cells"] = static_cast<double>(nav.navigable().total());
+}
+BENCHMARK(BM_AnyAngleField)->Unit(benchmark::kMillisecond);
 
 void BM_NavGridBuild(benchmark::State& state) {
   const House& h = TheHouse();

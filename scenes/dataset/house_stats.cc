@@ -48,7 +48,7 @@ double LongestObjectGeodesic(const Layout& layout, double robot_radius) {
     std::vector<cv::Point> sources;
     cv::findNonZero(near, sources);
     if (sources.empty()) continue;
-    const cv::Mat d = GeodesicDistances(main_part, sources, g.cell);
+    const cv::Mat d = api::AnyAngleDistances(main_part, sources, g.cell);  // as walked, like d0
     double lo, hi;
     cv::Mat finite = d < std::numeric_limits<float>::infinity();
     cv::minMaxLoc(d, &lo, &hi, nullptr, nullptr, finite);

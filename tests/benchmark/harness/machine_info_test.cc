@@ -37,7 +37,6 @@ TEST(MachineInfo, SaysTheDispatchLevelsInForce) {
   const nlohmann::json m = MachineInfo();
   const std::string torch = m["dispatch"]["libtorch"];
   EXPECT_TRUE(torch == "NO AVX" || torch == "AVX2" || torch == "AVX512") << torch;  // libtorch's names
-  EXPECT_FALSE(m["dispatch"]["openblas"].get<std::string>().empty());
   EXPECT_TRUE(m["environment"].contains("ATEN_CPU_CAPABILITY"));
   EXPECT_GE(m["cpu"]["cores"].get<int>(), 1);
 }

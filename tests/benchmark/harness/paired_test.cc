@@ -56,9 +56,10 @@ TEST(Paired, RowOfAConstantDifference) {
 
 // Four houses of five episodes; A - B in success: house 1 +1 on every
 // episode, house 2 -1, house 3 +1, house 4 0: mean 0.25. By house the residual
-// sums are 3.75, -6.25, 3.75, -1.25: SE^2 = 4/3 * 68.75 / 400, MDD 2.80158 *
-// 0.478714 = 1.3412. The house bootstrap's interval is wider than the episode
-// bootstrap's, and neither can tell.
+// sums are 3.75, -6.25, 3.75, -1.25: SE^2 = 4/3 * 68.75 / 400, MDD (t(0.975,
+// 3) + t(0.8, 3)) * 0.478714 = 4.160918 * 0.478714 = 1.99189: four houses
+// could miss even a difference of 100 points. The house bootstrap's interval
+// is wider than the episode bootstrap's, and neither can tell.
 TEST(Paired, IntervalsAndPowerByHouse) {
   ScoresByEpisode a, b;
   const double diff[] = {1.0, -1.0, 1.0, 0.0};
@@ -77,15 +78,16 @@ TEST(Paired, IntervalsAndPowerByHouse) {
   EXPECT_EQ(c.houses, 4);
   EXPECT_DOUBLE_EQ(c.sr.mean, 0.25);
   EXPECT_NEAR(c.sr_power.se, std::sqrt(4.0 / 3.0 * 68.75 / 400.0), 1e-12);
-  EXPECT_NEAR(c.sr_power.mdd, 1.3412, 1e-4);
-  EXPECT_NEAR(c.spl_power.mdd, 0.5 * 1.3412, 1e-4);
+  EXPECT_NEAR(c.sr_power.mdd, 1.99189, 1e-4);
+  EXPECT_NEAR(c.spl_power.mdd, 0.5 * 1.99189, 1e-4);
   const MeanInterval episodes = BootstrapMean(episode_diffs, 9);
   EXPECT_GT(c.sr.hi - c.sr.lo, 1.5 * (episodes.hi - episodes.lo));
-  EXPECT_EQ(Verdict(c.sr, c.sr_power), "cannot tell (under 134.1 pts)");
+  EXPECT_EQ(Verdict(c.sr, c.sr_power), "cannot tell (even 100 pts could go unseen)");
+  EXPECT_EQ(Verdict(c.spl, c.spl_power), "cannot tell (under 99.6 pts)");
   EXPECT_EQ(c.mcnemar.a_only, 10);
   EXPECT_EQ(c.mcnemar.b_only, 5);
   EXPECT_NE(FormatComparison(c).find("in 4 houses"), std::string::npos) << FormatComparison(c);
-  EXPECT_NE(FormatComparison(c).find("smallest detectable 134.1 pts"), std::string::npos) << FormatComparison(c);
+  EXPECT_NE(FormatComparison(c).find("smallest detectable 199.2 pts"), std::string::npos) << FormatComparison(c);
 }
 
 TEST(Paired, VerdictSaysDiffersOnlyClearOfZero) {
@@ -99,6 +101,9 @@ TEST(Paired, VerdictSaysDiffersOnlyClearOfZero) {
   EXPECT_EQ(Verdict(d, p), "differs");
   d.lo = -0.01;
   EXPECT_EQ(Verdict(d, p), "cannot tell (under 8.0 pts)");
+  p.mdd = 0.0;  // every paired difference 0
+  d.mean = d.lo = d.hi = 0.0;
+  EXPECT_EQ(Verdict(d, p), "no difference in any episode");
   d.n = 0;
   EXPECT_EQ(Verdict(d, p), "");
 }

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include <nlohmann/json.hpp>
 
 #include "benchmark/harness/coverage.h"
@@ -115,6 +118,45 @@ TEST(RunEpisode, AnEamPolicysRoomMapIsScored) {
   EXPECT_FALSE(f.telemetry.has_room_map);
   EXPECT_TRUE(f.telemetry.room_curve.empty());
   EXPECT_EQ(f.parts.eam, 0.0);
+}
+
+// d0 is the grid's when the episode runs, not the episode file's (made by
+// another build, or edited): a bed in the far bedroom, the file saying 99 m.
+// From (1.0, 3.2) in the living room the way runs to the door (x 4, y 1.5-2.5)
+// and down the hallway: longer than the straight line to the nearest view
+// point, shorter than that line plus a metre.
+TEST(RunEpisode, TheStartDistanceIsTheGridsNotTheFiles) {
+  scenes::Layout l = scenes::LayoutFromJson(nlohmann::json::parse(kFarRoom), "far_room");
+  scenes::ObjectInstance bed;
+  bed.id = 1;
+  bed.category = api::ObjectCategory::kBed;
+  bed.room = 2;
+  bed.position = scenes::Vec3(14.8, 2.0, 0.0);
+  bed.size = scenes::Vec3(1.6, 2.0, 0.5);
+  bed.mesh = "box";
+  l.objects.push_back(bed);
+  const auto scene = sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
+  sim::Episode e;
+  e.id = "far-bed";
+  e.start = {1.0, 3.2, 0.0};
+  e.target = api::ObjectCategory::kBed;
+  e.d0 = 99.0;
+  EpisodeSettings s;
+  s.policy = "frontier";
+  s.max_steps = 1;
+  const EpisodeResult r = RunEpisode(scene, e, s);
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  const sim::NavGrid& nav = scene->nav();
+  EXPECT_DOUBLE_EQ(r.outcome.d0, nav.GeodesicToCategory(1.0, 3.2, api::ObjectCategory::kBed));
+  double straight = std::numeric_limits<double>::infinity();
+  for (const cv::Point& c : nav.ViewPoints(1)) {
+    const scenes::Vec2 p = nav.spec().Center(c.x, c.y);
+    straight = std::min(straight, std::hypot(1.0 - p.x(), 3.2 - p.y()));
+  }
+  ASSERT_TRUE(std::isfinite(straight));
+  EXPECT_GT(r.outcome.d0, straight + 0.01);
+  EXPECT_LT(r.outcome.d0, straight + 1.0);
+  EXPECT_LT(r.outcome.d0, 15.0);
 }
 
 // Coverage: one frame facing down the hallway from its west end sees the

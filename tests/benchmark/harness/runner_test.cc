@@ -196,6 +196,8 @@ TEST(RunnerSeeds, SeededIdsSplitBack) {
   Suite s;
   s.seed = 5;
   EXPECT_EQ(RowSeed(s, "h:3"), 5 ^ scenes::Fnv1a64("h:3"));
+  EXPECT_EQ(RowSeed(s, "h:3@s7"), 5 ^ scenes::Fnv1a64("h:3@s7"));  // no seeds: an id as it is
+  s.seeds = {7};
   EXPECT_EQ(RowSeed(s, "h:3@s7"), 7 ^ scenes::Fnv1a64("h:3"));
 }
 

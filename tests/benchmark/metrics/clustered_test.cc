@@ -11,7 +11,8 @@ namespace {
 // succeed everywhere, B and D nowhere. N = 20, mean 0.5.
 //   independent: variance 5 / 19, SE^2 = 5 / 19 / 20 = 1 / 76;
 //   by house: residual sums +-2.5, 4 * 6.25 = 25, SE^2 = 4/3 * 25 / 400 = 1 / 12;
-//   design effect 76 / 12, ICC (76/12 - 1) / 4 = 4/3; MDD 2.80158 * sqrt(1/12).
+//   design effect 76 / 12, ICC (76/12 - 1) / 4 = 4/3; MDD (t(0.975, 3) +
+//   t(0.8, 3)) * sqrt(1/12) = (3.182446 + 0.978472) * 0.288675 = 1.201154.
 void FourHouses(std::vector<double>& v, std::vector<std::string>& c) {
   for (const char* h : {"A", "B", "C", "D"}) {
     for (int i = 0; i < 5; ++i) {
@@ -34,7 +35,7 @@ TEST(Clustered, PowerOfHousesOfAlikeEpisodesByHand) {
   EXPECT_NEAR(p.se, std::sqrt(1.0 / 12.0), 1e-12);
   EXPECT_NEAR(p.design_effect, 76.0 / 12.0, 1e-9);
   EXPECT_NEAR(p.icc, (76.0 / 12.0 - 1.0) / 4.0, 1e-9);
-  EXPECT_NEAR(p.mdd, (1.959964 + 0.841621) * std::sqrt(1.0 / 12.0), 1e-5);
+  EXPECT_NEAR(p.mdd, (3.182446 + 0.978472) * std::sqrt(1.0 / 12.0), 1e-5);
 }
 
 TEST(Clustered, ClusteringWidensTheBootstrapInterval) {
@@ -73,6 +74,17 @@ TEST(Clustered, NoPowerWithOneHouseOrNoEpisodes) {
   EXPECT_EQ(ClusterBootstrapMean({}, {}, 1).n, 0);
 }
 
+// Student's t from the tables: 3 and 30 degrees of freedom; near the normal's at 1e5.
+TEST(Clustered, StudentQuantiles) {
+  EXPECT_NEAR(StudentQuantile(0.975, 3), 3.182446, 1e-5);
+  EXPECT_NEAR(StudentQuantile(0.8, 3), 0.978472, 1e-5);
+  EXPECT_NEAR(StudentQuantile(0.975, 30), 2.042272, 1e-5);
+  EXPECT_NEAR(StudentQuantile(0.8, 30), 0.853767, 1e-5);
+  EXPECT_NEAR(StudentQuantile(0.975, 1), 12.706205, 1e-4);
+  EXPECT_NEAR(StudentQuantile(0.025, 3), -3.182446, 1e-5);
+  EXPECT_NEAR(StudentQuantile(0.975, 1e5), NormalQuantile(0.975), 1e-4);
+}
+
 TEST(Clustered, NormalQuantiles) {
   EXPECT_NEAR(NormalQuantile(0.975), 1.959964, 1e-6);
   EXPECT_NEAR(NormalQuantile(0.8), 0.841621, 1e-6);
@@ -80,19 +92,20 @@ TEST(Clustered, NormalQuantiles) {
   EXPECT_NEAR(NormalQuantile(0.025), -1.959964, 1e-6);
 }
 
-// Independent episodes of variance 1/4 (a coin): z^2 / 4 / 0.1^2 = 196.2 -> 197
-// houses of one episode; with ICC 0 and 2 episodes a house, half: 98.1 -> 99.
+// Independent episodes of variance 1/4 (a coin), an MDD of 0.1, one episode a
+// house: k = (t(0.975, k-1) + t(0.8, k-1))^2 * 0.25 / 0.01; at k = 199 the t
+// factor is 1.9720 + 0.8434 = 2.8154, 2.8154^2 * 25 = 198.2 -> 199 (the
+// normal's 2.8016 would give 197). Two a house, ICC 0: half the variance, at
+// k = 101 (1.9840 + 0.8452)^2 * 12.5 = 100.05 -> 101.
 TEST(Clustered, HousesNeededByHand) {
   Power p;
   p.variance = 0.25;
   p.icc = 0.0;
-  const double z = 1.959964 + 0.841621;
-  EXPECT_DOUBLE_EQ(HousesNeeded(p, 0.1, 1), std::ceil(z * z * 0.25 / 0.01));
-  EXPECT_DOUBLE_EQ(HousesNeeded(p, 0.1, 1), 197.0);
-  EXPECT_DOUBLE_EQ(HousesNeeded(p, 0.1, 2), 99.0);
+  EXPECT_DOUBLE_EQ(HousesNeeded(p, 0.1, 1), 199.0);
+  EXPECT_DOUBLE_EQ(HousesNeeded(p, 0.1, 2), 101.0);
   // ICC 1: a house's episodes say no more than one of them.
   p.icc = 1.0;
-  EXPECT_DOUBLE_EQ(HousesNeeded(p, 0.1, 5), 197.0);
+  EXPECT_DOUBLE_EQ(HousesNeeded(p, 0.1, 5), 199.0);
   EXPECT_TRUE(std::isinf(HousesNeeded(p, 0.0, 5)));
 }
 
