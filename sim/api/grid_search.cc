@@ -121,7 +121,8 @@ cv::Mat AnyAngleDistances(const cv::Mat& mask, const std::vector<cv::Point>& sou
     }
   };
   while (!queue.empty()) {
-    const auto [d, s] = queue.top();
+    const double d = queue.top().first;
+    const int s = queue.top().second;  // not a structured binding: the lambdas below capture it
     queue.pop();
     if (closed[s] || d > g[s]) continue;
     // Lazy Theta*: the segment from the parent was assumed in sight when s was
