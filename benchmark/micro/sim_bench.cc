@@ -192,14 +192,19 @@ void BM_PhysicsStep(benchmark::State& state) {
 }
 BENCHMARK(BM_PhysicsStep)->UseRealTime()->Unit(benchmark::kMillisecond);
 
-void BM_GeodesicField(benchmark::State& state) {
-  const House& h = TheHouse();
-  const sim::NavGrid& nav = h.scene->nav();
+// The view points of the house's chairs: the sources of a category's field.
+std::vector<cv::Point> ChairViewPoints(const sim::NavGrid& nav) {
   std::vector<cv::Point> sources;
   for (int id : nav.Instances(api::ObjectCategory::kChair)) {
     const auto& v = nav.ViewPoints(id);
     sources.insert(sources.end(), v.begin(), v.end());
   }
+  return sources;
+}
+
+void BM_GeodesicField(benchmark::State& state) {
+  const sim::NavGrid& nav = TheHouse().scene->nav();
+  const std::vector<cv::Point> sources = ChairViewPoints(nav);
   for (auto _ : state) {
     benchmark::DoNotOptimize(scenes::GeodesicDistances(nav.navigable(), sources, nav.spec().cell).data);
   }
@@ -209,13 +214,8 @@ BENCHMARK(BM_GeodesicField)->Unit(benchmark::kMillisecond);
 
 // The ground truth's field since issue 28: any-angle (Lazy Theta*) from the same view points.
 void BM_AnyAngleField(benchmark::State& state) {
-  const House& h = TheHouse();
-  const sim::NavGrid& nav = h.scene->nav();
-  std::vector<cv::Point> sources;
-  for (int id : nav.Instances(api::ObjectCategory::kChair)) {
-    const auto& v = nav.ViewPoints(id);
-    sources.insert(sources.end(), v.begin(), v.end());
-  }
+  const sim::NavGrid& nav = TheHouse().scene->nav();
+  const std::vector<cv::Point> sources = ChairViewPoints(nav);
   for (auto _ : state) {
     benchmark::DoNotOptimize(api::AnyAngleDistances(nav.navigable(), sources, nav.spec().cell).data);
   }
