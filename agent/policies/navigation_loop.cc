@@ -1,5 +1,6 @@
 #include "agent/policies/navigation_loop.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -52,7 +53,12 @@ class NavigationLoop final : public Policy {
     selector_->Reset(task.target, task.seed);
     map_ = std::make_unique<OccupancyMap>(first.pose);
     eam_ = make_eam_ ? make_eam_(*map_) : nullptr;
-    objects_ = ObjectMap();
+    // A mask whose median depth is the sensor's far clamp lies somewhere beyond
+    // max_depth, in the direction of its position: the object map keeps it as
+    // a lead (a candidate to approach), never as a place to stop at.
+    ObjectMapConfig oc;
+    oc.far_range = task.sensor.max_depth - kFarClamp;
+    objects_ = ObjectMap(oc);
     last_pose_ = first.pose;
     FieldFollowerConfig fc;
     fc.turn_penalty = config_.turn_penalty;
@@ -101,6 +107,8 @@ class NavigationLoop final : public Policy {
   }
   PolicyStats stats() const override {
     PolicyStats s = stats_;
+    s.approaching_at_end = chasing_ && !candidate_ && last_action_ != api::Action::kStop;
+    if (s.approaching_at_end) s.end_target = target_;
     s.recoveries = follower_.recoveries();
     s.reasoning = selector_->reasoning();
     if (eam_) {
@@ -126,32 +134,54 @@ class NavigationLoop final : public Policy {
     // Target believed: head for it, stop within reach. Not yet believed but
     // detected: go and look closer (a candidate), stopping only once believed.
     const ObjectHypothesis* t =
-        config_.explore_only ? nullptr : objects_.Best(task_.target, config_.min_confidence, config_.min_share);
+        config_.explore_only ? nullptr : objects_.Best(task_.target, config_.min_confidence, config_.min_share,
+                                                             config_.min_detections);
     if (t && Checked(t->position.head<2>(), given_up_)) t = nullptr;
     if (t) {
       const Eigen::Vector2d target = t->position.head<2>();
-      if ((target - here).norm() < config_.stop_distance) return Stop("target reached");
       if (!chasing_ || candidate_ || (target - target_).norm() > 0.3) {
+        if (chasing_ && !candidate_ && (target - target_).norm() > 1.0) ++stats_.dropped_lost;  // another target now
         chasing_ = true;
         candidate_ = false;
         target_ = target;
         goal_.reset();
+        if (stats_.beliefs.size() < kMaxBeliefs) stats_.beliefs.push_back({o.step, target});
+        log_->debug("believed {} at ({:.2f}, {:.2f}, {:.2f}): confidence {:.2f}, {} detections ({} ranged), share {:.2f}",
+                    api::ObjectCategoryName(t->category), t->position.x(), t->position.y(), t->position.z(), t->confidence,
+                    t->observations, t->ranged, objects_.Share(*t));
       }
+      if ((target - here).norm() < config_.stop_distance) return StopAtTarget(target);
     } else if (!chasing_ && config_.candidate_confidence > 0.0 && !config_.explore_only) {
+      // The nearest detection of the target not yet ruled out, its label not
+      // outweighed at its spots (a lead at the depth clamp has none: it goes).
       const ObjectHypothesis* best = nullptr;
       for (const ObjectHypothesis& h : objects_.objects()) {
         if (h.category != task_.target || h.confidence < config_.candidate_confidence) continue;
         if (Checked(h.position.head<2>(), checked_) || Checked(h.position.head<2>(), given_up_)) continue;
-        if (!best || (h.position.head<2>() - here).norm() < (best->position.head<2>() - here).norm()) best = &h;
+        if (best && (h.position.head<2>() - here).norm() >= (best->position.head<2>() - here).norm()) continue;
+        if (h.ranged > 0 && objects_.Share(h) < config_.min_share) continue;
+        best = &h;
       }
       if (best) {
         chasing_ = true;
         candidate_ = true;
+        candidate_index_ = static_cast<size_t>(best - objects_.objects().data());
+        candidate_steps_ = 0;
         target_ = best->position.head<2>();
         goal_.reset();
       }
     }
-    if (chasing_ && candidate_ && (target_ - here).norm() < config_.stop_distance) DropTarget(checked_);
+    if (chasing_ && candidate_) {
+      // Going to look closer: a candidate is dropped, not believed, as soon as
+      // other labels outweigh it at its spots (a confusion shows itself as the
+      // robot nears), or when it is as near as stop_distance and still not
+      // believed. That bounds what a false detection costs.
+      ++candidate_steps_;
+      const ObjectHypothesis& h = objects_.objects()[candidate_index_];
+      if ((target_ - here).norm() < config_.stop_distance || (h.ranged > 0 && objects_.Share(h) < config_.min_share)) {
+        DropTarget(checked_, &stats_.dropped_not_believed);
+      }
+    }
     if (spins_left_ > 0 && !chasing_) {
       --spins_left_;
       ++stats_.look_around_steps;
@@ -167,10 +197,14 @@ class NavigationLoop final : public Policy {
       // frontier's waypoint while the frontier is still there: it cannot be
       // seen from here; not chosen again.
       if (chasing_) {
-        if (!candidate_ && (target_ - here).norm() < config_.reach_distance) return Stop("target reached");
+        if (!candidate_ && (target_ - here).norm() < config_.reach_distance) return StopAtTarget(target_);
         // As near as the map allows, and not believed (a candidate) or not
         // within reach: not chased again.
-        DropTarget(candidate_ ? checked_ : given_up_);
+        if (candidate_) {
+          DropTarget(checked_, &stats_.dropped_not_believed);
+        } else {
+          DropTarget(given_up_, &stats_.dropped_unreachable);
+        }
       } else if (goal_) {
         // At a frontier's waypoint: face the frontier first (it may lie to
         // the side or behind); it is spent if it is still there once faced.
@@ -206,7 +240,10 @@ class NavigationLoop final : public Policy {
     return false;
   }
 
-  void DropTarget(std::vector<Eigen::Vector2d>& list) {
+  // Stops going to the target (`count` counts why) and keeps it in `list`.
+  void DropTarget(std::vector<Eigen::Vector2d>& list, int* count) {
+    ++*count;
+    if (candidate_) stats_.dropped_candidate_steps += candidate_steps_;
     list.push_back(target_);
     chasing_ = false;
     candidate_ = false;
@@ -218,6 +255,12 @@ class NavigationLoop final : public Policy {
     return api::Action::kStop;
   }
 
+  api::Action StopAtTarget(const Eigen::Vector2d& target) {
+    stats_.stopped_at_target = true;
+    stats_.stop_target = target;
+    return Stop("target reached");
+  }
+
   void Observe(const api::Observation& o) {
     auto t = Clock::now();
     std::vector<Detection> detections = detector_->Detect(o, task_.sensor);
@@ -226,6 +269,7 @@ class NavigationLoop final : public Policy {
         if (d.category == task_.target) stats_.target_first_seen_step = o.step;
       }
     }
+
     times_.perception += Seconds(t);
     t = Clock::now();
     map_->Integrate(o, task_.sensor);
@@ -354,7 +398,7 @@ class NavigationLoop final : public Policy {
       // Not reachable on the map yet: explore on. A believed target is chased
       // again when believed next step; a candidate is dropped.
       if (candidate_) {
-        DropTarget(checked_);
+        DropTarget(checked_, &stats_.dropped_unreachable);
       } else {
         chasing_ = false;
       }
@@ -567,6 +611,8 @@ class NavigationLoop final : public Policy {
   Eigen::Vector2d target_ = Eigen::Vector2d::Zero();
   bool chasing_ = false;
   bool candidate_ = false;                  // chasing a detection not yet believed
+  size_t candidate_index_ = 0;              // its hypothesis in the object map
+  int candidate_steps_ = 0;                 // steps spent going to the candidate
   std::vector<Eigen::Vector2d> checked_;    // candidates looked at closely and not believed
   std::vector<Eigen::Vector2d> given_up_;   // believed targets that could not be come near
   api::Action last_action_ = api::Action::kStop;
@@ -577,6 +623,7 @@ class NavigationLoop final : public Policy {
   int looked_again_ = 0;
   int region_visits_ = 0;
   int facing_turns_ = 0;                      // turns made to face the frontier reached
+  static constexpr double kFarClamp = 0.05;  // m: a median depth this near max_depth is the clamp's
   static constexpr double kFaceTolerance = M_PI / 4;  // a frontier within 45 degrees of the heading is in view
   static constexpr int kSmallestFrontier = 3;  // cells: a frontier segment smaller than this is noise
   static constexpr int kMaxRegionVisits = 4;  // goals at unknown regions without a frontier, an episode
@@ -600,7 +647,8 @@ const std::vector<ParamSpec>& LoopParams() {
   static const std::vector<ParamSpec> p = {
       {"stop_distance", 0.6, "m from the detected target's estimated position at which to stop"},
       {"min_confidence", 1.5, "summed detection scores before the target is believed"},
-      {"min_share", 0.5, "share of the detections around a hypothesis that must name the target"},
+      {"min_share", 0.5, "share of the labels at a hypothesis's detections' spots (0.35 m) that must name the target"},
+      {"min_detections", 3, "detections of a hypothesis at a known range (not at the depth clamp) before it is believed"},
       {"candidate_confidence", 0.5, "summed scores at which a detected, not yet believed target is approached (0: never)"},
       {"replan_every", 5, "steps between replans on the way to a goal"},
       {"initial_spin", 12, "30-degree turns in place at the start"},
@@ -622,6 +670,7 @@ LoopConfig LoopConfigFrom(const Params& params) {
   c.stop_distance = Param(params, spec, "stop_distance");
   c.min_confidence = Param(params, spec, "min_confidence");
   c.min_share = Param(params, spec, "min_share");
+  c.min_detections = static_cast<int>(Param(params, spec, "min_detections"));
   c.candidate_confidence = Param(params, spec, "candidate_confidence");
   c.replan_every = static_cast<int>(Param(params, spec, "replan_every"));
   c.initial_spin = static_cast<int>(Param(params, spec, "initial_spin"));

@@ -29,7 +29,8 @@ struct LoopConfig {
   double stop_distance = 0.6;      // m from the target's estimated position at which to stop
   double reach_distance = 1.0;     // m: at the planned cell near the target, stop if this near it
   double min_confidence = 1.5;     // summed detection scores before the target is believed
-  double min_share = 0.5;          // of the detections around it that named the target
+  double min_share = 0.5;          // of the labels at its detections' spots that named the target
+  int min_detections = 3;          // detections of it at a known range before the target is believed
   double candidate_confidence = 0.5;  // a target detection this confident, not yet believed, is approached (0: never)
   int replan_every = 5;            // steps between replans on the way to a goal
   int initial_spin = 12;           // 30-degree turns in place at the start (a full look around)

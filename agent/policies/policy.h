@@ -48,6 +48,13 @@ struct ReasoningStats {
   double seconds = 0.0;  // for timing reports only, never in rows
 };
 
+// A target the agent came to believe: where, and the step it set off for it.
+struct TargetBelief {
+  int step = 0;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+};
+constexpr size_t kMaxBeliefs = 64;
+
 // What a policy did, for the results (episodes.csv): counts over the episode.
 struct PolicyStats {
   int look_around_steps = 0;        // turns in place to look (the start's spin, looks again, facing a frontier)
@@ -55,6 +62,20 @@ struct PolicyStats {
   int recoveries = 0;               // stuck recoveries started by the follower
   int frontiers_chosen = 0;         // exploration goals chosen (a new frontier each)
   int target_first_seen_step = -1;  // first step a detection named the target; -1: never
+  // The agent's beliefs about the target (its own, from its detections; the
+  // harness judges them against the ground truth): each target it came to
+  // believe and set off for, with the step; where it believed the target was
+  // when it stopped at it; the one it was going to when the episode ended.
+  std::vector<TargetBelief> beliefs;  // in step order, at most kMaxBeliefs
+  bool stopped_at_target = false;     // the last stop was "target reached", at stop_target
+  Eigen::Vector2d stop_target = Eigen::Vector2d::Zero();
+  bool approaching_at_end = false;    // going to a believed target when the episode ended, at end_target
+  Eigen::Vector2d end_target = Eigen::Vector2d::Zero();
+  // Detections of the target the agent stopped going to, by why: looked at
+  // closely and not believed; no way near it on its map; lost (no longer the
+  // target it believed).
+  int dropped_not_believed = 0, dropped_unreachable = 0, dropped_lost = 0;
+  int dropped_candidate_steps = 0;  // steps spent going to candidates then dropped (what false detections cost)
   int eam_predictions = 0;          // inpainter calls of the EAM
   double eam_predict_seconds = 0.0; // their time (for timing reports only, never in rows)
   ReasoningStats reasoning;

@@ -19,6 +19,8 @@
 #include "benchmark/harness/paired.h"
 #include "benchmark/harness/plots.h"
 #include "benchmark/harness/results.h"
+#include "benchmark/harness/taxonomy.h"
+#include "benchmark/metrics/failure_reasons.h"
 #include "benchmark/harness/show.h"
 #include "scenes/dataset/recipe.h"
 #include "scenes/layout/file_io.h"
@@ -194,6 +196,18 @@ Table PairedTable(const Csv& p) {
   return t;
 }
 
+// An error row's failure_reason as "error: ..." (rows before the failure
+// taxonomy carried the bare message).
+std::string ErrorText(const std::string& reason) {
+  return reason.rfind("error", 0) == 0 ? reason : "error: " + reason;
+}
+
+Table FromText(const TextTable& x) {
+  Table t{x.header, x.rows, std::vector<bool>(x.header.size(), true)};
+  t.numeric[0] = false;
+  return t;
+}
+
 // Per configuration: the slowest row (all parts, from timing.csv), and how the
 // episodes ended (stop reasons; "step budget spent"; errors).
 Table WorstCases(const Csv& episodes, const Csv* timing) {
@@ -208,9 +222,9 @@ Table WorstCases(const Csv& episodes, const Csv* timing) {
   for (const auto& r : episodes.rows) {
     if (!count.count(r[config])) order.push_back(r[config]);
     ++count[r[config]];
-    std::string why = !r[failure].empty() ? "error: " + r[failure]
-                      : r[called] == "1"  ? (r[stop].empty() ? "stopped" : r[stop])
-                                          : "step budget spent";
+    std::string why = IsErrorReason(r[failure]) ? ErrorText(r[failure])
+                      : r[called] == "1"         ? (r[stop].empty() ? "stopped" : r[stop])
+                                                 : "step budget spent";
     ++ends[r[config]][why];
   }
   std::map<std::string, std::pair<double, std::string>> slowest;
@@ -256,7 +270,8 @@ Table EpisodeTable(const Csv& e) {
   for (const auto& r : e.rows) {
     const double n = Number(r[steps], e.where);
     const std::string share = fwd < 0 || n <= 0 ? "" : Format("%.1f", 100.0 * Number(r[fwd], e.where) / n);
-    const std::string end = !r[fail].empty() ? "error: " + r[fail] : r[called] == "1" ? r[stop] : "step budget spent";
+    std::string end = IsErrorReason(r[fail]) ? ErrorText(r[fail]) : r[called] == "1" ? r[stop] : "step budget spent";
+    if (!r[fail].empty() && !IsErrorReason(r[fail])) end += " (" + r[fail] + ")";
     t.rows.push_back({r[config], r[id], r[target], Format("%.1f", Number(r[d0], e.where)), r[success],
                       Format("%.3f", Number(r[spl], e.where)), Format("%.3f", Number(r[soft], e.where)),
                       Format("%.2f", Number(r[dtg], e.where)), r[steps], r[coll], share, end});
@@ -480,6 +495,14 @@ PaperSection PaperTables(const nlohmann::json& paper, const Csv& summary, const 
 
 }  // namespace
 
+const char* const kFailuresText =
+    "One reason for every failed episode (failure_reason; the list and its meanings in docs/metrics.md), judged by "
+    "the ground truth: a detection is true when a real target instance lies under most of its mask.";
+const char* const kApproachText =
+    "What the agent did once a real target instance had been detected. Distances and paths are means over the "
+    "successes with a true detection: the robot's geodesic distance to the goal at that detection, the path it walked "
+    "after it, and the difference (the walk beyond the shortest); the share of steps counts every episode.";
+
 ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& options) {
   const fs::path dir(results_dir);
   const fs::path run_path = dir / "run.json";
@@ -520,6 +543,8 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
   const Table episode_table = EpisodeTable(episodes);
   std::optional<Table> paired_table;
   if (paired && !paired->rows.empty()) paired_table = PairedTable(*paired);
+  const std::vector<ApproachSummary> approach = SummariseApproach(episodes);
+  const Table failures_table = FromText(FailuresTable(approach)), approach_table = FromText(ApproachTable(approach));
   PaperSection paper;
   if (!options.paper_tables.empty()) {
     const std::string path = api::ShippedPath(options.paper_tables);
@@ -559,7 +584,7 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
     if (t == trajectories.end() || t->second.empty()) return std::nullopt;
     const scenes::Layout* layout = houses.Get(row[scene_col]);
     if (!layout) return std::nullopt;
-    return TrajectoryPicture(*layout, row, t->second);
+    return TrajectoryPicture(*layout, row, t->second, nullptr, SightingMarks(episodes.header, row));
   };
   std::vector<std::pair<std::string, std::string>> md_pictures;  // (configuration, relative path)
   if (trajectories.empty()) notes.push_back("no trajectory pictures: the folder has no trajectories.jsonl");
@@ -606,6 +631,10 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
     }
   }
   md += "## Worst cases\n\n" + Markdown(worst) + "\n";
+  if (!approach.empty()) {
+    md += std::string("## Why episodes failed\n\n") + kFailuresText + "\n\n" + Markdown(failures_table) + "\n";
+    md += std::string("## After the target is seen\n\n") + kApproachText + "\n\n" + Markdown(approach_table) + "\n";
+  }
   md += "## Per target category\n\n" + Markdown(category_table) + "\n";
   if (!svgs.empty()) {
     md += "## Plots\n\n";
@@ -651,6 +680,10 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
       }
     }
     h += "<h2>Worst cases</h2>\n" + Html(worst, "worst");
+    if (!approach.empty()) {
+      h += "<h2>Why episodes failed</h2><p>" + Escape(kFailuresText) + "</p>\n" + Html(failures_table, "failures");
+      h += "<h2>After the target is seen</h2><p>" + Escape(kApproachText) + "</p>\n" + Html(approach_table, "approach");
+    }
     h += "<h2>Per target category</h2>\n" + Html(category_table, "categories");
     if (!svgs.empty()) {
       h += "<h2>Plots</h2>\n";

@@ -18,6 +18,7 @@
 #include "benchmark/harness/machine_info.h"
 #include "benchmark/harness/paired.h"
 #include "benchmark/harness/row_settings.h"
+#include "benchmark/harness/taxonomy.h"
 #include "benchmark/metrics/clustered.h"
 #include "scenes/layout/file_io.h"
 #include "scenes/mesh/scene_file.h"
@@ -100,7 +101,11 @@ const char* const kEpisodesHeader =
     "config,policy,params,episode_id,scene,target,seed,max_steps,success_distance,d0,steps,called_stop,success,"
     "spl,soft_spl,dtg,path_length,collisions,stop_reason,failure_reason,forward_steps,turn_steps,look_around_steps,"
     "replans,recoveries,frontiers_chosen,target_seen_step,path_after_seen,observed_share,suc,epp,suc_no_living,"
-    "predicted_precision,reasoner_calls,reasoner_failures,reasoner_fallbacks,reasoner_cache_hits,reasoner_tokens";
+    "predicted_precision,reasoner_calls,reasoner_failures,reasoner_fallbacks,reasoner_cache_hits,reasoner_tokens,"
+    "first_detection_step,first_detection_distance,true_detection_step,true_detection_distance,"
+    "path_after_true_detection,believed_step,believed_distance,path_after_believed,true_believed_step,"
+    "true_believed_distance,true_detections,confused_detections,false_detections,dropped_not_believed,"
+    "dropped_unreachable,dropped_lost,dropped_candidate_steps,stop_target";
 const char* const kTimingHeader =
     "config,policy,params,episode_id,steps,physics_s,render_s,detect_s,perception_s,mapping_s,planning_s,eam_s,"
     "reasoning_s,agent_s";
@@ -122,7 +127,7 @@ std::string EpisodeRow(const Suite& suite, const SuiteConfig& cfg, const sim::Ep
   row += std::to_string(r.outcome.steps) + ',' + (r.outcome.called_stop ? "1" : "0") + ',';
   row += std::string(ok && m.success ? "1" : "0") + ',' + Num(ok ? m.spl : 0.0) + ',' + Num(ok ? m.soft_spl : 0.0) + ',';
   row += Num(ok ? m.dtg : r.outcome.d0) + ',' + Num(r.outcome.path_length) + ',' + std::to_string(r.outcome.collisions) + ',';
-  row += Field(r.stop_reason) + ',' + Field(r.failure);
+  row += Field(r.stop_reason) + ',' + Field(!r.failure.empty() ? "error: " + r.failure : r.failure_reason);
   const EpisodeTelemetry& t = r.telemetry;
   for (int v : {t.forward_steps, t.turn_steps, t.policy.look_around_steps, t.policy.replans, t.policy.recoveries,
                 t.policy.frontiers_chosen, t.policy.target_first_seen_step}) {
@@ -139,6 +144,17 @@ std::string EpisodeRow(const Suite& suite, const SuiteConfig& cfg, const sim::Ep
                  static_cast<long>(q.cache_hits), q.tokens}) {
     row += ',' + (q.active ? std::to_string(v) : std::string());
   }
+  // The target's sightings and the agent's beliefs (ground truth's judgement; empty distances: never).
+  auto sighting = [](const Sighting& x) {
+    return std::to_string(x.step) + ',' + (x.step >= 0 && std::isfinite(x.distance) ? Num(x.distance) : std::string());
+  };
+  row += ',' + sighting(t.seen) + ',' + sighting(t.true_seen) + ',' + Num(t.path_after_true_seen);
+  row += ',' + sighting(t.believed) + ',' + Num(t.path_after_believed) + ',' + sighting(t.true_believed);
+  for (int v : {t.true_detections, t.confused_detections, t.false_detections, t.policy.dropped_not_believed,
+                t.policy.dropped_unreachable, t.policy.dropped_lost, t.policy.dropped_candidate_steps}) {
+    row += ',' + std::to_string(v);
+  }
+  row += ',' + std::string(TargetTruthName(t.stop_target));
   return row;
 }
 
@@ -360,7 +376,7 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
         throw FormatError(dir + ": a row with " + std::to_string(f.size()) + " fields (at least " +
                           std::to_string(last_used + 1) + " wanted): " + it->second);
       }
-      if (!f[c_failure].empty()) ++w.failures;
+      if (IsErrorReason(f[c_failure])) ++w.failures;
       const double dtg = f[c_dtg] == "inf" ? std::stod(f[c_d0]) : std::stod(f[c_dtg]);
       for (Bucket* bucket : {&per_config[cfg.name], &per_category[{cfg.name, f[c_target]}]}) {
         auto& m = bucket->values;
@@ -387,6 +403,11 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
   scenes::WriteFileAtomic((fs::path(dir) / "episodes.csv").string(), csv);
   scenes::WriteFileAtomic((fs::path(dir) / "timing.csv").string(), tcsv);
   scenes::WriteFileAtomic((fs::path(dir) / "trajectories.jsonl").string(), traj);
+  // The failure taxonomy and the approach to the target (issue 29).
+  const std::vector<ApproachSummary> approach =
+      SummariseApproach(ParseCsvTable(csv, (fs::path(dir) / "episodes.csv").string()));
+  scenes::WriteFileAtomic((fs::path(dir) / "failures.csv").string(), FailuresCsv(approach));
+  scenes::WriteFileAtomic((fs::path(dir) / "approach.csv").string(), ApproachCsv(approach));
 
   // Telemetry means: forward_share and look_around_share of all steps, replans,
   // recoveries and frontiers chosen per episode, path_after_seen over the

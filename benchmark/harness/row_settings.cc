@@ -56,6 +56,8 @@ nlohmann::json RowSettings(const Suite& suite, const SuiteConfig& config, const 
       {"seeding", "suite seed ^ fnv1a64(episode id), every configuration alike"},
       // How d0, DTG and success are measured (issue 28): rows of the 8-connected distances are not these.
       {"geodesic", "any-angle (Lazy Theta*) over the navigable 5 cm cells"},
+      // The row's columns (issue 29): rows without the target's sightings and failure reasons are not these.
+      {"row_format", "failure reasons and target sightings"},
       {"max_steps", suite.max_steps},
       {"success_distance", suite.success_distance},
       {"detector",

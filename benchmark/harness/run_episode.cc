@@ -1,5 +1,6 @@
 #include "benchmark/harness/run_episode.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -8,6 +9,48 @@
 #include "sim/env/env.h"
 
 namespace zsn::bench {
+namespace {
+
+// The target's telemetry and the failure reason, from the sightings, the
+// agent's beliefs and the ground truth.
+void JudgeTarget(const TargetSightings& sightings, const sim::SceneModel& scene, api::ObjectCategory target,
+                 EpisodeResult& r) {
+  EpisodeTelemetry& t = r.telemetry;
+  const agent::PolicyStats& p = t.policy;
+  auto at = [&](int step) {
+    const size_t i = std::min(static_cast<size_t>(step), r.trajectory.size() - 1);
+    return Sighting{step, sightings.DistanceAt(r.trajectory[i])};
+  };
+  t.seen = sightings.first();
+  t.true_seen = sightings.first_true();
+  t.path_after_true_seen = PathAfter(r.trajectory, t.true_seen.step);
+  t.true_detections = sightings.true_detections();
+  t.confused_detections = sightings.confused_detections();
+  t.false_detections = sightings.false_detections();
+  if (!p.beliefs.empty()) {
+    t.believed = at(p.beliefs.front().step);
+    t.path_after_believed = PathAfter(r.trajectory, t.believed.step);
+  }
+  for (const agent::TargetBelief& b : p.beliefs) {
+    if (JudgePoint(b.position, scene, target) == TargetTruth::kTarget) {
+      t.true_believed = at(b.step);
+      break;
+    }
+  }
+  if (r.outcome.called_stop && p.stopped_at_target) t.stop_target = JudgePoint(p.stop_target, scene, target);
+  t.stuck = !r.outcome.called_stop && Stuck(r.trajectory);
+  FailureEvidence e;
+  e.success = r.metrics.success;
+  e.called_stop = r.outcome.called_stop;
+  e.stop_target = t.stop_target;
+  e.truly_seen = t.true_seen.step >= 0;
+  e.believed_true = t.true_believed.step >= 0;
+  e.approaching_true = p.approaching_at_end && JudgePoint(p.end_target, scene, target) == TargetTruth::kTarget;
+  e.stuck = t.stuck;
+  r.failure_reason = std::string(FailureReason(e));
+}
+
+}  // namespace
 
 EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, const sim::Episode& episode,
                          const EpisodeSettings& settings) {
@@ -32,6 +75,8 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
     const sim::NavGrid& nav = scene->nav();
     const RoomTruth truth{nav.room_type(), Eigen::Vector2d(nav.spec().origin.x(), nav.spec().origin.y()), nav.spec().cell};
     agent::RoomTypeMap room_map;
+    TargetSightings sightings(*scene, episode.target);
+    sightings.Observe(o);
     coverage.Add(o, ec.sensor);
     r.trajectory.push_back(o.pose);
     const auto t0 = std::chrono::steady_clock::now();
@@ -44,6 +89,7 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
       r.telemetry.forward_steps += a == api::Action::kMoveForward;
       r.telemetry.turn_steps += a == api::Action::kTurnLeft || a == api::Action::kTurnRight;
       o = env.Step(a);
+      sightings.Observe(o);
       coverage.Add(o, ec.sensor);
       r.trajectory.push_back(o.pose);
       if (settings.observer) settings.observer(env.steps(), *policy);
@@ -57,13 +103,7 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
     }
     r.telemetry.policy = policy->stats();
     r.telemetry.observed_share = coverage.observed_share();
-    if (const int seen = r.telemetry.policy.target_first_seen_step; seen >= 0) {
-      double after = 0.0;
-      for (size_t i = static_cast<size_t>(seen) + 1; i < r.trajectory.size(); ++i) {
-        after += std::hypot(r.trajectory[i].x - r.trajectory[i - 1].x, r.trajectory[i].y - r.trajectory[i - 1].y);
-      }
-      r.telemetry.path_after_seen = after;
-    }
+    r.telemetry.path_after_seen = PathAfter(r.trajectory, r.telemetry.policy.target_first_seen_step);
     r.outcome.called_stop = env.called_stop();
     r.outcome.final_distance = scene->nav().GeodesicToCategory(o.pose.x, o.pose.y, episode.target);
     r.outcome.path_length = env.path_length();
@@ -77,8 +117,10 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
     const double measured = r.parts.perception + r.parts.mapping + r.parts.planning + r.parts.eam + r.parts.reasoning;
     if (measured == 0.0) r.parts.planning = r.agent_s;  // a policy that does not split its time
     r.metrics = ComputeMetrics(r.outcome, settings.success_distance);
+    JudgeTarget(sightings, *scene, episode.target, r);
   } catch (const std::exception& e) {
     r.failure = e.what();
+    r.failure_reason = "error: " + r.failure;
     r.metrics = EpisodeMetrics{};
     r.metrics.dtg = r.outcome.d0;
   }

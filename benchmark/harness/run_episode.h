@@ -11,6 +11,7 @@
 
 #include "agent/policies/policy.h"
 #include "benchmark/metrics/metrics.h"
+#include "benchmark/harness/target_sightings.h"
 #include "benchmark/metrics/room_map_metrics.h"
 #include "sim/api/types.h"
 #include "sim/env/env.h"
@@ -48,6 +49,17 @@ struct EpisodeTelemetry {
   agent::PolicyStats policy;              // look-arounds, replans, recoveries, frontiers chosen, first sighting
   double observed_share = 0.0;            // of the house's navigable area seen (ground truth, harness only)
   double path_after_seen = -1.0;          // m walked after the target was first detected; -1: never detected
+  // The target's sightings, judged by the harness (ground truth): the first
+  // detection of the target category, the first on a real target instance
+  // (a goal), the agent's first belief and its first belief where a real
+  // target is, each with the step and the robot's geodesic distance to the
+  // goal then; the path walked after each; the target-category detections by
+  // what was under them; what lay where the agent stopped for its target.
+  Sighting seen, true_seen, believed, true_believed;
+  double path_after_true_seen = -1.0, path_after_believed = -1.0;
+  int true_detections = 0, confused_detections = 0, false_detections = 0;
+  TargetTruth stop_target = TargetTruth::kNone;
+  bool stuck = false;                     // out of steps in one place (Stuck)
   bool has_room_map = false;              // the policy keeps a room-type map (an EAM): `room` is its final score
   RoomMapScore room;
   std::vector<std::vector<int>> confusion;  // observed cells [true type][believed type + 1] at the end
@@ -59,6 +71,7 @@ struct EpisodeResult {
   EpisodeMetrics metrics;
   std::string stop_reason;        // the policy's
   std::string failure;            // an exception's message; empty when the episode ran
+  std::string failure_reason;     // FailureReason's name ("error: <message>" for an exception); empty for a success
   EpisodeTelemetry telemetry;
   double physics_s = 0.0, render_s = 0.0, detect_s = 0.0, agent_s = 0.0;
   agent::PartTimes parts;         // the agent's time by part

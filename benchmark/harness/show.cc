@@ -17,6 +17,7 @@
 
 #include "benchmark/harness/results.h"
 #include "benchmark/harness/run_episode.h"
+#include "benchmark/metrics/failure_reasons.h"
 #include "scenes/dataset/recipe.h"
 #include "scenes/layout/file_io.h"
 #include "scenes/topdown/topdown.h"
@@ -163,8 +164,27 @@ std::string SafeName(const std::string& s) {
   return out;
 }
 
+std::vector<TrajectoryMark> SightingMarks(const std::vector<std::string>& header, const std::vector<std::string>& row) {
+  std::vector<TrajectoryMark> marks;
+  const std::pair<const char*, const char*> columns[] = {
+      {"first_detection_step", "seen"}, {"true_detection_step", "true"}, {"believed_step", "believed"}};
+  for (const auto& [column, label] : columns) {
+    const auto it = std::find(header.begin(), header.end(), column);
+    const size_t i = static_cast<size_t>(it - header.begin());
+    if (it == header.end() || i >= row.size() || row[i].empty()) continue;
+    try {
+      const int step = std::stoi(row[i]);
+      if (step >= 0) marks.push_back({step, label});
+    } catch (const std::exception&) {
+      throw FormatError(std::string("episodes.csv: ") + column + " '" + row[i] + "' is not a step");
+    }
+  }
+  return marks;
+}
+
 cv::Mat TrajectoryPicture(const scenes::Layout& layout, const std::vector<std::string>& row,
-                          const std::vector<cv::Point2d>& poses, cv::Mat* bare_map) {
+                          const std::vector<cv::Point2d>& poses, cv::Mat* bare_map,
+                          const std::vector<TrajectoryMark>& marks) {
   if (row.size() < 20) throw FormatError("a trajectory picture needs a row of episodes.csv (20 columns or more)");
   if (poses.empty()) throw Error("a trajectory picture needs at least one pose");
   const std::string& config = row[0];
@@ -189,13 +209,32 @@ cv::Mat TrajectoryPicture(const scenes::Layout& layout, const std::vector<std::s
   cv::circle(img, path.front(), 7, cv::Scalar(0, 160, 0), cv::FILLED, cv::LINE_AA);
   const bool success = row[12] == "1";
   cv::circle(img, path.back(), 7, success ? cv::Scalar(0, 160, 0) : cv::Scalar(0, 0, 210), 3, cv::LINE_AA);
+  // The target's sightings on the path: a diamond and its label each (labels at one point stacked).
+  std::map<size_t, int> at_point;
+  for (const TrajectoryMark& m : marks) {
+    const size_t i = std::min(static_cast<size_t>(std::max(0, m.step)), path.size() - 1);
+    const cv::Point p = path[i];
+    const std::vector<cv::Point> diamond = {{p.x, p.y - 7}, {p.x + 7, p.y}, {p.x, p.y + 7}, {p.x - 7, p.y}};
+    cv::fillConvexPoly(img, diamond, cv::Scalar(0, 200, 255), cv::LINE_AA);
+    cv::polylines(img, diamond, true, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    const int k = at_point[i]++;
+    cv::putText(img, m.label + " " + std::to_string(m.step), {p.x + 9, p.y + 4 + 14 * k}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
   // Caption band on top.
+  // How it ended: the stop reason ("step budget spent" without one) and the failure reason; or the error.
+  std::string end = row[18].empty() ? "step budget spent" : row[18];
+  if (IsErrorReason(row[19])) {
+    end = row[19].rfind("error", 0) == 0 ? row[19] : "error: " + row[19];
+  } else if (!row[19].empty()) {
+    end += " (" + row[19] + ")";
+  }
   char caption[512];
   try {
     std::snprintf(caption, sizeof caption, "%s | %s | find %s | d0 %.1f m | %s | SPL %.2f | %s steps, path %.1f m | %s",
                   config.c_str(), episode_id.c_str(), row[5].c_str(), std::stod(row[9]), success ? "success" : "failure",
                   std::stod(row[13]), row[10].c_str(), std::stod(row[16]),
-                  !row[19].empty() ? ("error: " + row[19]).c_str() : (row[18].empty() ? "step budget spent" : row[18].c_str()));
+                  end.c_str());
   } catch (const std::exception&) {
     throw FormatError("episodes.csv row " + config + " / " + episode_id + ": d0, spl or path_length is not a number");
   }
@@ -220,6 +259,7 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
   std::istringstream csv(scenes::ReadFile((dir / "episodes.csv").string()));
   std::string line;
   std::getline(csv, line);
+  const std::vector<std::string> header = SplitCsvLine(line);
   std::vector<std::vector<std::string>> rows;
   std::set<std::string> configs;
   while (std::getline(csv, line)) {
@@ -264,7 +304,7 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
   }
   const auto scene = sim::SceneModel::Load(scene_path);
   cv::Mat bare_map;  // the video draws the path step by step
-  const cv::Mat out = TrajectoryPicture(scene->layout(), row, poses, &bare_map);
+  const cv::Mat out = TrajectoryPicture(scene->layout(), row, poses, &bare_map, SightingMarks(header, row));
   const scenes::Layout& layout = scene->layout();
   const scenes::TopDownOptions td;
   auto px = [&](double x, double y) {

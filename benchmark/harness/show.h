@@ -1,7 +1,9 @@
 // `zsonbench show RESULTS EPISODE`: the top-down picture of one row of a
 // results folder: the house (rooms, walls, doors, furniture), the target
 // category's objects ringed, the trajectory from trajectories.jsonl, start and
-// end, and a caption with the row's metrics and stop reason.
+// end, the target's first detection, first true detection and the agent's
+// first belief marked on it, and a caption with the row's metrics, stop
+// reason and failure reason.
 #pragma once
 
 #include <string>
@@ -47,7 +49,18 @@ std::string SafeName(const std::string& s);
 // house: rooms, walls, doors, furniture, the target category's objects
 // ringed, the path through `poses` (plan x, y), start and end, and the caption
 // band. `bare_map`, when given, gets the picture before the path is drawn.
+// `marks` are drawn on the path at their steps, labelled.
+struct TrajectoryMark {
+  int step = 0;
+  std::string label;
+};
 cv::Mat TrajectoryPicture(const scenes::Layout& layout, const std::vector<std::string>& row,
-                          const std::vector<cv::Point2d>& poses, cv::Mat* bare_map = nullptr);
+                          const std::vector<cv::Point2d>& poses, cv::Mat* bare_map = nullptr,
+                          const std::vector<TrajectoryMark>& marks = {});
+
+// The points of a row worth marking, from its columns by name (none for rows
+// of older builds): the first detection of the target ("seen"), the first
+// true one ("true"), the agent's first belief ("believed").
+std::vector<TrajectoryMark> SightingMarks(const std::vector<std::string>& header, const std::vector<std::string>& row);
 
 }  // namespace zsn::bench

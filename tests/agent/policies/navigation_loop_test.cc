@@ -63,6 +63,60 @@ TEST(NavigationLoop, GoesToWhatAScriptedDetectorReports) {
   EXPECT_LT(std::hypot(r.end.x - fake_toilet.x(), r.end.y - fake_toilet.y()), 1.0);
   EXPECT_EQ(r.stats.target_first_seen_step, 0);
   EXPECT_LT(r.steps, 40);
+  // Believed at its third detection (min_detections), stopped at it, and says so.
+  ASSERT_EQ(r.stats.beliefs.size(), 1u);
+  EXPECT_EQ(r.stats.beliefs[0].step, 2);
+  EXPECT_TRUE(r.stats.stopped_at_target);
+  EXPECT_LT((r.stats.stop_target - fake_toilet.head<2>()).norm(), 1e-9);
+  EXPECT_FALSE(r.stats.approaching_at_end);
+}
+
+// A label the detector gives a spot now and then, among more of another
+// label (a chair called a sofa), is no target: the loop goes to look, drops it
+// once the other label outweighs it there, and never stops for it.
+TEST(NavigationLoop, AConfusedLabelIsLookedAtAndDropped) {
+  const auto scene = TwoRooms();
+  const Eigen::Vector3d chair(7.0, 2.3, 0.4);
+  auto detector = std::make_unique<ScriptedDetector>([&](int step) {
+    std::vector<Detection> v;
+    if (step < 60) {
+      Detection d;
+      d.category = step % 5 == 0 ? api::ObjectCategory::kSofa : api::ObjectCategory::kChair;
+      d.score = 0.9f;
+      d.position = chair;
+      d.distance = 2.0;
+      v.push_back(d);
+    }
+    return v;
+  });
+  auto policy = MakeNavigationLoop(LoopConfig{}, MakeNearestFrontierSelector(), std::move(detector));
+  const LoopRun r = Drive(scene, *policy, {5.0, 1.0, 0.0}, api::ObjectCategory::kSofa, /*detect=*/false);
+  EXPECT_NE(r.reason, "target reached");
+  EXPECT_TRUE(r.stats.beliefs.empty());
+  EXPECT_FALSE(r.stats.stopped_at_target);
+  EXPECT_GE(r.stats.dropped_not_believed, 1);
+  EXPECT_GE(r.stats.dropped_candidate_steps, 1);
+}
+
+// A detection at the depth sensor's far clamp (median depth 5 m: somewhere
+// beyond) gives a direction, not a place: the loop may go that way but never
+// stops there, however often it is seen.
+TEST(NavigationLoop, NeverStopsAtADetectionAtTheFarClamp) {
+  const auto scene = TwoRooms();
+  const Eigen::Vector3d lead(7.0, 2.3, 0.4);
+  auto detector = std::make_unique<ScriptedDetector>([&](int) {
+    Detection d;
+    d.category = api::ObjectCategory::kToilet;
+    d.score = 0.9f;
+    d.position = lead;
+    d.distance = 5.0;  // SensorSpec's max_depth
+    return std::vector<Detection>{d};
+  });
+  auto policy = MakeNavigationLoop(LoopConfig{}, MakeNearestFrontierSelector(), std::move(detector));
+  const LoopRun r = Drive(scene, *policy, {5.0, 1.0, 0.0}, api::ObjectCategory::kToilet, /*detect=*/false);
+  EXPECT_NE(r.reason, "target reached");
+  EXPECT_TRUE(r.stats.beliefs.empty());
+  EXPECT_GE(r.stats.dropped_not_believed, 1);  // approached as a lead, and dropped at it
 }
 
 // A scripted strategy drives the loop: it always picks the frontier with the
@@ -111,6 +165,7 @@ TEST(NavigationLoop, TheDeclaredFlagsGiveTheConfigsDefaults) {
   EXPECT_EQ(c.stop_distance, d.stop_distance);
   EXPECT_EQ(c.min_confidence, d.min_confidence);
   EXPECT_EQ(c.min_share, d.min_share);
+  EXPECT_EQ(c.min_detections, d.min_detections);
   EXPECT_EQ(c.candidate_confidence, d.candidate_confidence);
   EXPECT_EQ(c.replan_every, d.replan_every);
   EXPECT_EQ(c.initial_spin, d.initial_spin);

@@ -10,3 +10,4 @@ target_compile_definitions(mpi_runner_test PRIVATE ZSN_CLI="$<TARGET_FILE:zsonbe
 zsn_test(NAME suite_test SOURCES suite_test.cc DEPS zsn::benchmark::harness)
 zsn_test(NAME report_test SOURCES report_test.cc DEPS zsn::benchmark::harness LABELS integration)
 zsn_test(NAME machine_info_test SOURCES machine_info_test.cc DEPS zsn::benchmark::harness LABELS integration)
+zsn_test(NAME target_sightings_test SOURCES target_sightings_test.cc DEPS zsn::benchmark::harness)

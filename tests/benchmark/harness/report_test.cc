@@ -73,10 +73,16 @@ TEST_F(ReportTest, TheMarkdownHasEveryTableAndAPicturePerConfiguration) {
   const ReportFiles f = WriteReport(Results(), Options(false));
   EXPECT_TRUE(f.html.empty());
   const std::string md = scenes::ReadFile(f.markdown);
-  for (const char* section : {"## Summary", "## Paired differences", "## Worst cases", "## Per target category", "## Plots",
+  for (const char* section : {"## Summary", "## Paired differences", "## Worst cases", "## Why episodes failed",
+                              "## After the target is seen", "## Per target category", "## Plots",
                               "## Trajectories on episode"}) {
     EXPECT_NE(md.find(section), std::string::npos) << section;
   }
+  // The taxonomy's rows: one per configuration, its failed count as episodes.csv has it.
+  const CsvTable rows = ReadCsvTable((dir_ / "results" / "episodes.csv").string());
+  int failed_frontier = 0;
+  for (const auto& r : rows.rows) failed_frontier += r[rows.Need("config")] == "frontier" && r[rows.Need("success")] == "0";
+  EXPECT_NE(md.find("| frontier | 4 | " + std::to_string(failed_frontier) + " |"), std::string::npos) << md;
   // The summary's rows with their intervals, as summary.csv has them.
   EXPECT_NE(md.find("| frontier | 4 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| random <b> | 4 |"), std::string::npos);

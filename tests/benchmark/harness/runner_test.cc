@@ -704,13 +704,33 @@ TEST_F(RunnerTest, AFailingEpisodeIsARowAndTheSuiteGoesOn) {
   int failed = 0;
   for (const std::string& line : Lines(Read("bad_episode", "episodes.csv"))) {
     const auto f = SplitCsvLine(line);
-    if (f[19].empty() || f[0] == "config") continue;
+    if (f[0] == "config" || f[19].rfind("error: ", 0) != 0) continue;  // other failures have a reason of the list
     ++failed;
     EXPECT_NE(f[19].find("start"), std::string::npos) << f[19];
     EXPECT_EQ(f[12], "0");
     EXPECT_EQ(f[15], f[9]);  // DTG = d0: it went nowhere
   }
   EXPECT_EQ(failed, 2);
+  // Every failed row has one reason, every success none; failures.csv counts them per configuration.
+  const CsvTable rows = ParseCsvTable(Read("bad_episode", "episodes.csv"), "episodes.csv");
+  const int success = rows.Need("success"), reason = rows.Need("failure_reason"), config = rows.Need("config");
+  std::map<std::pair<std::string, std::string>, int> counted;
+  for (const auto& f : rows.rows) {
+    EXPECT_EQ(f[success] == "1", f[reason].empty()) << f[reason];
+    if (!f[reason].empty()) ++counted[{f[config], f[reason].rfind("error", 0) == 0 ? "error" : f[reason]}];
+  }
+  const CsvTable failures = ParseCsvTable(Read("bad_episode", "failures.csv"), "failures.csv");
+  int listed = 0;
+  for (const auto& f : failures.rows) {
+    const int k = std::stoi(f[failures.Need("episodes")]);
+    listed += k;
+    const auto it = counted.find({f[0], f[1]});
+    EXPECT_EQ(k, it == counted.end() ? 0 : it->second) << f[0] << " " << f[1];
+  }
+  int all = 0;
+  for (const auto& [key, k] : counted) all += k;
+  EXPECT_EQ(listed, all);
+  EXPECT_GE(all, 2);
 }
 
 TEST_F(RunnerTest, PlotsAndEpisodePictures) {
@@ -801,7 +821,8 @@ diffusion = 0
   const size_t suc = std::find(header.begin(), header.end(), "suc") - header.begin();
   ASSERT_LT(suc, header.size());
   const size_t calls = std::find(header.begin(), header.end(), "reasoner_calls") - header.begin();
-  ASSERT_EQ(header.size(), calls + 5) << "reasoner_calls, _failures, _fallbacks, _cache_hits, _tokens come last";
+  ASSERT_LT(calls + 4, header.size());
+  EXPECT_EQ(header[calls + 4], "reasoner_tokens") << "reasoner_calls, _failures, _fallbacks, _cache_hits, _tokens together";
   int mhr_calls = 0;
   for (size_t i = 1; i < rows.size(); ++i) {
     const auto f = SplitCsvLine(rows[i]);
