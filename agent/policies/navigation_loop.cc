@@ -125,6 +125,7 @@ class NavigationLoop final : public Policy {
     Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
     Eigen::Vector2d waypoint = Eigen::Vector2d::Zero();
     bool point = false;  // a search point of the strategy (not a frontier)
+    bool target = false; // a cell near the target (not a frontier)
   };
 
   api::Action Decide(const api::Observation& o) {
@@ -145,7 +146,10 @@ class NavigationLoop final : public Policy {
         candidate_ = false;
         target_ = target;
         goal_.reset();
-        if (stats_.beliefs.size() < kMaxBeliefs) stats_.beliefs.push_back({o.step, target});
+        if (stats_.beliefs.size() < kMaxBeliefs &&
+            (stats_.beliefs.empty() || (stats_.beliefs.back().position - target).norm() > 0.3)) {
+          stats_.beliefs.push_back({o.step, target});
+        }
         log_->debug("believed {} at ({:.2f}, {:.2f}, {:.2f}): confidence {:.2f}, {} detections ({} ranged), share {:.2f}",
                     api::ObjectCategoryName(t->category), t->position.x(), t->position.y(), t->position.z(), t->confidence,
                     t->observations, t->ranged, objects_.Share(*t));
@@ -196,7 +200,7 @@ class NavigationLoop final : public Policy {
       // At the goal. Near the target: stop if it is within reach. At a
       // frontier's waypoint while the frontier is still there: it cannot be
       // seen from here; not chosen again.
-      if (chasing_) {
+      if (chasing_ && goal_ && goal_->target) {
         if (!candidate_ && (target_ - here).norm() < config_.reach_distance) return StopAtTarget(target_);
         // As near as the map allows, and not believed (a candidate) or not
         // within reach: not chased again.
@@ -356,13 +360,29 @@ class NavigationLoop final : public Policy {
       eam_->Refresh(Eigen::Vector2d(pose.x, pose.y), [&frame] { return frame; });
       times_.eam += Seconds(t);
     }
+    std::optional<PlanView> views[3];
+    auto view = [&](int squeeze) -> const PlanView& {
+      if (!views[squeeze]) views[squeeze] = View(pose, squeeze);
+      return *views[squeeze];
+    };
+    if (chasing_) {
+      // The target first, squeezed through if need be (a door the map has
+      // narrowed by bumps: the target is worth the try before any frontier).
+      for (int squeeze : {0, 1, 2}) {
+        const PlanView& v = view(squeeze);
+        if (v.planner->start_ok() && PlanToTarget(v, pose)) return true;
+      }
+      // Not reachable on the map yet: a candidate is dropped; a believed
+      // target is kept, and the frontier toward it explored (tried again at
+      // every replan).
+      if (candidate_) DropTarget(checked_, &stats_.dropped_unreachable);
+    }
     for (int squeeze : {0, 1, 2}) {
-      const PlanView v = View(pose, squeeze);
+      const PlanView& v = view(squeeze);
       if (!v.planner->start_ok()) {
         no_plan_reason_ = "boxed in on the map";
         continue;
       }
-      if (chasing_ && PlanToTarget(v, pose)) return true;
       if (PlanToFrontier(v, pose)) return true;
     }
     return false;
@@ -394,17 +414,10 @@ class NavigationLoop final : public Policy {
       }
     }
     const std::optional<cv::Point> goal = best_in ? best_in : best_near;
-    if (!goal) {
-      // Not reachable on the map yet: explore on. A believed target is chased
-      // again when believed next step; a candidate is dropped.
-      if (candidate_) {
-        DropTarget(checked_, &stats_.dropped_unreachable);
-      } else {
-        chasing_ = false;
-      }
-      return false;
-    }
-    return Follow(v, pose, *goal, Goal{target_, v.frame.Center(*goal)});
+    if (!goal) return false;  // not reachable on this view of the map
+    Goal g{target_, v.frame.Center(*goal)};
+    g.target = true;
+    return Follow(v, pose, *goal, g);
   }
 
   bool PlanToFrontier(const PlanView& v, const api::Pose& pose) {
@@ -438,6 +451,23 @@ class NavigationLoop final : public Policy {
       const Eigen::Vector2d ahead = v.frame.Center(path[std::min<size_t>(path.size() - 1, 10)]);
       const Eigen::Vector2d d = ahead - Eigen::Vector2d(pose.x, pose.y);
       if (d.norm() > 1e-6) f.initial_turn = std::remainder(std::atan2(d.y(), d.x()) - pose.yaw, 2.0 * M_PI);
+    }
+    if (chasing_ && !candidate_ && !frontiers.empty()) {
+      // A believed target the map cannot reach yet: the frontier that opens
+      // the way toward it (the path there plus the straight line on to it).
+      size_t best = frontiers.size();
+      double best_cost = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < frontiers.size(); ++i) {
+        const double c = v.planner->Cost(frontiers[i].waypoint_cell) + (frontiers[i].centroid - target_).norm();
+        if (std::isfinite(c) && c < best_cost) best_cost = c, best = i;
+      }
+      if (best < frontiers.size()) {
+        const Frontier& f = frontiers[best];
+        if (!goal_ || goal_->target || (goal_->centroid - f.centroid).norm() > config_.keep_goal_distance) {
+          ++stats_.frontiers_chosen;
+        }
+        return Follow(v, pose, f.waypoint_cell, Goal{f.centroid, f.waypoint});
+      }
     }
     GoalContext ctx;
     ctx.target = task_.target;

@@ -1,7 +1,12 @@
 // The one ObjectNav loop every navigation policy runs (VLFM's
 // base_objectnav_policy): observe (detections, the OctoMap occupancy map, the
-// object map) -> when the target is believed, go to it and stop within reach
-// -> otherwise ask the GoalSelector for a frontier -> plan on the agent's map
+// object map) -> when the target is believed (enough ranged detections whose
+// label holds at their spots: ObjectMap::Best), go to it and stop within
+// reach; a believed target the map cannot reach yet is kept, the frontier
+// toward it explored and the target tried again at every replan -> a
+// detection not yet believed (a candidate) is approached to look closer and
+// dropped once other labels outweigh it there or it is near and still not
+// believed -> otherwise ask the GoalSelector for a frontier -> plan on the agent's map
 // (one weighted grid search from the robot: agent/planning/grid_planner.h) ->
 // follow the path -> replan on collisions, every few steps and when the goal
 // frontier is seen or gone. A frontier whose waypoint is reached while it is
