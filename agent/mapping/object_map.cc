@@ -3,7 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/api/error.h"
+
 namespace zsn::agent {
+
+ObjectMap::ObjectMap(const ObjectMapConfig& config) : config_(config) {
+  ZSN_CHECK(config_.share_distance > 0.0);
+}
 
 Eigen::Vector3i ObjectMap::CellOf(const Eigen::Vector3d& p) const {
   const double s = config_.share_distance;

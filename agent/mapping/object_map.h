@@ -46,7 +46,8 @@ struct ObjectMapConfig {
 
 class ObjectMap {
  public:
-  explicit ObjectMap(const ObjectMapConfig& config = {}) : config_(config) {}
+  // share_distance must be positive (a ZSN_CHECK).
+  explicit ObjectMap(const ObjectMapConfig& config = {});
   void Add(const std::vector<Detection>& detections, int step);
   const std::vector<ObjectHypothesis>& objects() const { return objects_; }
   // Over the hypothesis's detections, the labels of its category among all

@@ -14,6 +14,7 @@
 #include "agent/mapping/occupancy_map.h"
 #include "agent/planning/grid_planner.h"
 #include "agent/planning/field_follower.h"
+#include "sim/api/error.h"
 #include "sim/api/grid_search.h"
 #include "sim/api/log.h"
 #include "sim/api/rng.h"
@@ -67,6 +68,7 @@ class NavigationLoop final : public Policy {
     goal_.reset();
     chasing_ = false;
     candidate_ = false;
+    unreachable_plans_ = 0;
     checked_.clear();
     given_up_.clear();
     spent_.clear();
@@ -150,9 +152,12 @@ class NavigationLoop final : public Policy {
             (stats_.beliefs.empty() || (stats_.beliefs.back().position - target).norm() > 0.3)) {
           stats_.beliefs.push_back({o.step, target});
         }
-        log_->debug("believed {} at ({:.2f}, {:.2f}, {:.2f}): confidence {:.2f}, {} detections ({} ranged), share {:.2f}",
-                    api::ObjectCategoryName(t->category), t->position.x(), t->position.y(), t->position.z(), t->confidence,
-                    t->observations, t->ranged, objects_.Share(*t));
+        unreachable_plans_ = 0;
+        if (log_->should_log(spdlog::level::debug)) {
+          log_->debug("believed {} at ({:.2f}, {:.2f}, {:.2f}): confidence {:.2f}, {} detections ({} ranged), share {:.2f}",
+                      api::ObjectCategoryName(t->category), t->position.x(), t->position.y(), t->position.z(),
+                      t->confidence, t->observations, t->ranged, objects_.Share(*t));
+        }
       }
       if ((target - here).norm() < config_.stop_distance) return StopAtTarget(target);
     } else if (!chasing_ && config_.candidate_confidence > 0.0 && !config_.explore_only) {
@@ -181,7 +186,13 @@ class NavigationLoop final : public Policy {
       // robot nears), or when it is as near as stop_distance and still not
       // believed. That bounds what a false detection costs.
       ++candidate_steps_;
+      ZSN_CHECK(candidate_index_ < objects_.objects().size());
       const ObjectHypothesis& h = objects_.objects()[candidate_index_];
+      // Its estimate moves as detections come (a lead placed by its first ranged one): follow it.
+      if ((h.position.head<2>() - target_).norm() > 0.5) {
+        target_ = h.position.head<2>();
+        goal_.reset();
+      }
       if ((target_ - here).norm() < config_.stop_distance || (h.ranged > 0 && objects_.Share(h) < config_.min_share)) {
         DropTarget(checked_, &stats_.dropped_not_believed);
       }
@@ -201,10 +212,14 @@ class NavigationLoop final : public Policy {
       // frontier's waypoint while the frontier is still there: it cannot be
       // seen from here; not chosen again.
       if (chasing_ && goal_ && goal_->target) {
-        if (!candidate_ && (target_ - here).norm() < config_.reach_distance) return StopAtTarget(target_);
-        // As near as the map allows, and not believed (a candidate) or not
-        // within reach: not chased again.
-        if (candidate_) {
+        // Within reach: stop if it is still believed (t is then this target:
+        // another would have taken its place); a target no longer believed is
+        // dropped as lost.
+        if (!candidate_ && (target_ - here).norm() < config_.reach_distance) {
+          if (t) return StopAtTarget(target_);
+          DropTarget(checked_, &stats_.dropped_lost);
+        } else if (candidate_) {
+          // As near as the map allows, and not believed or not within reach: not chased again.
           DropTarget(checked_, &stats_.dropped_not_believed);
         } else {
           DropTarget(given_up_, &stats_.dropped_unreachable);
@@ -370,12 +385,19 @@ class NavigationLoop final : public Policy {
       // narrowed by bumps: the target is worth the try before any frontier).
       for (int squeeze : {0, 1, 2}) {
         const PlanView& v = view(squeeze);
-        if (v.planner->start_ok() && PlanToTarget(v, pose)) return true;
+        if (v.planner->start_ok() && PlanToTarget(v, pose)) {
+          unreachable_plans_ = 0;
+          return true;
+        }
       }
       // Not reachable on the map yet: a candidate is dropped; a believed
       // target is kept, and the frontier toward it explored (tried again at
-      // every replan).
-      if (candidate_) DropTarget(checked_, &stats_.dropped_unreachable);
+      // every replan, kMaxUnreachablePlans times at most).
+      if (candidate_) {
+        DropTarget(checked_, &stats_.dropped_unreachable);
+      } else if (++unreachable_plans_ > kMaxUnreachablePlans) {
+        DropTarget(given_up_, &stats_.dropped_unreachable);
+      }
     }
     for (int squeeze : {0, 1, 2}) {
       const PlanView& v = view(squeeze);
@@ -385,6 +407,9 @@ class NavigationLoop final : public Policy {
       }
       if (PlanToFrontier(v, pose)) return true;
     }
+    // Nothing to go to, the target out of reach too: it is given up (the
+    // looks around that follow may open a way to something else).
+    if (chasing_ && !candidate_) DropTarget(given_up_, &stats_.dropped_unreachable);
     return false;
   }
 
@@ -643,6 +668,7 @@ class NavigationLoop final : public Policy {
   bool candidate_ = false;                  // chasing a detection not yet believed
   size_t candidate_index_ = 0;              // its hypothesis in the object map
   int candidate_steps_ = 0;                 // steps spent going to the candidate
+  int unreachable_plans_ = 0;               // plans in a row the believed target was out of the map's reach
   std::vector<Eigen::Vector2d> checked_;    // candidates looked at closely and not believed
   std::vector<Eigen::Vector2d> given_up_;   // believed targets that could not be come near
   api::Action last_action_ = api::Action::kStop;
@@ -659,6 +685,7 @@ class NavigationLoop final : public Policy {
   static constexpr int kMaxRegionVisits = 4;  // goals at unknown regions without a frontier, an episode
   static constexpr double kPointReach = 1.2;  // m: a search point is approached at a reached cell this near it
   static constexpr int kMaxPointTries = 8;    // unreachable search points dropped in one plan, at most
+  static constexpr int kMaxUnreachablePlans = 30;  // plans a believed target stays out of the map's reach before it is given up
   std::vector<Eigen::Vector2d> spent_;  // waypoints reached while their frontier stayed
   std::string stop_reason_, no_plan_reason_;
   PartTimes times_;

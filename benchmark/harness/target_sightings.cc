@@ -1,5 +1,6 @@
 #include "benchmark/harness/target_sightings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -40,7 +41,7 @@ TargetTruth JudgeDetection(const api::Detection& d, const api::Image<uint32_t>& 
   uint32_t id = 0;
   int most = 0;
   for (const auto& [k, n] : votes) {
-    if (n > most) most = n, id = k;
+    if (n > most || (n == most && id == 0)) most = n, id = k;  // a tie goes to an object, not to the background
   }
   return id == 0 ? TargetTruth::kNothing : OfInstance(scene, static_cast<int>(id), target);
 }

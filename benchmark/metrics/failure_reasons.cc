@@ -4,7 +4,7 @@ namespace zsn::bench {
 
 const std::vector<FailureReasonInfo>& FailureReasons() {
   static const std::vector<FailureReasonInfo> list = {
-      {"never_seen", "stopped with nothing left to explore, the target never detected"},
+      {"never_seen", "stopped with nothing left to explore, no true detection of the target"},
       {"out_of_steps_exploring", "the step budget ran out before any detection of a real target"},
       {"seen_not_believed", "a real target was detected but never believed"},
       {"believed_not_reached:time", "going to a believed, real target when the step budget ran out"},
