@@ -87,7 +87,7 @@ void EnvironmentalAttributesMap::Update(const api::Observation& o, const api::Se
 void EnvironmentalAttributesMap::Refresh(const Eigen::Vector2d& robot, const std::function<MapFrame()>& occupancy) {
   const bool propagate = stats_.frames - last_propagate_frame_ >= config_.propagate_every;
   bool predict = false;
-  if (config_.diffusion && inpainter_ && stats_.frames - last_predict_frame_ >= config_.diffusion_min_gap) {
+  if (oracle_.empty() && config_.diffusion && inpainter_ && stats_.frames - last_predict_frame_ >= config_.diffusion_min_gap) {
     const cv::Point rc = ToCell(robot);
     const int here = InBounds(rc) && seen_[Index(rc)] ? Argmax(Observed(Index(rc))) : -1;
     const bool periodic = config_.diffusion_every > 0 && stats_.frames - last_predict_frame_ >= config_.diffusion_every;
@@ -442,8 +442,21 @@ void EnvironmentalAttributesMap::Predict(const Eigen::Vector2d& robot) {
   stats_.predict_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+void EnvironmentalAttributesMap::SetRoomOracle(const std::function<int(const Eigen::Vector2d&)>& room_at,
+                                               bool unseen_too) {
+  oracle_.assign(static_cast<size_t>(rows_) * cols_, -1);
+  for (int r = 0; r < rows_; ++r) {
+    for (int c = 0; c < cols_; ++c) {
+      const int t = room_at(origin_ + Eigen::Vector2d((c + 0.5) * config_.cell, (r + 0.5) * config_.cell));
+      oracle_[Index(cv::Point(c, r))] = static_cast<int8_t>(t >= 0 && t < kRooms ? t : -1);
+    }
+  }
+  oracle_unseen_ = unseen_too;
+}
+
 bool EnvironmentalAttributesMap::predicted(const cv::Point& c) const {
   const size_t i = Index(c);
+  if (!oracle_.empty()) return oracle_unseen_ && !seen_[i] && oracle_[i] >= 0;
   return !seen_[i] && pred_floor_[i] >= config_.min_floor && pred_floor_[i] > 0.0f && pred_conf_[i] >= config_.min_prediction &&
          Sum(pred_.data() + i * kRooms) > 0.0f;
 }
@@ -457,6 +470,10 @@ double EnvironmentalAttributesMap::ObjectProbability(const cv::Point& c, api::Ob
 RoomVector EnvironmentalAttributesMap::Rooms(const cv::Point& c) const {
   RoomVector v{};
   const size_t i = Index(c);
+  if (!oracle_.empty()) {  // privileged: the truth where the oracle gives it
+    if (oracle_[i] >= 0 && (seen_[i] || oracle_unseen_)) v[oracle_[i]] = 1.0f;
+    return v;
+  }
   const float* own = room_.data() + i * kRooms;
   if (const float total = Sum(own); total > 0.0f) {
     for (int k = 0; k < kRooms; ++k) v[k] = own[k] / total;
@@ -537,7 +554,13 @@ RoomTypeMap EnvironmentalAttributesMap::Export() const {
     const int k = static_cast<int>(std::max_element(ob, ob + kObjects) - ob);
     if (ob[k] >= half) m.object[i] = static_cast<int8_t>(k);
     const cv::Point c(static_cast<int>(i % cols_), static_cast<int>(i / cols_));
-    if (seen_[i]) {
+    if (!oracle_.empty()) {  // privileged: the truth on the cells the oracle covers
+      if (oracle_[i] >= 0 && (seen_[i] || oracle_unseen_)) {
+        m.type[i] = oracle_[i];
+        m.predicted[i] = !seen_[i];
+        m.confidence[i] = 1.0f;
+      }
+    } else if (seen_[i]) {
       const float* v = room_.data() + i * kRooms;
       const int t = Argmax(v);
       m.type[i] = static_cast<int8_t>(t);

@@ -143,6 +143,13 @@ class EnvironmentalAttributesMap {
   // is seen and its evidence gains weight * rooms.
   void AddEvidence(const cv::Point& cell, const RoomVector& rooms, double weight = 1.0);
 
+  // Privileged (oracle rows only, Policy::Grant): the room-type layer becomes
+  // the ground truth: `room_at` (the true type at a plan point, -1 outside
+  // rooms) on the observed cells, or on every cell with `unseen_too`; nothing
+  // is predicted. The object and exploration layers stay the agent's own.
+  void SetRoomOracle(const std::function<int(const Eigen::Vector2d&)>& room_at, bool unseen_too);
+  bool room_oracle() const { return !oracle_.empty(); }
+
   int rows() const { return rows_; }
   int cols() const { return cols_; }
   double cell() const { return config_.cell; }
@@ -194,6 +201,8 @@ class EnvironmentalAttributesMap {
   std::vector<float> room_;           // propagated; sums to at most 1 (the mass is a confidence; 0 = none)
   std::vector<float> pred_, pred_conf_, pred_floor_;
   std::vector<float> objects_;        // log-odds above the prior
+  std::vector<int8_t> oracle_;        // the true room type per cell (SetRoomOracle); empty: none
+  bool oracle_unseen_ = false;
   cv::Rect known_;
   EamStats stats_;
   int last_predict_frame_ = 0;  // the episode start counts as a call: the first comes diffusion_min_gap frames in at the earliest

@@ -54,6 +54,9 @@ class NavigationLoop final : public Policy {
     selector_->Reset(task.target, task.seed);
     map_ = std::make_unique<OccupancyMap>(first.pose);
     eam_ = make_eam_ ? make_eam_(*map_) : nullptr;
+    if (eam_ && truth_.rooms != Privileged::Rooms::kNone) {
+      eam_->SetRoomOracle(truth_.room_at, truth_.rooms == Privileged::Rooms::kAll);
+    }
     // A mask whose median depth is the sensor's far clamp lies somewhere beyond
     // max_depth, in the direction of its position: the object map keeps it as
     // a lead (a candidate to approach), never as a place to stop at.
@@ -101,6 +104,12 @@ class NavigationLoop final : public Policy {
     PartTimes t = times_;
     t.reasoning = selector_->reasoning().seconds;
     return t;
+  }
+  // Room ground truth goes into the EAM's room-type layer (a policy without one cannot take it).
+  bool Grant(const Privileged& truth) override {
+    if (!make_eam_ || truth.rooms == Privileged::Rooms::kNone || !truth.room_at) return false;
+    truth_ = truth;
+    return true;
   }
   bool room_map(RoomTypeMap* out) const override {
     if (!eam_) return false;
@@ -656,6 +665,7 @@ class NavigationLoop final : public Policy {
   std::unique_ptr<GoalSelector> selector_;
   std::unique_ptr<Detector> detector_;
   EamFactory make_eam_;
+  Privileged truth_;  // privileged configurations only (Grant)
   std::unique_ptr<eam::EnvironmentalAttributesMap> eam_;
   Task task_;
   Rng rng_;

@@ -81,6 +81,23 @@ struct PolicyStats {
   ReasoningStats reasoning;
 };
 
+// Ground truth for the privileged configurations only (the oracle rows of
+// benchmark/harness/oracles.h: upper bounds, marked `privileged` in every
+// results file and table). The harness builds it from the scene and hands it
+// to the policy through Policy::Grant before Reset; no policy parameter turns
+// it on, so an ordinary configuration never gets one, and nothing in an
+// Observation carries it.
+struct Privileged {
+  enum class Rooms {
+    kNone,  // no room ground truth
+    kSeen,  // the true room type on the cells the agent has observed, nothing predicted
+    kAll,   // the true room type on every cell of the house, seen or not
+  };
+  Rooms rooms = Rooms::kNone;
+  // The true room type (api::RoomType) at a plan point; -1 outside every room.
+  std::function<int(const Eigen::Vector2d&)> room_at;
+};
+
 class Policy {
  public:
   virtual ~Policy() = default;
@@ -95,6 +112,10 @@ class Policy {
   // A policy that keeps a room-type map (an EAM) exposes it, for the harness
   // to score SUC and EPP and to draw; others return false.
   virtual bool room_map(RoomTypeMap* /*out*/) const { return false; }
+  // Privileged configurations only (see Privileged): whether the policy can
+  // use this ground truth (false: it has nothing to put it in, e.g. no room
+  // map); kept for every episode from the next Reset on.
+  virtual bool Grant(const Privileged& /*truth*/) { return false; }
 };
 
 // A policy parameter's value: a number, or a text (a model folder, a backend

@@ -105,7 +105,8 @@ const char* const kEpisodesHeader =
     "first_detection_step,first_detection_distance,true_detection_step,true_detection_distance,"
     "path_after_true_detection,believed_step,believed_distance,path_after_believed,true_believed_step,"
     "true_believed_distance,true_detections,confused_detections,false_detections,dropped_not_believed,"
-    "dropped_unreachable,dropped_lost,dropped_candidate_steps,stop_target";
+    "dropped_unreachable,dropped_lost,dropped_candidate_steps,stop_target,privileged,house_rooms,target_instances,"
+    "rooms_to_target";
 const char* const kTimingHeader =
     "config,policy,params,episode_id,steps,physics_s,render_s,detect_s,perception_s,mapping_s,planning_s,eam_s,"
     "reasoning_s,agent_s";
@@ -123,7 +124,7 @@ std::string EpisodeRow(const Suite& suite, const SuiteConfig& cfg, const sim::Ep
   std::string row;
   row += Field(cfg.name) + ',' + Field(cfg.policy) + ',' + Field(ParamsText(cfg)) + ',' + Field(ep.id) + ',';
   row += Field(ep.scene) + ',' + std::string(api::ObjectCategoryName(ep.target)) + ',' + std::to_string(seed) + ',';
-  row += std::to_string(suite.max_steps) + ',' + Num(suite.success_distance) + ',' + Num(r.outcome.d0) + ',';
+  row += std::to_string(MaxSteps(suite, cfg)) + ',' + Num(suite.success_distance) + ',' + Num(r.outcome.d0) + ',';
   row += std::to_string(r.outcome.steps) + ',' + (r.outcome.called_stop ? "1" : "0") + ',';
   row += std::string(ok && m.success ? "1" : "0") + ',' + Num(ok ? m.spl : 0.0) + ',' + Num(ok ? m.soft_spl : 0.0) + ',';
   row += Num(ok ? m.dtg : r.outcome.d0) + ',' + Num(r.outcome.path_length) + ',' + std::to_string(r.outcome.collisions) + ',';
@@ -155,6 +156,9 @@ std::string EpisodeRow(const Suite& suite, const SuiteConfig& cfg, const sim::Ep
     row += ',' + std::to_string(v);
   }
   row += ',' + std::string(TargetTruthName(t.stop_target));
+  // Privileged rows name their oracles; the episode's context (ground truth) for the breakdowns.
+  row += ',' + Field(OracleText(cfg.oracles));
+  for (int v : {r.context.house_rooms, r.context.target_instances, r.context.rooms_to_target}) row += ',' + std::to_string(v);
   return row;
 }
 
@@ -297,15 +301,28 @@ nlohmann::json SuiteJson(const Suite& suite) {
         params[k] = v.number();
       }
     }
-    configs.push_back({{"name", c.name}, {"policy", c.policy}, {"params", params}});
+    nlohmann::json config = {{"name", c.name}, {"policy", c.policy}, {"params", params}};
+    config["max_steps"] = MaxSteps(suite, c);
+    config["detector"] = DetectorJson(Detector(suite, c));
+    if (c.privileged()) {
+      config["privileged"] = c.oracles;
+      config["bounds"] = BoundOf(suite, c);
+    }
+    configs.push_back(config);
+  }
+  nlohmann::json sweeps = nlohmann::json::array();
+  for (const Sweep& w : suite.sweeps) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const SweepPoint& p : w.points) points.push_back({{"base", p.base}, {"value", p.value}, {"config", p.config}});
+    sweeps.push_back({{"param", w.param}, {"values", w.values}, {"configs", w.bases}, {"houses", w.houses},
+                      {"points", points}});
   }
   return {{"file", suite.path},         {"name", suite.name},       {"dataset", suite.dataset},
           {"episodes", suite.episodes}, {"limit", suite.limit},     {"seed", suite.seed}, {"seeds", suite.seeds},
           {"max_steps", suite.max_steps}, {"success_distance", suite.success_distance},
-          {"detector", {{"recall", suite.detector.recall}, {"false_positives", suite.detector.false_positive_rate},
-                        {"confusion", suite.detector.confusion}}},
+          {"detector", DetectorJson(suite.detector)},
           {"reference", suite.reference.empty() ? suite.configs.front().name : suite.reference},
-          {"configs", configs}};
+          {"configs", configs}, {"sweeps", sweeps}};
 }
 
 nlohmann::json Provenance() {

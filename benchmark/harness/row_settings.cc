@@ -57,13 +57,12 @@ nlohmann::json RowSettings(const Suite& suite, const SuiteConfig& config, const 
       // How d0, DTG and success are measured (issue 28): rows of the 8-connected distances are not these.
       {"geodesic", "any-angle (Lazy Theta*) over the navigable 5 cm cells"},
       // The row's columns (issue 29): rows without the target's sightings and failure reasons are not these.
-      {"row_format", "failure reasons and target sightings"},
-      {"max_steps", suite.max_steps},
+      // (issue 30): rows without the privileged mark and the episode's context are not these.
+      {"row_format", "failure reasons, target sightings, privileged, episode context"},
+      {"max_steps", MaxSteps(suite, config)},
       {"success_distance", suite.success_distance},
-      {"detector",
-       {{"recall", suite.detector.recall},
-        {"false_positives", suite.detector.false_positive_rate},
-        {"confusion", suite.detector.confusion}}},
+      {"detector", DetectorJson(Detector(suite, config))},
+      {"privileged", config.oracles},
       {"dataset", {{"name", suite.dataset}, {"fnv1a64", dataset_hash}}},
       {"episodes", {{"file", suite.episodes}, {"fnv1a64", episodes_hash}}}};
   if (!suite.seeds.empty()) {  // the rows' seeds are the listed ones, not the suite's

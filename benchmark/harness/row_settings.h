@@ -4,8 +4,8 @@
 //
 // A configuration's settings: its policy with every declared parameter (the
 // defaults filled in), the suite's seed (its seeds, when it lists some),
-// the geodesic that measures d0 and success, max_steps, success_distance and
-// detector, the data set (its name and the content hash of its dataset.json)
+// the geodesic that measures d0 and success, max_steps, success_distance,
+// the detector and the oracles (privileged), the data set (its name and the content hash of its dataset.json)
 // and the episode file (name and FNV-1a 64 of its bytes). Not its name (rows
 // are keyed by it), not the suite's limit (it only picks episodes), not the
 // code revision (run.json records that).

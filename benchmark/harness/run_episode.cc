@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "benchmark/harness/coverage.h"
+#include "sim/api/error.h"
 #include "sim/env/env.h"
 
 namespace zsn::bench {
@@ -67,6 +68,11 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
     sim::Env env(scene, ec, settings.renderers);
     api::Observation o = env.Reset(episode, settings.seed ^ 0x6a09e667f3bcc909ULL);
     auto policy = agent::PolicyRegistry::Default().Make(settings.policy, settings.params);
+    r.context = DescribeEpisode(*scene, episode);
+    if (const agent::Privileged truth = PrivilegedTruth(settings.oracles, *scene);
+        truth.rooms != agent::Privileged::Rooms::kNone && !policy->Grant(truth)) {
+      throw Error("policy " + settings.policy + " cannot take the room oracle (it keeps no room map)");
+    }
     agent::Task task;
     task.target = episode.target;
     task.sensor = ec.sensor;

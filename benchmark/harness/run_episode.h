@@ -11,6 +11,7 @@
 
 #include "agent/policies/policy.h"
 #include "benchmark/metrics/metrics.h"
+#include "benchmark/harness/oracles.h"
 #include "benchmark/harness/target_sightings.h"
 #include "benchmark/metrics/room_map_metrics.h"
 #include "sim/api/types.h"
@@ -28,6 +29,10 @@ struct EpisodeSettings {
   int max_steps = 500;
   double success_distance = kDefaultSuccessDistance;
   sim::InstanceDetectorConfig detector;  // the simulated semantic sensor's noise
+  // Privileged rows only: the oracles (benchmark/harness/oracles.h) whose
+  // ground truth the policy is given through Policy::Grant (the detector
+  // oracle is `detector` above, ideal).
+  std::vector<std::string> oracles;
   int room_score_every = 0;  // > 0: also score the policy's room map every this many steps (room_curve)
   // Called after every step with the step count and the policy (pictures of
   // the agent's maps); it must not change the episode.
@@ -73,6 +78,7 @@ struct EpisodeResult {
   std::string failure;            // an exception's message; empty when the episode ran
   std::string failure_reason;     // FailureReason's name ("error: <message>" for an exception); empty for a success
   EpisodeTelemetry telemetry;
+  EpisodeContext context;         // the episode's ground truth for breakdowns (house rooms, target instances, rooms between)
   double physics_s = 0.0, render_s = 0.0, detect_s = 0.0, agent_s = 0.0;
   agent::PartTimes parts;         // the agent's time by part
   std::vector<api::Pose> trajectory;  // the pose at each step, the start first

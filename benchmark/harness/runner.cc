@@ -176,7 +176,7 @@ std::string SuiteRun::EstimateLine(int workers) const {
     if (m != measured.end() && m->second.second > 0) {
       seconds += m->second.first / m->second.second;
     } else {
-      const double steps = std::min<double>(suite_.max_steps, 20.0 * episodes_[item.episode].d0 + 10.0);
+      const double steps = std::min<double>(MaxSteps(suite_, suite_.configs[item.config]), 20.0 * episodes_[item.episode].d0 + 10.0);
       seconds += guess_ms(c.policy) * 1e-3 * steps;
       ++guessed;
     }
@@ -293,9 +293,10 @@ RowOutput SuiteRun::Run(const RowItem& item, const std::shared_ptr<const sim::Sc
   settings.policy = cfg.policy;
   settings.params = cfg.params;
   settings.seed = RowSeed(suite_, ep.id);
-  settings.max_steps = suite_.max_steps;
+  settings.max_steps = MaxSteps(suite_, cfg);
   settings.success_distance = suite_.success_distance;
-  settings.detector = suite_.detector;
+  settings.detector = Detector(suite_, cfg);
+  settings.oracles = cfg.oracles;
   settings.renderers = renderers;
   EpisodeResult result;
   if (!scene) {  // the scene would not load

@@ -331,18 +331,18 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
     const nlohmann::json& suite = run.at("suite");
     EpisodeSettings s;
     s.policy = row[1];
+    s.detector = DetectorFromJson(suite.at("detector"));
     for (const auto& c : suite.at("configs")) {
       if (c.at("name") != config) continue;
       for (const auto& [k, v] : c.at("params").items()) {
         s.params[k] = v.is_string() ? agent::ParamValue(v.get<std::string>()) : agent::ParamValue(v.get<double>());
       }
+      if (c.contains("detector")) s.detector = DetectorFromJson(c.at("detector"));
+      if (c.contains("privileged")) s.oracles = c.at("privileged").get<std::vector<std::string>>();
     }
     s.seed = std::stoull(row[6]);
     s.max_steps = std::stoi(row[7]);
     s.success_distance = std::stod(row[8]);
-    s.detector.recall = suite.at("detector").at("recall").get<double>();
-    s.detector.false_positive_rate = suite.at("detector").at("false_positives").get<double>();
-    s.detector.confusion = suite.at("detector").at("confusion").get<double>();
     const std::string episodes_path = (fs::path(scenes::DatasetFolder(dataset, cache)) / suite.at("episodes").get<std::string>()).string();
     std::optional<sim::Episode> episode;
     // A suite with seeds names its rows "<id>@s<seed>".

@@ -4,10 +4,13 @@
 #include <filesystem>
 #include <limits>
 #include <set>
+#include <algorithm>
+#include <cstdio>
 
 #include <toml++/toml.h>
 
 #include "agent/policies/policy.h"
+#include "benchmark/harness/oracles.h"
 #include "sim/api/error.h"
 #include "sim/api/file_io.h"
 
@@ -62,6 +65,240 @@ int64_t Whole(const toml::table& t, const char* key, const std::string& where, i
 }
 
 
+const char* const kDetectorNumbers[] = {"detector_recall", "detector_false_positives", "detector_confusion"};
+
+struct DetectorChoice {
+  std::string preset;
+  std::map<std::string, double> numbers;
+};
+
+std::string PresetList() {
+  std::string out;
+  for (const std::string& n : sim::DetectorPresetNames()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+void CheckPreset(const std::string& name, const std::string& where) {
+  if (!sim::DetectorPreset(name)) throw FormatError(where + ": unknown detector preset '" + name + "' (known: " + PresetList() + ")");
+}
+
+void CheckProbability(double v, const std::string& where) {
+  if (v < 0.0 || v > 1.0) throw FormatError(where + ": expected a probability in [0, 1]");
+}
+
+// `detector` (a preset) and the detector_* numbers of a table.
+DetectorChoice ReadDetector(const toml::table& t, const std::string& where) {
+  DetectorChoice d;
+  d.preset = String(t, "detector", where, false);
+  if (!d.preset.empty()) CheckPreset(d.preset, where + ".detector");
+  for (const char* k : kDetectorNumbers) {
+    if (!t.get(k)) continue;
+    d.numbers[k] = Number(t, k, where, 0.0);
+    CheckProbability(d.numbers[k], where + "." + k);
+  }
+  return d;
+}
+
+void ApplyDetectorNumbers(sim::InstanceDetectorConfig& d, const std::map<std::string, double>& numbers) {
+  for (const auto& [k, v] : numbers) {
+    if (k == "detector_recall") d.recall = v;
+    if (k == "detector_false_positives") d.false_positive_rate = v;
+    if (k == "detector_confusion") d.confusion = v;
+  }
+}
+
+// A TOML value as a sweep writes it: numbers shortest ("0.1", "500"), texts as they are.
+std::string ValueText(const toml::node& n, const std::string& where) {
+  if (n.is_string()) return n.as_string()->get();
+  if (n.is_integer()) return std::to_string(n.as_integer()->get());
+  if (n.is_floating_point()) {
+    const double v = n.as_floating_point()->get();
+    if (!std::isfinite(v)) throw FormatError(where + ": expected a finite number");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return buf;
+  }
+  throw FormatError(where + ": expected a number or a string");
+}
+
+// The config rows of a [[config]] table entry (after name, policy, params).
+void ReadConfigSettings(const toml::table& c, const std::string& cw, SuiteConfig& sc) {
+  if (c.get("max_steps")) sc.max_steps = static_cast<int>(Whole(c, "max_steps", cw, 500, 1, 10000000));
+  const DetectorChoice d = ReadDetector(c, cw);
+  sc.detector_preset = d.preset;
+  sc.detector_numbers = d.numbers;
+  if (const toml::node* o = c.get("oracle")) {
+    if (o->is_string()) {
+      sc.oracles.push_back(o->as_string()->get());
+    } else if (const toml::array* a = o->as_array()) {
+      for (size_t i = 0; i < a->size(); ++i) {
+        if (!a->get(i)->is_string()) throw FormatError(cw + ".oracle[" + std::to_string(i) + "]: expected a name");
+        sc.oracles.push_back(a->get(i)->as_string()->get());
+      }
+    } else {
+      throw FormatError(cw + ".oracle: expected a name or a list of names");
+    }
+  }
+  if (sc.detector_preset == "ideal") sc.oracles.push_back("detector");
+  std::sort(sc.oracles.begin(), sc.oracles.end());
+  sc.oracles.erase(std::unique(sc.oracles.begin(), sc.oracles.end()), sc.oracles.end());
+  CheckOracles(sc.oracles, cw + ".oracle");
+  const bool ideal = std::count(sc.oracles.begin(), sc.oracles.end(), "detector") > 0;
+  if (ideal && (!sc.detector_numbers.empty() || (!sc.detector_preset.empty() && sc.detector_preset != "ideal"))) {
+    throw FormatError(cw + ": the detector oracle is the ideal detector; it takes no other detector settings");
+  }
+  if (ideal) sc.detector_preset = "ideal";
+  sc.bounds = String(c, "bounds", cw, false);
+  if (!sc.bounds.empty() && !sc.privileged()) throw FormatError(cw + ".bounds: only a privileged configuration (with an oracle) bounds another");
+}
+
+// Checks a configuration's policy, parameters and oracles by making it.
+void CheckConfig(const SuiteConfig& sc, const std::string& cw) {
+  std::unique_ptr<agent::Policy> policy;
+  try {
+    policy = agent::PolicyRegistry::Default().Make(sc.policy, sc.params);  // checks name and parameters
+  } catch (const Error& e) {
+    throw FormatError(cw + ": " + e.what());
+  }
+  for (const std::string& o : sc.oracles) {
+    if (!FindOracle(o)->rooms) continue;
+    agent::Privileged p;
+    p.rooms = agent::Privileged::Rooms::kAll;
+    p.room_at = [](const Eigen::Vector2d&) { return -1; };
+    if (!policy->Grant(p)) {
+      throw FormatError(cw + ".oracle: policy '" + sc.policy + "' keeps no room map to give '" + o +
+                        "' to (an EAM policy does: eam-mhr, eam-frontier)");
+    }
+  }
+}
+
+// The value a configuration has for a swept parameter, as text ("" when it has none to compare).
+std::string CurrentValue(const Suite& s, const SuiteConfig& c, const std::string& param) {
+  if (param == "max_steps") return std::to_string(MaxSteps(s, c));
+  if (param == "detector") return c.detector_preset.empty() ? "default" : c.detector_preset;
+  const sim::InstanceDetectorConfig d = Detector(s, c);
+  char buf[32];
+  auto g = [&](double v) {
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return std::string(buf);
+  };
+  if (param == "detector_recall") return g(d.recall);
+  if (param == "detector_false_positives") return g(d.false_positive_rate);
+  if (param == "detector_confusion") return g(d.confusion);
+  auto it = c.params.find(param);
+  agent::ParamValue v;
+  if (it != c.params.end()) {
+    v = it->second;
+  } else if (const agent::PolicyEntry* e = agent::PolicyRegistry::Default().Find(c.policy)) {
+    for (const agent::ParamSpec& p : e->params) {
+      if (p.name == param) v = p.default_value;
+    }
+  }
+  return v.is_text() ? v.text() : g(v.number());
+}
+
+void ReadSweeps(const toml::array& sweeps, const std::string& path, Suite& s) {
+  const size_t table_configs = s.configs.size();
+  std::set<std::string> names;
+  for (const SuiteConfig& c : s.configs) names.insert(c.name);
+  for (size_t i = 0; i < sweeps.size(); ++i) {
+    const std::string sw = path + ": sweep[" + std::to_string(i) + "]";
+    const toml::table* t = sweeps.get(i)->as_table();
+    if (!t) throw FormatError(sw + ": expected a table");
+    CheckKeys(*t, sw, {"param", "values", "configs"});
+    Sweep sweep;
+    sweep.param = String(*t, "param", sw, true);
+    sweep.houses = sweep.param == "house_rooms";
+    const toml::array* values = t->get("values") ? t->get("values")->as_array() : nullptr;
+    if (!values || values->empty()) throw FormatError(sw + ".values: expected a list of values");
+    for (size_t k = 0; k < values->size(); ++k) {
+      const std::string vw = sw + ".values[" + std::to_string(k) + "]";
+      const std::string v = ValueText(*values->get(k), vw);
+      if (std::count(sweep.values.begin(), sweep.values.end(), v)) throw FormatError(vw + ": '" + v + "' is listed twice");
+      if (sweep.houses) HouseRoomsMatch(v, 0);  // checks the form
+      if (sweep.param == "detector") CheckPreset(v, vw);
+      sweep.values.push_back(v);
+    }
+    if (const toml::node* bases = t->get("configs")) {
+      const toml::array* a = bases->as_array();
+      if (!a || a->empty()) throw FormatError(sw + ".configs: expected a list of configuration names");
+      for (size_t k = 0; k < a->size(); ++k) {
+        if (!a->get(k)->is_string()) throw FormatError(sw + ".configs[" + std::to_string(k) + "]: expected a name");
+        const std::string b = a->get(k)->as_string()->get();
+        bool found = false;
+        for (size_t c = 0; c < table_configs; ++c) found = found || s.configs[c].name == b;
+        if (!found) throw FormatError(sw + ".configs: no configuration named '" + b + "' in the table");
+        sweep.bases.push_back(b);
+      }
+    } else {
+      for (size_t c = 0; c < table_configs; ++c) {
+        if (!s.configs[c].privileged()) sweep.bases.push_back(s.configs[c].name);
+      }
+    }
+    for (const std::string& b : sweep.bases) {
+      SuiteConfig base;
+      for (size_t c = 0; c < table_configs; ++c) {
+        if (s.configs[c].name == b) base = s.configs[c];
+      }
+      const bool known = sweep.houses || sweep.param == "max_steps" || sweep.param == "detector" ||
+                         sweep.param.rfind("detector_", 0) == 0;
+      if (!known) {
+        const agent::PolicyEntry* e = agent::PolicyRegistry::Default().Find(base.policy);
+        bool declared = false;
+        for (const agent::ParamSpec& p : e->params) declared = declared || p.name == sweep.param;
+        if (!declared) {
+          throw FormatError(sw + ".param: '" + sweep.param + "' is no parameter of policy '" + base.policy + "' (of " + b +
+                            "), nor max_steps, detector, detector_recall, detector_false_positives, "
+                            "detector_confusion or house_rooms");
+        }
+      }
+      for (size_t k = 0; k < sweep.values.size(); ++k) {
+        const std::string& v = sweep.values[k];
+        if (sweep.houses || CurrentValue(s, base, sweep.param) == v) {
+          sweep.points.push_back({b, v, b});
+          continue;
+        }
+        SuiteConfig c = base;
+        c.name = b + "@" + sweep.param + "=" + v;
+        const std::string vw = sw + ".values[" + std::to_string(k) + "]";
+        const toml::node& node = *values->get(k);
+        if (sweep.param == "max_steps") {
+          toml::table one;
+          one.insert("max_steps", node);
+          c.max_steps = static_cast<int>(Whole(one, "max_steps", vw, 500, 1, 10000000));
+        } else if (sweep.param == "detector") {
+          c.detector_preset = v;
+          c.detector_numbers.clear();
+          c.oracles.erase(std::remove(c.oracles.begin(), c.oracles.end(), "detector"), c.oracles.end());
+          if (v == "ideal") c.oracles.push_back("detector");
+          std::sort(c.oracles.begin(), c.oracles.end());
+        } else if (sweep.param.rfind("detector_", 0) == 0) {
+          if (!node.is_number()) throw FormatError(vw + ": expected a number");
+          if (std::find(std::begin(kDetectorNumbers), std::end(kDetectorNumbers), sweep.param) == std::end(kDetectorNumbers)) {
+            throw FormatError(sw + ".param: unknown detector setting '" + sweep.param + "'");
+          }
+          if (c.privileged() && std::count(c.oracles.begin(), c.oracles.end(), "detector")) {
+            throw FormatError(sw + ": " + b + " has the ideal detector; its settings cannot be swept");
+          }
+          c.detector_numbers[sweep.param] = node.value<double>().value();
+          CheckProbability(c.detector_numbers[sweep.param], vw);
+        } else if (node.is_string()) {
+          c.params[sweep.param] = node.as_string()->get();
+        } else if (node.is_number()) {
+          c.params[sweep.param] = node.value<double>().value();
+        } else {
+          throw FormatError(vw + ": expected a number or a string");
+        }
+        if (!names.insert(c.name).second) throw FormatError(sw + ": configuration '" + c.name + "' is made twice");
+        CheckConfig(c, sw + " (" + c.name + ")");
+        sweep.points.push_back({b, v, c.name});
+        s.configs.push_back(std::move(c));
+      }
+    }
+    s.sweeps.push_back(std::move(sweep));
+  }
+}
+
 // `taken_by`: the suite ("FILE: suite") whose `configs` names this file, which
 // may not name a third; empty for a suite read on its own.
 Suite Parse(const std::string& text, const std::string& path, const std::string& taken_by) {
@@ -71,14 +308,15 @@ Suite Parse(const std::string& text, const std::string& path, const std::string&
   } catch (const toml::parse_error& e) {
     throw FormatError(path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
   }
-  CheckKeys(root, path, {"suite", "config"});
+  CheckKeys(root, path, {"suite", "config", "sweep"});
   Suite s;
   s.path = path;
   const toml::table* t = root["suite"].as_table();
   if (!t) throw FormatError(path + ": missing table [suite]");
   const std::string w = path + ": suite";
   CheckKeys(*t, w, {"name", "dataset", "episodes", "limit", "seed", "seeds", "max_steps", "success_distance",
-                    "detector_recall", "detector_false_positives", "detector_confusion", "reference", "configs"});
+                    "detector", "detector_recall", "detector_false_positives", "detector_confusion", "reference",
+                    "configs"});
   s.name = String(*t, "name", w, true);
   api::CheckInsidePath(s.name, w + ".name");  // results/<name>
   if (s.name.find('/') != std::string::npos) throw FormatError(w + ".name: '" + s.name + "' holds a '/'; expected one name");
@@ -105,11 +343,13 @@ Suite Parse(const std::string& text, const std::string& path, const std::string&
   }
   s.max_steps = static_cast<int>(Whole(*t, "max_steps", w, 500, 1, 10000000));
   s.success_distance = Number(*t, "success_distance", w, 0.1);
-  s.detector.recall = Number(*t, "detector_recall", w, s.detector.recall);
-  s.detector.false_positive_rate = Number(*t, "detector_false_positives", w, s.detector.false_positive_rate);
-  s.detector.confusion = Number(*t, "detector_confusion", w, s.detector.confusion);
-  for (const double v : {s.detector.recall, s.detector.false_positive_rate, s.detector.confusion}) {
-    if (v < 0.0 || v > 1.0) throw FormatError(w + ".detector_*: expected a probability in [0, 1]");
+  {
+    const DetectorChoice d = ReadDetector(*t, w);
+    if (!d.preset.empty()) s.detector = *sim::DetectorPreset(d.preset);
+    ApplyDetectorNumbers(s.detector, d.numbers);
+    if (s.detector.ideal) {
+      throw FormatError(w + ".detector: the ideal detector is privileged: give it to a configuration (oracle = \"detector\")");
+    }
   }
   if (s.max_steps <= 0) throw FormatError(w + ".max_steps: expected a positive number");
   if (s.success_distance <= 0) throw FormatError(w + ".success_distance: expected a positive number");
@@ -123,7 +363,9 @@ Suite Parse(const std::string& text, const std::string& path, const std::string&
     if (configs) throw FormatError(w + ".configs: a suite takes its [[config]] rows from another file or has its own, not both");
     const std::string other = (std::filesystem::path(path).parent_path() / configs_from).string();
     if (!std::filesystem::is_regular_file(other)) throw FormatError(w + ".configs: no suite file '" + other + "'");
-    s.configs = Parse(api::ReadFile(other), other, w).configs;
+    Suite taken = Parse(api::ReadFile(other), other, w);
+    s.configs = std::move(taken.configs);
+    s.sweeps = std::move(taken.sweeps);
   } else if (!configs || configs->empty()) {
     throw FormatError(path + ": no [[config]] rows");
   }
@@ -133,7 +375,8 @@ Suite Parse(const std::string& text, const std::string& path, const std::string&
     const std::string cw = path + ": config[" + std::to_string(i) + "]";
     const toml::table* c = configs->get(i)->as_table();
     if (!c) throw FormatError(cw + ": expected a table");
-    CheckKeys(*c, cw, {"name", "policy", "params"});
+    CheckKeys(*c, cw, {"name", "policy", "params", "max_steps", "detector", "detector_recall", "detector_false_positives",
+                       "detector_confusion", "oracle", "bounds"});
     SuiteConfig sc;
     sc.name = String(*c, "name", cw, true);
     sc.policy = String(*c, "policy", cw, true);
@@ -153,12 +396,22 @@ Suite Parse(const std::string& text, const std::string& path, const std::string&
         }
       }
     }
-    try {
-      agent::PolicyRegistry::Default().Make(sc.policy, sc.params);  // checks name and parameters
-    } catch (const Error& e) {
-      throw FormatError(cw + ": " + e.what());
-    }
+    ReadConfigSettings(*c, cw, sc);
+    CheckConfig(sc, cw);
     s.configs.push_back(std::move(sc));
+  }
+  for (const SuiteConfig& c : s.configs) {
+    if (!c.bounds.empty() && !names.count(c.bounds)) {
+      throw FormatError(path + ": config '" + c.name + "'.bounds: no configuration named '" + c.bounds + "'");
+    }
+  }
+  if (const toml::node* sweeps = root.get("sweep")) {
+    if (!configs_from.empty() && !s.sweeps.empty()) {
+      throw FormatError(path + ": [[sweep]]: '" + configs_from + "' has sweeps of its own; sweep in one file");
+    }
+    const toml::array* a = sweeps->as_array();
+    if (!a) throw FormatError(path + ": sweep: expected [[sweep]] tables");
+    ReadSweeps(*a, path, s);
   }
   if (!s.reference.empty() && !names.count(s.reference)) {
     throw FormatError(w + ".reference: no configuration named '" + s.reference + "'");
@@ -167,6 +420,62 @@ Suite Parse(const std::string& text, const std::string& path, const std::string&
 }
 
 }  // namespace
+
+int MaxSteps(const Suite& suite, const SuiteConfig& config) { return config.max_steps.value_or(suite.max_steps); }
+
+sim::InstanceDetectorConfig Detector(const Suite& suite, const SuiteConfig& config) {
+  sim::InstanceDetectorConfig d = suite.detector;
+  if (!config.detector_preset.empty()) d = *sim::DetectorPreset(config.detector_preset);
+  ApplyDetectorNumbers(d, config.detector_numbers);
+  return d;
+}
+
+nlohmann::json DetectorJson(const sim::InstanceDetectorConfig& d) {
+  if (d.ideal) return {{"ideal", true}};
+  return {{"recall", d.recall},           {"min_pixels", d.min_pixels},
+          {"full_recall_range", d.full_recall_range}, {"max_range", d.max_range},
+          {"far_recall", d.far_recall},   {"false_positives", d.false_positive_rate},
+          {"confusion", d.confusion}};
+}
+
+sim::InstanceDetectorConfig DetectorFromJson(const nlohmann::json& j) {
+  if (j.value("ideal", false)) return *sim::DetectorPreset("ideal");
+  sim::InstanceDetectorConfig d;
+  d.recall = j.value("recall", d.recall);
+  d.min_pixels = j.value("min_pixels", d.min_pixels);
+  d.full_recall_range = j.value("full_recall_range", d.full_recall_range);
+  d.max_range = j.value("max_range", d.max_range);
+  d.far_recall = j.value("far_recall", d.far_recall);
+  d.false_positive_rate = j.value("false_positives", d.false_positive_rate);
+  d.confusion = j.value("confusion", d.confusion);
+  return d;
+}
+
+std::string BoundOf(const Suite& suite, const SuiteConfig& config) {
+  if (!config.privileged()) return "";
+  if (!config.bounds.empty()) return config.bounds;
+  for (const SuiteConfig& c : suite.configs) {
+    if (!c.privileged() && c.policy == config.policy && c.params == config.params) return c.name;
+  }
+  return "";
+}
+
+bool HouseRoomsMatch(const std::string& value, int rooms) {
+  // "A-B", "A-" or "N"
+  const size_t dash = value.find('-');
+  auto whole = [&](const std::string& t) {
+    if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || t.size() > 6) {
+      throw FormatError("house_rooms value '" + value + "': expected N, A-B or A- (numbers of rooms)");
+    }
+    return std::stoi(t);
+  };
+  if (dash == std::string::npos) return rooms == whole(value);
+  const int lo = whole(value.substr(0, dash));
+  const std::string rest = value.substr(dash + 1);
+  const int hi = rest.empty() ? 1000000 : whole(rest);
+  if (hi < lo) throw FormatError("house_rooms value '" + value + "': the range is empty");
+  return rooms >= lo && rooms <= hi;
+}
 
 Suite ReadSuite(const std::string& path) { return ParseSuite(api::ReadFile(path), path); }
 

@@ -48,6 +48,34 @@ const std::vector<api::ObjectCategory>& SimilarCategories(api::ObjectCategory c)
   return it == table.end() ? none : it->second;
 }
 
+std::optional<InstanceDetectorConfig> DetectorPreset(const std::string& name) {
+  InstanceDetectorConfig c;
+  if (name == "default") return c;
+  if (name == "open-vocabulary") {
+    c.recall = 0.8;
+    c.min_pixels = 40;
+    c.far_recall = 0.25;
+    c.false_positive_rate = 0.15;
+    c.confusion = 0.15;
+    return c;
+  }
+  if (name == "ideal") {
+    c.recall = 1.0;
+    c.min_pixels = 1;
+    c.far_recall = 1.0;
+    c.false_positive_rate = 0.0;
+    c.confusion = 0.0;
+    c.ideal = true;
+    return c;
+  }
+  return std::nullopt;
+}
+
+const std::vector<std::string>& DetectorPresetNames() {
+  static const std::vector<std::string> names = {"default", "open-vocabulary", "ideal"};
+  return names;
+}
+
 std::unique_ptr<InstanceDetector> InstanceDetector::Make(const InstanceDetectorConfig& config) {
   return std::unique_ptr<InstanceDetector>(new InstanceDetector(config));
 }
@@ -104,6 +132,12 @@ std::vector<api::Detection> InstanceDetector::Detect(const api::Observation& o, 
     }
     d.position = {Median(xs), Median(ys), Median(zs)};
     d.distance = Median(ds);
+    if (config_.ideal) {  // every instance in view, as it is
+      d.category = sem->second;
+      d.score = 1.0f;
+      out.push_back(std::move(d));
+      continue;
+    }
     // Recall by size and range.
     double p = config_.recall * std::min(1.0, static_cast<double>(d.pixels.size()) / std::max(1, config_.min_pixels));
     if (d.distance > config_.full_recall_range) {
@@ -122,7 +156,7 @@ std::vector<api::Detection> InstanceDetector::Detect(const api::Observation& o, 
     out.push_back(std::move(d));
   }
   // False positives: a small patch of structure labelled as a random category.
-  if (!structure.empty() && rng.Uniform() < config_.false_positive_rate) {
+  if (!config_.ideal && !structure.empty() && rng.Uniform() < config_.false_positive_rate) {
     const int p = structure[static_cast<size_t>(rng.Int(0, static_cast<int>(structure.size()) - 1))];
     api::Detection d;
     d.category = static_cast<api::ObjectCategory>(rng.Int(0, api::kNumObjectCategories - 1));

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "sim/api/taxonomy.h"
@@ -25,7 +27,33 @@ struct InstanceDetectorConfig {
   double false_positive_rate = 0.02;  // hallucinated detections per frame
   double confusion = 0.05;        // probability a detection takes a similar category
   int stride = 2;                 // pixels sampled for positions (every stride-th row and column)
+  // A perfect detector (privileged: the oracle-detector rows): every labelled
+  // instance in view, whatever its size or range, its true category, its whole
+  // mask, score 1; no false positives, no confusions. The numbers above are
+  // not used.
+  bool ideal = false;
+  bool operator==(const InstanceDetectorConfig& o) const {
+    return recall == o.recall && min_pixels == o.min_pixels && full_recall_range == o.full_recall_range &&
+           max_range == o.max_range && far_recall == o.far_recall && false_positive_rate == o.false_positive_rate &&
+           confusion == o.confusion && stride == o.stride && ideal == o.ideal;
+  }
 };
+
+// The named detector settings a suite may pick (`detector = "NAME"`):
+//   default          the config above: a closed-set detector tuned to the
+//                    simulator's classes (recall 0.95 near, 0.4 at 5 m; a
+//                    false positive in 2% of frames; 5% confusions);
+//   open-vocabulary  what a zero-shot open-vocabulary detector (GLIP or
+//                    Grounding DINO prompted with category names, as the
+//                    paper's and ESC's agents use) does in cluttered indoor
+//                    frames: lower recall (0.8 near, 0.25 at 5 m; masks under
+//                    40 pixels found less often), a false positive in 15% of
+//                    frames, 15% confusions with similar categories;
+//   ideal            the perfect detector (ideal = true): privileged.
+// nullopt for another name.
+std::optional<InstanceDetectorConfig> DetectorPreset(const std::string& name);
+// The preset names, in that order.
+const std::vector<std::string>& DetectorPresetNames();
 
 class InstanceDetector {
  public:

@@ -1,0 +1,110 @@
+#include "benchmark/harness/oracles.h"
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <set>
+
+#include "sim/api/error.h"
+
+namespace zsn::bench {
+
+const std::vector<OracleInfo>& Oracles() {
+  static const std::vector<OracleInfo> list = {
+      {"rooms", "the EAM's room-type layer is the ground truth on every cell, seen or not", true},
+      {"seen-rooms", "the EAM's room-type layer is the ground truth on the observed cells, nothing predicted", true},
+      {"detector", "the ideal detector: every instance in view, its true category and mask, score 1", false},
+  };
+  return list;
+}
+
+const OracleInfo* FindOracle(const std::string& name) {
+  for (const OracleInfo& o : Oracles()) {
+    if (o.name == name) return &o;
+  }
+  return nullptr;
+}
+
+std::string OracleText(const std::vector<std::string>& oracles) {
+  std::string out;
+  for (const std::string& o : oracles) out += (out.empty() ? "" : "+") + o;
+  return out;
+}
+
+void CheckOracles(const std::vector<std::string>& oracles, const std::string& where) {
+  int rooms = 0;
+  for (const std::string& o : oracles) {
+    const OracleInfo* info = FindOracle(o);
+    if (!info) {
+      std::string known;
+      for (const OracleInfo& k : Oracles()) known += (known.empty() ? "" : ", ") + k.name;
+      throw FormatError(where + ": unknown oracle '" + o + "' (known: " + known + ")");
+    }
+    rooms += info->rooms;
+  }
+  if (rooms > 1) throw FormatError(where + ": rooms and seen-rooms exclude each other; name one");
+}
+
+agent::Privileged PrivilegedTruth(const std::vector<std::string>& oracles, const sim::SceneModel& scene) {
+  agent::Privileged p;
+  for (const std::string& o : oracles) {
+    if (o == "rooms") p.rooms = agent::Privileged::Rooms::kAll;
+    if (o == "seen-rooms") p.rooms = agent::Privileged::Rooms::kSeen;
+  }
+  if (p.rooms == agent::Privileged::Rooms::kNone) return p;
+  const sim::NavGrid* nav = &scene.nav();
+  p.room_at = [nav](const Eigen::Vector2d& x) {
+    const cv::Point c = nav->spec().ToCell(x);
+    if (!nav->spec().InBounds(c)) return -1;
+    return nav->room_type().at<int32_t>(c.y, c.x);
+  };
+  return p;
+}
+
+EpisodeContext DescribeEpisode(const sim::SceneModel& scene, const sim::Episode& episode) {
+  const scenes::Layout& layout = scene.layout();
+  EpisodeContext out;
+  out.house_rooms = static_cast<int>(layout.rooms.size());
+  // The rooms of the target's instances that can be seen.
+  std::set<int> target_rooms;
+  for (const scenes::ObjectInstance& o : layout.objects) {
+    if (o.category != episode.target || scene.nav().ViewPoints(o.id).empty()) continue;
+    ++out.target_instances;
+    int room = o.room;
+    if (scenes::RoomIndex(layout, room) < 0) {
+      room = -1;
+      for (const scenes::Room& r : layout.rooms) {
+        if (scenes::Contains(r.polygon, o.position.head<2>())) room = r.id;
+      }
+    }
+    if (room >= 0) target_rooms.insert(room);
+  }
+  int start = -1;
+  for (const scenes::Room& r : layout.rooms) {
+    if (scenes::Contains(r.polygon, scenes::Vec2(episode.start.x, episode.start.y))) start = r.id;
+  }
+  if (start < 0 || target_rooms.empty()) return out;
+  // Breadth first over the doors that join two rooms.
+  std::map<int, std::vector<int>> next;
+  for (const scenes::Opening& d : layout.doors) {
+    if (d.rooms.size() != 2) continue;
+    next[d.rooms[0]].push_back(d.rooms[1]);
+    next[d.rooms[1]].push_back(d.rooms[0]);
+  }
+  std::map<int, int> hops{{start, 0}};
+  std::deque<int> queue{start};
+  while (!queue.empty()) {
+    const int r = queue.front();
+    queue.pop_front();
+    if (target_rooms.count(r)) {
+      out.rooms_to_target = hops[r];
+      return out;
+    }
+    for (int n : next[r]) {
+      if (hops.emplace(n, hops[r] + 1).second) queue.push_back(n);
+    }
+  }
+  return out;
+}
+
+}  // namespace zsn::bench
