@@ -13,6 +13,7 @@
 
 #include "agent/policies/policy.h"
 #include "benchmark/harness/mpi_runner.h"
+#include "benchmark/harness/controls.h"
 #include "benchmark/harness/paired.h"
 #include "benchmark/harness/plots.h"
 #include "benchmark/harness/report.h"
@@ -135,6 +136,10 @@ void AddBenchCommands(CLI::App& app) {
     const bench::PairedComparison c =
         bench::ComparePaired((*ca)[1], scores.at((*ca)[1]), (*ca)[2], scores.at((*ca)[2]), seed);
     std::printf("%s", bench::FormatComparison(c).c_str());
+    // Within groups of episodes (benchmark/harness/controls.h).
+    const std::string breakdown =
+        bench::FormatBreakdown(bench::Breakdown(bench::ReadCsvTable(path), (*ca)[1], (*ca)[2], seed));
+    if (!breakdown.empty()) std::printf("where the difference lies (paired, 95%% bootstrap over each group's houses):\n%s", breakdown.c_str());
     for (const auto& [points, power, name] : {std::make_tuple(want->first, &c.sr_power, "SR"),
                                               std::make_tuple(want->second, &c.spl_power, "SPL")}) {
       if (points <= 0.0) continue;

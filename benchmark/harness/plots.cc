@@ -1,6 +1,7 @@
 #include "benchmark/harness/plots.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -51,6 +52,73 @@ bool HaveGnuplot() { return std::system("gnuplot --version >/dev/null 2>&1") == 
 
 // Both terminals: the script is run once per picture with `term` and `out` set.
 const char* kTerminals[][2] = {{"png", "pngcairo size 960,540 font 'sans,11'"}, {"svg", "svg size 960,540 font 'sans,11'"}};
+
+}  // namespace
+
+namespace {
+
+// The sweep plots of sweeps.csv (one a swept parameter): their names.
+std::vector<std::string> SweepPlots(const CsvTable& t, const fs::path& plots) {
+  const int param = t.Need("param"), base = t.Need("base"), value = t.Need("value");
+  std::vector<std::string> params;
+  for (const auto& r : t.rows) {
+    if (std::find(params.begin(), params.end(), r[param]) == params.end()) params.push_back(r[param]);
+  }
+  const char* colours[] = {"#3c78b4", "#e69632", "#50a050", "#c83c3c", "#8c64b4", "#8c5a46", "#d278be", "#7f7f7f"};
+  std::vector<std::string> names;
+  for (const std::string& p : params) {
+    // x: the values as numbers when every one is a number, else their order (labelled).
+    std::vector<std::string> values, bases;
+    for (const auto& r : t.rows) {
+      if (r[param] != p) continue;
+      if (std::find(values.begin(), values.end(), r[value]) == values.end()) values.push_back(r[value]);
+      if (std::find(bases.begin(), bases.end(), r[base]) == bases.end()) bases.push_back(r[base]);
+    }
+    bool numeric = true;
+    for (const std::string& v : values) {
+      char* end = nullptr;
+      std::strtod(v.c_str(), &end);
+      numeric = numeric && !v.empty() && end && *end == '\0';
+    }
+    std::string safe;
+    for (char c : p) safe += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    const std::string name = "sweep_" + safe;
+    std::string dat;
+    for (const std::string& b : bases) {
+      dat += "# " + b + ": x label sr sr_lo sr_hi spl spl_lo spl_hi (percent)\n";
+      for (const auto& r : t.rows) {
+        if (r[param] != p || r[base] != b) continue;
+        const size_t k = std::find(values.begin(), values.end(), r[value]) - values.begin();
+        dat += (numeric ? r[value] : std::to_string(k)) + " " + GpString(r[value]);
+        for (const char* c : {"sr", "sr_lo", "sr_hi", "spl", "spl_lo", "spl_hi"}) dat += " " + Pct(r[t.Need(c)]);
+        dat += "\n";
+      }
+      dat += "\n\n";
+    }
+    scenes::WriteFileAtomic((plots / (name + ".dat")).string(), dat);
+    std::string gp = ScriptHead(name, "SR and SPL against " + p + " with 95% bootstrap bands over houses") +
+                     "set multiplot layout 1,2 title " + GpString("SR and SPL against " + p + " (95% bands over houses)") +
+                     " noenhanced\nset grid\nset key top right noenhanced\nset xlabel " + GpString(p) +
+                     " noenhanced\nset yrange [0:100]\nset style fill transparent solid 0.15 noborder\n";
+    if (!numeric) gp += "set xrange [-0.3:" + std::to_string(values.size() - 1) + ".3]\n";
+    for (const auto& [col, title] : {std::make_pair(3, "SR %"), std::make_pair(6, "SPL %")}) {
+      gp += "set ylabel '" + std::string(title) + "'\nplot ";
+      for (size_t b = 0; b < bases.size(); ++b) {
+        const std::string c = colours[b % 8], i = std::to_string(b);
+        if (b > 0) gp += ", \\\n     ";
+        gp += "'" + name + ".dat' index " + i + " using 1:" + std::to_string(col + 1) + ":" + std::to_string(col + 2) +
+              " with filledcurves lc rgb '" + c + "' notitle, \\\n     '' index " + i + " using 1:" +
+              std::to_string(col) + (numeric ? "" : ":xtic(2)") + " with linespoints lw 2 pt 7 lc rgb '" + c +
+              "' title " + GpString(bases[b]);
+      }
+      gp += "\n";
+    }
+    gp += "unset multiplot\n";
+    scenes::WriteFileAtomic((plots / (name + ".gp")).string(), gp);
+    names.push_back(name);
+  }
+  return names;
+}
 
 }  // namespace
 
@@ -155,6 +223,11 @@ PlotReport WritePlots(const std::string& results_dir) {
                                   "     '' using 3 title 'EPP' lc rgb '#8c64b4'\n");
       names.push_back("suc_epp");
     }
+  }
+
+  // Sweeps: SR and SPL against the swept value, a line a swept configuration with its 95% band.
+  if (fs::exists(dir / "sweeps.csv")) {
+    for (std::string& name : SweepPlots(ReadCsvTable((dir / "sweeps.csv").string()), plots)) names.push_back(std::move(name));
   }
 
   PlotReport report;

@@ -16,6 +16,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "agent/reasoning/openai.h"
+#include "benchmark/harness/controls.h"
 #include "benchmark/harness/paired.h"
 #include "benchmark/harness/plots.h"
 #include "benchmark/harness/results.h"
@@ -138,13 +139,15 @@ Table SummaryTable(const Csv& s) {
           {},
           {false, true, true, true, true, true, true, true, true, true, true}};
   const int config = s.Need("config"), target = s.Need("target"), n = s.Need("n"), houses = s.Column("houses");
+  const int privileged = s.Column("privileged");
   for (const auto& r : s.rows) {
     if (r[target] != "all") continue;
+    const std::string mark = privileged >= 0 && !r[privileged].empty() ? " [privileged: " + r[privileged] + "]" : "";
     auto plain = [&](const std::string& name) {
       const int c = s.Column(name);
       return c < 0 || r[c].empty() ? std::string() : Format("%.1f", 100.0 * Number(r[c], s.where));
     };
-    t.rows.push_back({r[config], r[n], houses < 0 ? "" : r[houses], WithInterval(s, r, "sr", 100, 1), WithInterval(s, r, "spl", 100, 1),
+    t.rows.push_back({r[config] + mark, r[n], houses < 0 ? "" : r[houses], WithInterval(s, r, "sr", 100, 1), WithInterval(s, r, "spl", 100, 1),
                       WithInterval(s, r, "soft_spl", 100, 1), WithInterval(s, r, "dtg", 1, 2), plain("suc"), plain("epp"),
                       plain("forward_share"), plain("out_of_steps")});
   }
@@ -503,6 +506,88 @@ const char* const kApproachText =
     "successes with a true detection: the robot's geodesic distance to the goal at that detection, the path it walked "
     "after it, and the difference (the walk beyond the shortest); the share of steps counts every episode.";
 
+// A section of the report from the files controls.h writes: its title, a
+// paragraph, tables (with their subtitles) and plots.
+struct Section {
+  std::string title, text;
+  std::vector<std::pair<std::string, Table>> tables;
+  std::vector<fs::path> plots;  // SVGs (the PNG beside each for report.md)
+};
+
+std::vector<Section> ControlSections(const fs::path& dir) {
+  std::vector<Section> out;
+  if (fs::exists(dir / "upper_bounds.csv")) {
+    Section s{"Upper bounds (privileged)",
+              "Configurations given ground truth (benchmark/harness/oracles.h: rooms, seen-rooms, detector): upper "
+              "bounds, not agents. Each beside the configuration it bounds and the reference, as paired differences "
+              "(points; 95% bootstrap intervals over houses; \"cannot tell\" below the minimum detectable difference)."};
+    s.tables.push_back({"", FromText(UpperBoundsTable(ReadCsv(dir / "upper_bounds.csv")))});
+    out.push_back(std::move(s));
+  }
+  if (fs::exists(dir / "sweeps.csv")) {
+    const Csv t = ReadCsv(dir / "sweeps.csv");
+    Section s{"Sweeps",
+              "Each swept configuration at each value of the swept setting (suite [[sweep]]); a value the "
+              "configuration has already is the configuration itself, and a house_rooms point is its rows in the "
+              "houses with that many rooms. Means with 95% bootstrap intervals over houses."};
+    Table table{{"setting", "swept", "value", "rows of", "n", "houses", "SR %", "SPL %"}, {},
+                {false, false, false, false, true, true, true, true}};
+    const int param = t.Need("param"), base = t.Need("base"), value = t.Need("value"), config = t.Need("config");
+    const int n = t.Need("n"), houses = t.Need("houses"), privileged = t.Column("privileged");
+    for (const auto& r : t.rows) {
+      const std::string mark = privileged >= 0 && r[privileged] == "1" ? " [privileged]" : "";
+      table.rows.push_back({r[param], r[base], r[value], r[config] + mark, r[n], r[houses], WithInterval(t, r, "sr", 100, 1),
+                            WithInterval(t, r, "spl", 100, 1)});
+    }
+    s.tables.push_back({"", table});
+    for (const auto& e : fs::directory_iterator(fs::exists(dir / "plots") ? dir / "plots" : dir)) {
+      const std::string f = e.path().filename().string();
+      if (f.rfind("sweep_", 0) == 0 && e.path().extension() == ".svg") s.plots.push_back(e.path());
+    }
+    std::sort(s.plots.begin(), s.plots.end());
+    out.push_back(std::move(s));
+  }
+  if (fs::exists(dir / "breakdown.csv")) {
+    const Csv t = ReadCsv(dir / "breakdown.csv");
+    Section s{"Where the difference lies",
+              "Paired differences within groups of episodes (points; 95% bootstrap intervals over the group's houses): "
+              "by the start's geodesic d0, the house's number of rooms, the rooms between the start and the target on "
+              "the door graph (0: the target is in the start's room), the target category and its instances in the "
+              "house. Small groups have wide intervals; `zsonbench compare RESULTS A B` gives any pair."};
+    const int config = t.Need("config"), ref = t.Need("reference");
+    std::vector<std::pair<std::string, std::string>> pairs;
+    for (const auto& r : t.rows) {
+      if (std::find(pairs.begin(), pairs.end(), std::make_pair(r[config], r[ref])) == pairs.end()) pairs.push_back({r[config], r[ref]});
+    }
+    for (const auto& [a, b] : pairs) s.tables.push_back({a + " minus " + b, FromText(BreakdownTable(t, a, b))});
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::string SectionsMarkdown(const std::vector<Section>& sections) {
+  std::string md;
+  for (const Section& s : sections) {
+    md += "## " + s.title + "\n\n" + s.text + "\n\n";
+    for (const auto& [title, table] : s.tables) md += (title.empty() ? "" : "### " + title + "\n\n") + Markdown(table) + "\n";
+    for (const fs::path& p : s.plots) md += "![" + p.stem().string() + "](plots/" + p.stem().string() + ".png)\n\n";
+  }
+  return md;
+}
+
+std::string SectionsHtml(const std::vector<Section>& sections) {
+  std::string h;
+  int k = 0;
+  for (const Section& s : sections) {
+    h += "<h2>" + Escape(s.title) + "</h2><p>" + Escape(s.text) + "</p>\n";
+    for (const auto& [title, table] : s.tables) {
+      h += (title.empty() ? "" : "<h3>" + Escape(title) + "</h3>\n") + Html(table, "control" + std::to_string(k++));
+    }
+    for (const fs::path& p : s.plots) h += "<div class=\"plot\">" + InlineSvg(p) + "</div>\n";
+  }
+  return h;
+}
+
 ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& options) {
   const fs::path dir(results_dir);
   const fs::path run_path = dir / "run.json";
@@ -528,7 +613,11 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
   ReportFiles files;
   std::vector<std::string> notes;
   // Plots: drawn when missing.
-  if (!fs::exists(dir / "plots" / "sr_spl.svg")) {
+  bool sweep_plots = false;
+  if (fs::exists(dir / "plots")) {
+    for (const auto& e : fs::directory_iterator(dir / "plots")) sweep_plots = sweep_plots || e.path().filename().string().rfind("sweep_", 0) == 0;
+  }
+  if (!fs::exists(dir / "plots" / "sr_spl.svg") || (fs::exists(dir / "sweeps.csv") && !sweep_plots)) {
     const PlotReport p = WritePlots(results_dir);
     if (!p.note.empty()) notes.push_back(p.note);
   }
@@ -537,6 +626,7 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
     if (fs::exists(dir / "plots" / (std::string(plot) + ".svg"))) svgs.push_back(dir / "plots" / (std::string(plot) + ".svg"));
   }
 
+  const std::vector<Section> controls = ControlSections(dir);
   const Table summary_table = SummaryTable(summary);
   const Table category_table = CategoryTable(summary);
   const Table worst = WorstCases(episodes, timing ? &*timing : nullptr);
@@ -630,6 +720,7 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
       md += "\n";
     }
   }
+  md += SectionsMarkdown(controls);
   md += "## Worst cases\n\n" + Markdown(worst) + "\n";
   if (!approach.empty()) {
     md += std::string("## Why episodes failed\n\n") + kFailuresText + "\n\n" + Markdown(failures_table) + "\n";
@@ -679,6 +770,7 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
         h += "</ul>\n";
       }
     }
+    h += SectionsHtml(controls);
     h += "<h2>Worst cases</h2>\n" + Html(worst, "worst");
     if (!approach.empty()) {
       h += "<h2>Why episodes failed</h2><p>" + Escape(kFailuresText) + "</p>\n" + Html(failures_table, "failures");

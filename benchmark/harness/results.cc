@@ -16,6 +16,8 @@
 #include "agent/sbert/bert.h"
 #include "benchmark/harness/build_info.h"
 #include "benchmark/harness/machine_info.h"
+#include "benchmark/harness/controls.h"
+#include "benchmark/harness/oracles.h"
 #include "benchmark/harness/paired.h"
 #include "benchmark/harness/row_settings.h"
 #include "benchmark/harness/taxonomy.h"
@@ -346,6 +348,41 @@ nlohmann::json Provenance() {
                                   std::to_string(NLOHMANN_JSON_VERSION_PATCH)}}}};
 }
 
+namespace {
+
+// upper_bounds.csv, breakdown.csv and sweeps.csv (controls.h); each absent when it would be empty.
+void WriteControls(const Suite& suite, const std::string& csv, const std::string& dir) {
+  const std::string where = (fs::path(dir) / "episodes.csv").string();
+  const std::vector<UpperBound> bounds = UpperBounds(suite, csv, where);
+  const fs::path ub = fs::path(dir) / "upper_bounds.csv";
+  if (bounds.empty()) {
+    fs::remove(ub);
+  } else {
+    scenes::WriteFileAtomic(ub.string(), UpperBoundsCsv(bounds));
+  }
+  const CsvTable table = ParseCsvTable(csv, where);
+  std::vector<BreakdownRow> rows;
+  for (const auto& [a, b] : BreakdownPairs(suite)) {
+    std::vector<BreakdownRow> more = Breakdown(table, a, b, suite.seed + 11);
+    rows.insert(rows.end(), more.begin(), more.end());
+  }
+  const fs::path bd = fs::path(dir) / "breakdown.csv";
+  if (rows.empty()) {
+    fs::remove(bd);
+  } else {
+    scenes::WriteFileAtomic(bd.string(), BreakdownCsv(rows));
+  }
+  const fs::path sw = fs::path(dir) / "sweeps.csv";
+  const std::vector<SweepCurvePoint> curves = SweepCurves(suite, table);
+  if (curves.empty()) {
+    fs::remove(sw);
+  } else {
+    scenes::WriteFileAtomic(sw.string(), SweepsCsv(curves));
+  }
+}
+
+}  // namespace
+
 WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& episode_ids, const ResultSet& set,
                             const std::string& dir, const nlohmann::json& run_info) {
   fs::create_directories(dir);
@@ -435,7 +472,7 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
                                    "path_after_seen", "observed_share", "max_steps", "suc", "epp", "suc_no_living"};
   std::string summary = "config,target,n,sr,sr_lo,sr_hi,spl,spl_lo,spl_hi,soft_spl,soft_spl_lo,soft_spl_hi,dtg,dtg_lo,dtg_hi,"
                         "forward_share,look_around_share,replans,recoveries,frontiers_chosen,path_after_seen,"
-                        "observed_share,out_of_steps,suc,epp,suc_no_living,houses\n";
+                        "observed_share,out_of_steps,suc,epp,suc_no_living,houses,privileged\n";
   // Intervals: the bootstrap over houses (an episode's scene), the episodes of a house drawn together.
   auto add = [&](const std::string& config, const std::string& target, Bucket& bucket) {
     auto& m = bucket.values;
@@ -451,7 +488,12 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
       const bool room = std::string(k).rfind("suc", 0) == 0 || std::string(k) == "epp";
       summary += "," + (v.empty() ? (room ? std::string() : Num(0.0)) : Num(sum / v.size()));
     }
-    summary += "," + std::to_string(std::set<std::string>(bucket.houses.begin(), bucket.houses.end()).size()) + "\n";
+    summary += "," + std::to_string(std::set<std::string>(bucket.houses.begin(), bucket.houses.end()).size());
+    std::string oracles;
+    for (const SuiteConfig& c : suite.configs) {
+      if (c.name == config) oracles = OracleText(c.oracles);
+    }
+    summary += "," + Field(oracles) + "\n";
   };
   for (const SuiteConfig& cfg : suite.configs) {
     if (per_config.count(cfg.name)) add(cfg.name, "all", per_config[cfg.name]);
@@ -476,6 +518,7 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
   } else {
     fs::remove(fs::path(dir) / "paired.csv");  // one configuration: nothing to pair (none left from a bigger suite)
   }
+  WriteControls(suite, csv, dir);
 
   nlohmann::json run = Provenance();
   run["suite"] = SuiteJson(suite);

@@ -32,11 +32,14 @@ std::string SummaryTable(const std::string& text, const std::string& where) {
     rows[0].push_back(m.title);
     columns.push_back({column(m.name), column(std::string(m.name) + "_lo"), column(std::string(m.name) + "_hi")});
   }
+  const int privileged = t.Column("privileged");
   int number = 1;
   for (const std::vector<std::string>& f : t.rows) {
     ++number;
     if (f[target] != "all") continue;
-    std::vector<std::string> row = {f[config], f[n]};
+    // An upper bound is marked as such (benchmark/harness/oracles.h).
+    const std::string mark = privileged >= 0 && !f[privileged].empty() ? " [privileged: " + f[privileged] + "]" : "";
+    std::vector<std::string> row = {f[config] + mark, f[n]};
     for (size_t k = 0; k < std::size(metrics); ++k) {
       const Metric& m = metrics[k];
       const auto [c, lo, hi] = columns[k];
