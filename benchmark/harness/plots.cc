@@ -99,7 +99,7 @@ std::vector<std::string> SweepPlots(const CsvTable& t, const fs::path& plots) {
     std::string gp = ScriptHead(name, "SR and SPL against " + p + " with 95% bootstrap bands over houses") +
                      "set multiplot layout 1,2 title " + GpString("SR and SPL against " + p + " (95% bands over houses)") +
                      " noenhanced\nset grid\nset key top right noenhanced\nset xlabel " + GpString(p) +
-                     " noenhanced\nset yrange [0:100]\nset style fill transparent solid 0.15 noborder\n";
+                     " noenhanced\nset yrange [0:102]\nset offsets graph 0.04, graph 0.04, 0, 0\nset style fill transparent solid 0.15 noborder\n";
     if (!numeric) gp += "set xrange [-0.3:" + std::to_string(values.size() - 1) + ".3]\n";
     for (const auto& [col, title] : {std::make_pair(3, "SR %"), std::make_pair(6, "SPL %")}) {
       gp += "set ylabel '" + std::string(title) + "'\nplot ";
