@@ -401,5 +401,42 @@ TEST(Eam, BadConfigsAreErrors) {
   EXPECT_THROW(m.AddEvidence(cv::Point(-1, 0), RoomVector{}), Error);
 }
 
+
+// The privileged room oracle: the truth replaces the room layer where the
+// oracle gives it (observed cells, or every cell), whatever the evidence says;
+// nothing else is predicted.
+TEST(Eam, TheRoomOracleIsTheTruthOnTheCellsItCovers) {
+  auto truth = [](const Eigen::Vector2d& p) {
+    if (std::abs(p.y()) > 5.0) return -1;  // outside the house
+    return static_cast<int>(p.x() < 0.0 ? RoomType::kBathroom : RoomType::kKitchen);
+  };
+  RoomVector living{};
+  living[static_cast<int>(RoomType::kLivingRoom)] = 1.0f;
+  for (const bool unseen_too : {false, true}) {
+    EnvironmentalAttributesMap m = Map();
+    m.SetRoomOracle(truth, unseen_too);
+    EXPECT_TRUE(m.room_oracle());
+    const cv::Point seen = m.ToCell({-3.0, 0.0}), unseen = m.ToCell({3.0, 0.0}), outside = m.ToCell({3.0, 5.9});
+    m.AddEvidence(seen, living);  // the agent's own evidence says living room
+    EXPECT_EQ(m.RoomType(seen), static_cast<int>(RoomType::kBathroom));
+    EXPECT_FLOAT_EQ(m.Rooms(seen)[static_cast<int>(RoomType::kBathroom)], 1.0f);
+    EXPECT_EQ(m.RoomType(unseen), unseen_too ? static_cast<int>(RoomType::kKitchen) : -1);
+    EXPECT_EQ(m.predicted(unseen), unseen_too);
+    EXPECT_EQ(m.RoomType(outside), -1);
+    const agent::RoomTypeMap e = m.Export();
+    const size_t i = static_cast<size_t>(unseen.y) * e.cols + unseen.x, j = static_cast<size_t>(seen.y) * e.cols + seen.x;
+    EXPECT_EQ(e.type[i], unseen_too ? static_cast<int8_t>(RoomType::kKitchen) : -1);
+    EXPECT_EQ(e.predicted[i], unseen_too ? 1 : 0);
+    EXPECT_EQ(e.type[j], static_cast<int8_t>(RoomType::kBathroom));
+    EXPECT_EQ(e.observed[j], 1);
+    EXPECT_FLOAT_EQ(e.confidence[j], 1.0f);
+  }
+  // Without the oracle the agent's evidence rules.
+  EnvironmentalAttributesMap own = Map();
+  EXPECT_FALSE(own.room_oracle());
+  own.AddEvidence(own.ToCell({-3.0, 0.0}), living);
+  EXPECT_EQ(own.RoomType(own.ToCell({-3.0, 0.0})), static_cast<int>(RoomType::kLivingRoom));
+}
+
 }  // namespace
 }  // namespace zsn::agent::eam

@@ -12,3 +12,5 @@ zsn_test(NAME report_test SOURCES report_test.cc DEPS zsn::benchmark::harness LA
 zsn_test(NAME machine_info_test SOURCES machine_info_test.cc DEPS zsn::benchmark::harness LABELS integration)
 zsn_test(NAME target_sightings_test SOURCES target_sightings_test.cc DEPS zsn::benchmark::harness)
 zsn_test(NAME harness_taxonomy_test SOURCES taxonomy_test.cc DEPS zsn::benchmark::harness)
+zsn_test(NAME oracles_test SOURCES oracles_test.cc DEPS zsn::benchmark::harness LABELS integration)
+zsn_test(NAME controls_test SOURCES controls_test.cc DEPS zsn::benchmark::harness)

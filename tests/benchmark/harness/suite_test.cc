@@ -129,5 +129,137 @@ TEST(Suite, ThePapersR2vSetRunsThePaperSuitesRows) {
   EXPECT_EQ(r2v.reference, paper.reference);
 }
 
+
+// A suite of the text (name s, data set d); ParseSuite's error, or "no error".
+std::string ParseError(const std::string& text) {
+  try {
+    ParseSuite("[suite]\nname='s'\ndataset='d'\n" + text, "t.toml");
+  } catch (const FormatError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+Suite Parsed(const std::string& text) { return ParseSuite("[suite]\nname='s'\ndataset='d'\n" + text, "t.toml"); }
+
+// The privileged channel: an oracle is the configuration's own key, checked
+// against the list; no policy parameter names one, and a policy without a
+// room map cannot take the room oracles.
+TEST(Suite, OraclesMakeAConfigurationPrivilegedAndNothingElseDoes) {
+  const Suite s = Parsed(
+      "[[config]]\nname='f'\npolicy='frontier'\n"
+      "[[config]]\nname='e'\npolicy='eam-frontier'\n"
+      "[[config]]\nname='o'\npolicy='eam-frontier'\noracle='rooms'\n"
+      "[[config]]\nname='fd'\npolicy='frontier'\noracle='detector'\n"
+      "[[config]]\nname='both'\npolicy='eam-frontier'\noracle=['rooms', 'detector']\nbounds='f'\n");
+  ASSERT_EQ(s.configs.size(), 5u);
+  EXPECT_FALSE(s.configs[0].privileged());
+  EXPECT_FALSE(s.configs[1].privileged());
+  EXPECT_EQ(s.configs[2].oracles, std::vector<std::string>{"rooms"});
+  EXPECT_EQ(BoundOf(s, s.configs[2]), "e");  // the same policy and parameters, unprivileged
+  EXPECT_EQ(BoundOf(s, s.configs[3]), "f");
+  EXPECT_EQ(BoundOf(s, s.configs[4]), "f");  // as written
+  EXPECT_EQ(BoundOf(s, s.configs[0]), "");   // an agent bounds nothing
+  EXPECT_EQ(s.configs[4].oracles, (std::vector<std::string>{"detector", "rooms"}));
+  // The detector oracle is the ideal detector; the others keep the suite's.
+  EXPECT_TRUE(Detector(s, s.configs[3]).ideal);
+  EXPECT_FALSE(Detector(s, s.configs[0]).ideal);
+  EXPECT_DOUBLE_EQ(Detector(s, s.configs[0]).false_positive_rate, 0.02);
+
+  EXPECT_NE(ParseError("[[config]]\nname='o'\npolicy='eam-frontier'\noracle='room'\n").find("unknown oracle 'room'"),
+            std::string::npos);
+  EXPECT_NE(ParseError("[[config]]\nname='o'\npolicy='eam-frontier'\nparams={oracle='rooms'}\n").find("oracle"),
+            std::string::npos);
+  EXPECT_NE(ParseError("[[config]]\nname='o'\npolicy='eam-frontier'\nparams={rooms=1}\n").find("rooms"),
+            std::string::npos);
+  EXPECT_NE(ParseError("[[config]]\nname='o'\npolicy='frontier'\noracle='rooms'\n").find("keeps no room map"),
+            std::string::npos);
+  EXPECT_NE(ParseError("[[config]]\nname='o'\npolicy='eam-frontier'\noracle=['rooms', 'seen-rooms']\n")
+                .find("exclude each other"),
+            std::string::npos);
+  EXPECT_NE(ParseError("[[config]]\nname='o'\npolicy='frontier'\noracle='detector'\ndetector_recall=0.5\n")
+                .find("takes no other detector settings"),
+            std::string::npos);
+  EXPECT_NE(ParseError("[[config]]\nname='o'\npolicy='frontier'\nbounds='o'\n").find("only a privileged"), std::string::npos);
+  // The suite's own detector is never the ideal one: privileged rows are configurations, marked as such.
+  EXPECT_NE(Message("name='s'\ndataset='d'\ndetector='ideal'").find("privileged"), std::string::npos);
+}
+
+TEST(Suite, DetectorPresetsAndNumbersPerConfiguration) {
+  const Suite s = Parsed(
+      "detector_false_positives=0.1\n"
+      "[[config]]\nname='a'\npolicy='frontier'\n"
+      "[[config]]\nname='b'\npolicy='frontier'\ndetector='open-vocabulary'\n"
+      "[[config]]\nname='c'\npolicy='frontier'\ndetector='open-vocabulary'\ndetector_confusion=0.3\nmax_steps=200\n"
+      "[[config]]\nname='d'\npolicy='frontier'\ndetector='ideal'\n");
+  EXPECT_DOUBLE_EQ(Detector(s, s.configs[0]).false_positive_rate, 0.1);  // the suite's
+  EXPECT_DOUBLE_EQ(Detector(s, s.configs[1]).false_positive_rate, 0.15);  // the preset's
+  EXPECT_DOUBLE_EQ(Detector(s, s.configs[1]).recall, 0.8);
+  EXPECT_DOUBLE_EQ(Detector(s, s.configs[2]).confusion, 0.3);
+  EXPECT_EQ(MaxSteps(s, s.configs[2]), 200);
+  EXPECT_EQ(MaxSteps(s, s.configs[0]), 500);
+  EXPECT_EQ(s.configs[3].oracles, std::vector<std::string>{"detector"});  // the ideal preset is privileged
+  EXPECT_NE(ParseError("[[config]]\nname='a'\npolicy='frontier'\ndetector='perfect'\n").find("unknown detector preset"),
+            std::string::npos);
+  EXPECT_NE(ParseError("[[config]]\nname='a'\npolicy='frontier'\ndetector_recall=1.5\n").find("probability"),
+            std::string::npos);
+}
+
+TEST(Suite, ASweepExpandsIntoNamedConfigurations) {
+  const Suite s = Parsed(
+      "[[config]]\nname='f'\npolicy='frontier'\n"
+      "[[config]]\nname='r'\npolicy='random'\n"
+      "[[config]]\nname='o'\npolicy='frontier'\noracle='detector'\n"
+      "[[sweep]]\nparam='detector_false_positives'\nvalues=[0.0, 0.02, 0.3]\n"
+      "[[sweep]]\nparam='turn_cost'\nvalues=[0.5, 2]\nconfigs=['f']\n"
+      "[[sweep]]\nparam='house_rooms'\nvalues=['2-4', '5-']\nconfigs=['f']\n");
+  std::vector<std::string> names;
+  for (const SuiteConfig& c : s.configs) names.push_back(c.name);
+  // 0.02 is what f and r have already: those points are f and r themselves; o
+  // (privileged) is not swept unless named.
+  const std::vector<std::string> want = {"f", "r", "o",
+                                         "f@detector_false_positives=0", "f@detector_false_positives=0.3",
+                                         "r@detector_false_positives=0", "r@detector_false_positives=0.3",
+                                         "f@turn_cost=0.5", "f@turn_cost=2"};
+  EXPECT_EQ(names, want);
+  EXPECT_DOUBLE_EQ(Detector(s, s.configs[4]).false_positive_rate, 0.3);
+  EXPECT_EQ(s.configs[7].params.at("turn_cost").number(), 0.5);
+  ASSERT_EQ(s.sweeps.size(), 3u);
+  ASSERT_EQ(s.sweeps[0].points.size(), 6u);
+  EXPECT_EQ(s.sweeps[0].points[1].config, "f");  // f at 0.02
+  EXPECT_EQ(s.sweeps[0].points[1].value, "0.02");
+  EXPECT_EQ(s.sweeps[0].points[5].config, "r@detector_false_positives=0.3");
+  // A house filter runs nothing: its points are f's rows.
+  EXPECT_TRUE(s.sweeps[2].houses);
+  ASSERT_EQ(s.sweeps[2].points.size(), 2u);
+  EXPECT_EQ(s.sweeps[2].points[0].config, "f");
+  EXPECT_TRUE(HouseRoomsMatch("2-4", 3));
+  EXPECT_FALSE(HouseRoomsMatch("2-4", 5));
+  EXPECT_TRUE(HouseRoomsMatch("5-", 40));
+  EXPECT_TRUE(HouseRoomsMatch("6", 6));
+
+  EXPECT_NE(ParseError("[[config]]\nname='f'\npolicy='frontier'\n[[sweep]]\nparam='no_such'\nvalues=[1]\n")
+                .find("is no parameter of policy 'frontier'"),
+            std::string::npos);
+  EXPECT_NE(ParseError("[[config]]\nname='f'\npolicy='frontier'\n[[sweep]]\nparam='max_steps'\nvalues=[100, 100]\n")
+                .find("listed twice"),
+            std::string::npos);
+  EXPECT_NE(ParseError("[[config]]\nname='f'\npolicy='frontier'\n[[sweep]]\nparam='house_rooms'\nvalues=['x']\n")
+                .find("house_rooms"),
+            std::string::npos);
+  EXPECT_NE(ParseError("[[config]]\nname='f'\npolicy='frontier'\n[[sweep]]\nparam='max_steps'\nvalues=[10]\nconfigs=['g']\n")
+                .find("no configuration named 'g'"),
+            std::string::npos);
+  EXPECT_NE(ParseError("[[config]]\nname='f'\npolicy='frontier'\n[[sweep]]\nparam='max_steps'\nvalues=[10]\nbogus=1\n")
+                .find("unknown key 'bogus'"),
+            std::string::npos);
+  // A detector preset sweep: the ideal point is privileged.
+  const Suite p = Parsed("[[config]]\nname='f'\npolicy='frontier'\n[[sweep]]\nparam='detector'\nvalues=['default', 'ideal']\n");
+  ASSERT_EQ(p.configs.size(), 2u);
+  EXPECT_EQ(p.configs[1].name, "f@detector=ideal");
+  EXPECT_TRUE(p.configs[1].privileged());
+  EXPECT_EQ(p.sweeps[0].points[0].config, "f");
+}
+
 }  // namespace
 }  // namespace zsn::bench

@@ -109,5 +109,40 @@ TEST(InstanceDetector, SameSeedSameDetections) {
   for (size_t i = 0; i < x.size(); ++i) EXPECT_EQ(x[i].category, y[i].category);
 }
 
+
+// The ideal preset (the privileged detector oracle): a 2-pixel object at the
+// far end of the range, which the default finds rarely, is found in every
+// frame with its true category, its whole mask and score 1; never a false
+// positive or a confusion.
+TEST(InstanceDetector, TheIdealPresetSeesEverythingAsItIs) {
+  const std::optional<InstanceDetectorConfig> ideal = DetectorPreset("ideal");
+  ASSERT_TRUE(ideal);
+  EXPECT_TRUE(ideal->ideal);
+  auto d = InstanceDetector::Make(*ideal);
+  int found = 0, others = 0;
+  for (int step = 0; step < 50; ++step) {
+    d->Reset(kSemantics, 100 + step);
+    api::Observation o = Frame(4.9, 2);
+    o.step = step;
+    for (const api::Detection& x : d->Detect(o, {})) {
+      if (x.category == api::ObjectCategory::kToilet && x.pixels.size() == 4u && x.score == 1.0f) {
+        ++found;
+      } else {
+        ++others;
+      }
+    }
+  }
+  EXPECT_EQ(found, 50);
+  EXPECT_EQ(others, 0);
+  // The default preset is the config's defaults; the open-vocabulary one is noisier.
+  EXPECT_TRUE(*DetectorPreset("default") == InstanceDetectorConfig{});
+  const InstanceDetectorConfig ov = *DetectorPreset("open-vocabulary");
+  EXPECT_LT(ov.recall, InstanceDetectorConfig{}.recall);
+  EXPECT_GT(ov.false_positive_rate, InstanceDetectorConfig{}.false_positive_rate);
+  EXPECT_GT(ov.confusion, InstanceDetectorConfig{}.confusion);
+  EXPECT_FALSE(DetectorPreset("perfect"));
+  EXPECT_EQ(DetectorPresetNames().size(), 3u);
+}
+
 }  // namespace
 }  // namespace zsn::sim

@@ -1,0 +1,120 @@
+// The privileged channel's ground truth and an episode's context, on a
+// hand-made house of three rooms in a row.
+#include "benchmark/harness/oracles.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "benchmark/harness/run_episode.h"
+#include "scenes/layout/layout_json.h"
+#include "scenes/mesh/house_mesh.h"
+#include "sim/api/error.h"
+
+namespace zsn::bench {
+namespace {
+
+// Three 4 x 4 m rooms west to east: a bedroom (x 0..4), a hallway (4..8), a
+// bathroom (8..12), doors 1 m wide between them; a toilet in the bathroom and
+// a second toilet far outside the house (no cell sees it).
+const char* kHouse = R"({
+ "format": "zsonbench-layout", "version": 1,
+ "name": "row", "source": "test", "source_id": "inline", "wall_height": 2.5,
+ "rooms": [
+  {"id": 0, "type": "bedroom", "source_label": "bed", "polygon": [[0.05, 0.05], [3.95, 0.05], [3.95, 3.95], [0.05, 3.95]]},
+  {"id": 1, "type": "hallway", "source_label": "hall", "polygon": [[4.05, 0.05], [7.95, 0.05], [7.95, 3.95], [4.05, 3.95]]},
+  {"id": 2, "type": "bathroom", "source_label": "bath", "polygon": [[8.05, 0.05], [11.95, 0.05], [11.95, 3.95], [8.05, 3.95]]}],
+ "walls": [
+  {"id": 0, "a": [0, 0], "b": [12, 0], "thickness": 0.1, "exterior": true},
+  {"id": 1, "a": [12, 0], "b": [12, 4], "thickness": 0.1, "exterior": true},
+  {"id": 2, "a": [12, 4], "b": [0, 4], "thickness": 0.1, "exterior": true},
+  {"id": 3, "a": [0, 4], "b": [0, 0], "thickness": 0.1, "exterior": true},
+  {"id": 4, "a": [4, 0], "b": [4, 4], "thickness": 0.1, "exterior": false},
+  {"id": 5, "a": [8, 0], "b": [8, 4], "thickness": 0.1, "exterior": false}],
+ "doors": [
+  {"id": 0, "a": [4, 1.5], "b": [4, 2.5], "wall": 4, "rooms": [0, 1], "exterior": false, "height": 2.1},
+  {"id": 1, "a": [8, 1.5], "b": [8, 2.5], "wall": 5, "rooms": [1, 2], "exterior": false, "height": 2.1}],
+ "windows": [], "exterior_door": -1,
+ "objects": [
+  {"id": 1, "category": "toilet", "asset": "toilet", "room": 2, "position": [11.5, 2.0, 0.0], "yaw": 1.5707963,
+   "size": [0.4, 0.6, 0.8], "placement": "wall", "mesh": "box"},
+  {"id": 2, "category": "toilet", "asset": "toilet", "room": -1, "position": [30.0, 30.0, 0.0], "yaw": 0.0,
+   "size": [0.4, 0.6, 0.8], "placement": "middle", "mesh": "box"}]
+})";
+
+std::shared_ptr<const sim::SceneModel> Scene() {
+  const scenes::Layout l = scenes::LayoutFromJson(nlohmann::json::parse(kHouse), "row");
+  return sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
+}
+
+sim::Episode At(double x, double y) {
+  sim::Episode e;
+  e.id = "row:0";
+  e.scene = "row.scene.json";
+  e.start = {x, y, 0.0};
+  e.target = api::ObjectCategory::kToilet;
+  return e;
+}
+
+TEST(Oracles, TheRoomOraclesReadTheScenesRoomRaster) {
+  const auto scene = Scene();
+  const agent::Privileged all = PrivilegedTruth({"rooms"}, *scene);
+  EXPECT_EQ(all.rooms, agent::Privileged::Rooms::kAll);
+  ASSERT_TRUE(all.room_at);
+  EXPECT_EQ(all.room_at({2.0, 2.0}), static_cast<int>(api::RoomType::kBedroom));
+  EXPECT_EQ(all.room_at({6.0, 1.0}), static_cast<int>(api::RoomType::kHallway));
+  EXPECT_EQ(all.room_at({10.0, 3.0}), static_cast<int>(api::RoomType::kBathroom));
+  EXPECT_EQ(all.room_at({40.0, 40.0}), -1);  // off the grid
+  EXPECT_EQ(PrivilegedTruth({"seen-rooms"}, *scene).rooms, agent::Privileged::Rooms::kSeen);
+  // The detector oracle is the simulator's (the ideal detector): nothing for the policy.
+  const agent::Privileged none = PrivilegedTruth({"detector"}, *scene);
+  EXPECT_EQ(none.rooms, agent::Privileged::Rooms::kNone);
+  EXPECT_FALSE(none.room_at);
+  EXPECT_EQ(OracleText({"detector", "rooms"}), "detector+rooms");
+  EXPECT_THROW(CheckOracles({"walls"}, "x"), FormatError);
+  EXPECT_THROW(CheckOracles({"rooms", "seen-rooms"}, "x"), FormatError);
+  EXPECT_NO_THROW(CheckOracles({"detector", "seen-rooms"}, "x"));
+}
+
+TEST(Oracles, AnEpisodesContextOnTheDoorGraph) {
+  const auto scene = Scene();
+  const EpisodeContext far = DescribeEpisode(*scene, At(2.0, 2.0));
+  EXPECT_EQ(far.house_rooms, 3);
+  EXPECT_EQ(far.target_instances, 1);  // the toilet outside is seen from nowhere
+  EXPECT_EQ(far.rooms_to_target, 2);   // bedroom -> hallway -> bathroom
+  EXPECT_EQ(DescribeEpisode(*scene, At(6.0, 2.0)).rooms_to_target, 1);
+  EXPECT_EQ(DescribeEpisode(*scene, At(10.0, 2.0)).rooms_to_target, 0);
+  EXPECT_EQ(DescribeEpisode(*scene, At(-5.0, 2.0)).rooms_to_target, -1);  // in no room
+}
+
+// The channel end to end: a policy without a room map refuses the room
+// oracle (the row fails, it does not run unprivileged), and an EAM policy
+// given it scores SUC 1 on what it saw (its room layer is the truth there),
+// which it does not without it.
+TEST(Oracles, OnlyAGrantedPolicyGetsTheTruth) {
+  const auto scene = Scene();
+  const sim::Episode e = At(2.0, 2.0);
+  EpisodeSettings s;
+  s.max_steps = 20;
+  s.policy = "frontier";
+  s.oracles = {"rooms"};
+  const EpisodeResult refused = RunEpisode(scene, e, s);
+  EXPECT_NE(refused.failure.find("cannot take the room oracle"), std::string::npos);
+
+  s.policy = "eam-frontier";
+  s.params = {{"diffusion", 0}};
+  s.oracles = {"seen-rooms"};
+  const EpisodeResult truth = RunEpisode(scene, e, s);
+  ASSERT_TRUE(truth.failure.empty()) << truth.failure;
+  ASSERT_TRUE(truth.telemetry.has_room_map);
+  EXPECT_DOUBLE_EQ(truth.telemetry.room.suc, 1.0);
+  EXPECT_EQ(truth.context.rooms_to_target, 2);
+
+  s.oracles.clear();
+  const EpisodeResult own = RunEpisode(scene, e, s);
+  ASSERT_TRUE(own.failure.empty()) << own.failure;
+  EXPECT_LT(own.telemetry.room.suc, 1.0);  // an empty bedroom: nothing names it
+}
+
+}  // namespace
+}  // namespace zsn::bench
