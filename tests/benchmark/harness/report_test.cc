@@ -44,6 +44,16 @@ policy = "frontier"
 [[config]]
 name = "random <b>"
 policy = "random"
+
+[[config]]
+name = "frontier-ideal"
+policy = "frontier"
+oracle = "detector"
+
+[[sweep]]
+param = "max_steps"
+values = [20, 40]
+configs = ["frontier"]
 )");
     RunOptions o;
     o.workers = 2;
@@ -88,7 +98,7 @@ TEST_F(ReportTest, TheMarkdownHasEveryTableAndAPicturePerConfiguration) {
   EXPECT_NE(md.find("| random <b> | 4 |"), std::string::npos);
   EXPECT_GE(Count(md, " ["), 8);
   // One picture per configuration on the first episode, a real PNG of the house.
-  ASSERT_EQ(f.pictures.size(), 2u);
+  ASSERT_EQ(f.pictures.size(), 4u);  // frontier, random <b>, frontier-ideal, frontier@max_steps=20
   for (const std::string& p : f.pictures) {
     const cv::Mat img = cv::imread(p);
     ASSERT_FALSE(img.empty()) << p;
@@ -96,6 +106,44 @@ TEST_F(ReportTest, TheMarkdownHasEveryTableAndAPicturePerConfiguration) {
     EXPECT_NE(md.find(fs::relative(p, Results()).string()), std::string::npos);
   }
   EXPECT_TRUE(f.note.empty()) << f.note;
+}
+
+// The positive controls: the privileged row is marked and set beside the
+// configuration it bounds, the sweep's point at 40 steps is frontier itself
+// and the one at 20 its own configuration, and the breakdown has its groups.
+TEST_F(ReportTest, UpperBoundsSweepsAndTheBreakdown) {
+  const ReportFiles f = WriteReport(Results(), Options(true));
+  const std::string md = scenes::ReadFile(f.markdown);
+  for (const char* section : {"## Upper bounds (privileged)", "## Sweeps", "## Where the difference lies",
+                              "### frontier-ideal minus frontier", "frontier-ideal [privileged: detector]"}) {
+    EXPECT_NE(md.find(section), std::string::npos) << section;
+  }
+  EXPECT_NE(md.find("| frontier-ideal | detector | frontier | 4 |"), std::string::npos) << md;
+  EXPECT_NE(scenes::ReadFile(f.html).find("Upper bounds (privileged)"), std::string::npos);
+  const CsvTable rows = ReadCsvTable((dir_ / "results" / "episodes.csv").string());
+  int ideal = 0, short_budget = 0;
+  for (const auto& r : rows.rows) {
+    const std::string& c = r[rows.Need("config")];
+    EXPECT_EQ(r[rows.Need("privileged")], c == "frontier-ideal" ? "detector" : "") << c;
+    ideal += c == "frontier-ideal";
+    if (c == "frontier@max_steps=20") {
+      ++short_budget;
+      EXPECT_EQ(r[rows.Need("max_steps")], "20");
+      EXPECT_LE(std::stoi(r[rows.Need("steps")]), 20);
+    }
+    EXPECT_GE(std::stoi(r[rows.Need("house_rooms")]), 1);
+  }
+  EXPECT_EQ(ideal, 4);
+  EXPECT_EQ(short_budget, 4);
+  const CsvTable sweeps = ReadCsvTable((dir_ / "results" / "sweeps.csv").string());
+  ASSERT_EQ(sweeps.rows.size(), 2u);
+  EXPECT_EQ(sweeps.rows[0][sweeps.Need("config")], "frontier@max_steps=20");
+  EXPECT_EQ(sweeps.rows[1][sweeps.Need("config")], "frontier");
+  EXPECT_TRUE(fs::exists(dir_ / "results" / "plots" / "sweep_max_steps.svg"));
+  const CsvTable bounds = ReadCsvTable((dir_ / "results" / "upper_bounds.csv").string());
+  ASSERT_EQ(bounds.rows.size(), 1u);
+  EXPECT_EQ(bounds.rows[0][bounds.Need("bounds")], "frontier");
+  EXPECT_TRUE(fs::exists(dir_ / "results" / "breakdown.csv"));
 }
 
 TEST_F(ReportTest, WithoutTheHousesItSaysSoAndHasNoPictures) {
@@ -168,7 +216,7 @@ TEST_F(ReportTest, ThePapersRowsStandBesideOursWithAVerdictPerOrdering) {
 TEST_F(ReportTest, ThePageLoadsInChromiumWithoutErrors) {
   const ReportFiles f = WriteReport(Results(), Options(true));
   ASSERT_FALSE(f.html.empty());
-  EXPECT_EQ(f.embedded_pictures, 8);
+  EXPECT_EQ(f.embedded_pictures, 16);  // 4 configurations x 4 episodes
   const std::string page = scenes::ReadFile(f.html);
   EXPECT_EQ(page.find("<b>"), std::string::npos);  // the configuration's name is text, not markup
   EXPECT_NE(page.find("random &lt;b&gt;"), std::string::npos);
@@ -200,8 +248,8 @@ TEST_F(ReportTest, ThePageLoadsInChromiumWithoutErrors) {
   for (const char* id : {"id=\"summary\"", "id=\"paired\"", "id=\"worst\"", "id=\"categories\"", "id=\"episodes\""}) {
     EXPECT_NE(out.find(id), std::string::npos) << id;
   }
-  EXPECT_EQ(Count(out, "<svg"), 2);
-  EXPECT_EQ(Count(out, "class=\"traj\""), 8);
+  EXPECT_EQ(Count(out, "<svg"), 3);  // sr_spl, spl_d0 and the sweep's
+  EXPECT_EQ(Count(out, "class=\"traj\""), 16);
 }
 
 }  // namespace

@@ -27,6 +27,17 @@ TEST(Tables, SummaryTableShowsTheAllRowsAligned) {
   }
 }
 
+// An upper bound is marked beside its name (benchmark/harness/oracles.h).
+TEST(Tables, APrivilegedRowIsMarked) {
+  const std::string csv =
+      "config,target,n,sr,sr_lo,sr_hi,spl,spl_lo,spl_hi,soft_spl,soft_spl_lo,soft_spl_hi,dtg,dtg_lo,dtg_hi,privileged\n"
+      "eam-mhr,all,2,0.5,0,1,0.2,0,0.4,0.2,0,0.4,1,0,2,\n"
+      "oracle-rooms,all,2,1,1,1,0.5,0.4,0.6,0.5,0.4,0.6,0,0,0,rooms\n";
+  const std::string t = SummaryTable(csv, "summary.csv");
+  EXPECT_NE(t.find("oracle-rooms [privileged: rooms]"), std::string::npos) << t;
+  EXPECT_EQ(t.find("eam-mhr [privileged"), std::string::npos) << t;
+}
+
 // The one reader of a results folder's CSV files (report, plots, tables).
 TEST(Tables, ACsvTableFindsColumnsByNameAndChecksEveryRowsWidth) {
   const CsvTable t = ParseCsvTable("config,d0,spl\nfrontier,15.5,0.3\n\n\"a,b\",16,0\n", "e.csv");
