@@ -26,16 +26,7 @@ std::string Pts(double v, bool sign) {
   return buf;
 }
 
-double ToNumber(const std::string& s, const std::string& where) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used != s.size()) throw std::invalid_argument(s);
-    return v;
-  } catch (const std::exception&) {
-    throw FormatError(where + ": '" + s + "' is not a number");
-  }
-}
+double ToNumber(const std::string& s, const std::string& where) { return CsvNumber(s, where); }
 
 // The scores of one configuration's rows (as ReadScores reads them).
 ScoresByEpisode ScoresOf(const CsvTable& t, const std::string& config,

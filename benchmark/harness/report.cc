@@ -38,16 +38,7 @@ using Csv = CsvTable;
 
 Csv ReadCsv(const fs::path& path) { return ReadCsvTable(path.string()); }
 
-double Number(const std::string& s, const std::string& where) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used != s.size()) throw std::invalid_argument(s);
-    return v;
-  } catch (const std::exception&) {
-    throw FormatError(where + ": '" + s + "' is not a number");
-  }
-}
+double Number(const std::string& s, const std::string& where) { return CsvNumber(s, where); }
 
 std::string Format(const char* format, double a) {
   char buf[64];

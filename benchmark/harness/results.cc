@@ -238,6 +238,16 @@ CsvTable ParseCsvTable(const std::string& text, const std::string& where) {
 
 CsvTable ReadCsvTable(const std::string& path) { return ParseCsvTable(scenes::ReadFile(path), path); }
 
+double CsvNumber(const std::string& s, const std::string& where) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(s, &used);
+    if (used == s.size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw FormatError(where + ": '" + s + "' is not a number");
+}
+
 void ReadPartials(const std::string& dir, ResultSet& into) {
   // The headers' first fields (rows of a configuration named "config" start with "config," too).
   ReadLines((fs::path(dir) / kRowsPartial).string(), "config,policy,params,episode_id,", CsvKey, into.rows);

@@ -10,13 +10,7 @@ namespace zsn::bench {
 namespace {
 
 double ToNumber(const std::string& s, const CsvTable& t, const char* column) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used == s.size()) return v;
-  } catch (const std::exception&) {
-  }
-  throw FormatError(t.where + ": column " + column + ": '" + s + "' is not a number");
+  return CsvNumber(s, t.where + ": column " + column);
 }
 
 std::string Number(double v) {
