@@ -31,7 +31,7 @@ double ToNumber(const std::string& s, const std::string& where) { return CsvNumb
 // The scores of one configuration's rows (as ReadScores reads them).
 ScoresByEpisode ScoresOf(const CsvTable& t, const std::string& config,
                          const std::function<bool(const std::vector<std::string>&)>& keep = nullptr) {
-  const int c = t.Need("config"), id = t.Need("episode_id"), scene = t.Need("scene"), success = t.Need("success");
+  const int c = t.Need("config"), id = t.Need("episode_id"), scene = t.Column("scene"), success = t.Need("success");
   const int spl = t.Need("spl"), soft = t.Need("soft_spl"), suc = t.Column("suc"), epp = t.Column("epp");
   ScoresByEpisode out;
   for (const auto& r : t.rows) {
@@ -42,7 +42,9 @@ ScoresByEpisode ScoresOf(const CsvTable& t, const std::string& config,
     s.soft_spl = ToNumber(r[soft], t.where);
     if (suc >= 0 && !r[suc].empty()) s.suc = ToNumber(r[suc], t.where);
     if (epp >= 0 && !r[epp].empty()) s.epp = ToNumber(r[epp], t.where);
-    s.house = r[scene];
+    // The house: the scene, else the episode id before its last ':' (as ReadScores).
+    const size_t colon = r[id].rfind(':');
+    s.house = scene >= 0 ? r[scene] : colon == std::string::npos ? r[id] : r[id].substr(0, colon);
     out[r[id]] = s;
   }
   return out;
@@ -98,6 +100,11 @@ struct Dimension {
 };
 
 std::pair<double, std::string> Bin(double v, const std::vector<double>& edges, const char* unit) {
+  if (v < edges.front()) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "<%g%s", edges.front(), unit);
+    return {edges.front() - 1.0, buf};
+  }
   for (size_t k = 0; k + 1 < edges.size(); ++k) {
     if (v < edges[k + 1]) {
       char buf[48];
@@ -116,15 +123,17 @@ std::pair<double, std::string> Bin(double v, const std::vector<double>& edges, c
 
 const std::vector<Dimension>& Dimensions() {
   static const std::vector<Dimension> d = {
-      {"d0", "d0", [](const std::string& v) { return Bin(std::stod(v), {0, 5, 10, 15, 20, 25, 30}, " m"); }},
-      {"house rooms", "house_rooms", [](const std::string& v) { return Bin(std::stod(v), {1, 4, 7, 10, 13}, ""); }},
+      {"d0", "d0", [](const std::string& v) { return Bin(CsvNumber(v, "d0"), {0, 5, 10, 15, 20, 25, 30}, " m"); }},
+      {"house rooms", "house_rooms",
+       [](const std::string& v) { return Bin(CsvNumber(v, "house_rooms"), {1, 4, 7, 10, 13}, ""); }},
       {"rooms to the target", "rooms_to_target",
        [](const std::string& v) {
-         const double n = std::stod(v);
+         const double n = CsvNumber(v, "rooms_to_target");
          return n < 0 ? std::make_pair(1e9, std::string("no door path")) : Bin(n, {0, 1, 2, 3, 4}, "");
        }},
       {"target", "target", [](const std::string& v) { return std::make_pair(0.0, v); }},
-      {"target instances", "target_instances", [](const std::string& v) { return Bin(std::stod(v), {1, 2, 3, 4}, ""); }},
+      {"target instances", "target_instances",
+       [](const std::string& v) { return Bin(CsvNumber(v, "target_instances"), {1, 2, 3, 4}, ""); }},
   };
   return d;
 }
@@ -188,10 +197,11 @@ std::vector<BreakdownRow> Breakdown(const CsvTable& t, const std::string& a, con
   for (const Dimension& d : Dimensions()) {
     const int col = t.Column(d.column);
     if (col < 0) continue;
-    // The episode's group, from A's row (the context is the episode's, the same in every row).
+    // The episode's group, from any row that has it (the context is the
+    // episode's, the same in every row; a row whose scene did not load has none).
     std::map<std::string, std::pair<double, std::string>> group_of;
     for (const auto& r : t.rows) {
-      if (r[config] == a && !r[col].empty()) group_of[r[id]] = d.group(r[col]);
+      if ((r[config] == a || r[config] == b) && !r[col].empty() && !group_of.count(r[id])) group_of[r[id]] = d.group(r[col]);
     }
     std::set<std::pair<double, std::string>> groups;
     for (const auto& [e, g] : group_of) groups.insert(g);
@@ -280,7 +290,9 @@ std::vector<SweepCurvePoint> SweepCurves(const Suite& suite, const CsvTable& t) 
       std::vector<std::string> houses;
       for (const auto& r : t.rows) {
         if (r[config] != p.config) continue;
-        if (w.houses && !HouseRoomsMatch(p.value, static_cast<int>(ToNumber(r[rooms], t.where)))) continue;
+        if (w.houses && (r[rooms].empty() || !HouseRoomsMatch(p.value, static_cast<int>(ToNumber(r[rooms], t.where))))) {
+          continue;  // another house, or a row without its context
+        }
         s.push_back(ToNumber(r[success], t.where));
         l.push_back(ToNumber(r[spl], t.where));
         f.push_back(ToNumber(r[soft], t.where));

@@ -4,7 +4,9 @@
 // per configuration (`oracle = "rooms"`); the harness builds the truth from the
 // scene and hands it over through agent::Policy::Grant (the room oracles) or
 // gives the simulator the ideal detector (the detector oracle), never through
-// the Observation. Every results file and table marks these rows privileged.
+// the Observation. configs.json, run.json, episodes.csv, summary.csv,
+// paired.csv and sweeps.csv mark these rows privileged, and so does every
+// table of the report and the terminal.
 //
 //   rooms       the EAM's room-type layer is the ground truth on every cell of
 //               the house, seen or not (a perfect classifier and a perfect
@@ -46,10 +48,12 @@ void CheckOracles(const std::vector<std::string>& oracles, const std::string& wh
 agent::Privileged PrivilegedTruth(const std::vector<std::string>& oracles, const sim::SceneModel& scene);
 
 // An episode's ground-truth context, for the report's breakdowns: the
-// house's rooms, the target's instances that can be seen (with view points),
-// and the rooms between the start and the target on the door graph (doors
-// joining two rooms; 0: the start's room holds a target instance; -1: the
-// start lies in no room or no door path leads to one).
+// house's rooms (0: unknown, the row's scene did not load), the target's
+// instances that can be seen (with view points), and the doors between the
+// start's room and the nearest room holding a target instance on the door
+// graph (doors joining two rooms; the rooms entered on the way: 0 when the
+// start's room holds one; -1 when the start lies in no room or no door path
+// leads to one).
 struct EpisodeContext {
   int house_rooms = 0;
   int target_instances = 0;

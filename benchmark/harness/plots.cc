@@ -52,6 +52,8 @@ bool HaveGnuplot() { return std::system("gnuplot --version >/dev/null 2>&1") == 
 
 // Both terminals: the script is run once per picture with `term` and `out` set.
 const char* kTerminals[][2] = {{"png", "pngcairo size 960,540 font 'sans,11'"}, {"svg", "svg size 960,540 font 'sans,11'"}};
+// The sweep plots' (three panels side by side).
+const char* kWideTerminals[][2] = {{"png", "pngcairo size 1440,540 font 'sans,11'"}, {"svg", "svg size 1440,540 font 'sans,11'"}};
 
 }  // namespace
 
@@ -85,23 +87,30 @@ std::vector<std::string> SweepPlots(const CsvTable& t, const fs::path& plots) {
     const std::string name = "sweep_" + safe;
     std::string dat;
     for (const std::string& b : bases) {
-      dat += "# " + b + ": x label sr sr_lo sr_hi spl spl_lo spl_hi (percent)\n";
+      dat += "# " + b + ": x label sr sr_lo sr_hi spl spl_lo spl_hi soft_spl soft_spl_lo soft_spl_hi (percent)\n";
+      std::vector<std::pair<double, std::string>> lines;  // by x, so the lines and bands run left to right
       for (const auto& r : t.rows) {
         if (r[param] != p || r[base] != b) continue;
         const size_t k = std::find(values.begin(), values.end(), r[value]) - values.begin();
-        dat += (numeric ? r[value] : std::to_string(k)) + " " + GpString(r[value]);
-        for (const char* c : {"sr", "sr_lo", "sr_hi", "spl", "spl_lo", "spl_hi"}) dat += " " + Pct(r[t.Need(c)]);
-        dat += "\n";
+        const double x = numeric ? std::stod(r[value]) : static_cast<double>(k);
+        std::string line = (numeric ? r[value] : std::to_string(k)) + " " + GpString(r[value]);
+        for (const char* c : {"sr", "sr_lo", "sr_hi", "spl", "spl_lo", "spl_hi", "soft_spl", "soft_spl_lo", "soft_spl_hi"}) {
+          line += " " + Pct(r[t.Need(c)]);
+        }
+        lines.push_back({x, line + "\n"});
       }
+      std::stable_sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (const auto& l : lines) dat += l.second;
       dat += "\n\n";
     }
     scenes::WriteFileAtomic((plots / (name + ".dat")).string(), dat);
-    std::string gp = ScriptHead(name, "SR and SPL against " + p + " with 95% bootstrap bands over houses") +
-                     "set multiplot layout 1,2 title " + GpString("SR and SPL against " + p + " (95% bands over houses)") +
+    std::string gp = ScriptHead(name, "SR, SPL and SoftSPL against " + p + " with 95% bootstrap bands over houses") +
+                     "set multiplot layout 1,3 title " +
+                     GpString("SR, SPL and SoftSPL against " + p + " (95% bands over houses)") +
                      " noenhanced\nset grid\nset key top right noenhanced\nset xlabel " + GpString(p) +
                      " noenhanced\nset yrange [0:102]\nset offsets graph 0.04, graph 0.04, 0, 0\nset style fill transparent solid 0.15 noborder\n";
     if (!numeric) gp += "set xrange [-0.3:" + std::to_string(values.size() - 1) + ".3]\n";
-    for (const auto& [col, title] : {std::make_pair(3, "SR %"), std::make_pair(6, "SPL %")}) {
+    for (const auto& [col, title] : {std::make_pair(3, "SR %"), std::make_pair(6, "SPL %"), std::make_pair(9, "SoftSPL %")}) {
       gp += "set ylabel '" + std::string(title) + "'\nplot ";
       for (size_t b = 0; b < bases.size(); ++b) {
         const std::string c = colours[b % 8], i = std::to_string(b);
@@ -135,10 +144,12 @@ PlotReport WritePlots(const std::string& results_dir) {
   std::vector<std::string> configs;
   std::vector<int> bar_columns;
   for (const char* name : {"sr", "sr_lo", "sr_hi", "spl", "spl_lo", "spl_hi"}) bar_columns.push_back(summary.Need(name));
+  const int s_privileged = summary.Column("privileged");
   for (const auto& f : summary.rows) {
     if (f[s_target] != "all") continue;
     configs.push_back(f[s_config]);
-    bars += GpString(f[s_config]);
+    // An upper bound's bars say so (benchmark/harness/oracles.h).
+    bars += GpString(f[s_config] + (s_privileged >= 0 && !f[s_privileged].empty() ? " [privileged]" : ""));
     for (const int c : bar_columns) bars += " " + Pct(f[c]);
     bars += "\n";
   }
@@ -236,7 +247,8 @@ PlotReport WritePlots(const std::string& results_dir) {
     return report;
   }
   for (const std::string& name : names) {
-    for (const auto& t : kTerminals) {
+    const bool wide = name.rfind("sweep_", 0) == 0;
+    for (const auto& t : wide ? kWideTerminals : kTerminals) {
       const fs::path out = plots / (std::string(name) + "." + t[0]);
       const std::string tmp = out.string() + ".tmp." + t[0];
       const std::string cmd = "cd " + ShellQuote(plots.string()) + " && gnuplot -e " +

@@ -3,8 +3,8 @@
 //   spl_d0   SPL against the start geodesic d0, one point per episode and a
 //            line through the means of 2 m bins, per configuration;
 //   suc_epp  SUC and EPP per configuration that keeps a room map (when any does);
-//   sweep_<param>  per [[sweep]] parameter (sweeps.csv), SR and SPL against
-//            its values, a line per swept configuration with its 95% band
+//   sweep_<param>  per [[sweep]] parameter (sweeps.csv), SR, SPL and SoftSPL
+//            against its values, a line per swept configuration with its 95% band
 //            over houses (x: the values when all are numbers, else in order).
 // The data (.dat) and the gnuplot scripts (.gp) stay beside the pictures, so a
 // figure can be restyled and redrawn by hand. Without gnuplot on the PATH the

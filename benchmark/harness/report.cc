@@ -1,6 +1,7 @@
 #include "benchmark/harness/report.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -194,6 +195,25 @@ Table PairedTable(const Csv& p) {
 // taxonomy carried the bare message).
 std::string ErrorText(const std::string& reason) {
   return reason.rfind("error", 0) == 0 ? reason : "error: " + reason;
+}
+
+// Configuration name -> its oracles ("rooms", "detector+rooms"), from summary.csv's privileged column.
+std::map<std::string, std::string> PrivilegedConfigs(const Csv& summary) {
+  std::map<std::string, std::string> out;
+  const int config = summary.Need("config"), privileged = summary.Column("privileged");
+  if (privileged < 0) return out;
+  for (const auto& r : summary.rows) {
+    if (!r[privileged].empty()) out[r[config]] = r[privileged];
+  }
+  return out;
+}
+
+// Marks the upper bounds in a table whose column `column` names configurations.
+void MarkPrivileged(Table& t, const std::map<std::string, std::string>& privileged, size_t column = 0) {
+  for (auto& r : t.rows) {
+    const auto it = r.size() > column ? privileged.find(r[column]) : privileged.end();
+    if (it != privileged.end()) r[column] += " [privileged: " + it->second + "]";
+  }
 }
 
 Table FromText(const TextTable& x) {
@@ -521,21 +541,23 @@ std::vector<Section> ControlSections(const fs::path& dir) {
               "Each swept configuration at each value of the swept setting (suite [[sweep]]); a value the "
               "configuration has already is the configuration itself, and a house_rooms point is its rows in the "
               "houses with that many rooms. Means with 95% bootstrap intervals over houses."};
-    Table table{{"setting", "swept", "value", "rows of", "n", "houses", "SR %", "SPL %"}, {},
-                {false, false, false, false, true, true, true, true}};
+    Table table{{"setting", "swept", "value", "rows of", "n", "houses", "SR %", "SPL %", "SoftSPL %"}, {},
+                {false, false, false, false, true, true, true, true, true}};
     const int param = t.Need("param"), base = t.Need("base"), value = t.Need("value"), config = t.Need("config");
     const int n = t.Need("n"), houses = t.Need("houses"), privileged = t.Column("privileged");
     for (const auto& r : t.rows) {
       const std::string mark = privileged >= 0 && r[privileged] == "1" ? " [privileged]" : "";
       table.rows.push_back({r[param], r[base], r[value], r[config] + mark, r[n], r[houses], WithInterval(t, r, "sr", 100, 1),
-                            WithInterval(t, r, "spl", 100, 1)});
+                            WithInterval(t, r, "spl", 100, 1), WithInterval(t, r, "soft_spl", 100, 1)});
     }
     s.tables.push_back({"", table});
-    for (const auto& e : fs::directory_iterator(fs::exists(dir / "plots") ? dir / "plots" : dir)) {
-      const std::string f = e.path().filename().string();
-      if (f.rfind("sweep_", 0) == 0 && e.path().extension() == ".svg") s.plots.push_back(e.path());
+    // The plots of the swept settings of this folder (plots.h names them), not any older ones.
+    for (const auto& r : t.rows) {
+      std::string safe;
+      for (char c : r[param]) safe += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      const fs::path svg = dir / "plots" / ("sweep_" + safe + ".svg");
+      if (fs::exists(svg) && std::find(s.plots.begin(), s.plots.end(), svg) == s.plots.end()) s.plots.push_back(svg);
     }
-    std::sort(s.plots.begin(), s.plots.end());
     out.push_back(std::move(s));
   }
   if (fs::exists(dir / "breakdown.csv")) {
@@ -618,14 +640,17 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
   }
 
   const std::vector<Section> controls = ControlSections(dir);
+  // Every table marks the upper bounds (the summary in its own way).
+  const std::map<std::string, std::string> privileged = PrivilegedConfigs(summary);
   const Table summary_table = SummaryTable(summary);
-  const Table category_table = CategoryTable(summary);
-  const Table worst = WorstCases(episodes, timing ? &*timing : nullptr);
-  const Table episode_table = EpisodeTable(episodes);
+  Table category_table = CategoryTable(summary), worst = WorstCases(episodes, timing ? &*timing : nullptr);
+  Table episode_table = EpisodeTable(episodes);
   std::optional<Table> paired_table;
   if (paired && !paired->rows.empty()) paired_table = PairedTable(*paired);
   const std::vector<ApproachSummary> approach = SummariseApproach(episodes);
-  const Table failures_table = FromText(FailuresTable(approach)), approach_table = FromText(ApproachTable(approach));
+  Table failures_table = FromText(FailuresTable(approach)), approach_table = FromText(ApproachTable(approach));
+  for (Table* t : {&category_table, &worst, &episode_table, &failures_table, &approach_table}) MarkPrivileged(*t, privileged);
+  if (paired_table) MarkPrivileged(*paired_table, privileged);
   PaperSection paper;
   if (!options.paper_tables.empty()) {
     const std::string path = api::ShippedPath(options.paper_tables);

@@ -160,7 +160,10 @@ std::string EpisodeRow(const Suite& suite, const SuiteConfig& cfg, const sim::Ep
   row += ',' + std::string(TargetTruthName(t.stop_target));
   // Privileged rows name their oracles; the episode's context (ground truth) for the breakdowns.
   row += ',' + Field(OracleText(cfg.oracles));
-  for (int v : {r.context.house_rooms, r.context.target_instances, r.context.rooms_to_target}) row += ',' + std::to_string(v);
+  // (empty for a row whose scene did not load: a house has rooms)
+  for (int v : {r.context.house_rooms, r.context.target_instances, r.context.rooms_to_target}) {
+    row += ',' + (r.context.house_rooms > 0 ? std::to_string(v) : std::string());
+  }
   return row;
 }
 
@@ -517,12 +520,13 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
   if (suite.configs.size() > 1) {
     const std::string reference = suite.reference.empty() ? suite.configs.front().name : suite.reference;
     const auto scores = ReadScores(csv, (fs::path(dir) / "episodes.csv").string());
-    std::string paired = std::string(kPairedHeader) + "\n";
+    std::string paired = std::string(kPairedHeader) + ",privileged\n";  // the configuration's oracles
     const auto ref = scores.find(reference);
     for (const SuiteConfig& cfg : suite.configs) {
       const auto it = scores.find(cfg.name);
       if (cfg.name == reference || it == scores.end() || ref == scores.end()) continue;
-      paired += PairedRow(ComparePaired(cfg.name, it->second, reference, ref->second, suite.seed + 11)) + "\n";
+      paired += PairedRow(ComparePaired(cfg.name, it->second, reference, ref->second, suite.seed + 11)) + "," +
+                Field(OracleText(cfg.oracles)) + "\n";
     }
     scenes::WriteFileAtomic((fs::path(dir) / "paired.csv").string(), paired);
   } else {

@@ -57,6 +57,7 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
                          const EpisodeSettings& settings) {
   EpisodeResult r;
   r.outcome.d0 = episode.d0;
+  r.context = DescribeEpisode(*scene, episode);  // the episode's, whatever happens in it
   try {
     // d0 by today's geodesic (the episode file's may be of another build); the file's where today's is not finite
     // (the start off the grid, the target absent or unreachable).
@@ -68,7 +69,6 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
     sim::Env env(scene, ec, settings.renderers);
     api::Observation o = env.Reset(episode, settings.seed ^ 0x6a09e667f3bcc909ULL);
     auto policy = agent::PolicyRegistry::Default().Make(settings.policy, settings.params);
-    r.context = DescribeEpisode(*scene, episode);
     if (const agent::Privileged truth = PrivilegedTruth(settings.oracles, *scene);
         truth.rooms != agent::Privileged::Rooms::kNone && !policy->Grant(truth)) {
       throw Error("policy " + settings.policy + " cannot take the room oracle (it keeps no room map)");

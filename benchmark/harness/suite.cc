@@ -172,31 +172,98 @@ void CheckConfig(const SuiteConfig& sc, const std::string& cw) {
   }
 }
 
-// The value a configuration has for a swept parameter, as text ("" when it has none to compare).
-std::string CurrentValue(const Suite& s, const SuiteConfig& c, const std::string& param) {
-  if (param == "max_steps") return std::to_string(MaxSteps(s, c));
-  if (param == "detector") return c.detector_preset.empty() ? "default" : c.detector_preset;
-  const sim::InstanceDetectorConfig d = Detector(s, c);
-  char buf[32];
-  auto g = [&](double v) {
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return std::string(buf);
-  };
-  if (param == "detector_recall") return g(d.recall);
-  if (param == "detector_false_positives") return g(d.false_positive_rate);
-  if (param == "detector_confusion") return g(d.confusion);
-  auto it = c.params.find(param);
-  agent::ParamValue v;
-  if (it != c.params.end()) {
-    v = it->second;
-  } else if (const agent::PolicyEntry* e = agent::PolicyRegistry::Default().Find(c.policy)) {
-    for (const agent::ParamSpec& p : e->params) {
-      if (p.name == param) v = p.default_value;
-    }
-  }
-  return v.is_text() ? v.text() : g(v.number());
+bool IsDetectorNumber(const std::string& param) {
+  return std::find(std::begin(kDetectorNumbers), std::end(kDetectorNumbers), param) != std::end(kDetectorNumbers);
 }
 
+// The swept configuration of `base` at a value (named CONFIG@PARAM=VALUE), or
+// nullopt when the value is the one `base` has already (its point is `base`).
+std::optional<SuiteConfig> SweptConfig(const Suite& s, const SuiteConfig& base, const std::string& param,
+                                       const std::string& value, const toml::node& node, const std::string& vw) {
+  SuiteConfig c = base;
+  c.name = base.name + "@" + param + "=" + value;
+  c.swept_from = base.name;
+  c.bounds.clear();  // a swept upper bound bounds the same point of what its base bounds (BoundOf)
+  const bool ideal = std::count(base.oracles.begin(), base.oracles.end(), "detector") > 0;
+  if (param == "max_steps") {
+    toml::table one;
+    one.insert("max_steps", node);
+    c.max_steps = static_cast<int>(Whole(one, "max_steps", vw, 500, 1, 10000000));
+    if (*c.max_steps == MaxSteps(s, base)) return std::nullopt;
+  } else if (param == "detector") {
+    if (Detector(s, base) == *sim::DetectorPreset(value)) return std::nullopt;
+    c.detector_preset = value;
+    c.detector_numbers.clear();
+    c.oracles.erase(std::remove(c.oracles.begin(), c.oracles.end(), "detector"), c.oracles.end());
+    if (value == "ideal") c.oracles.push_back("detector");
+    std::sort(c.oracles.begin(), c.oracles.end());
+  } else if (IsDetectorNumber(param)) {
+    if (ideal) throw FormatError(vw + ": " + base.name + " has the ideal detector; its settings cannot be swept");
+    if (!node.is_number()) throw FormatError(vw + ": expected a number");
+    const double v = node.value<double>().value();
+    CheckProbability(v, vw);
+    const sim::InstanceDetectorConfig before = Detector(s, base);
+    c.detector_numbers[param] = v;
+    if (Detector(s, c) == before) return std::nullopt;
+  } else {
+    agent::ParamValue v;
+    if (node.is_string()) {
+      v = node.as_string()->get();
+    } else if (node.is_number()) {
+      v = node.value<double>().value();
+    } else {
+      throw FormatError(vw + ": expected a number or a string");
+    }
+    agent::ParamValue now;
+    if (auto it = base.params.find(param); it != base.params.end()) {
+      now = it->second;
+    } else {
+      for (const agent::ParamSpec& p : agent::PolicyRegistry::Default().Find(base.policy)->params) {
+        if (p.name == param) now = p.default_value;
+      }
+    }
+    if (v == now) return std::nullopt;
+    c.params[param] = v;
+  }
+  return c;
+}
+
+// A sweep's parameter must be a setting the harness knows or a parameter of the swept policy.
+void CheckSweepParam(const std::string& param, const SuiteConfig& base, const std::string& sw) {
+  if (param == "house_rooms" || param == "max_steps" || param == "detector" || IsDetectorNumber(param)) return;
+  for (const agent::ParamSpec& p : agent::PolicyRegistry::Default().Find(base.policy)->params) {
+    if (p.name == param) return;
+  }
+  throw FormatError(sw + ".param: '" + param + "' is no parameter of policy '" + base.policy + "' (of " + base.name +
+                    "), nor max_steps, detector, detector_recall, detector_false_positives, detector_confusion or "
+                    "house_rooms");
+}
+
+// The configurations a sweep names (default: every unprivileged one of the table).
+std::vector<std::string> SweepBases(const toml::table& t, const Suite& s, size_t table_configs, const std::string& sw) {
+  std::vector<std::string> out;
+  const toml::node* bases = t.get("configs");
+  if (!bases) {
+    for (size_t c = 0; c < table_configs; ++c) {
+      if (!s.configs[c].privileged()) out.push_back(s.configs[c].name);
+    }
+    return out;
+  }
+  const toml::array* a = bases->as_array();
+  if (!a || a->empty()) throw FormatError(sw + ".configs: expected a list of configuration names");
+  for (size_t k = 0; k < a->size(); ++k) {
+    if (!a->get(k)->is_string()) throw FormatError(sw + ".configs[" + std::to_string(k) + "]: expected a name");
+    const std::string b = a->get(k)->as_string()->get();
+    bool found = false;
+    for (size_t c = 0; c < table_configs; ++c) found = found || s.configs[c].name == b;
+    if (!found) throw FormatError(sw + ".configs: no configuration named '" + b + "' in the table");
+    out.push_back(b);
+  }
+  return out;
+}
+
+// Expands the [[sweep]] tables of `path` over the first `table_configs`
+// configurations of `s` (the table's own), against `s`'s settings.
 void ReadSweeps(const toml::array& sweeps, const std::string& path, Suite& s) {
   const size_t table_configs = s.configs.size();
   std::set<std::string> names;
@@ -215,88 +282,47 @@ void ReadSweeps(const toml::array& sweeps, const std::string& path, Suite& s) {
       const std::string vw = sw + ".values[" + std::to_string(k) + "]";
       const std::string v = ValueText(*values->get(k), vw);
       if (std::count(sweep.values.begin(), sweep.values.end(), v)) throw FormatError(vw + ": '" + v + "' is listed twice");
-      if (sweep.houses) HouseRoomsMatch(v, 0);  // checks the form
+      if (sweep.houses) {
+        try {
+          HouseRoomsMatch(v, 0);  // checks the form
+        } catch (const FormatError& e) {
+          throw FormatError(vw + ": " + e.what());
+        }
+      }
       if (sweep.param == "detector") CheckPreset(v, vw);
       sweep.values.push_back(v);
     }
-    if (const toml::node* bases = t->get("configs")) {
-      const toml::array* a = bases->as_array();
-      if (!a || a->empty()) throw FormatError(sw + ".configs: expected a list of configuration names");
-      for (size_t k = 0; k < a->size(); ++k) {
-        if (!a->get(k)->is_string()) throw FormatError(sw + ".configs[" + std::to_string(k) + "]: expected a name");
-        const std::string b = a->get(k)->as_string()->get();
-        bool found = false;
-        for (size_t c = 0; c < table_configs; ++c) found = found || s.configs[c].name == b;
-        if (!found) throw FormatError(sw + ".configs: no configuration named '" + b + "' in the table");
-        sweep.bases.push_back(b);
-      }
-    } else {
-      for (size_t c = 0; c < table_configs; ++c) {
-        if (!s.configs[c].privileged()) sweep.bases.push_back(s.configs[c].name);
-      }
-    }
+    sweep.bases = SweepBases(*t, s, table_configs, sw);
     for (const std::string& b : sweep.bases) {
-      SuiteConfig base;
-      for (size_t c = 0; c < table_configs; ++c) {
-        if (s.configs[c].name == b) base = s.configs[c];
-      }
-      const bool known = sweep.houses || sweep.param == "max_steps" || sweep.param == "detector" ||
-                         sweep.param.rfind("detector_", 0) == 0;
-      if (!known) {
-        const agent::PolicyEntry* e = agent::PolicyRegistry::Default().Find(base.policy);
-        bool declared = false;
-        for (const agent::ParamSpec& p : e->params) declared = declared || p.name == sweep.param;
-        if (!declared) {
-          throw FormatError(sw + ".param: '" + sweep.param + "' is no parameter of policy '" + base.policy + "' (of " + b +
-                            "), nor max_steps, detector, detector_recall, detector_false_positives, "
-                            "detector_confusion or house_rooms");
-        }
-      }
+      const SuiteConfig base = *std::find_if(s.configs.begin(), s.configs.begin() + static_cast<long>(table_configs),
+                                             [&](const SuiteConfig& c) { return c.name == b; });
+      CheckSweepParam(sweep.param, base, sw);
       for (size_t k = 0; k < sweep.values.size(); ++k) {
         const std::string& v = sweep.values[k];
-        if (sweep.houses || CurrentValue(s, base, sweep.param) == v) {
+        const std::string vw = sw + ".values[" + std::to_string(k) + "]";
+        const std::optional<SuiteConfig> c =
+            sweep.houses ? std::nullopt : SweptConfig(s, base, sweep.param, v, *values->get(k), vw);
+        if (!c) {
           sweep.points.push_back({b, v, b});
           continue;
         }
-        SuiteConfig c = base;
-        c.name = b + "@" + sweep.param + "=" + v;
-        const std::string vw = sw + ".values[" + std::to_string(k) + "]";
-        const toml::node& node = *values->get(k);
-        if (sweep.param == "max_steps") {
-          toml::table one;
-          one.insert("max_steps", node);
-          c.max_steps = static_cast<int>(Whole(one, "max_steps", vw, 500, 1, 10000000));
-        } else if (sweep.param == "detector") {
-          c.detector_preset = v;
-          c.detector_numbers.clear();
-          c.oracles.erase(std::remove(c.oracles.begin(), c.oracles.end(), "detector"), c.oracles.end());
-          if (v == "ideal") c.oracles.push_back("detector");
-          std::sort(c.oracles.begin(), c.oracles.end());
-        } else if (sweep.param.rfind("detector_", 0) == 0) {
-          if (!node.is_number()) throw FormatError(vw + ": expected a number");
-          if (std::find(std::begin(kDetectorNumbers), std::end(kDetectorNumbers), sweep.param) == std::end(kDetectorNumbers)) {
-            throw FormatError(sw + ".param: unknown detector setting '" + sweep.param + "'");
-          }
-          if (c.privileged() && std::count(c.oracles.begin(), c.oracles.end(), "detector")) {
-            throw FormatError(sw + ": " + b + " has the ideal detector; its settings cannot be swept");
-          }
-          c.detector_numbers[sweep.param] = node.value<double>().value();
-          CheckProbability(c.detector_numbers[sweep.param], vw);
-        } else if (node.is_string()) {
-          c.params[sweep.param] = node.as_string()->get();
-        } else if (node.is_number()) {
-          c.params[sweep.param] = node.value<double>().value();
-        } else {
-          throw FormatError(vw + ": expected a number or a string");
-        }
-        if (!names.insert(c.name).second) throw FormatError(sw + ": configuration '" + c.name + "' is made twice");
-        CheckConfig(c, sw + " (" + c.name + ")");
-        sweep.points.push_back({b, v, c.name});
-        s.configs.push_back(std::move(c));
+        if (!names.insert(c->name).second) throw FormatError(sw + ": configuration '" + c->name + "' is made twice");
+        CheckConfig(*c, sw + " (" + c->name + ")");
+        sweep.points.push_back({b, v, c->name});
+        s.configs.push_back(*c);
       }
     }
     s.sweeps.push_back(std::move(sweep));
   }
+}
+
+// The [[sweep]] tables of a suite file (null when none).
+const toml::array* SweepTables(const toml::table& root, const std::string& path) {
+  const toml::node* sweeps = root.get("sweep");
+  if (!sweeps) return nullptr;
+  const toml::array* a = sweeps->as_array();
+  if (!a) throw FormatError(path + ": sweep: expected [[sweep]] tables");
+  return a;
 }
 
 // `taken_by`: the suite ("FILE: suite") whose `configs` names this file, which
@@ -355,6 +381,8 @@ Suite Parse(const std::string& text, const std::string& path, const std::string&
   if (s.success_distance <= 0) throw FormatError(w + ".success_distance: expected a positive number");
   const std::string configs_from = String(*t, "configs", w, false);
   const toml::array* configs = root["config"].as_array();
+  toml::table taken_root;  // the file configs_from names, parsed
+  std::string taken_path;
   if (!configs_from.empty()) {
     // Another suite's configuration table, for the same rows on other episodes.
     if (!taken_by.empty()) {
@@ -363,9 +391,12 @@ Suite Parse(const std::string& text, const std::string& path, const std::string&
     if (configs) throw FormatError(w + ".configs: a suite takes its [[config]] rows from another file or has its own, not both");
     const std::string other = (std::filesystem::path(path).parent_path() / configs_from).string();
     if (!std::filesystem::is_regular_file(other)) throw FormatError(w + ".configs: no suite file '" + other + "'");
-    Suite taken = Parse(api::ReadFile(other), other, w);
-    s.configs = std::move(taken.configs);
-    s.sweeps = std::move(taken.sweeps);
+    // Its table's own rows; its sweeps are expanded below against this suite's settings.
+    for (SuiteConfig& c : Parse(api::ReadFile(other), other, w).configs) {
+      if (c.swept_from.empty()) s.configs.push_back(std::move(c));
+    }
+    taken_root = toml::parse(api::ReadFile(other), other);
+    taken_path = other;
   } else if (!configs || configs->empty()) {
     throw FormatError(path + ": no [[config]] rows");
   }
@@ -400,18 +431,18 @@ Suite Parse(const std::string& text, const std::string& path, const std::string&
     CheckConfig(sc, cw);
     s.configs.push_back(std::move(sc));
   }
+  const toml::array* own = SweepTables(root, path);
+  const toml::array* taken = taken_path.empty() ? nullptr : SweepTables(taken_root, taken_path);
+  if (own && taken) throw FormatError(path + ": [[sweep]]: '" + configs_from + "' has sweeps of its own; sweep in one file");
+  if (own) ReadSweeps(*own, path, s);
+  if (taken) ReadSweeps(*taken, taken_path, s);
   for (const SuiteConfig& c : s.configs) {
-    if (!c.bounds.empty() && !names.count(c.bounds)) {
-      throw FormatError(path + ": config '" + c.name + "'.bounds: no configuration named '" + c.bounds + "'");
+    if (c.bounds.empty()) continue;
+    const auto b = std::find_if(s.configs.begin(), s.configs.end(), [&](const SuiteConfig& x) { return x.name == c.bounds; });
+    if (b == s.configs.end()) throw FormatError(path + ": config '" + c.name + "'.bounds: no configuration named '" + c.bounds + "'");
+    if (b->privileged()) {
+      throw FormatError(path + ": config '" + c.name + "'.bounds: '" + c.bounds + "' is privileged; an upper bound bounds an agent");
     }
-  }
-  if (const toml::node* sweeps = root.get("sweep")) {
-    if (!configs_from.empty() && !s.sweeps.empty()) {
-      throw FormatError(path + ": [[sweep]]: '" + configs_from + "' has sweeps of its own; sweep in one file");
-    }
-    const toml::array* a = sweeps->as_array();
-    if (!a) throw FormatError(path + ": sweep: expected [[sweep]] tables");
-    ReadSweeps(*a, path, s);
   }
   if (!s.reference.empty() && !names.count(s.reference)) {
     throw FormatError(w + ".reference: no configuration named '" + s.reference + "'");
@@ -454,8 +485,29 @@ sim::InstanceDetectorConfig DetectorFromJson(const nlohmann::json& j) {
 std::string BoundOf(const Suite& suite, const SuiteConfig& config) {
   if (!config.privileged()) return "";
   if (!config.bounds.empty()) return config.bounds;
+  if (!config.swept_from.empty()) {
+    // A swept upper bound: the same point of the same sweep of what its base bounds.
+    for (const Sweep& w : suite.sweeps) {
+      for (const SweepPoint& p : w.points) {
+        if (p.config != config.name) continue;
+        for (const SuiteConfig& base : suite.configs) {
+          if (base.name != p.base) continue;
+          const std::string bound = BoundOf(suite, base);
+          for (const SweepPoint& q : w.points) {
+            if (q.base == bound && q.value == p.value) return q.config;
+          }
+        }
+      }
+    }
+    return "";
+  }
+  // The same policy, parameters and budget; the same detector unless that is the oracle.
+  const bool detector = std::count(config.oracles.begin(), config.oracles.end(), "detector") > 0;
   for (const SuiteConfig& c : suite.configs) {
-    if (!c.privileged() && c.policy == config.policy && c.params == config.params) return c.name;
+    if (c.privileged() || c.policy != config.policy || c.params != config.params) continue;
+    if (MaxSteps(suite, c) != MaxSteps(suite, config)) continue;
+    if (!detector && !(Detector(suite, c) == Detector(suite, config))) continue;
+    return c.name;
   }
   return "";
 }

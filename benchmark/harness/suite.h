@@ -32,6 +32,8 @@
 //             the configuration itself. A house_rooms sweep (values "A-B",
 //             "A-" or N: houses with that many rooms) runs nothing: its
 //             points are the swept configurations' rows in those houses.
+//             A suite taking another file's configurations (`configs`)
+//             expands that file's sweeps against its own settings.
 #pragma once
 
 #include <cstdint>
@@ -60,6 +62,7 @@ struct SuiteConfig {
   // configuration it bounds.
   std::vector<std::string> oracles;
   std::string bounds;
+  std::string swept_from;  // made by a [[sweep]] of this configuration (empty: a row of the table)
   bool privileged() const { return !oracles.empty(); }
 };
 
@@ -100,8 +103,10 @@ sim::InstanceDetectorConfig Detector(const Suite& suite, const SuiteConfig& conf
 // The detector's settings as configs.json and run.json record them, and back.
 nlohmann::json DetectorJson(const sim::InstanceDetectorConfig& detector);
 sim::InstanceDetectorConfig DetectorFromJson(const nlohmann::json& j);
-// The configuration a privileged one bounds (its `bounds`, or the first
-// unprivileged one with the same policy and parameters); empty when none.
+// The configuration a privileged one bounds: its `bounds`; for one made by a
+// sweep, the same sweep point of what its base bounds; else the first
+// unprivileged one with the same policy, parameters and max_steps (and
+// detector, unless the oracle is the detector). Empty when none.
 std::string BoundOf(const Suite& suite, const SuiteConfig& config);
 // Rooms of a house within a house_rooms value ("5-6", "7-", "4").
 bool HouseRoomsMatch(const std::string& value, int rooms);

@@ -90,6 +90,23 @@ TEST(Breakdown, AFolderWithoutTheContextColumnsHasTheD0AndTargetGroups) {
   EXPECT_EQ(rows[1].dimension, "target");
 }
 
+// A row whose scene did not load has no context: the episode takes the
+// other configuration's, and a row without any falls in no group.
+TEST(Breakdown, RowsWithoutTheirContext) {
+  const std::string csv = std::string(kHeader) +
+                          "A,e1,h1,bed,3,0,0,0,,,,,\nB,e1,h1,bed,3,1,0.5,0.5,,,5,1,2\n"
+                          "A,e2,h2,bed,3,0,0,0,,,,,\nB,e2,h2,bed,3,1,0.5,0.5,,,,,\n";
+  const std::vector<BreakdownRow> rows = Breakdown(ParseCsvTable(csv, "rows"), "A", "B", 11);
+  const BreakdownRow* two = Find(rows, "rooms to the target", "2");
+  ASSERT_NE(two, nullptr);
+  EXPECT_EQ(two->comparison.n, 1);  // e1 only
+  EXPECT_DOUBLE_EQ(two->comparison.sr.mean, -1.0);
+  EXPECT_EQ(Find(rows, "d0", "0-5 m")->comparison.n, 2);  // d0 is in every row
+  int rooms = 0;
+  for (const BreakdownRow& r : rows) rooms += r.dimension == "house rooms" ? r.comparison.n : 0;
+  EXPECT_EQ(rooms, 1);
+}
+
 Suite ThreeConfigs() {
   Suite s;
   s.seed = 0;

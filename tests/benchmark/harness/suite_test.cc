@@ -261,5 +261,62 @@ TEST(Suite, ASweepExpandsIntoNamedConfigurations) {
   EXPECT_EQ(p.sweeps[0].points[0].config, "f");
 }
 
+
+// A value is the configuration's own by the settings in force (the suite's
+// detector preset too), a swept upper bound bounds the same point of its
+// agent, and a suite taking another's configurations expands that file's
+// sweeps against its own settings.
+TEST(Suite, SweepPointsFollowTheSettingsInForce) {
+  const Suite s = Parsed(
+      "detector='open-vocabulary'\nmax_steps=300\n"
+      "[[config]]\nname='f'\npolicy='frontier'\n"
+      "[[config]]\nname='o'\npolicy='frontier'\noracle='detector'\n"
+      "[[sweep]]\nparam='detector'\nvalues=['default', 'open-vocabulary']\nconfigs=['f']\n"
+      "[[sweep]]\nparam='max_steps'\nvalues=[300, 100]\nconfigs=['f', 'o']\n");
+  ASSERT_EQ(s.sweeps[0].points.size(), 2u);
+  EXPECT_EQ(s.sweeps[0].points[0].config, "f@detector=default");
+  EXPECT_EQ(s.sweeps[0].points[1].config, "f");  // the suite's preset is f's
+  const auto find = [&](const std::string& name) {
+    for (const SuiteConfig& c : s.configs) {
+      if (c.name == name) return c;
+    }
+    ADD_FAILURE() << name;
+    return SuiteConfig();
+  };
+  EXPECT_DOUBLE_EQ(Detector(s, find("f@detector=default")).false_positive_rate, 0.02);
+  EXPECT_EQ(BoundOf(s, find("o")), "f");
+  EXPECT_EQ(BoundOf(s, find("o@max_steps=100")), "f@max_steps=100");
+  EXPECT_EQ(MaxSteps(s, find("o@max_steps=100")), 100);
+  EXPECT_EQ(find("f@max_steps=100").swept_from, "f");
+  EXPECT_NE(ParseError("[[config]]\nname='o'\npolicy='frontier'\noracle='detector'\n"
+                       "[[sweep]]\nparam='detector_recall'\nvalues=[1]\nconfigs=['o']\n")
+                .find("cannot be swept"),
+            std::string::npos);
+  EXPECT_NE(ParseError("[[config]]\nname='a'\npolicy='frontier'\noracle='detector'\n"
+                       "[[config]]\nname='b'\npolicy='frontier'\noracle='detector'\nbounds='a'\n")
+                .find("is privileged"),
+            std::string::npos);
+  // An upper bound with another budget than its agent's is not paired with it.
+  const Suite budget = Parsed("[[config]]\nname='f'\npolicy='frontier'\n"
+                              "[[config]]\nname='o'\npolicy='frontier'\noracle='detector'\nmax_steps=100\n");
+  EXPECT_EQ(BoundOf(budget, budget.configs[1]), "");
+
+  const auto dir = std::filesystem::temp_directory_path() / ("zsn_sweeps_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  scenes::WriteFileAtomic((dir / "base.toml").string(),
+                          "[suite]\nname='b'\ndataset='d'\nmax_steps=500\n[[config]]\nname='f'\npolicy='frontier'\n"
+                          "[[sweep]]\nparam='max_steps'\nvalues=[300, 500]\n");
+  scenes::WriteFileAtomic((dir / "other.toml").string(),
+                          "[suite]\nname='o'\ndataset='e'\nmax_steps=300\nconfigs='base.toml'\n");
+  const Suite other = ReadSuite((dir / "other.toml").string());
+  std::vector<std::string> names;
+  for (const SuiteConfig& c : other.configs) names.push_back(c.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"f", "f@max_steps=500"}));  // 300 is f's here
+  ASSERT_EQ(other.sweeps.size(), 1u);
+  EXPECT_EQ(other.sweeps[0].points[0].config, "f");
+  EXPECT_EQ(MaxSteps(other, other.configs[1]), 500);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace zsn::bench
