@@ -71,8 +71,9 @@ PairedComparison ComparePaired(const std::string& config, const ScoresByEpisode&
 
 std::string Verdict(const MeanInterval& d, const Power& power) {
   if (d.n == 0) return "";
-  if (d.lo > 0.0 || d.hi < 0.0) return "differs";
+  // One house: its interval is a point, no evidence of a difference however far from 0.
   if (!std::isfinite(power.mdd)) return "cannot tell (too few houses for any power)";
+  if (d.lo > 0.0 || d.hi < 0.0) return "differs";
   if (power.mdd == 0.0) return "no difference in any episode";  // every paired difference 0
   if (power.mdd >= 1.0) return "cannot tell (even 100 pts could go unseen)";
   char buf[96];

@@ -46,7 +46,9 @@ struct PairedComparison {
 // Whether a paired difference can be told: "differs" when its interval lies
 // clear of 0; otherwise "cannot tell (under X pts)": a true difference below
 // `mdd` would often go unseen (80% power at it), so the tie is no evidence of no
-// effect; "no difference in any episode" when every paired difference is 0.
+// effect; "no difference in any episode" when every paired difference is 0;
+// "cannot tell (too few houses for any power)" with one house, whatever the
+// difference (its bootstrap interval is a point).
 std::string Verdict(const MeanInterval& difference, const Power& power);
 
 PairedComparison ComparePaired(const std::string& config, const ScoresByEpisode& a, const std::string& reference,

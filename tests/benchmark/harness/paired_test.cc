@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 #include <vector>
 
@@ -104,6 +106,10 @@ TEST(Paired, VerdictSaysDiffersOnlyClearOfZero) {
   p.mdd = 0.0;  // every paired difference 0
   d.mean = d.lo = d.hi = 0.0;
   EXPECT_EQ(Verdict(d, p), "no difference in any episode");
+  // One house: a point "interval" clear of 0 is no evidence.
+  p.mdd = std::numeric_limits<double>::infinity();
+  d.mean = d.lo = d.hi = -0.141;
+  EXPECT_EQ(Verdict(d, p), "cannot tell (too few houses for any power)");
   d.n = 0;
   EXPECT_EQ(Verdict(d, p), "");
 }
