@@ -525,24 +525,32 @@ struct Section {
   std::vector<fs::path> plots;  // SVGs (the PNG beside each for report.md)
 };
 
+Section MakeSection(std::string title, std::string text) {
+  Section s;
+  s.title = std::move(title);
+  s.text = std::move(text);
+  return s;
+}
+
 std::vector<Section> ControlSections(const fs::path& dir) {
   std::vector<Section> out;
   if (fs::exists(dir / "upper_bounds.csv")) {
-    Section s{"Upper bounds (privileged)",
+    Section s = MakeSection("Upper bounds (privileged)",
               "Configurations given ground truth (benchmark/harness/oracles.h: rooms, seen-rooms, detector): upper "
               "bounds, not agents. Each beside the configuration it bounds and the reference, as paired differences "
-              "(points; 95% bootstrap intervals over houses; \"cannot tell\" below the minimum detectable difference)."};
+              "(points; 95% bootstrap intervals over houses; \"cannot tell\" below the minimum detectable difference).");
     s.tables.push_back({"", FromText(UpperBoundsTable(ReadCsv(dir / "upper_bounds.csv")))});
     out.push_back(std::move(s));
   }
   if (fs::exists(dir / "sweeps.csv")) {
     const Csv t = ReadCsv(dir / "sweeps.csv");
-    Section s{"Sweeps",
+    Section s = MakeSection("Sweeps",
               "Each swept configuration at each value of the swept setting (suite [[sweep]]); a value the "
               "configuration has already is the configuration itself, and a house_rooms point is its rows in the "
-              "houses with that many rooms. Means with 95% bootstrap intervals over houses."};
-    Table table{{"setting", "swept", "value", "rows of", "n", "houses", "SR %", "SPL %", "SoftSPL %"}, {},
-                {false, false, false, false, true, true, true, true, true}};
+              "houses with that many rooms. Means with 95% bootstrap intervals over houses.");
+    Table table;
+    table.header = {"setting", "swept", "value", "rows of", "n", "houses", "SR %", "SPL %", "SoftSPL %"};
+    table.numeric = {false, false, false, false, true, true, true, true, true};
     const int param = t.Need("param"), base = t.Need("base"), value = t.Need("value"), config = t.Need("config");
     const int n = t.Need("n"), houses = t.Need("houses"), privileged = t.Column("privileged");
     for (const auto& r : t.rows) {
@@ -562,11 +570,11 @@ std::vector<Section> ControlSections(const fs::path& dir) {
   }
   if (fs::exists(dir / "breakdown.csv")) {
     const Csv t = ReadCsv(dir / "breakdown.csv");
-    Section s{"Where the difference lies",
+    Section s = MakeSection("Where the difference lies",
               "Paired differences within groups of episodes (points; 95% bootstrap intervals over the group's houses): "
               "by the start's geodesic d0, the house's number of rooms, the rooms between the start and the target on "
               "the door graph (0: the target is in the start's room), the target category and its instances in the "
-              "house. Small groups have wide intervals; `zsonbench compare RESULTS A B` gives any pair."};
+              "house. Small groups have wide intervals; `zsonbench compare RESULTS A B` gives any pair.");
     const int config = t.Need("config"), ref = t.Need("reference");
     std::vector<std::pair<std::string, std::string>> pairs;
     for (const auto& r : t.rows) {
