@@ -22,4 +22,8 @@ plot 'spl_d0.dat' index 0 using 1:2 with points pt 7 ps 0.5 lc rgb '#3c78b4' not
      'spl_d0.dat' index 5 using 1:2 with points pt 7 ps 0.5 lc rgb '#8c5a46' notitle, \
      'spl_d0_bins.dat' index 5 using 1:2 with linespoints lw 2 pt 5 lc rgb '#8c5a46' title "eam-mhr-oracle-detector (2 m bins)", \
      'spl_d0.dat' index 6 using 1:2 with points pt 7 ps 0.5 lc rgb '#d278be' notitle, \
-     'spl_d0_bins.dat' index 6 using 1:2 with linespoints lw 2 pt 5 lc rgb '#d278be' title "oracle-rooms-detector (2 m bins)"
+     'spl_d0_bins.dat' index 6 using 1:2 with linespoints lw 2 pt 5 lc rgb '#d278be' title "oracle-rooms-detector (2 m bins)", \
+     'spl_d0.dat' index 7 using 1:2 with points pt 7 ps 0.5 lc rgb '#7f7f7f' notitle, \
+     'spl_d0_bins.dat' index 7 using 1:2 with linespoints lw 2 pt 5 lc rgb '#7f7f7f' title "oracle-rooms-one-pick (2 m bins)", \
+     'spl_d0.dat' index 8 using 1:2 with points pt 7 ps 0.5 lc rgb '#3c78b4' notitle, \
+     'spl_d0_bins.dat' index 8 using 1:2 with linespoints lw 2 pt 5 lc rgb '#3c78b4' title "oracle-rooms-one-pick-far (2 m bins)"
