@@ -82,9 +82,7 @@ std::vector<std::string> SweepPlots(const CsvTable& t, const fs::path& plots) {
       std::strtod(v.c_str(), &end);
       numeric = numeric && !v.empty() && end && *end == '\0';
     }
-    std::string safe;
-    for (char c : p) safe += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-    const std::string name = "sweep_" + safe;
+    const std::string name = SweepPlotName(p);
     std::string dat;
     for (const std::string& b : bases) {
       dat += "# " + b + ": x label sr sr_lo sr_hi spl spl_lo spl_hi soft_spl soft_spl_lo soft_spl_hi (percent)\n";
@@ -130,6 +128,12 @@ std::vector<std::string> SweepPlots(const CsvTable& t, const fs::path& plots) {
 }
 
 }  // namespace
+
+std::string SweepPlotName(const std::string& param) {
+  std::string name = "sweep_";
+  for (char c : param) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return name;
+}
 
 PlotReport WritePlots(const std::string& results_dir) {
   const fs::path dir(results_dir);

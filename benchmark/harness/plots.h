@@ -23,4 +23,8 @@ struct PlotReport {
 
 PlotReport WritePlots(const std::string& results_dir);
 
+// The name (no extension) of a swept setting's plot under plots/: "sweep_" and
+// the setting with every character but letters and digits as '_'.
+std::string SweepPlotName(const std::string& param);
+
 }  // namespace zsn::bench

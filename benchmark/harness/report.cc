@@ -561,9 +561,7 @@ std::vector<Section> ControlSections(const fs::path& dir) {
     s.tables.push_back({"", table});
     // The plots of the swept settings of this folder (plots.h names them), not any older ones.
     for (const auto& r : t.rows) {
-      std::string safe;
-      for (char c : r[param]) safe += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-      const fs::path svg = dir / "plots" / ("sweep_" + safe + ".svg");
+      const fs::path svg = dir / "plots" / (SweepPlotName(r[param]) + ".svg");
       if (fs::exists(svg) && std::find(s.plots.begin(), s.plots.end(), svg) == s.plots.end()) s.plots.push_back(svg);
     }
     out.push_back(std::move(s));
