@@ -1,7 +1,6 @@
 #include "benchmark/harness/report.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <limits>
