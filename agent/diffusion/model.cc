@@ -286,7 +286,8 @@ torch::Tensor RunSampler(const DiffusionModel& model, const torch::Tensor& known
   auto level = [&](int i) { return i == 0 ? -1 : static_cast<int>((static_cast<int64_t>(i) * c.timesteps) / steps) - 1; };
   auto noised_known = [&](double ab) { return std::sqrt(ab) * known + std::sqrt(1 - ab) * noise(); };
   torch::Tensor x = noise();
-  if (conditional) x = mask * noised_known(AlphaBar(level(steps), c.timesteps)) + (1 - mask) * x;
+  const bool replace = conditional && o.replace_known;
+  if (replace) x = mask * noised_known(AlphaBar(level(steps), c.timesteps)) + (1 - mask) * x;
   torch::Tensor probs;
   for (int i = steps; i >= 1; --i) {
     const double ab = AlphaBar(level(i), c.timesteps), ab_prev = AlphaBar(level(i - 1), c.timesteps);
@@ -296,7 +297,7 @@ torch::Tensor RunSampler(const DiffusionModel& model, const torch::Tensor& known
       const torch::Tensor x0 = probs * 2.0 - 1.0;
       const torch::Tensor eps = (x - std::sqrt(ab) * x0) / std::sqrt(1 - ab);
       torch::Tensor prev = std::sqrt(ab_prev) * x0 + std::sqrt(1 - ab_prev) * eps;
-      if (conditional) prev = mask * noised_known(ab_prev) + (1 - mask) * prev;
+      if (replace) prev = mask * noised_known(ab_prev) + (1 - mask) * prev;
       if (u + 1 < o.resample && i > 1) {
         // Jump back up one step: q(x_t | x_{t-1}).
         const double a = ab / ab_prev;

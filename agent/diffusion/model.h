@@ -38,6 +38,10 @@ struct SamplerOptions {
   int samples = 16;   // plans sampled in one batch and averaged
   uint64_t seed = 0;
   bool condition = true;  // feed the observation to a conditional model (false: RePaint replacement only)
+  // RePaint's replacement of the observed cells by their noised observation at
+  // every step (false: the conditional U-Net alone decides them too, as for an
+  // observation it was trained to doubt: the EAM's own maps).
+  bool replace_known = true;
 };
 
 class DiffusionModel {

@@ -4,9 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <set>
+#include <cstdlib>
 
 #include <opencv2/imgproc.hpp>
 
+#include "agent/eam/inpainter_input.h"
 #include "agent/eam/plan_window.h"
 #include "agent/sbert/rooms.h"
 #include "sim/api/error.h"
@@ -30,6 +33,56 @@ double Sureness(const std::vector<double>& p) {
   return std::max(0.0, 1.0 - h / std::log(static_cast<double>(kRooms)));
 }
 
+// Room cores on a clearance map (cells to the nearest obstacle): the parts of
+// the free space farther than `start` from every obstacle, and, going up in
+// steps of 2 cells, a part that splits into two or more parts of at least 6
+// cells is replaced by them (two rooms joined by an opening wider than a
+// door). `labels` (CV_32S): 0 or the core's label; returns the labels + 1.
+int RegionCores(const cv::Mat& clearance, double start, cv::Mat& labels) {
+  constexpr int kMinCells = 6;
+  cv::Mat core = clearance > start;
+  int n = cv::connectedComponents(core, labels, 8, CV_32S);
+  double highest = 0.0;
+  cv::minMaxLoc(clearance, nullptr, &highest);
+  for (double t = start + 2.0; t < highest; t += 2.0) {
+    cv::Mat finer, stats, centroids;
+    const int m = cv::connectedComponentsWithStats(clearance > t, finer, stats, centroids, 8, CV_32S);
+    // The finer parts large enough, by the part of `labels` they lie in.
+    std::map<int, std::vector<int>> inside;
+    for (int k = 1; k < m; ++k) {
+      if (stats.at<int32_t>(k, cv::CC_STAT_AREA) < kMinCells) continue;
+      const int x = stats.at<int32_t>(k, cv::CC_STAT_LEFT), y = stats.at<int32_t>(k, cv::CC_STAT_TOP);
+      const int w = stats.at<int32_t>(k, cv::CC_STAT_WIDTH), h = stats.at<int32_t>(k, cv::CC_STAT_HEIGHT);
+      for (int r = y; r < y + h; ++r) {
+        bool done = false;
+        for (int c = x; c < x + w && !done; ++c) {
+          if (finer.at<int32_t>(r, c) != k) continue;
+          inside[labels.at<int32_t>(r, c)].push_back(k);
+          done = true;
+        }
+        if (done) break;
+      }
+    }
+    std::map<int, int> split;  // finer part -> its new label
+    std::set<int> replaced;
+    for (const auto& [parent, parts] : inside) {
+      if (parts.size() < 2) continue;
+      replaced.insert(parent);
+      for (int k : parts) split[k] = n++;
+    }
+    if (replaced.empty()) continue;
+    for (int r = 0; r < labels.rows; ++r) {
+      for (int c = 0; c < labels.cols; ++c) {
+        int32_t& l = labels.at<int32_t>(r, c);
+        if (!replaced.count(l)) continue;
+        const auto it = split.find(finer.at<int32_t>(r, c));
+        l = it != split.end() ? it->second : 0;
+      }
+    }
+  }
+  return n;
+}
+
 }  // namespace
 
 EnvironmentalAttributesMap::EnvironmentalAttributesMap(const OccupancyMap& occupancy, const EamConfig& config,
@@ -51,7 +104,10 @@ EnvironmentalAttributesMap::EnvironmentalAttributesMap(const Eigen::Vector2d& or
   const size_t n = static_cast<size_t>(rows_) * cols_;
   seen_.assign(n, 0);
   state_.assign(n, 0);
+  tall_.assign(n, 0);
   narrow_.assign(n, 0);
+  region_.assign(n, 0);
+  region_class_.assign(n, -1);
   evidence_.assign(n * kRooms, 0.0f);
   room_.assign(n * kRooms, 0.0f);
   pred_.assign(n * kRooms, 0.0f);
@@ -99,6 +155,7 @@ void EnvironmentalAttributesMap::Refresh(const Eigen::Vector2d& robot, const std
   if (propagate) {
     last_propagate_frame_ = stats_.frames;
     Propagate(config_.iterations);
+    if (config_.regions) ClassifyRegions(region_rect_, region_of_cell_);
   }
   if (predict) Predict(robot);
 }
@@ -111,8 +168,10 @@ void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::S
   const int reach = static_cast<int>(std::ceil(s.max_depth / config_.cell)) + 2;
   const cv::Rect local = cv::Rect(ec.x - reach, ec.y - reach, 2 * reach + 1, 2 * reach + 1) & cv::Rect(0, 0, cols_, rows_);
   if (local.empty()) return;
-  // The view fan (as the harness's coverage): the eye, then each sampled
-  // column's farthest floor-plane point; and the same clipped to write_range.
+  // The view fan: the eye, then each sampled column's farthest point of a
+  // surface (a reading clamped at max_depth hit nothing: through a window it
+  // is not the floor outside that is seen); and the same clipped to
+  // write_range.
   auto local_point = [&](const Eigen::Vector2d& p) {
     const cv::Point c = ToCell(p);
     return cv::Point(c.x - local.x, c.y - local.y);
@@ -125,8 +184,12 @@ void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::S
     Eigen::Vector2d far = eye;
     for (int row = stride / 2; row < o.depth.height; row += stride) {
       const double z = o.depth.at(row, col);
-      if (z <= s.min_depth + 1e-3) continue;
+      if (z <= s.min_depth + 1e-3 || z >= s.max_depth - 1e-3) continue;
       const Eigen::Vector3d p = back_project(row, col, z);
+      if (p.z() >= kWallBandLow && p.z() <= kWallBandHigh) {
+        const cv::Point tc = ToCell(p.head<2>());
+        if (InBounds(tc)) tall_[Index(tc)] = 1;
+      }
       const double d = std::hypot(p.x() - eye.x(), p.y() - eye.y());
       if (d > best) {
         best = d;
@@ -218,6 +281,7 @@ void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::S
     std::vector<double> p;
     double weight = 0.0;
     std::vector<Eigen::Vector2d> origins;  // written around these
+    int region = -1;                       // written on this region's cells only (-1: any cell)
   };
   std::vector<Group> groups;
   std::vector<std::string> all;
@@ -227,6 +291,27 @@ void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::S
     g.p = Classify(describe(all));
     for (const Detection* d : seen_objects) g.origins.push_back(d->position.head<2>());
     groups.push_back(std::move(g));
+    if (config_.regions) {
+      // One description per region of the frame's objects; the whole C_t
+      // stays for the cells not yet in a region (region 0).
+      groups.back().region = 0;
+      std::map<int, std::vector<const Detection*>> by_region;
+      for (const Detection* d : seen_objects) {
+        const int r = RegionOf(d->position.head<2>(), eye);
+        if (r > 0) by_region[r].push_back(d);
+      }
+      for (const auto& [region, members] : by_region) {
+        std::vector<std::string> names;
+        Group rg;
+        for (const Detection* d : members) {
+          names.emplace_back(api::ObjectCategoryText(d->category));
+          rg.origins.push_back(d->position.head<2>());
+        }
+        rg.p = Classify(describe(names));
+        rg.region = region;
+        groups.push_back(std::move(rg));
+      }
+    }
   } else {
     for (const Detection* a : seen_objects) {
       std::vector<std::string> names;
@@ -247,7 +332,7 @@ void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::S
     float* e = evidence_.data() + i * kRooms;
     bool wrote = false;
     for (const Group& g : groups) {
-      if (g.weight <= 0.0) continue;
+      if (g.weight <= 0.0 || (g.region >= 0 && g.region != region_[i])) continue;
       double near = 1.0;
       if (sigma > 0.0) {
         // Object-centric: the nearer the group's object, the more the cell takes.
@@ -322,6 +407,98 @@ void EnvironmentalAttributesMap::SetOccupancy(const MapFrame& occ) {
       narrow_[i] = state_[i] == 1 && ((hits(r, c, 0, 1) && hits(r, c, 0, -1)) || (hits(r, c, 1, 0) && hits(r, c, -1, 0)));
     }
   }
+  if (!config_.regions) return;
+  // Regions: the cores of the free space (cells farther than region_clearance
+  // from every obstacle: a doorway or a passage between furniture has none)
+  // labelled as connected parts; every other free cell takes the nearest
+  // core's label. Unknown cells count as free (a frontier is not a wall).
+  cv::Mat open(rect.size(), CV_8U, cv::Scalar(0));
+  for (int r = rect.y; r < rect.br().y; ++r) {
+    for (int c = rect.x; c < rect.br().x; ++c) {
+      open.at<uint8_t>(r - rect.y, c - rect.x) = state_[static_cast<size_t>(r) * cols_ + c] != 2 ? 255 : 0;
+    }
+  }
+  cv::Mat clearance, labels, nearest;
+  cv::distanceTransform(open, clearance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const int found = RegionCores(clearance, config_.region_clearance / config_.cell, labels);
+  cv::Mat core = labels > 0;
+  // Nearest core cell for every cell: distances to the zeros of the inverse, with their labels.
+  cv::Mat not_core = 255 - core, dist;
+  cv::distanceTransform(not_core, dist, nearest, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+  // DIST_LABEL_PIXEL numbers each zero pixel; map those numbers to the core's component.
+  std::vector<int> component(1, 0);
+  for (int r = 0; r < core.rows; ++r) {
+    for (int c = 0; c < core.cols; ++c) {
+      if (core.at<uint8_t>(r, c) != 0) component.push_back(labels.at<int32_t>(r, c));
+    }
+  }
+  region_rect_ = rect;
+  region_of_cell_ = cv::Mat(rect.size(), CV_32S, cv::Scalar(0));
+  for (int r = rect.y; r < rect.br().y; ++r) {
+    for (int c = rect.x; c < rect.br().x; ++c) {
+      const size_t i = static_cast<size_t>(r) * cols_ + c;
+      int l = 0;
+      if (found > 1) {
+        const int k = nearest.at<int32_t>(r - rect.y, c - rect.x);
+        l = k >= 0 && k < static_cast<int>(component.size()) ? component[k] : 0;
+      }
+      region_of_cell_.at<int32_t>(r - rect.y, c - rect.x) = l > 0 ? regions_ + l : 0;
+      region_[i] = state_[i] == 1 && l > 0 ? regions_ + l : 0;
+    }
+  }
+  regions_ += found;
+}
+
+void EnvironmentalAttributesMap::ClassifyRegions(const cv::Rect& rect, const cv::Mat& nearest_region) {
+  std::fill(region_class_.begin(), region_class_.end(), -1);
+  region_rooms_.clear();
+  if (!classifier_ || config_.region_weight <= 0.0 || rect.empty()) return;
+  std::map<int, std::array<bool, kObjects>> present;
+  const float floor = static_cast<float>(config_.region_min_logodds);
+  for (int r = rect.y; r < rect.br().y; ++r) {
+    for (int c = rect.x; c < rect.br().x; ++c) {
+      const int l = nearest_region.at<int32_t>(r - rect.y, c - rect.x);
+      if (l <= 0) continue;
+      const float* ob = objects_.data() + (static_cast<size_t>(r) * cols_ + c) * kObjects;
+      for (int k = 0; k < kObjects; ++k) {
+        if (ob[k] >= floor) present[l][k] = true;
+      }
+    }
+  }
+  std::map<int, int> index;
+  for (const auto& [l, cats] : present) {
+    std::vector<std::string> names;
+    for (int k = 0; k < kObjects; ++k) {
+      if (cats[k]) names.emplace_back(api::ObjectCategoryText(static_cast<api::ObjectCategory>(k)));
+    }
+    std::sort(names.begin(), names.end());
+    const std::vector<double> p = Classify(names);
+    RoomVector v{};
+    for (int k = 0; k < kRooms; ++k) v[k] = static_cast<float>(p[k]);
+    index[l] = static_cast<int>(region_rooms_.size());
+    region_rooms_.push_back(v);
+  }
+  for (int r = rect.y; r < rect.br().y; ++r) {
+    for (int c = rect.x; c < rect.br().x; ++c) {
+      const size_t i = static_cast<size_t>(r) * cols_ + c;
+      if (region_[i] <= 0) continue;
+      const auto it = index.find(region_[i]);
+      if (it != index.end()) region_class_[i] = it->second;
+    }
+  }
+}
+
+int EnvironmentalAttributesMap::RegionOf(const Eigen::Vector2d& p, const Eigen::Vector2d& eye) const {
+  const double length = (eye - p).norm();
+  const int steps = static_cast<int>(std::ceil(length / (0.5 * config_.cell)));
+  for (int k = 0; k <= steps; ++k) {
+    const Eigen::Vector2d q = steps > 0 ? Eigen::Vector2d(p + (eye - p) * (static_cast<double>(k) / steps)) : p;
+    const cv::Point c = ToCell(q);
+    if (!InBounds(c)) return 0;
+    if (region_[Index(c)] > 0) return region_[Index(c)];
+    if (k * 0.5 * config_.cell > 1.0) return 0;  // no region within 1 m of the object on the camera's side
+  }
+  return 0;
 }
 
 void EnvironmentalAttributesMap::Propagate(int iterations) {
@@ -381,51 +558,10 @@ void EnvironmentalAttributesMap::Predict(const Eigen::Vector2d& robot) {
   const auto t0 = std::chrono::steady_clock::now();
   ++stats_.predictions;
   last_predict_frame_ = stats_.frames;
-  PlanWindow window;
-  window.size = diffusion::kGridSize;
-  window.cell = diffusion::kCellSize;
-  const double span = window.size * window.cell;
-  const Eigen::Vector2d lo = origin_ + Eigen::Vector2d(known_.x, known_.y) * config_.cell;
-  const Eigen::Vector2d hi = origin_ + Eigen::Vector2d(known_.br().x, known_.br().y) * config_.cell;
-  window.center = (hi - lo).maxCoeff() <= span ? Eigen::Vector2d(0.5 * (lo + hi)) : robot;
+  const RoomTypeMap map = Export();
+  const PlanWindow window = InpainterWindow(map, robot, diffusion::kGridSize, diffusion::kCellSize);
   const GridGeometry geometry{origin_, config_.cell, rows_, cols_};
-
-  // Walls: obstacle cells in a run of at most two across some direction
-  // (furniture is thicker); they bound rooms as the model's plans do.
-  auto obstacle = [&](int r, int c) { return r >= 0 && c >= 0 && r < rows_ && c < cols_ && state_[static_cast<size_t>(r) * cols_ + c] == 2; };
-  auto wall = [&](int r, int c) {
-    static const int dr[4] = {0, 1, 1, 1};
-    static const int dc[4] = {1, 0, 1, -1};
-    for (int d = 0; d < 4; ++d) {
-      int run = 1;
-      for (int s = 1; s <= 2 && obstacle(r + s * dr[d], c + s * dc[d]); ++s) ++run;
-      for (int s = 1; s <= 2 && obstacle(r - s * dr[d], c - s * dc[d]); ++s) ++run;
-      if (run <= 2) return true;
-    }
-    return false;
-  };
-  diffusion::PlanGrid observed(window.size, diffusion::kUnknown, window.cell);
-  observed.name = "eam";
-  const std::vector<std::vector<int>> cover = WindowCover(window, geometry);
-  for (size_t j = 0; j < cover.size(); ++j) {
-    std::array<int, kRooms> votes{};
-    int walls = 0, typed = 0;
-    for (int m : cover[j]) {
-      const int r = m / cols_, c = m % cols_;
-      if (state_[m] == 2) {
-        walls += wall(r, c);
-        continue;
-      }
-      if (!seen_[m]) continue;
-      const int t = Argmax(Observed(m));
-      if (t >= 0) ++votes[t], ++typed;
-    }
-    if (walls > 0) {
-      observed.cells[j] = diffusion::kWall;
-    } else if (typed * 2 >= static_cast<int>(cover[j].size()) && typed > 0) {
-      observed.cells[j] = static_cast<uint8_t>(std::max_element(votes.begin(), votes.end()) - votes.begin());
-    }
-  }
+  const diffusion::PlanGrid observed = InpainterInput(map, window, config_.wall);
   const diffusion::RoomPrediction pred = inpainter_->Inpaint(observed);
   const std::vector<int> back = MapToWindow(geometry, window);
   for (size_t m = 0; m < back.size(); ++m) {
@@ -467,6 +603,21 @@ double EnvironmentalAttributesMap::ObjectProbability(const cv::Point& c, api::Ob
   return 1.0 / (1.0 + std::exp(-l));
 }
 
+bool EnvironmentalAttributesMap::ObservedRooms(size_t i, float* out) const {
+  const float* own = room_.data() + i * kRooms;
+  const float total = Sum(own);
+  const int rc = seen_[i] ? region_class_[i] : -1;
+  if (total <= 0.0f && rc < 0) return false;
+  const float w = static_cast<float>(config_.region_weight);
+  float sum = 0.0f;
+  for (int k = 0; k < kRooms; ++k) {
+    out[k] = (total > 0.0f ? own[k] / total : 0.0f) + (rc >= 0 ? w * region_rooms_[rc][k] : 0.0f);
+    sum += out[k];
+  }
+  for (int k = 0; k < kRooms; ++k) out[k] /= sum;
+  return true;
+}
+
 RoomVector EnvironmentalAttributesMap::Rooms(const cv::Point& c) const {
   RoomVector v{};
   const size_t i = Index(c);
@@ -474,9 +625,8 @@ RoomVector EnvironmentalAttributesMap::Rooms(const cv::Point& c) const {
     if (oracle_[i] >= 0 && (seen_[i] || oracle_unseen_)) v[oracle_[i]] = 1.0f;
     return v;
   }
-  const float* own = room_.data() + i * kRooms;
-  if (const float total = Sum(own); total > 0.0f) {
-    for (int k = 0; k < kRooms; ++k) v[k] = own[k] / total;
+  if (ObservedRooms(i, v.data())) {
+    // observed (with its region's answer)
   } else if (predicted(c)) {
     std::copy(pred_.data() + i * kRooms, pred_.data() + (i + 1) * kRooms, v.begin());
   }
@@ -547,6 +697,7 @@ RoomTypeMap EnvironmentalAttributesMap::Export() const {
   m.object.assign(n, -1);
   m.obstacle.assign(n, 0);
   for (size_t i = 0; i < n; ++i) m.obstacle[i] = state_[i] == 2;
+  m.tall = tall_;
   m.frontiers = frontiers_;
   const float half = static_cast<float>(-std::log(config_.object_prior / (1.0 - config_.object_prior)));  // log-odds of p = 0.5
   for (size_t i = 0; i < n; ++i) {
@@ -561,10 +712,12 @@ RoomTypeMap EnvironmentalAttributesMap::Export() const {
         m.confidence[i] = 1.0f;
       }
     } else if (seen_[i]) {
-      const float* v = room_.data() + i * kRooms;
-      const int t = Argmax(v);
-      m.type[i] = static_cast<int8_t>(t);
-      if (t >= 0) m.confidence[i] = v[t] / Sum(v);
+      RoomVector v{};
+      if (ObservedRooms(i, v.data())) {
+        const int t = Argmax(v.data());
+        m.type[i] = static_cast<int8_t>(t);
+        m.confidence[i] = v[t];
+      }
     } else if (predicted(c)) {
       const float* v = pred_.data() + i * kRooms;
       const int t = Argmax(v);

@@ -50,6 +50,7 @@
 #include <vector>
 
 #include "agent/diffusion/inpainter.h"
+#include "agent/eam/inpainter_input.h"
 #include "agent/eam/room_type_map.h"
 #include "agent/eam/visual_room.h"
 #include "agent/mapping/frontiers.h"
@@ -79,6 +80,23 @@ struct EamConfig {
   double write_range = 3.5;      // m from the camera
   double local_radius = 0.0;     // m: > 0: one description per detected object, of the objects this near it
                                  // (each written around its object); 0: the frame's whole C_t (the paper)
+  // Rooms from the map's structure: the free space split into regions at its
+  // narrows (the cores farther than region_clearance from every obstacle,
+  // labelled, and each free cell given its nearest core's label: a doorway up
+  // to twice region_clearance wide has no core and is cut); a frame's
+  // detections are described region by region (the objects in one region form
+  // its C_t), and each description is written only on its region's cells. A
+  // cell not yet in a region takes the frame's whole C_t. false: the frame's
+  // C_t on every near cell (the paper's rule).
+  bool regions = false;
+  double region_clearance = 0.5;  // m
+  // Fusion over frames, by region: each region's objects (the object layer's
+  // categories at least region_min_logodds above the prior on its cells,
+  // furniture cells going to the nearest region) classified together; the
+  // region's seen cells take that answer (weight region_weight against the
+  // frames' own evidence, normalised, at 1). 0: off.
+  double region_weight = 2.0;
+  double region_min_logodds = 2.0;
   double object_radius = 1.0;    // m: a cell takes exp(-d^2 / 2 r^2) of the frame's vector, d to the nearest
                                  // detected object of C_t (cells under 5% skipped); 0: the whole near fan alike
   int classify_every = 1;        // frames between classifications (a slow classifier: more)
@@ -93,6 +111,7 @@ struct EamConfig {
   int diffusion_min_gap = 25;    // frames at least between two calls
   double min_floor = 0.25;       // a predicted cell must be a room with at least this probability
   double min_prediction = 0.0;   // and its type at least this confident
+  WallRule wall;                 // which obstacles the inpainter is shown as walls
 };
 
 struct EamStats {
@@ -186,6 +205,9 @@ class EnvironmentalAttributesMap {
   size_t Index(const cv::Point& c) const { return static_cast<size_t>(c.y) * cols_ + c.x; }
   const float* Observed(size_t i) const { return room_.data() + i * kRooms; }
   std::vector<double> Classify(const std::vector<std::string>& objects);
+  // A seen cell's observed room vector (its propagated evidence, with its
+  // region's answer): false when it has none.
+  bool ObservedRooms(size_t i, float* out) const;
   // A cell just given evidence: its room vector is the evidence normalised.
   void ResetRoomFromEvidence(size_t i);
 
@@ -196,7 +218,19 @@ class EnvironmentalAttributesMap {
   Eigen::Vector2d origin_;
   int rows_ = 0, cols_ = 0;
   std::vector<uint8_t> seen_, state_;
+  std::vector<uint8_t> tall_;         // 1: a depth point at wall height seen in the cell
   std::vector<uint8_t> narrow_;       // 1: a free cell in a doorway or passage (from SetOccupancy)
+  std::vector<int> region_;           // per cell: its region (> 0) from SetOccupancy, 0 none (obstacle, narrow, not yet read)
+  int regions_ = 0;                   // region labels handed out so far
+  std::vector<int> region_class_;     // per cell: index into region_rooms_ of its region's answer, -1 none
+  std::vector<RoomVector> region_rooms_;
+  // The regions' own object lists classified (after each propagation).
+  void ClassifyRegions(const cv::Rect& rect, const cv::Mat& nearest_region);
+  cv::Rect region_rect_;
+  cv::Mat region_of_cell_;            // CV_32S over region_rect_: every cell's nearest region (obstacles too)
+  // The region an object at p belongs to: that of the first cell in a region
+  // on the way from p toward the eye (the face the camera saw), 0 if none.
+  int RegionOf(const Eigen::Vector2d& p, const Eigen::Vector2d& eye) const;
   std::vector<float> evidence_;       // summed weighted frame vectors
   std::vector<float> room_;           // propagated; sums to at most 1 (the mass is a confidence; 0 = none)
   std::vector<float> pred_, pred_conf_, pred_floor_;

@@ -19,7 +19,8 @@ struct RoomTypeMap {
   std::vector<uint8_t> observed;   // 1: the agent has seen the cell
   std::vector<uint8_t> predicted;  // 1: not seen, its type predicted (diffusion)
   std::vector<float> confidence;   // of the cell's type, in [0, 1]
-  std::vector<uint8_t> obstacle;   // 1: an obstacle on the occupancy map (walls, furniture), for pictures
+  std::vector<uint8_t> obstacle;   // 1: an obstacle on the occupancy map (walls, furniture)
+  std::vector<uint8_t> tall;       // 1: a depth point at wall height was seen in the cell (inpainter_input.h); may be empty
   // For pictures: the most likely object category of a cell when at least
   // 50% likely (-1: none), and the frontiers last planned over with the room
   // type around them (-1: none known).

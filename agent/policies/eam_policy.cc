@@ -46,6 +46,10 @@ const std::vector<ParamSpec>& EamParams() {
         {"eam_cell", d.cell, "m: the EAM's cell (a multiple of the occupancy map's 0.1 m)"},
         {"eam_write_range", d.write_range, "m from the camera within which a frame's room vector is written"},
         {"eam_local_radius", d.local_radius, "m: > 0: each detected object's room from the objects this near it (0: the frame's C_t)"},
+        {"eam_regions", d.regions ? 1 : 0, "1: describe a frame's objects room region by region (free space split at doorways) and write each on its region; 0: the frame's C_t everywhere"},
+        {"eam_region_clearance", d.region_clearance, "m: free cells this far from obstacles are region cores (eam_regions)"},
+        {"eam_region_weight", d.region_weight, "weight of a region's whole object list against a cell's own evidence (0: off)"},
+        {"eam_region_min_logodds", d.region_min_logodds, "object-layer log-odds above the prior for an object to be in its region's list"},
         {"eam_object_radius", d.object_radius, "m: the frame's vector is written around its detected objects (0: on the whole view)"},
         {"eam_min_score", d.min_score, "detections below this score are left out of the scene description"},
         {"eam_classify_every", d.classify_every, "frames between classifications"},
@@ -60,10 +64,23 @@ const std::vector<ParamSpec>& EamParams() {
         {"diffusion_min_gap", d.diffusion_min_gap, "frames at least between two inpainter calls"},
         {"diffusion_steps", 5, "DDIM steps of one call"},
         {"diffusion_samples", 4, "plans sampled and averaged in one call"},
+        {"diffusion_repaint", 1, "1: RePaint's replacement of the observed cells at every step; 0: the conditional U-Net alone"},
         {"eam_min_floor", d.min_floor, "a predicted cell must be a room with this probability"},
+        {"eam_wall_thin", d.wall.thin, "cells: an obstacle run at most this thick across is a wall for the inpainter..."},
+        {"eam_wall_run", d.wall.long_run, "cells: ...when at least this long along"},
+        {"eam_wall_tall", d.wall.tall ? 1 : 0, "1: an obstacle seen at wall height (2.05-2.45 m) is a wall for the inpainter"},
     };
   }();
   return p;
+}
+
+eam::WallRule WallRuleFrom(const Params& params, const std::vector<ParamSpec>& specs) {
+  eam::WallRule w;
+  w.thin = static_cast<int>(Param(params, specs, "eam_wall_thin"));
+  w.long_run = static_cast<int>(Param(params, specs, "eam_wall_run"));
+  w.tall = Param(params, specs, "eam_wall_tall") != 0.0;
+  if (w.thin < 1 || w.long_run < 1) throw Error("eam_wall_thin and eam_wall_run must be >= 1");
+  return w;
 }
 
 EamFactory EamFactoryFrom(const Params& params, const std::vector<ParamSpec>& specs) {
@@ -72,6 +89,10 @@ EamFactory EamFactoryFrom(const Params& params, const std::vector<ParamSpec>& sp
   c.write_range = Param(params, specs, "eam_write_range");
   c.min_score = Param(params, specs, "eam_min_score");
   c.object_radius = Param(params, specs, "eam_object_radius");
+  c.regions = Param(params, specs, "eam_regions") != 0.0;
+  c.region_clearance = Param(params, specs, "eam_region_clearance");
+  c.region_weight = Param(params, specs, "eam_region_weight");
+  c.region_min_logodds = Param(params, specs, "eam_region_min_logodds");
   c.local_radius = Param(params, specs, "eam_local_radius");
   c.classify_every = static_cast<int>(Param(params, specs, "eam_classify_every"));
   c.alpha = Param(params, specs, "eam_alpha");
@@ -83,6 +104,7 @@ EamFactory EamFactoryFrom(const Params& params, const std::vector<ParamSpec>& sp
   c.diffusion_every = static_cast<int>(Param(params, specs, "diffusion_every"));
   c.diffusion_min_gap = static_cast<int>(Param(params, specs, "diffusion_min_gap"));
   c.min_floor = Param(params, specs, "eam_min_floor");
+  c.wall = WallRuleFrom(params, specs);
   eam::ClassifierPaths paths;
   paths.sbert = TextParam(params, specs, "sbert_model");
   paths.sbert_base = TextParam(params, specs, "sbert_base_model");
@@ -97,6 +119,7 @@ EamFactory EamFactoryFrom(const Params& params, const std::vector<ParamSpec>& sp
     diffusion::SamplerOptions o;
     o.steps = static_cast<int>(Param(params, specs, "diffusion_steps"));
     o.samples = static_cast<int>(Param(params, specs, "diffusion_samples"));
+    o.replace_known = Param(params, specs, "diffusion_repaint") != 0.0;
     if (o.steps < 1 || o.samples < 1) throw Error("diffusion_steps and diffusion_samples must be >= 1");
     inpainter = diffusion::MakeDiffusionInpainter(LoadModel(TextParam(params, specs, "diffusion_model")), o);
   }

@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "agent/eam/inpainter_input.h"
 #include "agent/policies/navigation_loop.h"
 #include "agent/policies/policy.h"
 
@@ -16,6 +17,8 @@ namespace zsn::agent {
 
 // The EAM's declared parameters (with defaults).
 const std::vector<ParamSpec>& EamParams();
+// The inpainter's wall rule from the eam_wall_* parameters.
+eam::WallRule WallRuleFrom(const Params& params, const std::vector<ParamSpec>& specs);
 // The factory for an EAM with these parameters; the classifier and the
 // diffusion model are loaded once per process and shared. Unknown classifier
 // names are errors naming the known ones.

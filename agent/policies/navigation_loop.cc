@@ -116,6 +116,14 @@ class NavigationLoop final : public Policy {
     *out = eam_->Export();
     return true;
   }
+  bool room_map_predicted_now(RoomTypeMap* out) const override {
+    if (!eam_) return false;
+    if (eam_->room_oracle() || !eam_->config().diffusion) return room_map(out);
+    eam::EnvironmentalAttributesMap copy(*eam_);  // its obstacles as of the last plan, a few steps ago
+    copy.Predict(Eigen::Vector2d(last_pose_.x, last_pose_.y));
+    *out = copy.Export();
+    return true;
+  }
   PolicyStats stats() const override {
     PolicyStats s = stats_;
     s.approaching_at_end = chasing_ && !candidate_ && last_action_ != api::Action::kStop;

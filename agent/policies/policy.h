@@ -112,6 +112,11 @@ class Policy {
   // A policy that keeps a room-type map (an EAM) exposes it, for the harness
   // to score SUC and EPP and to draw; others return false.
   virtual bool room_map(RoomTypeMap* /*out*/) const { return false; }
+  // The same with the unseen cells predicted now (an inpainter call on a copy
+  // of the map, so the agent's own map and its later steps are untouched):
+  // for the harness to score the prediction at fixed observed shares
+  // (`zsonbench eval eam`). A map without a predictor gives room_map's.
+  virtual bool room_map_predicted_now(RoomTypeMap* out) const { return room_map(out); }
   // Privileged configurations only (see Privileged): whether the policy can
   // use this ground truth (false: it has nothing to put it in, e.g. no room
   // map); kept for every episode from the next Reset on.

@@ -97,6 +97,7 @@ struct TrainArgs {
   int threads = 2;
   ModelConfig model;
   TrainOptions train;
+  std::string eam_pairs;  // pairs of the EAM's own maps (zsonbench train eam-pairs)
 };
 
 void Train(const TrainArgs& a) {
@@ -109,13 +110,20 @@ void Train(const TrainArgs& a) {
       " --batch " + std::to_string(a.train.batch) + " --procgen-houses " + std::to_string(a.procgen_houses) +
       " --procgen-share " + std::to_string(a.procgen_share) + " --known-weight " + std::to_string(a.train.known_weight) +
       " --channels " + std::to_string(a.model.base_channels) + " --lr " + std::to_string(a.train.lr) + " --threads " +
-      std::to_string(a.threads));
+      std::to_string(a.threads) + (a.eam_pairs.empty() ? "" : " --eam-pairs " + a.eam_pairs + " --pair-share " +
+      std::to_string(a.train.pair_share)) + (a.train.init.empty() ? "" : " --init " + a.train.init));
   const TrainSet set = ReadTrainSet(a.data, a.procgen_houses, a.procgen_share);
   log("plans: " + std::to_string(set.r2v_houses) + " R2V train houses (" + std::to_string(set.r2v_grids) +
       " grids) + " + std::to_string(set.procgen_grids) + " procgen-train windows from " +
       std::to_string(a.procgen_houses) + " houses; grid " + std::to_string(a.model.size) + " x " +
       std::to_string(a.model.size) + " cells of " + std::to_string(a.model.cell) + " m");
-  TrainResult r = TrainDiffusion(set.grids, set.weights, a.model, a.train, log);
+  std::vector<ObservedPlan> pairs;
+  if (!a.eam_pairs.empty()) {
+    pairs = ReadPlanPairs(a.eam_pairs);
+    log("pairs of the EAM's maps: " + std::to_string(pairs.size()) + " from " + a.eam_pairs + ", " +
+        std::to_string(a.train.pair_share) + " of the draws");
+  }
+  TrainResult r = TrainDiffusion(set.grids, set.weights, a.model, a.train, log, pairs);
   log("parameters: " + std::to_string(r.model->parameters()));
   r.model->Save(a.out, {{"trained_by", "zsonbench train diffusion"}, {"seed", std::to_string(a.train.seed)}});
   log("model saved to " + a.out);
@@ -337,6 +345,9 @@ void AddDiffusionCommands(CLI::App& train, CLI::App& eval) {
   t->add_option("--known-weight", ta->train.known_weight, "loss weight of the observed cells (unobserved: 1)")
       ->capture_default_str();
   t->add_option("--threads", ta->threads, "libtorch threads")->capture_default_str();
+  t->add_option("--eam-pairs", ta->eam_pairs, "pairs of the EAM's own maps and their plans (zsonbench train eam-pairs)");
+  t->add_option("--pair-share", ta->train.pair_share, "share of the draws that are such pairs")->capture_default_str();
+  t->add_option("--init", ta->train.init, "a model directory to start from (fine-tuning)");
   t->add_option("--log-every", ta->train.log_every, "steps between log lines")->capture_default_str();
   t->callback([ta] { Train(*ta); });
 

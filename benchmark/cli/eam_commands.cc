@@ -17,6 +17,8 @@
 #include "benchmark/cli/training_log.h"
 #include "scenes/dataset/recipe.h"
 #include "benchmark/harness/eam_eval.h"
+#include "benchmark/harness/inpainter_pairs.h"
+#include "agent/diffusion/training/plan_pairs.h"
 #include "sim/api/error.h"
 #include "sim/api/file_io.h"
 
@@ -29,6 +31,7 @@ struct EamArgs {
   std::string datasets = "procgen-val:long.jsonl.gz,r2v-val";
   std::string classifiers = "sbert,sbert-base,naive-bayes";
   std::string diffusion = "on,off";
+  std::string shares = "0.2,0.4,0.6,0.8";
   std::vector<std::string> params;
   std::string out = "results/eam-eval";
   bool json = false;
@@ -86,20 +89,76 @@ void Plot(const bench::EamEvalReport& r, const std::string& out) {
   }
 }
 
+nlohmann::ordered_json ShareJson(const std::vector<bench::EamShareRow>& shares) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const bench::EamShareRow& s : shares) {
+    out.push_back({{"share", s.share}, {"n", s.n}, {"epp", Finite(s.epp.mean)}, {"epp_lo", Finite(s.epp.lo)},
+                   {"epp_hi", Finite(s.epp.hi)}, {"predicted_precision", Finite(s.precision)},
+                   {"predicted_outside", Finite(s.outside)}, {"perfect_epp", Finite(s.perfect)},
+                   {"offline_epp", Finite(s.offline_epp)}, {"offline_precision", Finite(s.offline_precision)},
+                   {"wall_precision", Finite(s.wall_precision)}, {"wall_recall", Finite(s.wall_recall)},
+                   {"input_rooms_right", Finite(s.input_rooms_right)}});
+  }
+  return out;
+}
+
+// One row per (exploration, share reached).
+std::string SharesCsv(const bench::EamEvalReport& r) {
+  std::string csv = "dataset,episode_id,classifier,diffusion,share,observed,step,epp,predicted_precision,"
+                    "predicted_outside,perfect_epp,offline_epp,offline_precision,wall_precision,wall_recall,"
+                    "input_rooms_right\n";
+  for (const auto& e : r.episodes) {
+    for (const bench::ShareScore& s : e.at_share) {
+      char buf[320];
+      std::snprintf(buf, sizeof buf, "%.2f,%.6f,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", s.share, s.observed,
+                    s.step, s.epp, s.precision, s.outside, s.perfect, s.offline_epp, s.offline_precision,
+                    s.wall_precision, s.wall_recall, s.input_rooms_right);
+      csv += e.dataset + "," + e.episode_id + "," + e.classifier + "," + (e.diffusion ? "1" : "0") + "," + buf;
+    }
+  }
+  return csv;
+}
+
+void PrintShares(const bench::EamEvalReport& r) {
+  std::printf("\nEPP at fixed observed shares (a prediction made the first step the share is reached), beside the "
+              "perfect predictor and the same inpainter given the true plan on the same seen area (offline)\n");
+  std::printf("%-12s %-9s %5s %3s  %-20s %-7s %-8s %-9s %-12s %-9s %-9s %-9s\n", "classifier", "diffusion", "share", "n",
+              "EPP %", "prec %", "out %", "perfect %", "offline %", "off prec", "walls P/R", "input ok");
+  for (const auto& row : r.rows) {
+    for (const bench::EamShareRow& s : row.shares) {
+      char epp[32], walls[24];
+      std::snprintf(epp, sizeof epp, "%.1f [%.1f, %.1f]", Pct(s.epp.mean), Pct(s.epp.lo), Pct(s.epp.hi));
+      std::snprintf(walls, sizeof walls, "%.0f/%.0f", Pct(s.wall_precision), Pct(s.wall_recall));
+      std::printf("%-12s %-9s %5.0f %3d  %-20s %-7.1f %-8.1f %-9.1f %-12.1f %-9.1f %-9s %-9.1f\n", row.classifier.c_str(),
+                  row.diffusion ? "on" : "off", 100.0 * s.share, s.n, epp, Pct(s.precision), Pct(s.outside),
+                  Pct(s.perfect), Pct(s.offline_epp), Pct(s.offline_precision), walls, Pct(s.input_rooms_right));
+    }
+  }
+}
+
+// NAME=VALUE policy parameters.
+agent::Params ParseParams(const std::vector<std::string>& given) {
+  agent::Params out;
+  for (const std::string& p : given) {
+    const size_t eq = p.find('=');
+    if (eq == std::string::npos) throw Error("--param " + p + ": expected NAME=VALUE");
+    out[p.substr(0, eq)] = agent::ParamValue::Parse(p.substr(eq + 1));
+  }
+  return out;
+}
+
 void Run(EamArgs& a) {
   a.options.datasets = SplitList(a.datasets);
   a.options.classifiers = SplitList(a.classifiers);
+  a.options.shares.clear();
+  for (const std::string& x : SplitList(a.shares)) a.options.shares.push_back(std::stod(x));
   a.options.diffusion.clear();
   for (const std::string& d : SplitList(a.diffusion)) {
     if (d == "on") a.options.diffusion.push_back(1);
     else if (d == "off") a.options.diffusion.push_back(0);
     else throw Error("--diffusion: '" + d + "' is neither on nor off");
   }
-  for (const std::string& p : a.params) {
-    const size_t eq = p.find('=');
-    if (eq == std::string::npos) throw Error("--param " + p + ": expected NAME=VALUE");
-    a.options.params[p.substr(0, eq)] = agent::ParamValue::Parse(p.substr(eq + 1));
-  }
+  a.options.params = ParseParams(a.params);
   const bench::EamEvalReport r = bench::EvaluateEam(a.options);
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (const auto& row : r.rows) {
@@ -112,7 +171,9 @@ void Run(EamArgs& a) {
                     {"predictions_per_episode", row.predictions_per_episode},
                     {"predict_s_per_call", row.predict_s_per_call}, {"eam_ms_per_step", row.eam_ms_per_step},
                     {"agent_ms_per_step", row.agent_ms_per_step}, {"slowest_episode", row.slowest_episode},
-                    {"slowest_episode_s", row.slowest_episode_s}, {"failures", row.failures}});
+                    {"slowest_episode_s", row.slowest_episode_s}, {"failures", row.failures},
+                    {"list_ceiling_area", Finite(row.list_ceiling_area)},
+                    {"list_ceiling_rooms", Finite(row.list_ceiling_rooms)}, {"at_share", ShareJson(row.shares)}});
   }
   fs::create_directories(a.out);
   std::string csv = "dataset,episode_id,classifier,diffusion,steps,suc,epp,epp_exploring,suc_no_living,"
@@ -125,6 +186,7 @@ void Run(EamArgs& a) {
            e.failure + "\"\n";
   }
   api::WriteFileAtomic((fs::path(a.out) / "episodes.csv").string(), csv);
+  api::WriteFileAtomic((fs::path(a.out) / "shares.csv").string(), SharesCsv(r));
   api::WriteFileAtomic((fs::path(a.out) / "table.json").string(), rows.dump(1) + "\n");
   Plot(r, a.out);
   if (a.json) {
@@ -144,6 +206,12 @@ void Run(EamArgs& a) {
                 Pct(row.observed_share), row.predictions_per_episode, row.predict_s_per_call, row.eam_ms_per_step);
   }
   for (const auto& row : r.rows) {
+    if (std::isfinite(row.list_ceiling_area)) {
+      std::printf("%s on the true rooms' whole object lists: %.1f%% of the floor area, %.1f%% of the rooms right\n",
+                  row.classifier.c_str(), Pct(row.list_ceiling_area), Pct(row.list_ceiling_rooms));
+    }
+  }
+  for (const auto& row : r.rows) {
     std::printf("slowest %s/%s: %s, %.1f s of agent time; %d failed\n", row.classifier.c_str(),
                 row.diffusion ? "on" : "off", row.slowest_episode.c_str(), row.slowest_episode_s, row.failures);
   }
@@ -151,6 +219,7 @@ void Run(EamArgs& a) {
               a.options.score_every);
   std::printf("SUC-LR: SUC without living-room cells; prec: predicted cells of the right type. Rows, table.json and "
               "the SUC/EPP curve in %s\n", a.out.c_str());
+  PrintShares(r);
 }
 
 struct VisualArgs {
@@ -226,6 +295,26 @@ void TrainVisual(const VisualArgs& a) {
   log("saved to " + a.out);
 }
 
+struct PairArgs {
+  bench::PairOptions options;
+  std::string datasets = "procgen-train,r2v-train";
+  std::string classifiers = "sbert,naive-bayes";
+  std::string out = ".cache/zsonbench/eam-pairs.bin";
+  std::vector<std::string> params;
+};
+
+void MakePairs(PairArgs& a) {
+  a.options.datasets = SplitList(a.datasets);
+  a.options.classifiers = SplitList(a.classifiers);
+  a.options.params = ParseParams(a.params);
+  const bench::PairReport r = bench::MakeInpainterPairs(a.options);
+  if (fs::path(a.out).has_parent_path()) fs::create_directories(fs::path(a.out).parent_path());
+  agent::diffusion::WritePlanPairs(a.out, r.pairs);
+  std::printf("%zu pairs from %d explorations (%d failed, %d maps with too little known skipped) written to %s\n",
+              r.pairs.size(), r.explorations, r.failures, r.skipped, a.out.c_str());
+  if (r.failures > 0) throw Error("eam pairs: " + std::to_string(r.failures) + " explorations failed");
+}
+
 }  // namespace
 
 void AddEamCommands(CLI::App& train, CLI::App& eval) {
@@ -244,6 +333,21 @@ void AddEamCommands(CLI::App& train, CLI::App& eval) {
   t->add_option("--out", v->out, "the model's folder")->capture_default_str();
   t->callback([v] { TrainVisual(*v); });
 
+  auto pa = std::make_shared<PairArgs>();
+  auto* p = train.add_subcommand("eam-pairs", "the inpainter's training pairs from the EAM's own maps on training houses "
+                                              "(for zsonbench train diffusion --eam-pairs)");
+  p->add_option("--datasets", pa->datasets, "training data sets (comma-separated)")->capture_default_str();
+  p->add_option("--houses", pa->options.houses, "houses per data set")->capture_default_str();
+  p->add_option("--starts", pa->options.starts, "episodes (starts) per house")->capture_default_str();
+  p->add_option("--classifiers", pa->classifiers, "room classifiers, one per start in turn")->capture_default_str();
+  p->add_option("--max-steps", pa->options.max_steps, "step budget of one exploration")->capture_default_str();
+  p->add_option("-j,--workers", pa->options.workers, "worker threads")->capture_default_str();
+  p->add_option("--seed", pa->options.seed, "the agent's seed")->capture_default_str();
+  p->add_option("--out", pa->out, "the pairs file")->capture_default_str();
+  p->add_option("--param", pa->params, "NAME=VALUE for an eam-frontier parameter (repeatable; the eam_wall_* rule "
+                "must be the one the model will be used with)");
+  p->callback([pa] { MakePairs(*pa); });
+
   auto a = std::make_shared<EamArgs>();
   auto* e = eval.add_subcommand("eam", "the EAM's component validation: SUC and EPP per room classifier, diffusion on/off");
   e->add_option("--datasets", a->datasets, "data sets (comma-separated), each NAME or NAME:EPISODE_FILE")
@@ -254,6 +358,8 @@ void AddEamCommands(CLI::App& train, CLI::App& eval) {
   e->add_option("--diffusion", a->diffusion, "on, off or on,off")->capture_default_str();
   e->add_option("--max-steps", a->options.max_steps, "step budget of one exploration")->capture_default_str();
   e->add_option("--score-every", a->options.score_every, "steps between scores of the curve")->capture_default_str();
+  e->add_option("--shares", a->shares, "observed shares of the navigable area at which EPP is scored (comma-separated; "
+                "\"\": none)")->capture_default_str();
   e->add_option("-j,--workers", a->options.workers, "worker threads")->capture_default_str();
   e->add_option("--param", a->params, "NAME=VALUE for an eam-frontier parameter (repeatable)");
   e->add_option("--seed", a->options.seed, "the agent's seed")->capture_default_str();

@@ -11,6 +11,9 @@
 #include <set>
 #include <thread>
 
+#include "agent/diffusion/model.h"
+#include "agent/eam/room_classifiers.h"
+#include "agent/policies/eam_policy.h"
 #include "benchmark/harness/run_episode.h"
 #include "scenes/dataset/recipe.h"
 #include "sim/api/error.h"
@@ -27,11 +30,6 @@ struct Task {
   size_t combo;  // index into combos
 };
 
-struct House {
-  std::string dataset, folder;
-  sim::Episode episode;
-};
-
 double Mean(const std::vector<double>& v) {
   if (v.empty()) return std::nan("");
   double s = 0.0;
@@ -39,14 +37,72 @@ double Mean(const std::vector<double>& v) {
   return s / v.size();
 }
 
+// The inpainter the policy would build from these parameters, for the offline
+// ceiling (the same model, steps and samples).
+std::shared_ptr<const agent::diffusion::Inpainter> OfflineInpainter(const agent::Params& params) {
+  const std::vector<agent::ParamSpec>& specs = agent::EamParams();
+  agent::diffusion::SamplerOptions o;
+  o.steps = static_cast<int>(agent::Param(params, specs, "diffusion_steps"));
+  o.samples = static_cast<int>(agent::Param(params, specs, "diffusion_samples"));
+  o.replace_known = agent::Param(params, specs, "diffusion_repaint") != 0.0;
+  return agent::diffusion::MakeDiffusionInpainter(
+      agent::diffusion::DiffusionModel::Load(agent::TextParam(params, specs, "diffusion_model")), o);
+}
+
+// The classifier on the true rooms' object lists of the evaluated houses.
+void ListCeilingOf(EamEvalRow& row, const std::vector<EvalHouse>& houses, SceneCache& scenes, const agent::Params& params) {
+  row.list_ceiling_rooms = row.list_ceiling_area = std::nan("");
+  agent::eam::ClassifierPaths paths;
+  const std::vector<agent::ParamSpec>& specs = agent::EamParams();
+  paths.sbert = agent::TextParam(params, specs, "sbert_model");
+  paths.sbert_base = agent::TextParam(params, specs, "sbert_base_model");
+  paths.naive_bayes = agent::TextParam(params, specs, "naive_bayes_model");
+  paths.visual = agent::TextParam(params, specs, "visual_model");
+  const agent::eam::RoomClassifier c = agent::eam::LoadRoomClassifier(row.classifier, paths);
+  if (!c.scene) return;
+  ListCeiling total;
+  for (const EvalHouse& h : houses) {
+    const ListCeiling l = ClassifyRoomLists(scenes.Get((fs::path(h.folder) / h.episode.scene).string())->layout(), *c.scene);
+    total.rooms += l.rooms, total.rooms_right += l.rooms_right, total.area += l.area, total.area_right += l.area_right;
+  }
+  if (total.rooms > 0) row.list_ceiling_rooms = static_cast<double>(total.rooms_right) / total.rooms;
+  if (total.area > 0) row.list_ceiling_area = total.area_right / total.area;
+}
+
+// Means over the episodes that reached each share.
+std::vector<EamShareRow> ShareRows(const std::vector<const EamEvalEpisode*>& episodes, const std::vector<double>& shares,
+                                   uint64_t seed) {
+  std::vector<EamShareRow> rows;
+  for (size_t k = 0; k < shares.size(); ++k) {
+    EamShareRow row;
+    row.share = shares[k];
+    std::vector<double> epp, prec, out, perfect, off, offp, wp, wr, ir;
+    auto add = [](std::vector<double>& v, double x) {
+      if (std::isfinite(x)) v.push_back(x);
+    };
+    for (const EamEvalEpisode* e : episodes) {
+      if (k >= e->at_share.size()) continue;
+      const ShareScore& a = e->at_share[k];
+      ++row.n;
+      add(epp, a.epp), add(prec, a.precision), add(out, a.outside), add(perfect, a.perfect), add(off, a.offline_epp);
+      add(offp, a.offline_precision), add(wp, a.wall_precision), add(wr, a.wall_recall), add(ir, a.input_rooms_right);
+    }
+    row.epp = BootstrapMean(epp, seed + 20 + k);
+    row.precision = Mean(prec), row.outside = Mean(out), row.perfect = Mean(perfect), row.offline_epp = Mean(off);
+    row.offline_precision = Mean(offp), row.wall_precision = Mean(wp), row.wall_recall = Mean(wr);
+    row.input_rooms_right = Mean(ir);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 }  // namespace
 
-EamEvalReport EvaluateEam(const EamEvalOptions& o) {
-  if (o.houses < 1 || o.max_steps < 1 || o.score_every < 1) throw Error("eval eam: houses, max steps and score_every must be >= 1");
-  if (o.classifiers.empty() || o.diffusion.empty() || o.datasets.empty()) throw Error("eval eam: nothing to evaluate");
-  const std::string cache = o.cache_dir.empty() ? scenes::DefaultCacheDir() : o.cache_dir;
-  std::vector<House> houses;
-  for (const std::string& entry : o.datasets) {
+std::vector<EvalHouse> FirstHouses(const std::vector<std::string>& datasets, int houses, int per_house,
+                                   const std::string& cache_dir) {
+  const std::string cache = cache_dir.empty() ? scenes::DefaultCacheDir() : cache_dir;
+  std::vector<EvalHouse> out;
+  for (const std::string& entry : datasets) {
     // "name" or "name:episode file" (in the data set's folder).
     const size_t colon = entry.find(':');
     const std::string name = entry.substr(0, colon);
@@ -54,16 +110,38 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
     const std::string folder = scenes::DatasetFolder(name, cache);
     const fs::path episodes = fs::path(folder) / file;
     if (!fs::exists(episodes)) {
-      throw Error("eval eam: no episodes for data set '" + name + "' (looked for " + episodes.string() +
+      throw Error("no episodes for data set '" + name + "' (looked for " + episodes.string() +
                   "); make them with zsonbench scenes build " + name + " and zsonbench episodes make " + name);
     }
-    std::set<std::string> scenes_taken;
+    std::map<std::string, int> taken;
     for (const sim::Episode& e : sim::ReadEpisodes(episodes.string())) {
-      if (static_cast<int>(scenes_taken.size()) >= o.houses) break;
-      if (!scenes_taken.insert(e.scene).second) continue;
-      houses.push_back({name, folder, e});
+      auto it = taken.find(e.scene);
+      if (it == taken.end()) {
+        if (static_cast<int>(taken.size()) >= houses) continue;
+        it = taken.emplace(e.scene, 0).first;
+      }
+      if (it->second >= per_house) continue;
+      ++it->second;
+      out.push_back({name, folder, e});
     }
   }
+  return out;
+}
+
+std::shared_ptr<const sim::SceneModel> SceneCache::Get(const std::string& path) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::shared_ptr<const sim::SceneModel> scene = scenes_[path].lock();
+  if (!scene) {
+    scene = sim::SceneModel::Load(path);
+    scenes_[path] = scene;
+  }
+  return scene;
+}
+
+EamEvalReport EvaluateEam(const EamEvalOptions& o) {
+  if (o.houses < 1 || o.max_steps < 1 || o.score_every < 1) throw Error("eval eam: houses, max steps and score_every must be >= 1");
+  if (o.classifiers.empty() || o.diffusion.empty() || o.datasets.empty()) throw Error("eval eam: nothing to evaluate");
+  const std::vector<EvalHouse> houses = FirstHouses(o.datasets, o.houses, 1, o.cache_dir);
   std::vector<std::pair<std::string, int>> combos;
   for (const std::string& c : o.classifiers) {
     for (int d : o.diffusion) combos.emplace_back(c, d);
@@ -75,28 +153,28 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
     p["diffusion"] = d;
     agent::PolicyRegistry::Default().Make("eam-frontier", p);
   }
+  for (size_t k = 0; k < o.shares.size(); ++k) {
+    if (!(o.shares[k] > 0.0 && o.shares[k] <= 1.0) || (k > 0 && o.shares[k] <= o.shares[k - 1])) {
+      throw Error("eval eam: observed shares must ascend within (0, 1]");
+    }
+  }
+  std::shared_ptr<const agent::diffusion::Inpainter> offline;
+  const double min_floor = agent::Param(o.params, agent::EamParams(), "eam_min_floor");
+  const agent::eam::WallRule wall_rule = agent::WallRuleFrom(o.params, agent::EamParams());
+  if (!o.shares.empty() && std::count(o.diffusion.begin(), o.diffusion.end(), 1) > 0) offline = OfflineInpainter(o.params);
   std::vector<Task> tasks;
   for (size_t h = 0; h < houses.size(); ++h) {
     for (size_t c = 0; c < combos.size(); ++c) tasks.push_back({h, c});
   }
   std::vector<EamEvalEpisode> results(tasks.size());
   std::atomic<size_t> next{0}, done{0};
-  std::mutex scene_mutex;
-  std::map<std::string, std::weak_ptr<const sim::SceneModel>> scenes;
+  std::mutex log_mutex;
+  SceneCache scenes;
   auto work = [&] {
     for (size_t t = next++; t < tasks.size(); t = next++) {
-      const House& h = houses[tasks[t].house];
+      const EvalHouse& h = houses[tasks[t].house];
       const auto& [classifier, diffusion] = combos[tasks[t].combo];
-      std::shared_ptr<const sim::SceneModel> scene;
-      {
-        std::lock_guard<std::mutex> lock(scene_mutex);
-        const std::string path = (fs::path(h.folder) / h.episode.scene).string();
-        scene = scenes[path].lock();
-        if (!scene) {
-          scene = sim::SceneModel::Load(path);
-          scenes[path] = scene;
-        }
-      }
+      const std::shared_ptr<const sim::SceneModel> scene = scenes.Get((fs::path(h.folder) / h.episode.scene).string());
       EpisodeSettings s;
       s.policy = "eam-frontier";
       s.params = o.params;
@@ -106,6 +184,7 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
       s.seed = o.seed;
       s.max_steps = o.max_steps;
       s.room_score_every = o.score_every;
+      s.room_score_shares = o.shares;
       const EpisodeResult r = RunEpisode(scene, h.episode, s);
       EamEvalEpisode& e = results[t];
       e.dataset = h.dataset;
@@ -121,7 +200,7 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
       if (!r.telemetry.has_room_map) e.suc = e.epp = e.suc_no_living = e.predicted_precision = std::nan("");
       e.observed_share = r.telemetry.observed_share;
       if (std::getenv("ZSN_EAM_DEBUG") && r.telemetry.has_room_map) {
-        std::lock_guard<std::mutex> lock(scene_mutex);
+        std::lock_guard<std::mutex> lock(log_mutex);
         for (int g = 0; g < api::kNumRoomTypes; ++g) {
           int n = 0;
           for (int v : r.telemetry.confusion[g]) n += v;
@@ -145,6 +224,16 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
       }
       if (exploring.empty() && std::isfinite(e.epp)) exploring.push_back(e.epp);
       e.epp_exploring = Mean(exploring);
+      if (r.failure.empty()) {
+        const sim::NavGrid& nav = scene->nav();
+        const RoomTruth truth{nav.room_type(), Eigen::Vector2d(nav.spec().origin.x(), nav.spec().origin.y()), nav.spec().cell};
+        for (const RoomMapAtShare& a : r.telemetry.room_at_share) {
+          ShareScore sc = ScoreAtShare(a.map, a.robot, truth, scene->layout(), diffusion ? offline.get() : nullptr, min_floor,
+                                       wall_rule);
+          sc.share = a.share, sc.observed = a.observed, sc.step = a.step;
+          e.at_share.push_back(sc);
+        }
+      }
       const size_t finished = ++done;
       if (o.progress && (finished % 10 == 0 || finished == tasks.size())) {
         std::fprintf(stderr, "eval eam: %zu / %zu explorations\n", finished, tasks.size());
@@ -162,6 +251,7 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
     row.classifier = combos[c].first;
     row.diffusion = combos[c].second != 0;
     std::vector<double> suc, epp, nl, prec, share;
+    std::vector<const EamEvalEpisode*> scored;
     std::vector<std::vector<double>> sc(points), ec(points);
     double eam_s = 0.0, agent_s = 0.0, predict_s = 0.0;
     long steps = 0, calls = 0;
@@ -174,6 +264,7 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
         continue;
       }
       ++episodes;
+      scored.push_back(&e);
       if (std::isfinite(e.suc)) suc.push_back(e.suc);
       if (std::isfinite(e.epp_exploring)) epp.push_back(e.epp_exploring);
       if (std::isfinite(e.suc_no_living)) nl.push_back(e.suc_no_living);
@@ -216,6 +307,8 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
       row.suc_curve.push_back(Mean(sc[k]));
       row.epp_curve.push_back(Mean(ec[k]));
     }
+    row.shares = ShareRows(scored, o.shares, o.seed);
+    ListCeilingOf(row, houses, scenes, o.params);
     report.rows.push_back(std::move(row));
   }
   report.episodes = std::move(results);

@@ -102,6 +102,23 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
       if (settings.room_score_every > 0 && env.steps() % settings.room_score_every == 0 && policy->room_map(&room_map)) {
         r.telemetry.room_curve.push_back({env.steps(), ScoreRoomMap(room_map, truth)});
       }
+      const size_t next_share = r.telemetry.room_at_share.size();
+      if (next_share < settings.room_score_shares.size() &&
+          coverage.observed_share() >= settings.room_score_shares[next_share]) {
+        // Every share reached at this step is scored on the same map.
+        RoomMapAtShare at;
+        at.observed = coverage.observed_share();
+        at.step = env.steps();
+        at.robot = Eigen::Vector2d(o.pose.x, o.pose.y);
+        if (policy->room_map_predicted_now(&at.map)) {
+          at.score = ScoreRoomMap(at.map, truth);
+          for (size_t k = next_share; k < settings.room_score_shares.size() &&
+                                      at.observed >= settings.room_score_shares[k]; ++k) {
+            at.share = settings.room_score_shares[k];
+            r.telemetry.room_at_share.push_back(at);
+          }
+        }
+      }
     }
     if (policy->room_map(&room_map)) {
       r.telemetry.has_room_map = true;

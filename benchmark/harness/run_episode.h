@@ -34,6 +34,11 @@ struct EpisodeSettings {
   // oracle is `detector` above, ideal).
   std::vector<std::string> oracles;
   int room_score_every = 0;  // > 0: also score the policy's room map every this many steps (room_curve)
+  // Observed shares of the navigable area (ascending, in (0, 1]): the first
+  // step the harness's coverage reaches each, the policy's room map with a
+  // prediction made then (Policy::room_map_predicted_now) is kept and scored
+  // (room_at_share): the paper's EPP at a fixed observed share.
+  std::vector<double> room_score_shares;
   // Called after every step with the step count and the policy (pictures of
   // the agent's maps); it must not change the episode.
   std::function<void(int step, const agent::Policy& policy)> observer;
@@ -45,6 +50,15 @@ struct EpisodeSettings {
 // A policy's room-type map scored at one step (SUC / EPP against the truth).
 struct RoomScoreAt {
   int step = 0;
+  RoomMapScore score;
+};
+
+struct RoomMapAtShare {
+  double share = 0.0;         // the share asked for
+  double observed = 0.0;      // the coverage's share at that step (>= share)
+  int step = 0;
+  Eigen::Vector2d robot = Eigen::Vector2d::Zero();
+  agent::RoomTypeMap map;     // predicted then
   RoomMapScore score;
 };
 
@@ -69,6 +83,7 @@ struct EpisodeTelemetry {
   RoomMapScore room;
   std::vector<std::vector<int>> confusion;  // observed cells [true type][believed type + 1] at the end
   std::vector<RoomScoreAt> room_curve;    // with EpisodeSettings::room_score_every
+  std::vector<RoomMapAtShare> room_at_share;  // with EpisodeSettings::room_score_shares, the shares reached
 };
 
 struct EpisodeResult {

@@ -47,11 +47,20 @@ void SetLr(torch::optim::AdamW& opt, double lr) {
 }  // namespace
 
 TrainResult TrainDiffusion(const std::vector<PlanGrid>& plans, const std::vector<double>& weights,
-                           const ModelConfig& config, const TrainOptions& o, const DiffusionLogger& log) {
+                           const ModelConfig& config, const TrainOptions& o, const DiffusionLogger& log,
+                           const std::vector<ObservedPlan>& pairs) {
   if (plans.empty()) throw Error("train diffusion: no plans");
   if (!weights.empty() && weights.size() != plans.size()) throw Error("train diffusion: one weight per plan");
   for (const PlanGrid& g : plans) CheckGrid(g, config.size, /*allow_unknown=*/false, "train diffusion: plan " + g.name);
   if (o.steps < 1 || o.batch < 1) throw Error("train diffusion: steps and batch must be >= 1");
+  if (o.pair_share < 0.0 || o.pair_share > 1.0) throw Error("train diffusion: the pairs' share must be in [0, 1]");
+  if (o.pair_share > 0.0 && (pairs.empty() || !config.conditional)) {
+    throw Error("train diffusion: a share of pairs needs pairs and a conditional model");
+  }
+  for (const ObservedPlan& p : pairs) {
+    CheckGrid(p.plan, config.size, /*allow_unknown=*/false, "train diffusion: pair " + p.plan.name);
+    CheckGrid(p.observed, config.size, /*allow_unknown=*/true, "train diffusion: pair " + p.plan.name);
+  }
   const std::vector<double> w = weights.empty() ? std::vector<double>(plans.size(), 1.0) : weights;
 
   TrainResult result;
@@ -63,6 +72,16 @@ TrainResult TrainDiffusion(const std::vector<PlanGrid>& plans, const std::vector
   std::vector<torch::Tensor> params = net->parameters(), ema_params = ema->parameters();
   {
     torch::NoGradGuard no_grad;
+    if (!o.init.empty()) {
+      const std::unique_ptr<DiffusionModel> init = DiffusionModel::Load(o.init);
+      const ModelConfig& ic = init->config();
+      if (ic.size != config.size || ic.classes != config.classes || ic.base_channels != config.base_channels ||
+          ic.conditional != config.conditional) {
+        throw Error("train diffusion: the model to start from (" + o.init + ") has another shape");
+      }
+      std::vector<torch::Tensor> from = init->impl().net->parameters();
+      for (size_t i = 0; i < params.size(); ++i) params[i].copy_(from[i]);
+    }
     for (size_t i = 0; i < params.size(); ++i) ema_params[i].copy_(params[i]);
   }
   torch::manual_seed(o.seed + 1);
@@ -79,12 +98,22 @@ TrainResult TrainDiffusion(const std::vector<PlanGrid>& plans, const std::vector
   int in_window = 0;
   const int shift_max = config.size / 2;
   for (int step = 1; step <= o.steps; ++step) {
-    std::vector<PlanGrid> batch;
+    std::vector<PlanGrid> batch, seen;  // seen: the agent's observation of a pair, else empty
     batch.reserve(o.batch);
+    seen.resize(o.batch);
     std::vector<int64_t> levels;
     torch::Tensor mask = torch::zeros({o.batch, 1, config.size, config.size}, torch::kFloat);
     float* mp = mask.data_ptr<float>();
     for (int b = 0; b < o.batch; ++b) {
+      if (o.pair_share > 0.0 && rng.Uniform() < o.pair_share) {
+        const ObservedPlan& p = pairs[rng.Int(0, static_cast<int>(pairs.size()) - 1)];
+        const int k = rng.Int(0, 7);
+        batch.push_back(Dihedral(p.plan, k));
+        seen[b] = Dihedral(p.observed, k);
+        levels.push_back(rng.Int(0, config.timesteps - 1));
+        for (size_t i = 0; i < seen[b].cells.size(); ++i) mp[b * seen[b].cells.size() + i] = seen[b].cells[i] != kUnknown;
+        continue;
+      }
       const PlanGrid& g = plans[rng.Pick(w)];
       PlanGrid a = Dihedral(g, rng.Int(0, 7));
       batch.push_back(ShiftWithinMargin(a, rng.Int(-shift_max, shift_max), rng.Int(-shift_max, shift_max)));
@@ -111,7 +140,13 @@ TrainResult TrainDiffusion(const std::vector<PlanGrid>& plans, const std::vector
                                    : o.lr * 0.5 * (1 + std::cos(M_PI * (step - warm) / std::max(1, o.steps - warm)));
     SetLr(opt, lr);
     opt.zero_grad();
-    const torch::Tensor cond = Condition(x0, mask, o.batch, config.classes, config.size);
+    torch::Tensor known = x0;
+    for (int b = 0; b < o.batch; ++b) {
+      if (seen[b].cells.empty()) continue;
+      if (known.is_same(x0)) known = x0.clone();
+      known[b] = EncodePlans({&seen[b]}, config.classes)[0];
+    }
+    const torch::Tensor cond = Condition(known, mask, o.batch, config.classes, config.size);
     // known_weight < 1 gives the observed cells (copied through the
     // conditioning) less of the loss; 1, the shipped setting, is plain mean
     // cross-entropy (0.1 with a 15% procgen share gave 2-5 points less).

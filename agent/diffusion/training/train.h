@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "agent/diffusion/model.h"
+#include "agent/diffusion/training/plan_pairs.h"
 
 namespace zsn::agent::diffusion {
 
@@ -30,6 +31,13 @@ struct TrainOptions {
   double observed_share = 0.8;
   double min_observed = 0.1, max_observed = 0.7;
   double known_weight = 1.0;  // loss weight of observed cells (unobserved: 1)
+  // Pairs of the agent's own maps (plan_pairs.h): the share of the draws that
+  // are pairs, shown with the agent's observation instead of a mask of the
+  // plan (turned by the same rotation/flip as their plan, not shifted: the
+  // agent's window is placed as the agent places it).
+  double pair_share = 0.0;
+  // A model directory to start from (fine-tuning); empty: from scratch.
+  std::string init;
 };
 
 struct LossPoint {
@@ -47,7 +55,8 @@ struct TrainResult {
 
 // `weights` (one per plan, or empty for equal) sets how often each plan is drawn.
 TrainResult TrainDiffusion(const std::vector<PlanGrid>& plans, const std::vector<double>& weights,
-                           const ModelConfig& config, const TrainOptions& options, const DiffusionLogger& log);
+                           const ModelConfig& config, const TrainOptions& options, const DiffusionLogger& log,
+                           const std::vector<ObservedPlan>& pairs = {});
 
 // A plan moved by (dr, dc) cells, outside filling what comes in; the shift
 // never pushes a non-outside cell off the grid (it is clamped to the margin).

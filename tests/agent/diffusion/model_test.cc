@@ -165,6 +165,65 @@ TEST(TrainDiffusion, LearnsAPlanAndInpaintsItsHiddenHalf) {
   EXPECT_THROW(TrainDiffusion({PlanGrid(8, kOutside)}, {}, Small(), o, [](const std::string&) {}), FormatError);
 }
 
+TEST(TrainDiffusion, PairsOfTheAgentsMapsTeachItWhatLiesBehindWhatTheAgentSaw) {
+  // The agent calls the bedroom an office (a wrong type, no walls, no door)
+  // and has not seen the kitchen: trained on that pair alone (turned, not
+  // shifted) the model puts the kitchen behind the office, without RePaint
+  // forcing the observed cells. (An inpainter keeps the observed cells as
+  // given; the model's answer there is not returned.)
+  ObservedPlan pair;
+  pair.plan = Plan();
+  pair.observed = PlanGrid(16, kUnknown);
+  const uint8_t office = static_cast<uint8_t>(api::RoomType::kOffice);
+  for (int r = 2; r < 14; ++r) {
+    for (int c = 2; c < 8; ++c) pair.observed.at(r, c) = office;
+  }
+  TrainOptions o;
+  o.steps = 200;
+  o.batch = 8;
+  o.lr = 3e-3;
+  o.log_every = 100;
+  o.pair_share = 1.0;
+  const TrainResult r = TrainDiffusion({Plan()}, {}, Small(), o, [](const std::string&) {}, {pair});
+  std::shared_ptr<const DiffusionModel> m(r.model.get(), [](const DiffusionModel*) {});
+  SamplerOptions so{10, 1, 4, 0};
+  so.replace_known = false;
+  const RoomPrediction p = MakeDiffusionInpainter(m, so)->Inpaint(pair.observed);
+  int hidden = 0, kitchen = 0, floor = 0, outside = 0, outside_floor = 0;
+  for (int i = 0; i < 256; ++i) {
+    if (pair.observed.cells[i] != kUnknown) continue;
+    if (pair.plan.cells[i] == kKitchen) ++hidden, kitchen += p.Argmax(i) == kKitchen, floor += p.floor[i] > 0.5f;
+    if (pair.plan.cells[i] == kOutside) ++outside, outside_floor += p.floor[i] > 0.5f;
+  }
+  EXPECT_GT(kitchen, 0.8 * hidden) << kitchen << " of " << hidden;
+  EXPECT_GT(floor, 0.8 * hidden) << floor << " of " << hidden;  // a room there...
+  EXPECT_LT(outside_floor, 0.2 * outside) << outside_floor << " of " << outside;  // ...and none outside the house
+  // A share of pairs without pairs, or a share out of [0, 1], is an error.
+  EXPECT_THROW(TrainDiffusion({Plan()}, {}, Small(), o, [](const std::string&) {}), Error);
+  o.pair_share = 1.5;
+  EXPECT_THROW(TrainDiffusion({Plan()}, {}, Small(), o, [](const std::string&) {}, {pair}), Error);
+}
+
+TEST(TrainDiffusion, FineTuningStartsFromTheSavedWeights) {
+  TrainOptions o;
+  o.steps = 150;
+  o.batch = 8;
+  o.lr = 3e-3;
+  o.log_every = 50;
+  const TrainResult first = TrainDiffusion({Plan()}, {}, Small(), o, [](const std::string&) {});
+  const fs::path dir = TempDir("init");
+  first.model->Save(dir.string(), {});
+  o.init = dir.string();
+  o.steps = 50;
+  const TrainResult tuned = TrainDiffusion({Plan()}, {}, Small(), o, [](const std::string&) {});
+  // Its first losses are those of a trained model, far below a fresh one's.
+  EXPECT_LT(tuned.curve.front().loss, 0.5 * first.curve.front().loss);
+  ModelConfig wider = Small();
+  wider.base_channels = 32;
+  EXPECT_THROW(TrainDiffusion({Plan()}, {}, wider, o, [](const std::string&) {}), Error);
+  fs::remove_all(dir);
+}
+
 TEST(ShiftWithinMargin, MovesThePlanButNeverOffTheGrid) {
   const PlanGrid g = Plan();
   const PlanGrid s = ShiftWithinMargin(g, 5, -5);  // the margin is one cell

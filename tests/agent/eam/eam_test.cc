@@ -139,6 +139,65 @@ TEST(EamObjectLayer, SightingsRaiseItAndEmptyViewsLowerIt) {
   EXPECT_TRUE(m.seen(m.ToCell(Eigen::Vector2d(1.0, 0.0))));
 }
 
+TEST(EamExploration, AReadingClampedAtMaxDepthSeesNoFloorBeyondTheNearestSurface) {
+  // Through a window nothing is hit: the floor outside is not seen.
+  const api::SensorSpec s;
+  EnvironmentalAttributesMap window = Map();
+  window.Observe(Frame(s.max_depth), s, {});
+  EXPECT_FALSE(window.seen(window.ToCell(Eigen::Vector2d(3.0, 0.0))));
+  EXPECT_FALSE(window.seen(window.ToCell(Eigen::Vector2d(1.0, 0.0))));
+  EnvironmentalAttributesMap wall = Map();
+  wall.Observe(Frame(4.0), s, {});
+  EXPECT_TRUE(wall.seen(wall.ToCell(Eigen::Vector2d(3.0, 0.0))));
+  EXPECT_TRUE(wall.seen(wall.ToCell(Eigen::Vector2d(1.0, 0.0))));
+}
+
+TEST(EamExploration, ASurfaceSeenAtWallHeightIsMarkedTall) {
+  // A wall 3 m ahead shows the camera points between 2.05 and 2.45 m high; one
+  // 1.5 m ahead does not (the view ends at 1.8 m there).
+  const api::SensorSpec s;
+  auto tall_cells = [](const EnvironmentalAttributesMap& m, double x0, double x1) {
+    const RoomTypeMap e = m.Export();
+    int n = 0, elsewhere = 0;
+    for (int r = 0; r < e.rows; ++r) {
+      for (int c = 0; c < e.cols; ++c) {
+        if (!e.tall[static_cast<size_t>(r) * e.cols + c]) continue;
+        const double x = e.Center(r, c).x();
+        (x >= x0 && x <= x1 ? n : elsewhere) += 1;
+      }
+    }
+    return std::make_pair(n, elsewhere);
+  };
+  EnvironmentalAttributesMap far = Map();
+  far.Observe(Frame(3.0), s, {});
+  const auto [at_wall, off_wall] = tall_cells(far, 2.8, 3.2);
+  EXPECT_GT(at_wall, 5);
+  EXPECT_EQ(off_wall, 0);
+  EnvironmentalAttributesMap near = Map();
+  near.Observe(Frame(1.5), s, {});
+  EXPECT_EQ(tall_cells(near, -6.0, 6.0).first, 0);
+}
+
+TEST(EamRoomLayer, ARegionTakesTheTypeOfAllItsObjectsOnCellsNoFrameWrote) {
+  // The robot in the doorway of the two-room map looks east at a bed 4 m away;
+  // frames write only within 1.5 m. With regions the east room's seen cells
+  // beyond that take the bed's room from the region's object list.
+  auto run = [](bool regions) {
+    auto c = std::make_shared<FakeClassifier>();
+    EamConfig config;
+    config.object_radius = 0.0;
+    config.write_range = 1.5;
+    config.regions = regions;
+    EnvironmentalAttributesMap m = Map(config, c);
+    const api::SensorSpec s;
+    const api::Observation o = Frame(4.0);
+    for (int k = 0; k < 5; ++k) m.Update(o, s, {Box(ObjectCategory::kBed, o)}, [] { return TwoRooms(/*door=*/true); });
+    return m.RoomType(m.ToCell(Eigen::Vector2d(3.0, 0.0)));
+  };
+  EXPECT_EQ(run(true), static_cast<int>(RoomType::kBedroom));
+  EXPECT_EQ(run(false), -1);
+}
+
 TEST(EamRoomLayer, TheFramesDescriptionIsClassifiedOnceAndWrittenOnTheNearView) {
   auto c = std::make_shared<FakeClassifier>();
   EamConfig config;
@@ -348,8 +407,15 @@ TEST(EamPrediction, ThinObstaclesAreWallsForTheModelThickOnesAreNot) {
   int wall_rows = 0;
   for (int r = 10; r < 54; ++r) wall_rows += g.at(r, 31) == diffusion::kWall || g.at(r, 32) == diffusion::kWall;
   EXPECT_EQ(wall_rows, 44);
-  // The block's middle, about (-3.25, -3.25) m: not a wall.
-  EXPECT_NE(g.at(32 + 13, 32 - 13), diffusion::kWall);
+  // No cell of the block (x, y from -4 to -2.5 m), its corners and faces included, is a wall.
+  const PlanWindow w{Eigen::Vector2d::Zero(), diffusion::kGridSize, diffusion::kCellSize};
+  for (int r = 0; r < g.size; ++r) {
+    for (int c = 0; c < g.size; ++c) {
+      const Eigen::Vector2d p = w.Center(r, c);
+      if (p.x() < -4.1 || p.x() > -2.4 || p.y() < -4.1 || p.y() > -2.4) continue;
+      EXPECT_NE(g.at(r, c), diffusion::kWall) << "the block at (" << p.x() << ", " << p.y() << ")";
+    }
+  }
 }
 
 TEST(EamFrontiers, AFrontierCarriesTheRoomsAroundIt) {

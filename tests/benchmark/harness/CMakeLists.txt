@@ -14,3 +14,4 @@ zsn_test(NAME target_sightings_test SOURCES target_sightings_test.cc DEPS zsn::b
 zsn_test(NAME harness_taxonomy_test SOURCES taxonomy_test.cc DEPS zsn::benchmark::harness)
 zsn_test(NAME oracles_test SOURCES oracles_test.cc DEPS zsn::benchmark::harness LABELS integration)
 zsn_test(NAME controls_test SOURCES controls_test.cc DEPS zsn::benchmark::harness)
+zsn_test(NAME eam_protocol_test SOURCES eam_protocol_test.cc DEPS zsn::benchmark::harness)

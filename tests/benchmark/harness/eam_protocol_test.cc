@@ -1,0 +1,172 @@
+#include "benchmark/harness/eam_protocol.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/api/taxonomy.h"
+#include "tests/agent/diffusion/test_plans.h"
+
+namespace zsn::bench {
+namespace {
+
+namespace diffusion = agent::diffusion;
+using api::RoomType;
+constexpr int kBedroom = static_cast<int>(RoomType::kBedroom);
+constexpr int kKitchen = static_cast<int>(RoomType::kKitchen);
+constexpr int kOffice = static_cast<int>(RoomType::kOffice);
+
+// The two-room plan (bedroom x 0-4 m, kitchen x 4-8 m, y 0-3 m) on 0.2 m
+// cells from (-1, -1): the truth raster and an empty agent map on the same grid.
+constexpr int kRows = 25, kCols = 50;
+RoomTruth Truth() {
+  RoomTruth t;
+  t.origin = Eigen::Vector2d(-1, -1);
+  t.cell = 0.2;
+  t.room_type = cv::Mat(kRows, kCols, CV_32S, cv::Scalar(-1));
+  for (int r = 0; r < kRows; ++r) {
+    for (int c = 0; c < kCols; ++c) {
+      const double x = -1 + (c + 0.5) * 0.2, y = -1 + (r + 0.5) * 0.2;
+      if (y > 0.05 && y < 2.95 && x > 0.05 && x < 3.95) t.room_type.at<int32_t>(r, c) = kBedroom;
+      if (y > 0.05 && y < 2.95 && x > 4.05 && x < 7.95) t.room_type.at<int32_t>(r, c) = kKitchen;
+    }
+  }
+  return t;
+}
+
+agent::RoomTypeMap EmptyMap() {
+  agent::RoomTypeMap m;
+  m.rows = kRows;
+  m.cols = kCols;
+  m.origin = Eigen::Vector2d(-1, -1);
+  m.cell = 0.2;
+  m.type.assign(m.size(), -1);
+  m.observed.assign(m.size(), 0);
+  m.predicted.assign(m.size(), 0);
+  m.confidence.assign(m.size(), 0.0f);
+  m.obstacle.assign(m.size(), 0);
+  return m;
+}
+
+// The bedroom seen, and believed an office.
+agent::RoomTypeMap BedroomSeenAsOffice() {
+  agent::RoomTypeMap m = EmptyMap();
+  const RoomTruth t = Truth();
+  for (int r = 0; r < kRows; ++r) {
+    for (int c = 0; c < kCols; ++c) {
+      if (t.room_type.at<int32_t>(r, c) != kBedroom) continue;
+      m.observed[static_cast<size_t>(r) * kCols + c] = 1;
+      m.type[static_cast<size_t>(r) * kCols + c] = static_cast<int8_t>(kOffice);
+    }
+  }
+  return m;
+}
+
+// Answers kitchen on every unknown cell with a floor probability of 0.6, and keeps the grid it was given.
+class KitchenEverywhere final : public diffusion::Inpainter {
+ public:
+  std::string name() const override { return "kitchen"; }
+  diffusion::RoomPrediction Inpaint(const diffusion::PlanGrid& observed) const override {
+    last = observed;
+    std::array<double, diffusion::kNumRooms> fill{};
+    fill[kKitchen] = 1.0;
+    diffusion::RoomPrediction p = diffusion::StartPrediction(observed, fill);
+    p.floor.assign(observed.cells.size(), 0.6f);
+    return p;
+  }
+  mutable diffusion::PlanGrid last;
+};
+
+TEST(EamProtocol, ThePerfectPredictorGetsEveryUnseenRoomCell) {
+  const RoomTruth t = Truth();
+  const agent::RoomTypeMap m = BedroomSeenAsOffice();
+  // Bedroom 20 x 15 cells seen (centres x 0.1-3.9 m, y 0.1-2.9 m), kitchen 20 x 15 unseen.
+  EXPECT_NEAR(PerfectEpp(m, t), 1.0, 1e-12);
+  EXPECT_TRUE(std::isnan(PerfectEpp(EmptyMap(), t)));
+}
+
+TEST(EamProtocol, OfflineTheInpainterIsGivenTheTruePlanOnTheSeenCells) {
+  const scenes::Layout layout = diffusion::testing::TwoRooms();
+  const agent::RoomTypeMap m = BedroomSeenAsOffice();
+  KitchenEverywhere inpainter;
+  const agent::RoomTypeMap off = OfflinePrediction(m, Eigen::Vector2d(2, 1.5), layout, inpainter, 0.5);
+  // What it was shown: the bedroom as a bedroom (not the agent's office), nothing of the kitchen.
+  const diffusion::PlanGrid& g = inpainter.last;
+  int bedroom = 0, office = 0, kitchen = 0, walls = 0;
+  for (uint8_t v : g.cells) bedroom += v == kBedroom, office += v == kOffice, kitchen += v == kKitchen, walls += v == diffusion::kWall;
+  EXPECT_GT(bedroom, 120);  // about 15 x 11 model cells
+  EXPECT_EQ(office, 0);
+  EXPECT_EQ(kitchen, 0);
+  // The unseen cells take the answer (floor 0.6 >= 0.5); the seen ones stay the agent's.
+  const RoomMapScore s = ScoreRoomMap(off, Truth());
+  EXPECT_EQ(s.predicted, 20 * 15);  // every unseen kitchen cell is inside the 16 m window
+  EXPECT_EQ(s.predicted_correct, 20 * 15);
+  EXPECT_EQ(s.observed_correct, 0);  // still the office
+  EXPECT_NEAR(s.epp, 1.0, 1e-12);
+  // Under the floor threshold nothing is predicted.
+  EXPECT_EQ(ScoreRoomMap(OfflinePrediction(m, Eigen::Vector2d(2, 1.5), layout, inpainter, 0.7), Truth()).predicted, 0);
+}
+
+TEST(EamProtocol, TheAgentsScoreItsPredictionsOutsideAndItsInput) {
+  const scenes::Layout layout = diffusion::testing::TwoRooms();
+  agent::RoomTypeMap m = BedroomSeenAsOffice();
+  // Predicted: the kitchen's 300 cells as kitchens, and 100 cells south of the house (outside every room).
+  const RoomTruth t = Truth();
+  int outside = 0;
+  for (int r = 0; r < kRows; ++r) {
+    for (int c = 0; c < kCols; ++c) {
+      const size_t i = static_cast<size_t>(r) * kCols + c;
+      const int gt = t.room_type.at<int32_t>(r, c);
+      if (gt == kKitchen || (r < 4 && c < 25 && outside < 100)) {
+        outside += gt != kKitchen;
+        m.predicted[i] = 1;
+        m.type[i] = static_cast<int8_t>(kKitchen);
+      }
+    }
+  }
+  ASSERT_EQ(outside, 100);
+  KitchenEverywhere inpainter;
+  const ShareScore s = ScoreAtShare(m, Eigen::Vector2d(2, 1.5), t, layout, &inpainter, 0.5);
+  EXPECT_NEAR(s.epp, 1.0, 1e-12);
+  EXPECT_NEAR(s.precision, 1.0, 1e-12);  // outside cells are in no count of EPP...
+  EXPECT_NEAR(s.outside, 100.0 / (300 + 100), 1e-12);  // ...so they are counted here
+  EXPECT_NEAR(s.perfect, 1.0, 1e-12);
+  EXPECT_NEAR(s.offline_epp, 1.0, 1e-12);
+  EXPECT_EQ(s.input_rooms_right, 0.0);  // the input's rooms are offices on a bedroom
+  EXPECT_TRUE(std::isnan(s.wall_precision));  // the map has no obstacles: no walls in the input
+  EXPECT_FALSE(s.wall_recall > 0.0);
+  // Without an inpainter there is no offline figure.
+  EXPECT_TRUE(std::isnan(ScoreAtShare(m, Eigen::Vector2d(2, 1.5), t, layout, nullptr, 0.5).offline_epp));
+}
+
+class BedForBedrooms final : public agent::sbert::SceneClassifier {
+ public:
+  std::vector<double> Classify(const std::vector<std::string>& objects) const override {
+    std::vector<double> p(api::kNumRoomTypes, 0.01);
+    for (const std::string& o : objects) p[o == "bed" ? kBedroom : static_cast<int>(RoomType::kLivingRoom)] += 1.0;
+    return p;
+  }
+  std::string name() const override { return "fake"; }
+};
+
+TEST(EamProtocol, TheClassifiersCeilingOnTheTrueRoomsObjectLists) {
+  scenes::Layout layout = diffusion::testing::TwoRooms();
+  scenes::ObjectInstance bed;
+  bed.id = 1;
+  bed.category = api::ObjectCategory::kBed;
+  bed.room = 0;
+  layout.objects.push_back(bed);
+  const ListCeiling l = ClassifyRoomLists(layout, BedForBedrooms());
+  EXPECT_EQ(l.rooms, 2);
+  EXPECT_EQ(l.rooms_right, 1);  // the kitchen has no objects: wrong
+  EXPECT_NEAR(l.area_right / l.area, 0.5, 1e-9);
+  scenes::ObjectInstance sink = bed;
+  sink.id = 2;
+  sink.category = api::ObjectCategory::kSink;
+  sink.room = 1;
+  layout.objects.push_back(sink);
+  EXPECT_EQ(ClassifyRoomLists(layout, BedForBedrooms()).rooms_right, 1);  // a living room from the sink: wrong
+}
+
+}  // namespace
+}  // namespace zsn::bench
