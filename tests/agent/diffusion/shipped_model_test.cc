@@ -25,14 +25,17 @@ const char* kDir = "agent/diffusion/models/floorplan";
 std::shared_ptr<const DiffusionModel> Shipped() { return DiffusionModel::Load(kDir); }
 
 TEST(ShippedDiffusionModel, LoadsAndFitsTheGrid) {
-  ASSERT_TRUE(fs::exists(std::string(kDir) + "/model.safetensors")) << "the shipped model is missing";
-  const std::shared_ptr<const DiffusionModel> m = Shipped();
-  EXPECT_EQ(m->config().size, kGridSize);
-  EXPECT_DOUBLE_EQ(m->config().cell, kCellSize);
-  EXPECT_EQ(m->config().classes, kNumClasses);
-  EXPECT_TRUE(m->config().conditional);
-  EXPECT_GT(m->parameters(), 100000);
-  EXPECT_TRUE(fs::exists(std::string(kDir) + "/training_log.txt"));
+  // The plans-only model and the EAM's default, fine-tuned on its own maps.
+  for (const std::string dir : {kDir, "agent/diffusion/models/floorplan-eam"}) {
+    ASSERT_TRUE(fs::exists(dir + "/model.safetensors")) << "the shipped model is missing: " << dir;
+    const std::shared_ptr<const DiffusionModel> m = DiffusionModel::Load(dir);
+    EXPECT_EQ(m->config().size, kGridSize);
+    EXPECT_DOUBLE_EQ(m->config().cell, kCellSize);
+    EXPECT_EQ(m->config().classes, kNumClasses);
+    EXPECT_TRUE(m->config().conditional);
+    EXPECT_GT(m->parameters(), 100000);
+    EXPECT_TRUE(fs::exists(dir + "/training_log.txt"));
+  }
 }
 
 // Accuracy of [nearest-room fill, diffusion] on `plans`, one mask each.
