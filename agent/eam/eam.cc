@@ -433,7 +433,7 @@ void EnvironmentalAttributesMap::SetOccupancy(const MapFrame& occ) {
     }
   }
   region_rect_ = rect;
-  region_of_cell_ = cv::Mat(rect.size(), CV_32S, cv::Scalar(0));
+  region_of_cell_ = cv::Mat(rect.size(), CV_32S, cv::Scalar(0));  // a fresh buffer: a copy of the map keeps its own
   for (int r = rect.y; r < rect.br().y; ++r) {
     for (int c = rect.x; c < rect.br().x; ++c) {
       const size_t i = static_cast<size_t>(r) * cols_ + c;

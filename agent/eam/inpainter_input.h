@@ -33,9 +33,10 @@ struct WallRule {
 };
 
 // Heights (m above the floor) at which a depth point marks its cell as wall:
-// above the tallest furniture of the taxonomy's usual sizes, below the ceiling
-// (2.6 m in every house here; the band leaves room for the depth noise).
-inline constexpr double kWallBandLow = 2.05, kWallBandHigh = 2.45;
+// above the tallest furniture (wardrobes, 2.0 m), below the ceiling (2.6 m in
+// the procedural houses, 2.5 m in the imported R2V plans), with room for the
+// depth noise on both sides.
+inline constexpr double kWallBandLow = 2.1, kWallBandHigh = 2.35;
 
 // The window the EAM predicts in: centred on the seen part when it fits the
 // model's 16 m, else on the robot. `size` and `cell` are the model's.

@@ -69,7 +69,7 @@ const std::vector<ParamSpec>& EamParams() {
         {"eam_min_floor", d.min_floor, "a predicted cell must be a room with this probability"},
         {"eam_wall_thin", d.wall.thin, "cells: an obstacle run at most this thick across is a wall for the inpainter..."},
         {"eam_wall_run", d.wall.long_run, "cells: ...when at least this long along"},
-        {"eam_wall_tall", d.wall.tall ? 1 : 0, "1: an obstacle seen at wall height (2.05-2.45 m) is a wall for the inpainter"},
+        {"eam_wall_tall", d.wall.tall ? 1 : 0, "1: an obstacle seen at wall height (2.1-2.35 m) is a wall for the inpainter"},
     };
   }();
   return p;

@@ -151,7 +151,12 @@ void Run(EamArgs& a) {
   a.options.datasets = SplitList(a.datasets);
   a.options.classifiers = SplitList(a.classifiers);
   a.options.shares.clear();
-  for (const std::string& x : SplitList(a.shares)) a.options.shares.push_back(std::stod(x));
+  for (const std::string& x : SplitList(a.shares)) {
+    char* end = nullptr;
+    const double v = std::strtod(x.c_str(), &end);
+    if (end == x.c_str() || *end != '\0') throw Error("--shares: '" + x + "' is not a number");
+    a.options.shares.push_back(v);
+  }
   a.options.diffusion.clear();
   for (const std::string& d : SplitList(a.diffusion)) {
     if (d == "on") a.options.diffusion.push_back(1);
@@ -312,7 +317,7 @@ void MakePairs(PairArgs& a) {
   agent::diffusion::WritePlanPairs(a.out, r.pairs);
   std::printf("%zu pairs from %d explorations (%d failed, %d maps with too little known skipped) written to %s\n",
               r.pairs.size(), r.explorations, r.failures, r.skipped, a.out.c_str());
-  if (r.failures > 0) throw Error("eam pairs: " + std::to_string(r.failures) + " explorations failed");
+  if (r.failures > 0) throw Error("train eam-pairs: " + std::to_string(r.failures) + " explorations failed");
 }
 
 }  // namespace

@@ -51,10 +51,10 @@ std::vector<diffusion::ObservedPlan> PairsOf(const EpisodeResult& r, const sim::
 PairReport MakeInpainterPairs(const PairOptions& o) {
   for (const std::string& d : o.datasets) {
     if (d.find("-val") != std::string::npos || d.find("-test") != std::string::npos) {
-      throw Error("eam pairs: " + d + " is a validation or test set; the inpainter is trained on training houses only");
+      throw Error("train eam-pairs: " + d + " is a validation or test set; the inpainter is trained on training houses only");
     }
   }
-  if (o.classifiers.empty() || o.houses < 1 || o.starts < 1) throw Error("eam pairs: nothing to explore");
+  if (o.classifiers.empty() || o.houses < 1 || o.starts < 1) throw Error("train eam-pairs: nothing to explore");
   std::vector<double> shares = o.shares;
   if (shares.empty()) {
     for (int k = 1; k <= 19; ++k) shares.push_back(0.05 * k);
@@ -88,7 +88,7 @@ PairReport MakeInpainterPairs(const PairOptions& o) {
         found[t] = PairsOf(r, *scene, h.dataset + "/" + h.episode.id, o.min_known, rule, &skipped[t]);
       }
       const size_t n = ++done;
-      if (o.progress && (n % 10 == 0 || n == houses.size())) std::fprintf(stderr, "eam pairs: %zu / %zu explorations\n", n, houses.size());
+      if (o.progress && (n % 10 == 0 || n == houses.size())) std::fprintf(stderr, "train eam-pairs: %zu / %zu explorations\n", n, houses.size());
     }
   };
   std::vector<std::thread> threads;

@@ -109,7 +109,9 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
         RoomMapAtShare at;
         at.observed = coverage.observed_share();
         at.step = env.steps();
-        at.robot = Eigen::Vector2d(o.pose.x, o.pose.y);
+        // Where the policy last observed (its map has not seen this step's frame yet).
+        const api::Pose& seen_from = r.trajectory[r.trajectory.size() - 2];
+        at.robot = Eigen::Vector2d(seen_from.x, seen_from.y);
         if (policy->room_map_predicted_now(&at.map)) {
           at.score = ScoreRoomMap(at.map, truth);
           for (size_t k = next_share; k < settings.room_score_shares.size() &&

@@ -2,7 +2,7 @@
 // EAM handed the model at some step of an exploration (its input grid,
 // agent/eam/inpainter_input.h: noisy room types, untyped cells, its walls)
 // and the ground-truth plan rasterised on the same window. Written by
-// `zsonbench eam pairs` (benchmark/harness/inpainter_pairs.h), read by
+// `zsonbench train eam-pairs` (benchmark/harness/inpainter_pairs.h), read by
 // `zsonbench train diffusion --eam-pairs`.
 //
 // File format (binary, little-endian): the line "zsonbench-inpainter-pairs 1\n",

@@ -75,11 +75,12 @@ TrainResult TrainDiffusion(const std::vector<PlanGrid>& plans, const std::vector
     if (!o.init.empty()) {
       const std::unique_ptr<DiffusionModel> init = DiffusionModel::Load(o.init);
       const ModelConfig& ic = init->config();
-      if (ic.size != config.size || ic.classes != config.classes || ic.base_channels != config.base_channels ||
-          ic.conditional != config.conditional) {
-        throw Error("train diffusion: the model to start from (" + o.init + ") has another shape");
-      }
       std::vector<torch::Tensor> from = init->impl().net->parameters();
+      bool same = ic.size == config.size && ic.classes == config.classes && ic.base_channels == config.base_channels &&
+                  ic.conditional == config.conditional && ic.mults == config.mults && ic.patch == config.patch &&
+                  ic.timesteps == config.timesteps && from.size() == params.size();
+      for (size_t i = 0; same && i < params.size(); ++i) same = from[i].sizes() == params[i].sizes();
+      if (!same) throw Error("train diffusion: the model to start from (" + o.init + ") has another shape");
       for (size_t i = 0; i < params.size(); ++i) params[i].copy_(from[i]);
     }
     for (size_t i = 0; i < params.size(); ++i) ema_params[i].copy_(params[i]);

@@ -139,6 +139,32 @@ TEST(EamProtocol, TheAgentsScoreItsPredictionsOutsideAndItsInput) {
   EXPECT_TRUE(std::isnan(ScoreAtShare(m, Eigen::Vector2d(2, 1.5), t, layout, nullptr, 0.5).offline_epp));
 }
 
+TEST(EamProtocol, WallsOnThePlansWallsAreRightAndFound) {
+  // The map's obstacles exactly on the plan's walls (x = 0, 4, 8; y = 0, 3), seen with the bedroom.
+  const scenes::Layout layout = diffusion::testing::TwoRooms(/*door=*/false);
+  agent::RoomTypeMap m = BedroomSeenAsOffice();
+  for (int r = 0; r < kRows; ++r) {
+    for (int c = 0; c < kCols; ++c) {
+      const Eigen::Vector2d p = m.Center(r, c);
+      const bool on_x = std::abs(p.x()) < 0.11 || std::abs(p.x() - 4) < 0.11 || std::abs(p.x() - 8) < 0.11;
+      const bool on_y = std::abs(p.y()) < 0.11 || std::abs(p.y() - 3) < 0.11;
+      const bool inside = p.x() > -0.15 && p.x() < 8.15 && p.y() > -0.15 && p.y() < 3.15;
+      if (!inside || !(on_x || on_y)) continue;
+      const size_t i = static_cast<size_t>(r) * kCols + c;
+      m.obstacle[i] = 1;
+      m.type[i] = -1;
+      if (p.x() < 4.15) m.observed[i] = 1;
+    }
+  }
+  const ShareScore s = ScoreAtShare(m, Eigen::Vector2d(2, 1.5), Truth(), layout, nullptr, 0.5);
+  EXPECT_GT(s.wall_precision, 0.95) << s.wall_precision;
+  EXPECT_GT(s.wall_recall, 0.9) << s.wall_recall;
+  // Shifted 0.6 m east and north, the same walls are mostly wrong.
+  agent::RoomTypeMap shifted = m;
+  shifted.origin += Eigen::Vector2d(0.6, 0.6);
+  EXPECT_LT(ScoreAtShare(shifted, Eigen::Vector2d(2.6, 2.1), Truth(), layout, nullptr, 0.5).wall_precision, 0.3);
+}
+
 class BedForBedrooms final : public agent::sbert::SceneClassifier {
  public:
   std::vector<double> Classify(const std::vector<std::string>& objects) const override {
