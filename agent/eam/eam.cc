@@ -112,7 +112,7 @@ EnvironmentalAttributesMap::EnvironmentalAttributesMap(const Eigen::Vector2d& or
   room_.assign(n * kRooms, 0.0f);
   pred_.assign(n * kRooms, 0.0f);
   pred_conf_.assign(n, 0.0f);
-  pred_floor_.assign(n, 0.0f);
+  pred_floor_.assign(n, -1.0f);  // -1: never inside an inpainter window
   objects_.assign(n * kObjects, 0.0f);
 }
 
@@ -567,7 +567,7 @@ void EnvironmentalAttributesMap::Predict(const Eigen::Vector2d& robot) {
   for (size_t m = 0; m < back.size(); ++m) {
     const int j = back[m];
     if (j < 0 || seen_[m]) {
-      pred_floor_[m] = 0.0f;
+      pred_floor_[m] = -1.0f;
       continue;
     }
     const float* q = pred.at(j);
@@ -595,6 +595,26 @@ bool EnvironmentalAttributesMap::predicted(const cv::Point& c) const {
   if (!oracle_.empty()) return oracle_unseen_ && !seen_[i] && oracle_[i] >= 0;
   return !seen_[i] && pred_floor_[i] >= config_.min_floor && pred_floor_[i] > 0.0f && pred_conf_[i] >= config_.min_prediction &&
          Sum(pred_.data() + i * kRooms) > 0.0f;
+}
+
+bool EnvironmentalAttributesMap::UnseenBelief(const cv::Point& c, RoomVector* rooms, double* floor) const {
+  const size_t i = Index(c);
+  if (seen_[i]) return false;
+  rooms->fill(0.0f);
+  if (!oracle_.empty()) {  // privileged: the truth, where the oracle covers unseen cells
+    if (!oracle_unseen_) return false;
+    *floor = oracle_[i] >= 0 ? 1.0 : 0.0;
+    if (oracle_[i] >= 0) (*rooms)[oracle_[i]] = 1.0f;
+    return true;
+  }
+  if (pred_floor_[i] < 0.0f) return false;
+  const float* q = pred_.data() + i * kRooms;
+  const float sum = Sum(q);
+  *floor = sum > 0.0f ? pred_floor_[i] : 0.0;
+  if (sum > 0.0f) {
+    for (int k = 0; k < kRooms; ++k) (*rooms)[k] = q[k] / sum;
+  }
+  return true;
 }
 
 double EnvironmentalAttributesMap::ObjectProbability(const cv::Point& c, api::ObjectCategory k) const {

@@ -188,6 +188,11 @@ class EnvironmentalAttributesMap {
   // The cell's room vector: its observed / propagated one if it has one, else
   // the prediction, else all zero. Sums to 1 when not zero.
   RoomVector Rooms(const cv::Point& c) const;
+  // What the map believes of an unseen cell: false when nothing (a seen
+  // cell, or one never inside an inpainter window); else the probability it
+  // lies in a room (`floor`: the inpainter's, or the oracle's truth, 0 or 1)
+  // and the room vector if it does (sums to 1, or all zero with floor 0).
+  bool UnseenBelief(const cv::Point& c, RoomVector* rooms, double* floor) const;
   // argmax of Rooms, -1 when none.
   int RoomType(const cv::Point& c) const;
   // The mean room vector of the cells within `radius` m of a frontier's cells

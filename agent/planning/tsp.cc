@@ -11,6 +11,9 @@ namespace zsn::agent {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// A stop's chance is capped below 1, so that a leg after it keeps a weight
+// (0 x an unreachable leg would be no cost).
+constexpr double kMaxFound = 1.0 - 1e-6;
 
 void CheckMatrix(const std::vector<std::vector<double>>& cost) {
   if (cost.empty()) throw Error("TSP: the cost matrix has no rows (point 0 is the start)");
@@ -27,7 +30,9 @@ void CheckMatrix(const std::vector<std::vector<double>>& cost) {
   }
 }
 
-Tour HeldKarp(const std::vector<std::vector<double>>& cost) {
+// `left[mask]`: the weight of a leg leaving the points of `mask` visited (1
+// for the plain tour; the chance nothing was found there for the search tour).
+Tour HeldKarp(const std::vector<std::vector<double>>& cost, const std::vector<double>& left) {
   const int n = static_cast<int>(cost.size()) - 1;  // points besides the start, numbered 1..n
   const size_t full = (size_t{1} << n) - 1;
   // best[mask][j]: cheapest path from 0 through the points of `mask`, ending at point j+1 (in mask).
@@ -42,7 +47,7 @@ Tour HeldKarp(const std::vector<std::vector<double>>& cost) {
       for (int k = 0; k < n; ++k) {
         if (mask & (size_t{1} << k)) continue;
         const size_t next = mask | (size_t{1} << k);
-        const double c = here + cost[j + 1][k + 1];
+        const double c = here + (left.empty() ? 1.0 : left[mask]) * cost[j + 1][k + 1];
         if (c < best[next * n + k]) {
           best[next * n + k] = c;
           parent[next * n + k] = j;
@@ -145,10 +150,49 @@ Tour SolveOpenTour(const std::vector<std::vector<double>>& cost, const TspConfig
   const int n = static_cast<int>(cost.size()) - 1;
   if (n == 0) return Tour{{0}, 0.0, true};
   if (n <= config.max_exact) {
-    Tour t = HeldKarp(cost);
+    Tour t = HeldKarp(cost, {});
     if (!t.order.empty()) return t;
   }
   return Heuristic(cost, config.max_sweeps);
+}
+
+double SearchTourCost(const std::vector<std::vector<double>>& cost, const std::vector<double>& found,
+                      const std::vector<int>& order) {
+  double c = 0.0, left = 1.0;
+  for (size_t i = 1; i < order.size(); ++i) {
+    c += left * cost[order[i - 1]][order[i]];
+    left *= 1.0 - std::min(found[order[i]], kMaxFound);
+  }
+  return c;
+}
+
+Tour SolveSearchTour(const std::vector<std::vector<double>>& cost, const std::vector<double>& found,
+                     const TspConfig& config) {
+  CheckMatrix(cost);
+  if (found.size() != cost.size()) {
+    throw Error("search tour: " + std::to_string(found.size()) + " chances for " + std::to_string(cost.size()) + " points");
+  }
+  for (size_t i = 1; i < found.size(); ++i) {
+    if (!(found[i] >= 0.0 && found[i] <= 1.0)) {
+      throw Error("search tour: the chance at point " + std::to_string(i) + " is not in [0, 1]");
+    }
+  }
+  const int n = static_cast<int>(cost.size()) - 1;
+  if (n == 0) return Tour{{0}, 0.0, true};
+  if (n <= config.max_exact) {
+    std::vector<double> left(size_t{1} << n, 1.0);
+    for (size_t mask = 1; mask < left.size(); ++mask) {
+      for (int j = 0; j < n; ++j) {
+        if (mask & (size_t{1} << j)) left[mask] *= 1.0 - std::min(found[j + 1], kMaxFound);
+      }
+    }
+    Tour t = HeldKarp(cost, left);
+    if (!t.order.empty()) return t;
+  }
+  // Beyond the exact size: the plain tour's order, costed as a search.
+  Tour t = Heuristic(cost, config.max_sweeps);
+  t.cost = SearchTourCost(cost, found, t.order);
+  return t;
 }
 
 }  // namespace zsn::agent

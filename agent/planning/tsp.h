@@ -34,4 +34,18 @@ Tour SolveOpenTour(const std::vector<std::vector<double>>& cost, const TspConfig
 // The cost of visiting `order` in turn (no return leg).
 double TourCost(const std::vector<std::vector<double>>& cost, const std::vector<int>& order);
 
+// The search tour: the order that minimises the expected path until the
+// target is found, each leg weighed by the chance it was not found at the
+// stops before (`found[i]`: the chance at point i, in [0, 1], capped just
+// below 1; found[0], the start, unused). With every chance 0 it is
+// SolveOpenTour's tour. Exact (Held-Karp over visited sets) up to
+// `max_exact` points; beyond, the heuristic's plain tour, costed as a
+// search. Errors as SolveOpenTour's, and for chances of the wrong count or
+// outside [0, 1].
+Tour SolveSearchTour(const std::vector<std::vector<double>>& cost, const std::vector<double>& found,
+                     const TspConfig& config = {});
+// The expected cost of visiting `order` in turn as a search.
+double SearchTourCost(const std::vector<std::vector<double>>& cost, const std::vector<double>& found,
+                      const std::vector<int>& order);
+
 }  // namespace zsn::agent

@@ -1,11 +1,13 @@
 #include "agent/policies/mhr_policy.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <cmath>
 #include <limits>
 
+#include "agent/eam/beyond.h"
 #include "agent/eam/eam.h"
 #include "agent/planning/tsp.h"
 #include "agent/policies/eam_policy.h"
@@ -25,6 +27,7 @@ using Clock = std::chrono::steady_clock;
 struct Stop {
   bool frontier = true;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  double found = 0.0;  // the reasoner's score for it, as the chance the target is found there (the tour's weights)
 };
 
 class MhrSelector final : public GoalSelector {
@@ -83,6 +86,9 @@ class MhrSelector final : public GoalSelector {
   std::optional<size_t> Match(const GoalContext& ctx, const Eigen::Vector2d& centroid) const {
     return FrontierNear(*ctx.frontiers, *ctx.map, centroid, 1.0);
   }
+
+  // A reply's score as a chance for the tour (scripted and remote backends may stray outside [0, 1]).
+  static double Chance(double score) { return std::isfinite(score) ? std::clamp(score, 0.0, 1.0) : 0.0; }
 
   rs::Reply Ask(const rs::Request& q) {
     return AskCounted(*reasoner_, q, &stats_, *log_, "");
@@ -157,11 +163,21 @@ class MhrSelector final : public GoalSelector {
       q.target = target_;
       q.likely_rooms = likely_;
       q.robot_room = room;
+      std::vector<eam::Beyond> beyond;
+      if (ctx.eam && !config_.text_only) {
+        const std::vector<Frontier> shown(fs.begin(), fs.begin() + std::min<long>(static_cast<long>(fs.size()), config_.max_candidates));
+        beyond = eam::RegionsBeyond(*ctx.eam, shown, *ctx.map, {config_.beyond_depth, config_.context_depth});
+      }
       for (size_t i = 0; i < fs.size() && static_cast<int>(i) < config_.max_candidates; ++i) {
         rs::Candidate c;
         c.id = static_cast<int>(i) + 1;  // numbered from 1 on the picture
         c.position = fs[i].centroid;
         c.path_length = fs[i].path_length;
+        c.turn_cost = config_.turn_cost * std::abs(fs[i].initial_turn) / (M_PI / 6);
+        if (i < beyond.size()) {
+          c.beyond.assign(beyond[i].area.begin(), beyond[i].area.end());
+          c.beyond_unknown = beyond[i].unknown;
+        }
         if (ctx.eam && !config_.text_only) {
           const eam::RoomVector v = ctx.eam->FrontierRooms(fs[i], *ctx.map);
           double sum = 0.0;
@@ -181,7 +197,7 @@ class MhrSelector final : public GoalSelector {
       if (!tour_.empty() && tour_.front().frontier) head = Match(ctx, tour_.front().position);
       for (const rs::Ranked& x : a.ranked) {
         if (head && x.id == static_cast<int>(*head) + 1 && best <= config_.switch_ratio * x.score) {
-          picks.push_back({true, fs[*head].centroid});
+          picks.push_back({true, fs[*head].centroid, Chance(x.score)});
           keep_first = true;
         }
       }
@@ -189,7 +205,7 @@ class MhrSelector final : public GoalSelector {
         if (static_cast<int>(picks.size()) >= config_.frontier_picks) break;
         if (x.score < config_.keep_score * best && !picks.empty()) break;
         if (keep_first && x.id == static_cast<int>(*head) + 1) continue;
-        picks.push_back({true, fs[static_cast<size_t>(x.id - 1)].centroid});
+        picks.push_back({true, fs[static_cast<size_t>(x.id - 1)].centroid, Chance(x.score)});
       }
     }
     // Object level: in a room of a likely type.
@@ -235,7 +251,7 @@ class MhrSelector final : public GoalSelector {
         int kept = 0;
         for (const rs::Ranked& x : a.ranked) {
           if (kept >= config_.object_picks || x.score < config_.min_object_score) break;
-          picks.push_back({false, q.candidates[static_cast<size_t>(x.id - 1)].position});
+          picks.push_back({false, q.candidates[static_cast<size_t>(x.id - 1)].position, Chance(x.score)});
           ++kept;
         }
       }
@@ -281,11 +297,15 @@ class MhrSelector final : public GoalSelector {
       return out;
     }
     std::vector<Eigen::Vector2d> points{Eigen::Vector2d(ctx.pose.x, ctx.pose.y)};
-    for (const Stop& s : picks) points.push_back(s.position);
+    std::vector<double> found{0.0};
+    for (const Stop& s : picks) {
+      points.push_back(s.position);
+      found.push_back(s.found);
+    }
     std::vector<std::vector<double>> cost;
     for (const Eigen::Vector2d& from : points) cost.push_back(ctx.path_lengths(from, points));
     for (size_t i = 0; i < cost.size(); ++i) cost[i][i] = 0.0;
-    const Tour t = SolveOpenTour(cost);
+    const Tour t = SolveSearchTour(cost, found);
     std::vector<Stop> out;
     for (size_t i = 1; i < t.order.size(); ++i) out.push_back(picks[static_cast<size_t>(t.order[i] - 1)]);
     return out;
@@ -331,6 +351,9 @@ std::vector<ParamSpec> BuildMhrParams() {
       {"max_likely", m.max_likely, "E_Q: at most this many room types"},
       {"room_confidence", m.room_confidence, "the EAM's type under the robot counts when this probable"},
       {"picture_dir", "", "a folder: every EAM and object picture drawn for a question is also written there"},
+      {"beyond_depth", m.beyond_depth, "m into the unknown: the region behind a frontier that its value is read from"},
+      {"context_depth", m.context_depth, "m: unknown cells this near a frontier, with no belief, continue its seen room"},
+      {"turn_cost", m.turn_cost, "m a 30-degree turn to set off toward a frontier is worth"},
       {"tsp", 1, "1: the chosen frontiers and object points in a TSP tour; 0: nearest by path first (the ablation)"},
       {"text_only", 0,
        "1: the LLM ablation: the environment level only, frontiers as text (path length, objects near), no EAM rooms, "
@@ -374,6 +397,12 @@ void RegisterMhrPolicies(PolicyRegistry& registry) {
                   m.max_likely = static_cast<int>(Param(p, s, "max_likely"));
                   m.room_confidence = Param(p, s, "room_confidence");
                   m.picture_dir = TextParam(p, s, "picture_dir");
+                  m.beyond_depth = Param(p, s, "beyond_depth");
+                  m.context_depth = Param(p, s, "context_depth");
+                  m.turn_cost = Param(p, s, "turn_cost");
+                  if (!(m.beyond_depth >= 0.0) || !(m.context_depth >= 0.0) || !(m.turn_cost >= 0.0)) {
+                    throw Error("eam-mhr: beyond_depth, context_depth and turn_cost must be >= 0");
+                  }
                   m.tsp = Param(p, s, "tsp") != 0.0;
                   m.text_only = Param(p, s, "text_only") != 0.0;
                   if (m.reason_every < 1 || m.max_candidates < 1 || m.frontier_picks < 1 || m.max_likely < 1) {

@@ -6,14 +6,21 @@
 //                      (E_Q: the likeliest types up to `likely_mass`);
 //   environment level  on events (the first goal of the tour reached or
 //                      vanished, a new room type under the robot, every
-//                      `reason_every` steps): rank the frontiers from their EAM
-//                      room vectors, keep the best `frontier_picks`;
+//                      `reason_every` steps): rank the frontiers by what lies
+//                      behind each (the unknown region it opens onto and the
+//                      EAM's belief there, observed or predicted:
+//                      agent/eam/beyond.h), their path and turns, keep the
+//                      best `frontier_picks`;
 //   object level       when the robot stands in a room of a type in E_Q: rank
 //                      the objects detected in it, keep the best `object_picks`
 //                      with a score of at least `min_object_score`;
-//   TSP                order the kept frontiers and object points from the
-//                      robot (agent/planning/tsp.h, path lengths on the agent's
-//                      map) and follow the tour: each stop a goal of the loop.
+//   tour               order the kept frontiers and object points from the
+//                      robot by the least expected path to the target: each
+//                      leg weighed by the chance the target was not found at
+//                      the stops before it (the reasoner's scores as those
+//                      chances; with equal chances the shortest open tour,
+//                      agent/planning/tsp.h), on path lengths of the agent's
+//                      map, and follow it: each stop a goal of the loop.
 // Every answer comes from a Reasoner (agent/reasoning) chosen by name.
 #pragma once
 
@@ -41,6 +48,9 @@ struct MhrConfig {
   int max_likely = 3;             // ... and at most this many
   double room_confidence = 0.4;   // the EAM's type under the robot counts when this probable
   double near_distance = 2.0;     // m: objects this near a frontier are listed with it
+  double beyond_depth = 6.0;      // m into the unknown: the region behind a frontier (agent/eam/beyond.h)
+  double context_depth = 1.0;     // m: unbelieved cells this near a frontier continue its seen room
+  double turn_cost = 1.0;         // m a 30-degree turn to set off toward a frontier is worth (frontier's kTurnCost)
   std::string picture_dir;        // when set: every EAM / object picture is also written there (PNG)
   bool tsp = true;                // false: the chosen points in order of path length from the robot (no tour)
   bool text_only = false;         // the LLM ablation: only the environment level, asked as text (kChooseText:

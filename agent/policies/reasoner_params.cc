@@ -8,7 +8,11 @@ std::vector<ParamSpec> ReasonerParams(const std::string& default_backend, const 
   return {
       {"reasoner", default_backend, backend_help},
       {"commonsense_tables", e.tables, "the embedded reasoner's tables"},
-      {"distance_scale", e.distance_scale, "embedded: m at which a candidate's value falls to 1/e"},
+      {"distance_scale", e.distance_scale, "embedded: m at which a candidate's value falls to 1/e (without the region behind frontiers)"},
+      {"room_area", e.room_area, "embedded: m^2 of a room type behind a frontier that make 1 - 1/e of a room of it"},
+      {"unknown_room_area", e.unknown_room_area, "embedded: m^2 of unknown floor behind a frontier per room"},
+      {"unknown_floor", e.unknown_floor, "embedded: the share of unknown area behind a frontier taken to be rooms"},
+      {"search_cost", e.search_cost, "embedded: m of looking over a frontier's region once there (the search index's constant)"},
       {"prompts", o.prompts, "the prompt templates' folder"},
       {"reasoner_cache", "", "a response cache file (JSONL; empty: none)"},
       {"reasoner_cache_mode", "replay", "record, replay or replay-only"},
@@ -29,6 +33,10 @@ reasoning::ReasonerConfig ReasonerConfigFrom(const Params& p, const std::vector<
   r.backend = TextParam(p, s, "reasoner");
   r.embedded.tables = TextParam(p, s, "commonsense_tables");
   r.embedded.distance_scale = Param(p, s, "distance_scale");
+  r.embedded.room_area = Param(p, s, "room_area");
+  r.embedded.unknown_room_area = Param(p, s, "unknown_room_area");
+  r.embedded.unknown_floor = Param(p, s, "unknown_floor");
+  r.embedded.search_cost = Param(p, s, "search_cost");
   r.cache = TextParam(p, s, "reasoner_cache");
   r.cache_mode = TextParam(p, s, "reasoner_cache_mode");
   r.openai.base_url = TextParam(p, s, "llm_base_url");

@@ -34,6 +34,12 @@ std::unique_ptr<EmbeddedReasoner> EmbeddedReasoner::Make(const EmbeddedConfig& c
 EmbeddedReasoner::EmbeddedReasoner(std::shared_ptr<const CommonsenseTables> tables, const EmbeddedConfig& config)
     : tables_(std::move(tables)), config_(config) {
   if (!(config_.distance_scale > 0.0)) throw Error("embedded reasoner: distance_scale must be > 0");
+  if (!(config_.room_area > 0.0) || !(config_.unknown_room_area > 0.0) || !(config_.search_cost > 0.0)) {
+    throw Error("embedded reasoner: room_area, unknown_room_area and search_cost must be > 0");
+  }
+  if (!(config_.unknown_floor >= 0.0 && config_.unknown_floor <= 1.0)) {
+    throw Error("embedded reasoner: unknown_floor must be in [0, 1]");
+  }
 }
 
 Reply EmbeddedReasoner::Ask(const Request& r) {
@@ -50,6 +56,22 @@ Reply EmbeddedReasoner::Ask(const Request& r) {
     return v;
   };
   auto decay = [&](const Candidate& c) { return std::exp(-std::max(0.0, c.path_length) / config_.distance_scale); };
+  // The chance that the region behind a frontier holds the target: each
+  // room type's area there makes n = 1 - exp(-A / room_area) rooms of it, the
+  // unknown area's share of rooms A u / unknown_room_area rooms of any type,
+  // each holding the target independently.
+  auto found = [&](const Candidate& c) {
+    auto miss = [](double p) { return std::log(1.0 - std::clamp(p, 0.0, 0.999)); };
+    double log_none = c.beyond_unknown * config_.unknown_floor / config_.unknown_room_area * miss(value({}));
+    for (api::RoomType room : api::AllRoomTypes()) {
+      const double n = 1.0 - std::exp(-c.beyond[static_cast<size_t>(room)] / config_.room_area);
+      log_none += n * miss(t.ObjectInRoom(room, target));
+    }
+    return 1.0 - std::exp(log_none);
+  };
+  auto index = [&](const Candidate& c) {
+    return config_.search_cost / (config_.search_cost + std::max(0.0, c.path_length) + std::max(0.0, c.turn_cost));
+  };
   std::vector<double> score;
   Reply reply;
   switch (r.question) {
@@ -70,7 +92,14 @@ Reply EmbeddedReasoner::Ask(const Request& r) {
       return reply;
     }
     case Question::kFrontiers:
-      for (const Candidate& c : r.candidates) score.push_back(value(c.rooms) * decay(c));
+      for (const Candidate& c : r.candidates) {
+        if (c.beyond.size() == static_cast<size_t>(api::kNumRoomTypes)) {
+          score.push_back(found(c) * index(c));
+        } else {
+          if (!c.beyond.empty()) throw Error("embedded reasoner: a candidate's beyond has " + std::to_string(c.beyond.size()) + " room types");
+          score.push_back(value(c.rooms) * decay(c));
+        }
+      }
       break;
     case Question::kObjects: {
       // The lift over the target's base rate: (P(t | o) - P(t)) / (1 - P(t)),
@@ -97,7 +126,9 @@ Reply EmbeddedReasoner::Ask(const Request& r) {
     const Candidate* c = nullptr;
     for (const Candidate& x : r.candidates) c = x.id == id ? &x : c;
     std::string why;
-    if (r.question == Question::kFrontiers) {
+    if (r.question == Question::kFrontiers && !c->beyond.empty()) {
+      why = "P(a " + target_text + " beyond it) = " + Fixed(found(*c));
+    } else if (r.question == Question::kFrontiers) {
       why = "P(" + target_text + " | rooms there) = " + Fixed(value(c->rooms));
     } else {
       why = (r.question == Question::kObjects ? "lift of P(" : "P(") + target_text + " | objects there)" +

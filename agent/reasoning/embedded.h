@@ -2,9 +2,22 @@
 // deterministic, answers in microseconds from commonsense counted on real
 // data (agent/reasoning/commonsense.h) and the EAM's beliefs in the request:
 //   kRooms      P(room | target) by Bayes' rule;
-//   kFrontiers  value = sum over rooms P(target | room) * P(room at the
-//               frontier) (the room prior where the EAM knows nothing),
-//               times exp(-path / distance_scale);
+//   kFrontiers  with the region behind each frontier (Candidate::beyond):
+//               the chance that it holds the target,
+//                 p = 1 - prod over rooms (1 - P(target | room))^n_room
+//                       * (1 - P(target))^n_unknown,
+//               n_room = 1 - exp(-A_room / room_area) rooms of each type
+//               (A: its m^2 there; a few m^2 of a type is about one room of
+//               it), n_unknown = A_unknown * unknown_floor / unknown_room_area
+//               rooms of any type (P(target): the prior over rooms), against
+//               the way there:
+//                 score = p * search_cost / (search_cost + path + turns),
+//               the index that orders a sequential search by least expected
+//               time (chance found over the cost of looking, search_cost
+//               being the m of looking around a region once there);
+//               without it (no EAM) the older rule: sum over rooms
+//               P(target | room) * P(room at the frontier) (the prior where
+//               the EAM knows nothing), times exp(-path / distance_scale);
 //   kObjects    how much the object raises the odds of the target in its
 //               room: (P(target | object) - P(target)) / (1 - P(target)), 0
 //               when it does not, times the same decay;
@@ -27,6 +40,10 @@ namespace zsn::agent::reasoning {
 struct EmbeddedConfig {
   std::string tables = kCommonsensePath;  // the commonsense tables
   double distance_scale = 15.0;           // m: a candidate this much farther is worth 1/e as much
+  double room_area = 4.0;                 // m^2 of a room type behind a frontier: 1 - 1/e of a room of it
+  double unknown_room_area = 12.0;        // m^2 of unknown floor per room
+  double unknown_floor = 0.5;             // the share of unknown area taken to be rooms
+  double search_cost = 10.0;              // m: the cost of looking over a frontier's region once there
 };
 
 class EmbeddedReasoner final : public Reasoner {

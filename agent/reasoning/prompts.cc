@@ -49,6 +49,22 @@ std::string RoomList(const std::vector<double>& rooms) {
   return s.empty() ? "unknown" : s;
 }
 
+// "bathroom 6 m2, hallway 3 m2, 20 m2 unknown": the room types of at least
+// 1 m^2 behind a frontier, largest first (at most three), then the unknown.
+std::string AreaList(const std::vector<double>& area, double unknown) {
+  std::vector<int> order;
+  for (int r = 0; r < static_cast<int>(area.size()); ++r) order.push_back(r);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return area[a] > area[b]; });
+  std::string s;
+  for (int i = 0; i < 3 && i < static_cast<int>(order.size()); ++i) {
+    if (area[order[i]] < 1.0) break;
+    if (!s.empty()) s += ", ";
+    s += std::string(api::RoomTypeText(static_cast<api::RoomType>(order[i]))) + " " + Fixed(area[order[i]], 0) + " m2";
+  }
+  if (unknown >= 1.0) s += (s.empty() ? "" : ", ") + Fixed(unknown, 0) + " m2 unknown";
+  return s.empty() ? "nothing (a closed corner)" : s;
+}
+
 std::string CandidateLines(const Request& r) {
   std::string s;
   for (const Candidate& c : r.candidates) {
@@ -61,6 +77,7 @@ std::string CandidateLines(const Request& r) {
       case Question::kFrontiers:
         s += "frontier " + std::to_string(c.id) + ": " + Fixed(c.path_length, 1) + " m away; rooms around it: " +
              RoomList(c.rooms) + "; objects seen near it: " + ObjectList(c.objects);
+        if (!c.beyond.empty()) s += "; behind it: " + AreaList(c.beyond, c.beyond_unknown);
         break;
       case Question::kObjects:
         s += "object " + std::to_string(c.id) + ": " + ObjectList(c.objects) + ", " + Fixed(c.path_length, 1) + " m away";

@@ -5,8 +5,9 @@
 //   kRooms      commonsense level: which room types would hold the target
 //               (candidates: room types, id = api::RoomType);
 //   kFrontiers  environment level: which frontiers of the EAM to explore
-//               (candidates: frontiers with their room vectors, path lengths,
-//               the objects seen near them; a picture of the EAM);
+//               (candidates: frontiers with their room vectors, the region
+//               behind each (its room types' areas, its unknown area), path
+//               lengths, the objects seen near them; a picture of the EAM);
 //   kObjects    object level: near which detected objects to search inside a
 //               likely room (candidates: objects; a picture of them);
 //   kClassify   which room type a list of objects describes (LLM-EAM);
@@ -39,6 +40,10 @@ struct Candidate {
   std::vector<double> rooms;             // P(room type) at the candidate (api::kNumRoomTypes) or empty: unknown
   std::vector<api::ObjectCategory> objects;  // seen near it (frontiers), or the object itself (kObjects)
   std::optional<api::RoomType> room;     // kRooms / kClassify: the room type this candidate is
+  // kFrontiers: the unknown region the frontier opens onto (agent/eam/beyond.h):
+  std::vector<double> beyond;            // m^2 of each room type expected there (api::kNumRoomTypes), or empty: not given
+  double beyond_unknown = 0.0;           // m^2 of it the map knows nothing about
+  double turn_cost = 0.0;                // m that the turns to set off toward it are worth (beside path_length)
 };
 
 struct Picture {

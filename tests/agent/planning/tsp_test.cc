@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/api/error.h"
+#include "sim/api/rng.h"
 
 namespace zsn::agent {
 namespace {
@@ -131,6 +132,53 @@ TEST(Tsp, BadMatricesAreErrors) {
   EXPECT_THROW(SolveOpenTour({{0, 1}, {1}}), Error);
   EXPECT_THROW(SolveOpenTour({{0, -1}, {1, 0}}), Error);
   EXPECT_THROW(SolveOpenTour({{0, std::nan("")}, {1, 0}}), Error);
+}
+
+// A likely stop a little farther comes before an unlikely near one: the
+// plain tour goes to A (2 m, chance 0.05) then B (A to B 5 m): 7 m against
+// 8 m; the search tour expects 2 + 0.95 x 5 = 6.75 m that way, and
+// 3 + 0.1 x 5 = 3.5 m going to B (3 m, chance 0.9) first.
+TEST(SearchTour, ALikelyStopComesBeforeANearerUnlikelyOne) {
+  const Matrix m = {{0, 2, 3}, {2, 0, 5}, {3, 5, 0}};
+  EXPECT_EQ(SolveOpenTour(m).order, (std::vector<int>{0, 1, 2}));
+  const Tour t = SolveSearchTour(m, {0.0, 0.05, 0.9});
+  EXPECT_TRUE(t.exact);
+  EXPECT_EQ(t.order, (std::vector<int>{0, 2, 1}));
+  EXPECT_NEAR(t.cost, 3.5, 1e-9);
+  EXPECT_NEAR(SearchTourCost(m, {0.0, 0.05, 0.9}, {0, 1, 2}), 6.75, 1e-9);
+}
+
+TEST(SearchTour, WithNoChanceItIsThePlainTour) {
+  Rng rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 2 + trial % 6;
+    Matrix m(n, std::vector<double>(n, 0.0));
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) m[i][j] = i == j ? 0.0 : rng.Uniform(0.5, 10.0);
+    }
+    const Tour plain = SolveOpenTour(m);
+    const Tour search = SolveSearchTour(m, std::vector<double>(n, 0.0));
+    EXPECT_EQ(search.order, plain.order) << "trial " << trial;
+    EXPECT_NEAR(search.cost, plain.cost, 1e-9);
+  }
+}
+
+// A certain stop first: the legs after it keep a weight, so an unreachable
+// point still goes last and the cost is infinite, not NaN.
+TEST(SearchTour, ACertainStopLeavesLaterLegsWeighed) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const Matrix m = {{0, 1, inf}, {1, 0, inf}, {inf, inf, 0}};
+  const Tour t = SolveSearchTour(m, {0.0, 1.0, 0.5});
+  EXPECT_EQ(t.order, (std::vector<int>{0, 1, 2}));
+  EXPECT_TRUE(std::isinf(t.cost));
+}
+
+TEST(SearchTour, BadChancesAreErrors) {
+  const Matrix m = {{0, 1}, {1, 0}};
+  EXPECT_THROW(SolveSearchTour(m, {0.0}), Error);
+  EXPECT_THROW(SolveSearchTour(m, {0.0, 1.5}), Error);
+  EXPECT_THROW(SolveSearchTour(m, {0.0, std::nan("")}), Error);
+  EXPECT_THROW(SolveSearchTour({{0, -1}, {1, 0}}, {0.0, 0.5}), Error);
 }
 
 }  // namespace

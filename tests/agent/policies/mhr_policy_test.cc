@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "agent/eam/eam.h"
+#include "agent/reasoning/embedded.h"
 #include "benchmark/metrics/metrics.h"
 #include "sim/env/env.h"
 #include "scenes/furnish/furnisher.h"
@@ -121,14 +123,17 @@ TEST(MhrSelector, TheKeptFrontiersAreVisitedInTourOrder) {
 
 // Without the TSP (the ablation) the kept points go nearest by path first.
 // From the origin to A (1, 1), B (1.5, 0), C (2, 2): nearest first goes to A
-// (1.41 m) and on (4.59 m in all); the tour goes B, A, C (4.03 m).
+// (1.41 m) and on (4.59 m in all); the tour goes B, A, C (4.03 m). (With
+// chances this small the search tour is the shortest tour: tsp_test has
+// the cases where they differ.)
 TEST(MhrSelector, WithoutTheTspTheNearestKeptFrontierComesFirst) {
   auto script = [](const rs::Request& q) {
     rs::Reply r;
     if (q.question == rs::Question::kRooms) {
       r.ranked = {{static_cast<int>(api::RoomType::kBathroom), 0.9}};
     } else {
-      r.ranked = {{3, 0.8}, {2, 0.75}, {1, 0.7}};
+      // Small chances: the search tour is the shortest tour.
+      r.ranked = {{3, 0.010}, {2, 0.0095}, {1, 0.009}};
     }
     return r;
   };
@@ -176,6 +181,152 @@ TEST(MhrSelector, TextOnlyAsksTheFrontiersAsTextAndNothingElse) {
   EXPECT_TRUE(asked[0].candidates[0].objects.empty());
   EXPECT_EQ(asked[0].candidates[1].objects, std::vector<api::ObjectCategory>{api::ObjectCategory::kSink});
   EXPECT_TRUE(asked[0].pictures.empty());
+}
+
+// Predicts `left` on the model grid's left half and `right` on its right
+// half (the window is centred on the known part, at x = 0), floor 0.9.
+class SplitInpainter final : public diffusion::Inpainter {
+ public:
+  SplitInpainter(api::RoomType left, api::RoomType right) : left_(left), right_(right) {}
+  std::string name() const override { return "split"; }
+  diffusion::RoomPrediction Inpaint(const diffusion::PlanGrid& observed) const override {
+    diffusion::RoomPrediction p = diffusion::StartPrediction(observed, {});
+    p.floor.assign(observed.cells.size(), 0.9f);
+    for (int r = 0; r < observed.size; ++r) {
+      for (int c = 0; c < observed.size; ++c) {
+        const int i = r * observed.size + c;
+        if (observed.cells[static_cast<size_t>(i)] != diffusion::kUnknown) continue;
+        float* q = p.at(i);
+        std::fill(q, q + diffusion::kNumRooms, 0.0f);
+        q[static_cast<int>(c < observed.size / 2 ? left_ : right_)] = 1.0f;
+        p.confidence[static_cast<size_t>(i)] = 0.8f;
+      }
+    }
+    return p;
+  }
+
+ private:
+  api::RoomType left_, right_;
+};
+
+// The robot in the middle of a seen hallway strip (x in [-2, 2], y in [-1,
+// 1]) of an otherwise unknown 12 m map; a frontier at each end, the left one
+// 6 m away by path, the right one 2 m. Only the EAM's belief about the
+// unknown differs between the cases.
+struct StripWorld {
+  MapFrame frame;
+  std::vector<Frontier> frontiers;
+  ObjectMap objects;
+  Rng rng{0};
+  std::unique_ptr<eam::EnvironmentalAttributesMap> eam;
+
+  explicit StripWorld(std::shared_ptr<const diffusion::Inpainter> inpainter) {
+    frame.resolution = 0.1;
+    frame.origin = Eigen::Vector2d(-6.0, -6.0);
+    frame.grid = cv::Mat(120, 120, CV_8U, cv::Scalar(static_cast<int>(Cell::kUnknown)));
+    frame.grid(cv::Rect(40, 50, 40, 20)).setTo(static_cast<int>(Cell::kFree));
+    eam = std::make_unique<eam::EnvironmentalAttributesMap>(Eigen::Vector2d(-6.0, -6.0), 12.0, eam::EamConfig{},
+                                                            nullptr, std::move(inpainter));
+    eam::RoomVector hallway{};
+    hallway[static_cast<int>(api::RoomType::kHallway)] = 1.0f;
+    for (int y = 50; y < 70; y += 2) {
+      for (int x = 40; x < 80; x += 2) eam->AddEvidence(eam->ToCell(frame.Center({x, y})), hallway);
+    }
+    eam->SetOccupancy(frame);
+    eam->Predict(Eigen::Vector2d::Zero());
+    for (int column : {40, 79}) {
+      Frontier f;
+      for (int y = 50; y < 70; ++y) f.cells.push_back({column, y});
+      f.centroid = frame.Center({column, 60});
+      f.waypoint = f.centroid;
+      f.waypoint_cell = {column, 60};
+      f.path_length = column == 40 ? 6.0 : 2.0;
+      frontiers.push_back(f);
+    }
+  }
+  GoalContext Context(api::ObjectCategory target) {
+    GoalContext c;
+    c.target = target;
+    c.pose = {0.0, 0.0, 0.0};
+    c.map = &frame;
+    c.frontiers = &frontiers;
+    c.objects = &objects;
+    c.rng = &rng;
+    c.eam = eam.get();
+    c.path_lengths = [this](const Eigen::Vector2d& from, const std::vector<Eigen::Vector2d>& to) {
+      std::vector<double> d;
+      for (const Eigen::Vector2d& p : to) {
+        // Along the strip: the left end is 6 m from the robot, the right 2 m.
+        auto along = [](const Eigen::Vector2d& x) { return x.x() < 0.0 ? -3.0 * x.x() : x.x(); };
+        const bool same_side = p.x() * from.x() >= 0.0;
+        d.push_back(same_side ? std::abs(along(p) - along(from)) : along(p) + along(from));
+      }
+      return d;
+    };
+    return c;
+  }
+};
+
+std::optional<size_t> ChoiceFor(StripWorld& w, api::ObjectCategory target, std::vector<rs::Request>* asked = nullptr) {
+  auto embedded = rs::EmbeddedReasoner::Make({});
+  rs::Reasoner* inner = embedded.get();
+  auto reasoner = std::make_unique<rs::ScriptedReasoner>([inner, asked](const rs::Request& q) {
+    if (asked) asked->push_back(q);
+    return inner->Ask(q);
+  });
+  MhrConfig c;
+  c.object_picks = 0;
+  auto s = MakeMhrSelector(c, std::move(reasoner));
+  s->Reset(target, 1);
+  GoalContext ctx = w.Context(target);
+  s->SearchPoint(ctx);
+  return s->Choose(ctx);
+}
+
+// The map reaches the decision: changing only the predicted room types behind
+// the two frontiers flips the choice, and for a toilet the farther frontier is
+// chosen when the bathroom is predicted behind it.
+TEST(MhrSelector, ThePredictedRoomsBehindTheFrontiersDecide) {
+  StripWorld bath_left(std::make_shared<SplitInpainter>(api::RoomType::kBathroom, api::RoomType::kBedroom));
+  StripWorld bath_right(std::make_shared<SplitInpainter>(api::RoomType::kBedroom, api::RoomType::kBathroom));
+  std::vector<rs::Request> asked;
+  EXPECT_EQ(ChoiceFor(bath_left, api::ObjectCategory::kToilet, &asked), std::optional<size_t>(0));
+  EXPECT_EQ(ChoiceFor(bath_right, api::ObjectCategory::kToilet), std::optional<size_t>(1));
+  // For a bed the bedroom side wins instead.
+  EXPECT_EQ(ChoiceFor(bath_left, api::ObjectCategory::kBed), std::optional<size_t>(1));
+  EXPECT_EQ(ChoiceFor(bath_right, api::ObjectCategory::kBed), std::optional<size_t>(0));
+  // The request carried the regions behind: the bathroom's area on the left.
+  ASSERT_EQ(asked.size(), 2u);  // commonsense, then the environment level
+  const rs::Request& q = asked[1];
+  ASSERT_EQ(q.candidates.size(), 2u);
+  ASSERT_EQ(q.candidates[0].beyond.size(), static_cast<size_t>(api::kNumRoomTypes));
+  EXPECT_GT(q.candidates[0].beyond[static_cast<int>(api::RoomType::kBathroom)], 5.0);
+  EXPECT_EQ(q.candidates[1].beyond[static_cast<int>(api::RoomType::kBathroom)], 0.0);
+  // The room vectors around the ends (seen and predicted cells within 1 m)
+  // are mostly the seen hallway at both.
+  for (const rs::Candidate& k : q.candidates) {
+    ASSERT_EQ(k.rooms.size(), static_cast<size_t>(api::kNumRoomTypes));
+    EXPECT_GT(k.rooms[static_cast<int>(api::RoomType::kHallway)], 0.3);
+  }
+}
+
+// With the ground-truth room map (the privileged oracle of the positive
+// controls), the choice goes to the frontier leading to the target's room.
+TEST(MhrSelector, WithTheTrueRoomMapTheFrontierTowardTheTargetsRoomIsChosen) {
+  for (bool bath_left : {true, false}) {
+    SCOPED_TRACE(bath_left);
+    StripWorld w(nullptr);
+    w.eam->SetRoomOracle(
+        [bath_left](const Eigen::Vector2d& p) {
+          if (std::abs(p.y()) > 3.0) return -1;
+          if (std::abs(p.x()) <= 2.0) return static_cast<int>(api::RoomType::kHallway);
+          const bool left = p.x() < 0.0;
+          return static_cast<int>(left == bath_left ? api::RoomType::kBathroom : api::RoomType::kLivingRoom);
+        },
+        /*unseen_too=*/true);
+    EXPECT_EQ(ChoiceFor(w, api::ObjectCategory::kToilet), std::optional<size_t>(bath_left ? 0 : 1));
+    EXPECT_EQ(ChoiceFor(w, api::ObjectCategory::kSofa), std::optional<size_t>(bath_left ? 1 : 0));
+  }
 }
 
 // A furnished generated house and a start a third of the way through its

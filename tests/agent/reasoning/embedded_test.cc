@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/api/error.h"
+
 namespace zsn::agent::reasoning {
 namespace {
 
@@ -48,6 +50,66 @@ TEST(EmbeddedReasoner, EqualRoomsGoToTheNearerFrontier) {
   q.target = ObjectCategory::kBed;
   q.candidates = {Frontier(1, 8.0, Room(RoomType::kBedroom)), Frontier(2, 3.0, Room(RoomType::kBedroom))};
   EXPECT_EQ(r->Ask(q).ranked[0].id, 2);
+}
+
+// A frontier with the region behind it (m^2 of each room type, m^2 unknown).
+Candidate Opening(int id, double path, RoomType room, double area, double unknown = 0.0) {
+  Candidate c;
+  c.id = id;
+  c.path_length = path;
+  c.beyond.assign(api::kNumRoomTypes, 0.0);
+  c.beyond[static_cast<int>(room)] = area;
+  c.beyond_unknown = unknown;
+  return c;
+}
+
+// By what lies behind: for a toilet a small bathroom 12 m away beats a large
+// living room 3 m away and a large unknown 3 m away; for a sofa the living
+// room wins. The room around a frontier (Candidate::rooms) does not count
+// once the region behind is given.
+TEST(EmbeddedReasoner, AFrontierIsWorthWhatLiesBehindIt) {
+  auto r = EmbeddedReasoner::Make({});
+  Request q;
+  q.question = Question::kFrontiers;
+  q.target = ObjectCategory::kToilet;
+  q.candidates = {Opening(1, 3.0, RoomType::kLivingRoom, 30.0), Opening(2, 12.0, RoomType::kBathroom, 6.0),
+                  Opening(3, 3.0, RoomType::kLivingRoom, 0.0, 30.0)};
+  for (Candidate& c : q.candidates) c.rooms = Room(RoomType::kBathroom);  // the seen side: ignored
+  Reply a = r->Ask(q);
+  ASSERT_EQ(a.ranked.size(), 3u);
+  EXPECT_EQ(a.ranked[0].id, 2) << a.reason;
+  EXPECT_NE(a.reason.find("beyond it"), std::string::npos) << a.reason;
+  q.target = ObjectCategory::kSofa;
+  a = r->Ask(q);
+  EXPECT_EQ(a.ranked[0].id, 1) << a.reason;
+  // Scores are chances times the index's factor: in [0, 1].
+  for (const Ranked& x : a.ranked) {
+    EXPECT_GE(x.score, 0.0);
+    EXPECT_LE(x.score, 1.0);
+  }
+}
+
+TEST(EmbeddedReasoner, BehindAlikeTheNearerAndLessTurnedWins) {
+  auto r = EmbeddedReasoner::Make({});
+  Request q;
+  q.question = Question::kFrontiers;
+  q.target = ObjectCategory::kBed;
+  q.candidates = {Opening(1, 8.0, RoomType::kBedroom, 10.0), Opening(2, 3.0, RoomType::kBedroom, 10.0)};
+  EXPECT_EQ(r->Ask(q).ranked[0].id, 2);
+  // The same path, but the second needs a half turn (6 turns of 1 m each).
+  q.candidates[0].path_length = 3.0;
+  q.candidates[1].turn_cost = 6.0;
+  EXPECT_EQ(r->Ask(q).ranked[0].id, 1);
+  // A closed corner (nothing behind it) is worth nothing; more unknown is worth more.
+  q.candidates = {Opening(1, 1.0, RoomType::kBedroom, 0.0), Opening(2, 5.0, RoomType::kBedroom, 0.0, 10.0),
+                  Opening(3, 5.0, RoomType::kBedroom, 0.0, 40.0)};
+  const Reply a = r->Ask(q);
+  EXPECT_EQ(a.ranked[0].id, 3);
+  EXPECT_EQ(a.ranked[2].id, 1);
+  EXPECT_EQ(a.ranked[2].score, 0.0);
+  // A region of the wrong size is an error, not a silent fallback.
+  q.candidates[0].beyond.resize(3);
+  EXPECT_THROW(r->Ask(q), Error);
 }
 
 TEST(EmbeddedReasoner, CommonsenseObjectsAndClassification) {
