@@ -14,6 +14,7 @@
 #include "agent/mapping/occupancy_map.h"
 #include "agent/planning/grid_planner.h"
 #include "agent/planning/field_follower.h"
+#include "agent/policies/frontier_policy.h"
 #include "sim/api/error.h"
 #include "sim/api/grid_search.h"
 #include "sim/api/log.h"
@@ -560,6 +561,11 @@ class NavigationLoop final : public Policy {
       no_plan_reason_ = "the strategy chose no frontier";
       return false;
     }
+    if (frontiers.size() >= 2) {
+      // Telemetry: would nearest-frontier have chosen the same?
+      ++stats_.decisions;
+      if (nearest_->Choose(ctx) != pick) ++stats_.decisions_unlike_nearest;
+    }
     if (!ctx.current || *ctx.current != *pick) ++stats_.frontiers_chosen;
     const Frontier& f = frontiers[*pick];
     return Follow(v, pose, f.waypoint_cell, Goal{f.centroid, f.waypoint});
@@ -671,6 +677,7 @@ class NavigationLoop final : public Policy {
 
   LoopConfig config_;
   std::unique_ptr<GoalSelector> selector_;
+  std::unique_ptr<GoalSelector> nearest_ = MakeNearestFrontierSelector();  // for the decisions telemetry only
   std::unique_ptr<Detector> detector_;
   EamFactory make_eam_;
   Privileged truth_;  // privileged configurations only (Grant)

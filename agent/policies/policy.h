@@ -62,6 +62,10 @@ struct PolicyStats {
   int recoveries = 0;               // stuck recoveries started by the follower
   int frontiers_chosen = 0;         // exploration goals chosen (a new frontier each)
   int target_first_seen_step = -1;  // first step a detection named the target; -1: never
+  // The goal strategy's frontier choices among two or more candidates, and
+  // how many of them differ from what nearest-frontier (frontier's rule, with
+  // its turn cost and switch margin) would have chosen there.
+  int decisions = 0, decisions_unlike_nearest = 0;
   // The agent's beliefs about the target (its own, from its detections; the
   // harness judges them against the ground truth): each target it came to
   // believe and set off for, with the step; where it believed the target was

@@ -61,15 +61,16 @@ agent::Privileged PrivilegedTruth(const std::vector<std::string>& oracles, const
   return p;
 }
 
-EpisodeContext DescribeEpisode(const sim::SceneModel& scene, const sim::Episode& episode) {
+namespace {
+
+// The rooms holding an instance of the episode's target that can be seen
+// (with view points), and the count of such instances.
+std::set<int> TargetRooms(const sim::SceneModel& scene, const sim::Episode& episode, int* instances) {
   const scenes::Layout& layout = scene.layout();
-  EpisodeContext out;
-  out.house_rooms = static_cast<int>(layout.rooms.size());
-  // The rooms of the target's instances that can be seen.
   std::set<int> target_rooms;
   for (const scenes::ObjectInstance& o : layout.objects) {
     if (o.category != episode.target || scene.nav().ViewPoints(o.id).empty()) continue;
-    ++out.target_instances;
+    if (instances) ++*instances;
     int room = o.room;
     if (scenes::RoomIndex(layout, room) < 0) {
       room = -1;
@@ -79,10 +80,49 @@ EpisodeContext DescribeEpisode(const sim::SceneModel& scene, const sim::Episode&
     }
     if (room >= 0) target_rooms.insert(room);
   }
-  int start = -1;
+  return target_rooms;
+}
+
+// The room whose floor holds the point (-1: none).
+int RoomAt(const scenes::Layout& layout, double x, double y) {
+  int at = -1;
   for (const scenes::Room& r : layout.rooms) {
-    if (scenes::Contains(r.polygon, scenes::Vec2(episode.start.x, episode.start.y))) start = r.id;
+    if (scenes::Contains(r.polygon, scenes::Vec2(x, y))) at = r.id;
   }
+  return at;
+}
+
+bool Passage(api::RoomType t) {
+  return t == api::RoomType::kHallway || t == api::RoomType::kEntryway || t == api::RoomType::kStairs;
+}
+
+}  // namespace
+
+int RoomsBeforeTarget(const sim::SceneModel& scene, const sim::Episode& episode,
+                      const std::vector<api::Pose>& trajectory) {
+  const scenes::Layout& layout = scene.layout();
+  const std::set<int> target_rooms = TargetRooms(scene, episode, nullptr);
+  const int start = RoomAt(layout, episode.start.x, episode.start.y);
+  if (start < 0 || target_rooms.empty()) return -1;
+  if (target_rooms.count(start)) return 0;
+  std::set<int> entered;
+  for (const api::Pose& p : trajectory) {
+    const int r = RoomAt(layout, p.x, p.y);
+    if (r < 0 || r == start) continue;
+    if (target_rooms.count(r)) break;
+    const int i = scenes::RoomIndex(layout, r);
+    if (i >= 0 && !Passage(layout.rooms[static_cast<size_t>(i)].type)) entered.insert(r);
+  }
+  return static_cast<int>(entered.size());
+}
+
+EpisodeContext DescribeEpisode(const sim::SceneModel& scene, const sim::Episode& episode) {
+  const scenes::Layout& layout = scene.layout();
+  EpisodeContext out;
+  out.house_rooms = static_cast<int>(layout.rooms.size());
+  // The rooms of the target's instances that can be seen.
+  const std::set<int> target_rooms = TargetRooms(scene, episode, &out.target_instances);
+  const int start = RoomAt(layout, episode.start.x, episode.start.y);
   if (start < 0 || target_rooms.empty()) return out;
   // Breadth first over the doors that join two rooms.
   std::map<int, std::vector<int>> next;

@@ -61,4 +61,13 @@ struct EpisodeContext {
 };
 EpisodeContext DescribeEpisode(const sim::SceneModel& scene, const sim::Episode& episode);
 
+// Rooms entered before the target's: the distinct rooms other than the
+// start's, passages aside (hallways, entryways, stairs), whose floor the
+// robot's trajectory stood on before it first stood in a room holding a
+// target instance that can be seen (to the end when it never did); 0 when
+// the start's room holds one; -1 when the start lies in no room or no room
+// holds one. Ground truth, for the results only.
+int RoomsBeforeTarget(const sim::SceneModel& scene, const sim::Episode& episode,
+                      const std::vector<api::Pose>& trajectory);
+
 }  // namespace zsn::bench

@@ -108,7 +108,7 @@ const char* const kEpisodesHeader =
     "path_after_true_detection,believed_step,believed_distance,path_after_believed,true_believed_step,"
     "true_believed_distance,true_detections,confused_detections,false_detections,dropped_not_believed,"
     "dropped_unreachable,dropped_lost,dropped_candidate_steps,stop_target,privileged,house_rooms,target_instances,"
-    "rooms_to_target";
+    "rooms_to_target,decisions,decisions_unlike_nearest,rooms_before_target";
 const char* const kTimingHeader =
     "config,policy,params,episode_id,steps,physics_s,render_s,detect_s,perception_s,mapping_s,planning_s,eam_s,"
     "reasoning_s,agent_s";
@@ -164,6 +164,9 @@ std::string EpisodeRow(const Suite& suite, const SuiteConfig& cfg, const sim::Ep
   for (int v : {r.context.house_rooms, r.context.target_instances, r.context.rooms_to_target}) {
     row += ',' + (r.context.house_rooms > 0 ? std::to_string(v) : std::string());
   }
+  // The goal strategy's decisions, and the rooms entered before the target's (empty: not known).
+  row += ',' + std::to_string(t.policy.decisions) + ',' + std::to_string(t.policy.decisions_unlike_nearest);
+  row += ',' + (r.context.house_rooms > 0 && t.rooms_before_target >= 0 ? std::to_string(t.rooms_before_target) : std::string());
   return row;
 }
 
@@ -425,6 +428,9 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
     last_used = std::max(last_used, c);
   }
   for (const auto& rc : room_columns) last_used = std::max(last_used, rc.second);
+  // Columns of issue 32, absent from the rows of older builds.
+  const int c_decisions = columns.Need("decisions"), c_unlike = columns.Need("decisions_unlike_nearest");
+  const int c_rooms_before = columns.Need("rooms_before_target");
   for (const SuiteConfig& cfg : suite.configs) {
     for (const std::string& id : episode_ids) {
       const RowKey key{cfg.name, id};
@@ -464,6 +470,12 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
         for (auto [k, col] : room_columns) {
           if (!f[col].empty()) m[k].push_back(std::stod(f[col]));
         }
+        if (static_cast<int>(f.size()) > c_unlike && std::stod(f[c_decisions]) > 0.0) {
+          m["unlike_nearest"].push_back(std::stod(f[c_unlike]) / std::stod(f[c_decisions]));
+        }
+        if (static_cast<int>(f.size()) > c_rooms_before && !f[c_rooms_before].empty()) {
+          m["rooms_before_target"].push_back(std::stod(f[c_rooms_before]));
+        }
       }
     }
   }
@@ -480,12 +492,18 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
   // recoveries and frontiers chosen per episode, path_after_seen over the
   // episodes that detected the target, observed_share of the navigable area,
   // out_of_steps: the share of episodes that never called stop; suc, epp and
-  // suc_no_living over the episodes of policies with a room map (empty without).
+  // suc_no_living over the episodes of policies with a room map (empty without);
+  // unlike_nearest: the share of an episode's frontier decisions unlike
+  // nearest-frontier's, over the episodes with decisions; rooms_before_target:
+  // rooms entered before the target's (RoomsBeforeTarget), where known (both
+  // empty for rows of builds before them).
   const char* const telemetry[] = {"forward_share", "look_around_share", "replans", "recoveries", "frontiers_chosen",
                                    "path_after_seen", "observed_share", "max_steps", "suc", "epp", "suc_no_living"};
+  const char* const late_telemetry[] = {"unlike_nearest", "rooms_before_target"};
   std::string summary = "config,target,n,sr,sr_lo,sr_hi,spl,spl_lo,spl_hi,soft_spl,soft_spl_lo,soft_spl_hi,dtg,dtg_lo,dtg_hi,"
                         "forward_share,look_around_share,replans,recoveries,frontiers_chosen,path_after_seen,"
-                        "observed_share,out_of_steps,suc,epp,suc_no_living,houses,privileged\n";
+                        "observed_share,out_of_steps,suc,epp,suc_no_living,houses,privileged,unlike_nearest,"
+                        "rooms_before_target\n";
   // Intervals: the bootstrap over houses (an episode's scene), the episodes of a house drawn together.
   auto add = [&](const std::string& config, const std::string& target, Bucket& bucket) {
     auto& m = bucket.values;
@@ -506,7 +524,14 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
     for (const SuiteConfig& c : suite.configs) {
       if (c.name == config) oracles = OracleText(c.oracles);
     }
-    summary += "," + Field(oracles) + "\n";
+    summary += "," + Field(oracles);
+    for (const char* k : late_telemetry) {
+      const std::vector<double>& v = m[k];
+      double sum = 0.0;
+      for (double x : v) sum += x;
+      summary += "," + (v.empty() ? std::string() : Num(sum / v.size()));
+    }
+    summary += "\n";
   };
   for (const SuiteConfig& cfg : suite.configs) {
     if (per_config.count(cfg.name)) add(cfg.name, "all", per_config[cfg.name]);

@@ -144,6 +144,26 @@ TEST(NavigationLoop, AScriptedSelectorChoosesTheGoals) {
   EXPECT_GE(r.stats.look_around_steps, 12);  // the start's full turn
 }
 
+// The decisions telemetry: choices among two or more frontiers, and those
+// unlike nearest-frontier's. Nearest-frontier itself is never unlike itself;
+// a strategy taking the costliest candidate is, in some of them.
+TEST(NavigationLoop, CountsTheDecisionsUnlikeNearestFrontiers) {
+  const auto scene = TwoRooms();
+  auto nearest = MakeNavigationLoop(LoopConfig{}, MakeNearestFrontierSelector());
+  const LoopRun n = Drive(scene, *nearest, {6.5, 2.0, 0.0}, api::ObjectCategory::kToilet);
+  EXPECT_GT(n.stats.decisions, 0);
+  EXPECT_EQ(n.stats.decisions_unlike_nearest, 0);
+  int choices = 0;  // calls with two or more candidates
+  auto last = MakeNavigationLoop(LoopConfig{}, std::make_unique<ScriptedSelector>([&](const GoalContext& c) {
+    if (c.frontiers->size() >= 2) ++choices;
+    return std::optional<size_t>(c.frontiers->size() - 1);
+  }));
+  const LoopRun l = Drive(scene, *last, {6.5, 2.0, 0.0}, api::ObjectCategory::kToilet);
+  EXPECT_EQ(l.stats.decisions, choices);
+  EXPECT_GT(l.stats.decisions_unlike_nearest, 0);
+  EXPECT_LE(l.stats.decisions_unlike_nearest, l.stats.decisions);
+}
+
 // A strategy that declines every frontier: the loop looks around look_again
 // times, then stops with the reason.
 TEST(NavigationLoop, StopsWhenTheStrategyChoosesNothing) {

@@ -116,5 +116,31 @@ TEST(Oracles, OnlyAGrantedPolicyGetsTheTruth) {
   EXPECT_LT(own.telemetry.room.suc, 1.0);  // an empty bedroom: nothing names it
 }
 
+// Rooms entered before the target's: the bedroom counts, the hallway (a
+// passage) and the start's room do not, and counting stops at the bathroom.
+TEST(EpisodeContext, RoomsEnteredBeforeTheTargetsRoom) {
+  const auto scene = Scene();
+  auto poses = [](std::vector<std::pair<double, double>> at) {
+    std::vector<api::Pose> out;
+    for (const auto& [x, y] : at) out.push_back({x, y, 0.0});
+    return out;
+  };
+  // From the hallway: into the bedroom, back, to the bathroom, then the bedroom again (after: not counted).
+  EXPECT_EQ(RoomsBeforeTarget(*scene, At(6, 2), poses({{6, 2}, {2, 2}, {3, 2}, {6, 2}, {10, 2}, {2, 2}})), 1);
+  // Straight to the bathroom.
+  EXPECT_EQ(RoomsBeforeTarget(*scene, At(6, 2), poses({{6, 2}, {10, 2}})), 0);
+  // From the bedroom (the start's room) through the hallway.
+  EXPECT_EQ(RoomsBeforeTarget(*scene, At(2, 2), poses({{2, 2}, {6, 2}, {10, 2}})), 0);
+  // Never reaching it: every room entered counts, to the end.
+  EXPECT_EQ(RoomsBeforeTarget(*scene, At(6, 2), poses({{6, 2}, {2, 2}})), 1);
+  // Starting in the target's room: 0; starting outside every room: unknown.
+  EXPECT_EQ(RoomsBeforeTarget(*scene, At(10, 2), poses({{10, 2}, {2, 2}})), 0);
+  EXPECT_EQ(RoomsBeforeTarget(*scene, At(20, 20), poses({{20, 20}})), -1);
+  // No room holds the target (no bed in this house): unknown.
+  sim::Episode bed = At(6, 2);
+  bed.target = api::ObjectCategory::kBed;
+  EXPECT_EQ(RoomsBeforeTarget(*scene, bed, poses({{6, 2}, {2, 2}})), -1);
+}
+
 }  // namespace
 }  // namespace zsn::bench
