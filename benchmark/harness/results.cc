@@ -17,6 +17,7 @@
 #include "benchmark/harness/build_info.h"
 #include "benchmark/harness/machine_info.h"
 #include "benchmark/harness/controls.h"
+#include "benchmark/harness/decisions.h"
 #include "benchmark/harness/oracles.h"
 #include "benchmark/harness/paired.h"
 #include "benchmark/harness/row_settings.h"
@@ -439,16 +440,19 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
         ++w.missing;
         continue;
       }
-      csv += it->second + "\n";
-      if (auto t = set.timing.find(key); t != set.timing.end()) tcsv += t->second + "\n";
-      if (auto t = set.trajectories.find(key); t != set.trajectories.end()) traj += t->second + "\n";
-      ++w.rows;
       // Metrics back from the row, by the header's column names.
-      const std::vector<std::string> f = SplitCsvLine(it->second);
+      std::vector<std::string> f = SplitCsvLine(it->second);
       if (static_cast<int>(f.size()) <= last_used) {
         throw FormatError(dir + ": a row with " + std::to_string(f.size()) + " fields (at least " +
                           std::to_string(last_used + 1) + " wanted): " + it->second);
       }
+      // A row of an older build (resumed) lacks the columns added since: empty.
+      const size_t width = columns.header.size();
+      csv += it->second + (f.size() < width ? std::string(width - f.size(), ',') : std::string()) + "\n";
+      if (f.size() < width) f.resize(width);
+      if (auto t = set.timing.find(key); t != set.timing.end()) tcsv += t->second + "\n";
+      if (auto t = set.trajectories.find(key); t != set.trajectories.end()) traj += t->second + "\n";
+      ++w.rows;
       if (IsErrorReason(f[c_failure])) ++w.failures;
       const double dtg = f[c_dtg] == "inf" ? std::stod(f[c_d0]) : std::stod(f[c_dtg]);
       for (Bucket* bucket : {&per_config[cfg.name], &per_category[{cfg.name, f[c_target]}]}) {
@@ -470,10 +474,10 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
         for (auto [k, col] : room_columns) {
           if (!f[col].empty()) m[k].push_back(std::stod(f[col]));
         }
-        if (static_cast<int>(f.size()) > c_unlike && std::stod(f[c_decisions]) > 0.0) {
+        if (!f[c_decisions].empty() && !f[c_unlike].empty() && std::stod(f[c_decisions]) > 0.0) {
           m["unlike_nearest"].push_back(std::stod(f[c_unlike]) / std::stod(f[c_decisions]));
         }
-        if (static_cast<int>(f.size()) > c_rooms_before && !f[c_rooms_before].empty()) {
+        if (!f[c_rooms_before].empty()) {
           m["rooms_before_target"].push_back(std::stod(f[c_rooms_before]));
         }
       }
@@ -558,6 +562,14 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
     fs::remove(fs::path(dir) / "paired.csv");  // one configuration: nothing to pair (none left from a bigger suite)
   }
   WriteControls(suite, csv, dir);
+  {
+    std::vector<std::string> names;
+    for (const SuiteConfig& c : suite.configs) names.push_back(c.name);
+    const std::string reference = suite.reference.empty() ? suite.configs.front().name : suite.reference;
+    scenes::WriteFileAtomic((fs::path(dir) / "decisions.csv").string(),
+                            DecisionsCsv(ParseCsvTable(csv, (fs::path(dir) / "episodes.csv").string()), set.trajectories,
+                                         names, reference, suite.seed + 13));
+  }
 
   nlohmann::json run = Provenance();
   run["suite"] = SuiteJson(suite);

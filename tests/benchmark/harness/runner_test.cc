@@ -282,6 +282,30 @@ TEST_F(RunnerTest, ResumesWithoutRedoingRows) {
   EXPECT_EQ(scenes::ReadFile((dir_ / "resume" / "episodes.csv").string()), before);
 }
 
+// Rows written by a build before the last columns were added (issue 32's
+// decisions and rooms before the target) resume: the results have the whole
+// header, the old rows' new cells empty.
+TEST_F(RunnerTest, RowsOfAnOlderBuildResumeWithTheNewColumnsEmpty) {
+  const Suite suite = ReadSuite((dir_ / "suite.toml").string());
+  RunSuite(suite, Options("older", 1));
+  const std::string partial = (dir_ / "older" / "rows.partial.csv").string();
+  std::string old;
+  for (const std::string& line : Lines(scenes::ReadFile(partial))) {
+    old += line.substr(0, line.rfind(',', line.rfind(',', line.rfind(',') - 1) - 1)) + "\n";
+  }
+  ASSERT_NE(old.find("rooms_to_target\n"), std::string::npos);
+  scenes::WriteFileAtomic(partial, old);
+  const RunReport again = RunSuite(suite, Options("older", 1));
+  EXPECT_EQ(again.ran, 0);
+  const CsvTable episodes = ReadCsvTable((dir_ / "older" / "episodes.csv").string());
+  ASSERT_EQ(episodes.rows.size(), 8u);
+  const int c = episodes.Need("rooms_before_target");
+  for (const auto& row : episodes.rows) EXPECT_EQ(row[c], "");
+  const CsvTable decisions = ReadCsvTable((dir_ / "older" / "decisions.csv").string());
+  EXPECT_FALSE(decisions.rows.empty());
+  for (const auto& row : decisions.rows) EXPECT_EQ(row[decisions.Need("unlike_nearest")], "");
+}
+
 // The estimate printed before a run: a guess per policy and d0 for a new
 // folder; once half the rows are there, their mean times for the rest (the
 // line says which).
