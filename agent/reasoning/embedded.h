@@ -43,7 +43,7 @@ struct EmbeddedConfig {
   double room_area = 4.0;                 // m^2 of a room type behind a frontier: 1 - 1/e of a room of it
   double unknown_room_area = 12.0;        // m^2 of unknown floor per room
   double unknown_floor = 0.5;             // the share of unknown area taken to be rooms
-  double search_cost = 10.0;              // m: the cost of looking over a frontier's region once there
+  double search_cost = 20.0;              // m: the cost of looking over a frontier's region once there (tuned on procgen-val: docs/reasoning.md)
 };
 
 class EmbeddedReasoner final : public Reasoner {
