@@ -12,8 +12,10 @@
 // room vector, in m^2 of each room type; a cell believed to lie outside
 // every room (floor 0) counts nothing; a cell with no belief counts as
 // unknown area, except within `context_depth` m of its frontier, where it
-// is taken to continue the frontier's seen room (the room vector of the
-// seen cells around the frontier), when that is known.
+// is taken to continue the room around the frontier (FrontierRooms: the
+// cells within 1 m of it, seen or predicted), when that is known. The
+// occupancy state is the EAM's last read, kept within 2 cells of the seen
+// part: a wall seen farther out is not there to close a region.
 #pragma once
 
 #include <vector>

@@ -610,7 +610,7 @@ bool EnvironmentalAttributesMap::UnseenBelief(const cv::Point& c, RoomVector* ro
   if (pred_floor_[i] < 0.0f) return false;
   const float* q = pred_.data() + i * kRooms;
   const float sum = Sum(q);
-  *floor = sum > 0.0f ? pred_floor_[i] : 0.0;
+  *floor = sum > 0.0f ? std::clamp(static_cast<double>(pred_floor_[i]), 0.0, 1.0) : 0.0;
   if (sum > 0.0f) {
     for (int k = 0; k < kRooms; ++k) (*rooms)[k] = q[k] / sum;
   }

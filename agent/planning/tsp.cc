@@ -14,6 +14,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // A stop's chance is capped below 1, so that a leg after it keeps a weight
 // (0 x an unreachable leg would be no cost).
 constexpr double kMaxFound = 1.0 - 1e-6;
+// The most points solved exactly (2^20 visited sets of 20 ends: 160 MiB).
+constexpr int kMaxExact = 20;
 
 void CheckMatrix(const std::vector<std::vector<double>>& cost) {
   if (cost.empty()) throw Error("TSP: the cost matrix has no rows (point 0 is the start)");
@@ -27,6 +29,12 @@ void CheckMatrix(const std::vector<std::vector<double>>& cost) {
         throw Error("TSP: cost[" + std::to_string(i) + "][" + std::to_string(j) + "] is negative or NaN");
       }
     }
+  }
+}
+
+void CheckConfig(const TspConfig& config) {
+  if (config.max_exact < 0 || config.max_exact > kMaxExact) {
+    throw Error("TSP: max_exact " + std::to_string(config.max_exact) + " is outside [0, " + std::to_string(kMaxExact) + "]");
   }
 }
 
@@ -147,6 +155,7 @@ double TourCost(const std::vector<std::vector<double>>& cost, const std::vector<
 
 Tour SolveOpenTour(const std::vector<std::vector<double>>& cost, const TspConfig& config) {
   CheckMatrix(cost);
+  CheckConfig(config);
   const int n = static_cast<int>(cost.size()) - 1;
   if (n == 0) return Tour{{0}, 0.0, true};
   if (n <= config.max_exact) {
@@ -169,6 +178,7 @@ double SearchTourCost(const std::vector<std::vector<double>>& cost, const std::v
 Tour SolveSearchTour(const std::vector<std::vector<double>>& cost, const std::vector<double>& found,
                      const TspConfig& config) {
   CheckMatrix(cost);
+  CheckConfig(config);
   if (found.size() != cost.size()) {
     throw Error("search tour: " + std::to_string(found.size()) + " chances for " + std::to_string(cost.size()) + " points");
   }

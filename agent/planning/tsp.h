@@ -16,7 +16,7 @@
 namespace zsn::agent {
 
 struct TspConfig {
-  int max_exact = 12;    // points besides the start solved exactly (2^12 * 12^2 steps)
+  int max_exact = 12;    // points besides the start solved exactly (2^12 * 12^2 steps); at most 20 (else an error)
   int max_sweeps = 100;  // improvement sweeps of the heuristic beyond that
 };
 
@@ -39,7 +39,8 @@ double TourCost(const std::vector<std::vector<double>>& cost, const std::vector<
 // stops before (`found[i]`: the chance at point i, in [0, 1], capped just
 // below 1; found[0], the start, unused). With every chance 0 it is
 // SolveOpenTour's tour. Exact (Held-Karp over visited sets) up to
-// `max_exact` points; beyond, the heuristic's plain tour, costed as a
+// `max_exact` points; beyond, and when some point cannot be reached at all
+// (every tour's cost is infinite), the heuristic's plain tour, costed as a
 // search. Errors as SolveOpenTour's, and for chances of the wrong count or
 // outside [0, 1].
 Tour SolveSearchTour(const std::vector<std::vector<double>>& cost, const std::vector<double>& found,

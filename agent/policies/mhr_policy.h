@@ -18,7 +18,7 @@
 //                      robot by the least expected path to the target: each
 //                      leg weighed by the chance the target was not found at
 //                      the stops before it (the reasoner's scores as those
-//                      chances; with equal chances the shortest open tour,
+//                      chances; with chances near 0 the shortest open tour,
 //                      agent/planning/tsp.h), on path lengths of the agent's
 //                      map, and follow it: each stop a goal of the loop.
 // Every answer comes from a Reasoner (agent/reasoning) chosen by name.

@@ -65,26 +65,28 @@ std::string DecisionsCsv(const CsvTable& episodes, const std::map<RowKey, std::s
     if (it == by.end()) continue;
     std::vector<double> unlike, rooms, diff;
     std::vector<std::string> houses;
-    int same = 0, paired = 0;
+    int same = 0, compared = 0;  // episodes both ran with both trajectories
     for (const auto& [id, r] : it->second) {
       if (r.unlike >= 0.0) unlike.push_back(r.unlike);
       if (r.rooms >= 0.0) rooms.push_back(r.rooms);
       if (ref == by.end() || config == reference) continue;
       const auto other = ref->second.find(id);
       if (other == ref->second.end()) continue;
-      ++paired;
       const auto a = trajectories.find({config, id}), b = trajectories.find({reference, id});
-      if (a != trajectories.end() && b != trajectories.end() && Poses(a->second) == Poses(b->second)) ++same;
+      if (a != trajectories.end() && b != trajectories.end()) {
+        ++compared;
+        if (Poses(a->second) == Poses(b->second)) ++same;
+      }
       if (r.rooms >= 0.0 && other->second.rooms >= 0.0) {
         diff.push_back(r.rooms - other->second.rooms);
         houses.push_back(r.house);
       }
     }
     out += Field(config) + "," + Field(reference) + "," + std::to_string(it->second.size()) + ",";
-    const bool against = config != reference && paired > 0;
-    out += (against ? std::to_string(same) + "," + Num(static_cast<double>(same) / paired) : std::string(",")) + ",";
+    const bool against = config != reference && compared > 0;
+    out += (against ? std::to_string(same) + "," + Num(static_cast<double>(same) / compared) : std::string(",")) + ",";
     out += (unlike.empty() ? std::string() : Num(Mean(unlike))) + "," + (rooms.empty() ? std::string() : Num(Mean(rooms)));
-    if (against && !diff.empty()) {
+    if (config != reference && !diff.empty()) {
       const MeanInterval mi = ClusterBootstrapMean(diff, houses, seed);
       out += "," + Num(mi.mean) + "," + Num(mi.lo) + "," + Num(mi.hi) + "," + std::to_string(diff.size());
     } else {

@@ -2,7 +2,8 @@
 // by `zsonbench run` / `report` as decisions.csv beside summary.csv. Per
 // configuration, against the suite's reference:
 //   same_trajectory     episodes whose poses equal the reference's, step for
-//                       step (an ablation that is a no-op follows it always);
+//                       step (an ablation that is a no-op follows it always),
+//                       of those both have a trajectory for (empty: none);
 //   unlike_nearest      the mean share of an episode's frontier decisions
 //                       that differ from nearest-frontier's;
 //   rooms_before_target the mean rooms entered before the target's

@@ -109,7 +109,7 @@ TEST(RegionsBeyond, ASeenWallClosesTheRegion) {
   s.eam.SetOccupancy(s.frame);
   const std::vector<Beyond> closed = RegionsBeyond(s.eam, s.frontiers, s.frame, {6.0, 0.0});
   EXPECT_EQ(closed[1].unknown, 0.0);
-  EXPECT_GT(closed[0].unknown, 0.5 * open[0].unknown);
+  EXPECT_GE(closed[0].unknown, open[0].unknown);
   EXPECT_THROW(RegionsBeyond(s.eam, s.frontiers, s.frame, {-1.0, 0.0}), Error);
 }
 

@@ -163,18 +163,32 @@ TEST(SearchTour, WithNoChanceItIsThePlainTour) {
   }
 }
 
-// A certain stop first: the legs after it keep a weight, so an unreachable
-// point still goes last and the cost is infinite, not NaN.
-TEST(SearchTour, ACertainStopLeavesLaterLegsWeighed) {
+// A certain stop first: the plain tour goes 0, B, A (2 + 1 m against 1 + 5),
+// the search tour to A first (found there for sure: the leg after it weighs
+// almost nothing), exactly. With an unreachable point (every tour infinite)
+// it falls back to the plain tour's order: the point still last, the cost
+// infinite, not NaN.
+TEST(SearchTour, ACertainStopComesFirstAndLeavesLaterLegsWeighed) {
+  const Matrix m = {{0, 1, 2}, {1, 0, 5}, {2, 1, 0}};
+  EXPECT_EQ(SolveOpenTour(m).order, (std::vector<int>{0, 2, 1}));
+  const Tour certain = SolveSearchTour(m, {0.0, 1.0, 0.0});
+  EXPECT_TRUE(certain.exact);
+  EXPECT_EQ(certain.order, (std::vector<int>{0, 1, 2}));
+  EXPECT_NEAR(certain.cost, 1.0, 1e-4);
+  EXPECT_GT(certain.cost, 1.0);  // the leg after a certain stop still weighs
   const double inf = std::numeric_limits<double>::infinity();
-  const Matrix m = {{0, 1, inf}, {1, 0, inf}, {inf, inf, 0}};
-  const Tour t = SolveSearchTour(m, {0.0, 1.0, 0.5});
+  const Matrix cut = {{0, 1, inf}, {1, 0, inf}, {inf, inf, 0}};
+  const Tour t = SolveSearchTour(cut, {0.0, 1.0, 0.5});
   EXPECT_EQ(t.order, (std::vector<int>{0, 1, 2}));
   EXPECT_TRUE(std::isinf(t.cost));
 }
 
 TEST(SearchTour, BadChancesAreErrors) {
   const Matrix m = {{0, 1}, {1, 0}};
+  TspConfig huge;
+  huge.max_exact = 64;  // 2^64 visited sets
+  EXPECT_THROW(SolveSearchTour(m, {0.0, 0.5}, huge), Error);
+  EXPECT_THROW(SolveOpenTour(m, huge), Error);
   EXPECT_THROW(SolveSearchTour(m, {0.0}), Error);
   EXPECT_THROW(SolveSearchTour(m, {0.0, 1.5}), Error);
   EXPECT_THROW(SolveSearchTour(m, {0.0, std::nan("")}), Error);

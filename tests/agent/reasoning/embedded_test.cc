@@ -89,6 +89,28 @@ TEST(EmbeddedReasoner, AFrontierIsWorthWhatLiesBehindIt) {
   }
 }
 
+// One value by hand: 4 m^2 of bathroom behind a frontier at the robot make
+// n = 1 - e^-1 = 0.632 bathrooms, so p = 1 - (1 - P(toilet | bathroom))^0.632;
+// with the shipped tables' 0.7429, 1 - 0.2571^0.632 = 0.576, and the index
+// is 1 at no path or turn.
+TEST(EmbeddedReasoner, TheChanceOfARegionByHand) {
+  auto r = EmbeddedReasoner::Make({});
+  Request q;
+  q.question = Question::kFrontiers;
+  q.target = ObjectCategory::kToilet;
+  q.candidates = {Opening(1, 0.0, RoomType::kBathroom, 4.0)};
+  ASSERT_NEAR(r->tables().ObjectInRoom(RoomType::kBathroom, ObjectCategory::kToilet), 0.7429, 1e-4);
+  EXPECT_NEAR(r->Ask(q).ranked[0].score, 0.576, 1e-3);
+  // 20 m of path and 0 m of turns halve it (search_cost 20 m).
+  q.candidates[0].path_length = 20.0;
+  EXPECT_NEAR(r->Ask(q).ranked[0].score, 0.288, 1e-3);
+  // A negative or non-finite area is an error.
+  q.candidates[0].beyond_unknown = -1.0;
+  EXPECT_THROW(r->Ask(q), Error);
+  q.candidates[0].beyond_unknown = std::nan("");
+  EXPECT_THROW(r->Ask(q), Error);
+}
+
 TEST(EmbeddedReasoner, BehindAlikeTheNearerAndLessTurnedWins) {
   auto r = EmbeddedReasoner::Make({});
   Request q;

@@ -69,7 +69,7 @@ TEST(Decisions, RowsWithoutTheColumnsLeaveCellsEmpty) {
   const std::string csv = DecisionsCsv(episodes, {}, {"ref", "x"}, "ref", 1);
   const CsvTable t = ParseCsvTable(csv, "decisions.csv");
   ASSERT_EQ(t.rows.size(), 2u);
-  EXPECT_EQ(t.rows[1][t.Need("same_trajectory")], "0");
+  EXPECT_EQ(t.rows[1][t.Need("same_trajectory")], "");  // no trajectories: not compared, not "differs"
   EXPECT_EQ(t.rows[1][t.Need("unlike_nearest")], "");
   EXPECT_EQ(t.rows[1][t.Need("rooms_before_target_diff")], "");
   EXPECT_THROW(DecisionsCsv(episodes, {{{"ref", "a"}, "not json"}, {{"x", "a"}, "{}"}}, {"ref", "x"}, "ref", 1), FormatError);

@@ -288,6 +288,8 @@ TEST_F(RunnerTest, ResumesWithoutRedoingRows) {
 TEST_F(RunnerTest, RowsOfAnOlderBuildResumeWithTheNewColumnsEmpty) {
   const Suite suite = ReadSuite((dir_ / "suite.toml").string());
   RunSuite(suite, Options("older", 1));
+  const CsvTable fresh = ReadCsvTable((dir_ / "older" / "episodes.csv").string());
+  for (const auto& row : fresh.rows) EXPECT_NE(row[fresh.Need("decisions")], "");  // filled by this build
   const std::string partial = (dir_ / "older" / "rows.partial.csv").string();
   std::string old;
   for (const std::string& line : Lines(scenes::ReadFile(partial))) {
@@ -299,8 +301,10 @@ TEST_F(RunnerTest, RowsOfAnOlderBuildResumeWithTheNewColumnsEmpty) {
   EXPECT_EQ(again.ran, 0);
   const CsvTable episodes = ReadCsvTable((dir_ / "older" / "episodes.csv").string());
   ASSERT_EQ(episodes.rows.size(), 8u);
-  const int c = episodes.Need("rooms_before_target");
-  for (const auto& row : episodes.rows) EXPECT_EQ(row[c], "");
+  for (const char* column : {"decisions", "decisions_unlike_nearest", "rooms_before_target"}) {
+    const int c = episodes.Need(column);
+    for (const auto& row : episodes.rows) EXPECT_EQ(row[c], "") << column;
+  }
   const CsvTable decisions = ReadCsvTable((dir_ / "older" / "decisions.csv").string());
   EXPECT_FALSE(decisions.rows.empty());
   for (const auto& row : decisions.rows) EXPECT_EQ(row[decisions.Need("unlike_nearest")], "");
