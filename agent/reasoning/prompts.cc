@@ -34,33 +34,31 @@ std::string ObjectList(const std::vector<api::ObjectCategory>& objects) {
   return s.empty() ? "nothing recognised" : s;
 }
 
-// "bathroom 0.62, hallway 0.20": the types of at least 10%, most likely first (at most three).
-std::string RoomList(const std::vector<double>& rooms) {
-  if (rooms.empty()) return "unknown";
+// The room types of at least `least`, largest first (at most three), as
+// "bathroom 0.62, hallway 0.20" (`digits` decimals, then `unit`).
+std::string LargestRooms(const std::vector<double>& values, double least, int digits, const std::string& unit) {
   std::vector<int> order;
-  for (int r = 0; r < static_cast<int>(rooms.size()); ++r) order.push_back(r);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rooms[a] > rooms[b]; });
+  for (int r = 0; r < static_cast<int>(values.size()); ++r) order.push_back(r);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return values[a] > values[b]; });
   std::string s;
   for (int i = 0; i < 3 && i < static_cast<int>(order.size()); ++i) {
-    if (rooms[order[i]] < 0.1) break;
+    if (values[order[i]] < least) break;
     if (!s.empty()) s += ", ";
-    s += std::string(api::RoomTypeText(static_cast<api::RoomType>(order[i]))) + " " + Fixed(rooms[order[i]], 2);
+    s += std::string(api::RoomTypeText(static_cast<api::RoomType>(order[i]))) + " " + Fixed(values[order[i]], digits) + unit;
   }
+  return s;
+}
+
+// "bathroom 0.62, hallway 0.20": the types of at least 10%, most likely first (at most three).
+std::string RoomList(const std::vector<double>& rooms) {
+  const std::string s = LargestRooms(rooms, 0.1, 2, "");
   return s.empty() ? "unknown" : s;
 }
 
 // "bathroom 6 m2, hallway 3 m2, 20 m2 unknown": the room types of at least
 // 1 m^2 behind a frontier, largest first (at most three), then the unknown.
 std::string AreaList(const std::vector<double>& area, double unknown) {
-  std::vector<int> order;
-  for (int r = 0; r < static_cast<int>(area.size()); ++r) order.push_back(r);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return area[a] > area[b]; });
-  std::string s;
-  for (int i = 0; i < 3 && i < static_cast<int>(order.size()); ++i) {
-    if (area[order[i]] < 1.0) break;
-    if (!s.empty()) s += ", ";
-    s += std::string(api::RoomTypeText(static_cast<api::RoomType>(order[i]))) + " " + Fixed(area[order[i]], 0) + " m2";
-  }
+  std::string s = LargestRooms(area, 1.0, 0, " m2");
   if (unknown >= 1.0) s += (s.empty() ? "" : ", ") + Fixed(unknown, 0) + " m2 unknown";
   return s.empty() ? "nothing (a closed corner)" : s;
 }

@@ -10,12 +10,7 @@ namespace zsn::bench {
 namespace {
 
 std::string Field(const std::string& s) { return api::CsvField(s); }
-
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6f", v);
-  return buf;
-}
+std::string Num(double v) { return CsvNum(v); }
 
 double Mean(const std::vector<double>& v) {
   double s = 0.0;

@@ -44,12 +44,7 @@ const char* const kTrajectoriesPartial = "trajectories.partial.jsonl";
 
 std::string Field(const std::string& s) { return scenes::CsvField(s); }
 
-std::string Num(double v) {
-  if (std::isinf(v)) return "inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6f", v);
-  return buf;
-}
+std::string Num(double v) { return CsvNum(v); }
 
 double Mm(double v) { return std::round(v * 1000.0) / 1000.0; }
 
@@ -244,6 +239,13 @@ CsvTable ParseCsvTable(const std::string& text, const std::string& where) {
 }
 
 CsvTable ReadCsvTable(const std::string& path) { return ParseCsvTable(scenes::ReadFile(path), path); }
+
+std::string CsvNum(double v) {
+  if (std::isinf(v)) return "inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  return buf;
+}
 
 double CsvNumber(const std::string& s, const std::string& where) {
   try {

@@ -74,6 +74,8 @@ CsvTable ParseCsvTable(const std::string& text, const std::string& where);
 CsvTable ReadCsvTable(const std::string& path);
 // A field read wholly as a number, or a FormatError naming `where` and the text.
 double CsvNumber(const std::string& field, const std::string& where);
+// A number as the result files write it ("%.6f"; "inf").
+std::string CsvNum(double v);
 
 // Reads the partial files of `dir` into `into` (whole lines only: a line cut
 // short by a crash is dropped, and the file made to end with a newline again).

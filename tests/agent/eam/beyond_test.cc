@@ -5,38 +5,22 @@
 #include <cmath>
 
 #include "sim/api/error.h"
+#include "tests/agent/eam/strip_fixture.h"
 
 namespace zsn::agent::eam {
 namespace {
 
 using api::RoomType;
 
-// A 12 m square map (origin (-6, -6)) of which the robot has seen a hallway
-// strip, x in [-2, 2], y in [-1, 1]; the rest is unknown. Two frontiers: the
-// strip's left end (x = -2) and its right end (x = +2).
+// The seen hallway strip of strip_fixture.h, no inpainter; both ends 2 m away.
 struct Strip {
   EnvironmentalAttributesMap eam{Eigen::Vector2d(-6.0, -6.0), 12.0, EamConfig{}, nullptr, nullptr};
-  MapFrame frame;
+  MapFrame frame = testing::StripFrame();
   std::vector<Frontier> frontiers;
 
   Strip() {
-    frame.resolution = 0.1;
-    frame.origin = Eigen::Vector2d(-6.0, -6.0);
-    frame.grid = cv::Mat(120, 120, CV_8U, cv::Scalar(static_cast<int>(Cell::kUnknown)));
-    frame.grid(cv::Rect(40, 50, 40, 20)).setTo(static_cast<int>(Cell::kFree));
-    RoomVector hallway{};
-    hallway[static_cast<int>(RoomType::kHallway)] = 1.0f;
-    for (int y = 50; y < 70; y += 2) {
-      for (int x = 40; x < 80; x += 2) eam.AddEvidence(eam.ToCell(frame.Center({x, y})), hallway);
-    }
-    eam.SetOccupancy(frame);
-    for (int column : {40, 79}) {
-      Frontier f;
-      for (int y = 50; y < 70; ++y) f.cells.push_back({column, y});
-      f.centroid = frame.Center({column, 60});
-      f.path_length = 2.0;
-      frontiers.push_back(f);
-    }
+    testing::SeeStrip(eam, frame);
+    frontiers = testing::StripEnds(frame, 2.0, 2.0);
   }
   void Oracle(std::function<int(const Eigen::Vector2d&)> room_at) { eam.SetRoomOracle(room_at, /*unseen_too=*/true); }
 };

@@ -14,6 +14,7 @@
 #include "sim/env/env.h"
 #include "scenes/furnish/furnisher.h"
 #include "scenes/procgen/house_generator.h"
+#include "tests/agent/eam/strip_fixture.h"
 #include "tests/agent/reasoning/chat_endpoint.h"
 #include "tests/scenes/fixtures.h"
 
@@ -221,28 +222,12 @@ struct StripWorld {
   std::unique_ptr<eam::EnvironmentalAttributesMap> eam;
 
   explicit StripWorld(std::shared_ptr<const diffusion::Inpainter> inpainter) {
-    frame.resolution = 0.1;
-    frame.origin = Eigen::Vector2d(-6.0, -6.0);
-    frame.grid = cv::Mat(120, 120, CV_8U, cv::Scalar(static_cast<int>(Cell::kUnknown)));
-    frame.grid(cv::Rect(40, 50, 40, 20)).setTo(static_cast<int>(Cell::kFree));
+    frame = eam::testing::StripFrame();
     eam = std::make_unique<eam::EnvironmentalAttributesMap>(Eigen::Vector2d(-6.0, -6.0), 12.0, eam::EamConfig{},
                                                             nullptr, std::move(inpainter));
-    eam::RoomVector hallway{};
-    hallway[static_cast<int>(api::RoomType::kHallway)] = 1.0f;
-    for (int y = 50; y < 70; y += 2) {
-      for (int x = 40; x < 80; x += 2) eam->AddEvidence(eam->ToCell(frame.Center({x, y})), hallway);
-    }
-    eam->SetOccupancy(frame);
+    eam::testing::SeeStrip(*eam, frame);
     eam->Predict(Eigen::Vector2d::Zero());
-    for (int column : {40, 79}) {
-      Frontier f;
-      for (int y = 50; y < 70; ++y) f.cells.push_back({column, y});
-      f.centroid = frame.Center({column, 60});
-      f.waypoint = f.centroid;
-      f.waypoint_cell = {column, 60};
-      f.path_length = column == 40 ? 6.0 : 2.0;
-      frontiers.push_back(f);
-    }
+    frontiers = eam::testing::StripEnds(frame, 6.0, 2.0);
   }
   GoalContext Context(api::ObjectCategory target) {
     GoalContext c;
