@@ -50,6 +50,8 @@ std::vector<Beyond> RegionsBeyond(const EnvironmentalAttributesMap& eam, const s
     for (int k = 0; k < 8; ++k) {
       const cv::Point n(c.x + dx[k], c.y + dy[k]);
       if (!eam.InBounds(n) || eam.state(n) != 0 || eam.seen(n)) continue;
+      // No corner cut between two obstacles.
+      if (k >= 4 && eam.state({c.x + dx[k], c.y}) == 2 && eam.state({c.x, c.y + dy[k]}) == 2) continue;
       const int j = n.y * cols + n.x;
       const float nd = d + step[k];
       if (nd > max_d || nd >= dist[j]) continue;

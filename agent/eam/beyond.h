@@ -6,7 +6,8 @@
 // The unknown cells of the EAM's grid (unknown on the occupancy map as last
 // read, not seen) are shared out among the frontiers by a multi-source
 // shortest-path search from every frontier's cells through unknown cells
-// only (8-connected, at most `depth` m in), each cell going to the frontier
+// only (8-connected, no diagonal step between two obstacle cells, at most
+// `depth` m in), each cell going to the frontier
 // nearest it. A cell then counts by what the map believes of it
 // (EnvironmentalAttributesMap::UnseenBelief): its believed floor times its
 // room vector, in m^2 of each room type; a cell believed to lie outside

@@ -56,6 +56,10 @@ class GoalSelector {
   // The index of the frontier to explore next; nullopt: none is worth it (the
   // loop then looks around or stops).
   virtual std::optional<size_t> Choose(const GoalContext& context) = 0;
+  // The chance the strategy gave the goal it last returned (Choose or
+  // SearchPoint) that the target is found there, in [0, 1]; < 0: it gives
+  // none (telemetry only: the harness's calibration of these chances).
+  virtual double last_chance() const { return -1.0; }
   // What the strategy's reasoner did since Reset (none: zero).
   virtual ReasoningStats reasoning() const { return {}; }
 };

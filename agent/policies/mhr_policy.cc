@@ -27,7 +27,7 @@ using Clock = std::chrono::steady_clock;
 struct Stop {
   bool frontier = true;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
-  double found = 0.0;  // the reasoner's score for it, as the chance the target is found there (the tour's weights)
+  double found = -1.0;  // the chance the target is found there, as the reasoner gives it (< 0: none; the tour takes 0)
 };
 
 class MhrSelector final : public GoalSelector {
@@ -45,6 +45,7 @@ class MhrSelector final : public GoalSelector {
     visited_points_.clear();
     last_room_ = -1;
     last_decision_step_ = -1;
+    last_chance_ = -1.0;
     stats_ = {};
     stats_.active = true;
   }
@@ -53,7 +54,10 @@ class MhrSelector final : public GoalSelector {
     const auto t0 = Clock::now();
     Update(ctx);
     stats_.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
-    if (!tour_.empty() && !tour_.front().frontier) return tour_.front().position;
+    if (!tour_.empty() && !tour_.front().frontier) {
+      last_chance_ = tour_.front().found;
+      return tour_.front().position;
+    }
     return std::nullopt;
   }
 
@@ -73,12 +77,17 @@ class MhrSelector final : public GoalSelector {
     // The tour's first frontier among the candidates; else the cheapest.
     while (!tour_.empty()) {
       if (!tour_.front().frontier) break;
-      if (const std::optional<size_t> i = Match(ctx, tour_.front().position)) return i;
+      if (const std::optional<size_t> i = Match(ctx, tour_.front().position)) {
+        last_chance_ = tour_.front().found;
+        return i;
+      }
       tour_.erase(tour_.begin());
     }
+    last_chance_ = -1.0;
     return 0;
   }
 
+  double last_chance() const override { return last_chance_; }
   ReasoningStats reasoning() const override { return stats_; }
 
  private:
@@ -87,8 +96,14 @@ class MhrSelector final : public GoalSelector {
     return FrontierNear(*ctx.frontiers, *ctx.map, centroid, 1.0);
   }
 
-  // A reply's score as a chance for the tour (scripted and remote backends may stray outside [0, 1]).
-  static double Chance(double score) { return std::isfinite(score) ? std::clamp(score, 0.0, 1.0) : 0.0; }
+  // A reply's chance, or -1 where the backend gives none (the rank-only
+  // backends: openai, random); the tour takes none as 0, so that their picks
+  // are toured by path alone. A score is never read as a chance (the
+  // embedded one's is already weighed by the path, which the tour counts
+  // again).
+  static double Chance(const rs::Ranked& x) {
+    return std::isfinite(x.chance) && x.chance >= 0.0 ? std::min(x.chance, 1.0) : -1.0;
+  }
 
   rs::Reply Ask(const rs::Request& q) {
     return AskCounted(*reasoner_, q, &stats_, *log_, "");
@@ -165,8 +180,9 @@ class MhrSelector final : public GoalSelector {
       q.robot_room = room;
       std::vector<eam::Beyond> beyond;
       if (ctx.eam && !config_.text_only) {
-        const std::vector<Frontier> shown(fs.begin(), fs.begin() + std::min<long>(static_cast<long>(fs.size()), config_.max_candidates));
-        beyond = eam::RegionsBeyond(*ctx.eam, shown, *ctx.map, {config_.beyond_depth, config_.context_depth});
+        // Shared out among all the frontiers, shown or not: an unshown one
+        // nearer a region keeps it from the shown ones.
+        beyond = eam::RegionsBeyond(*ctx.eam, fs, *ctx.map, {config_.beyond_depth, config_.context_depth});
       }
       for (size_t i = 0; i < fs.size() && static_cast<int>(i) < config_.max_candidates; ++i) {
         rs::Candidate c;
@@ -197,7 +213,7 @@ class MhrSelector final : public GoalSelector {
       if (!tour_.empty() && tour_.front().frontier) head = Match(ctx, tour_.front().position);
       for (const rs::Ranked& x : a.ranked) {
         if (head && x.id == static_cast<int>(*head) + 1 && best <= config_.switch_ratio * x.score) {
-          picks.push_back({true, fs[*head].centroid, Chance(x.score)});
+          picks.push_back({true, fs[*head].centroid, Chance(x)});
           keep_first = true;
         }
       }
@@ -205,7 +221,7 @@ class MhrSelector final : public GoalSelector {
         if (static_cast<int>(picks.size()) >= config_.frontier_picks) break;
         if (x.score < config_.keep_score * best && !picks.empty()) break;
         if (keep_first && x.id == static_cast<int>(*head) + 1) continue;
-        picks.push_back({true, fs[static_cast<size_t>(x.id - 1)].centroid, Chance(x.score)});
+        picks.push_back({true, fs[static_cast<size_t>(x.id - 1)].centroid, Chance(x)});
       }
     }
     // Object level: in a room of a likely type.
@@ -251,7 +267,7 @@ class MhrSelector final : public GoalSelector {
         int kept = 0;
         for (const rs::Ranked& x : a.ranked) {
           if (kept >= config_.object_picks || x.score < config_.min_object_score) break;
-          picks.push_back({false, q.candidates[static_cast<size_t>(x.id - 1)].position, Chance(x.score)});
+          picks.push_back({false, q.candidates[static_cast<size_t>(x.id - 1)].position, Chance(x)});
           ++kept;
         }
       }
@@ -300,7 +316,7 @@ class MhrSelector final : public GoalSelector {
     std::vector<double> found{0.0};
     for (const Stop& s : picks) {
       points.push_back(s.position);
-      found.push_back(s.found);
+      found.push_back(std::max(0.0, s.found));
     }
     std::vector<std::vector<double>> cost;
     for (const Eigen::Vector2d& from : points) cost.push_back(ctx.path_lengths(from, points));
@@ -322,6 +338,7 @@ class MhrSelector final : public GoalSelector {
   std::vector<Eigen::Vector2d> visited_points_;
   int last_room_ = -1;
   int last_decision_step_ = -1;
+  double last_chance_ = -1.0;  // the chance of the goal Choose or SearchPoint last returned
   ReasoningStats stats_;
   std::shared_ptr<spdlog::logger> log_;
 };

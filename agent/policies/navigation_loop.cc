@@ -506,9 +506,7 @@ class NavigationLoop final : public Policy {
       }
       if (best < frontiers.size()) {
         const Frontier& f = frontiers[best];
-        if (!goal_ || goal_->target || (goal_->centroid - f.centroid).norm() > config_.keep_goal_distance) {
-          ++stats_.frontiers_chosen;
-        }
+        if (!goal_ || goal_->target || (goal_->centroid - f.centroid).norm() > config_.keep_goal_distance) NewGoal(-1.0);
         return Follow(v, pose, f.waypoint_cell, Goal{f.centroid, f.waypoint});
       }
     }
@@ -533,7 +531,7 @@ class NavigationLoop final : public Policy {
         selector_->PointDone(*p, false);
         continue;
       }
-      if (!goal_ || !goal_->point || (goal_->centroid - *p).norm() > 1e-6) ++stats_.frontiers_chosen;
+      if (!goal_ || !goal_->point || (goal_->centroid - *p).norm() > 1e-6) NewGoal(selector_->last_chance());
       Goal g{*p, v.frame.Center(*cell)};
       g.point = true;
       return Follow(v, pose, *cell, g);
@@ -545,7 +543,7 @@ class NavigationLoop final : public Policy {
       if (cell) {
         // A big unknown region still borders reachable space: go and look.
         ++region_visits_;
-        ++stats_.frontiers_chosen;
+        NewGoal(-1.0);
         return Follow(v, pose, *cell, Goal{v.frame.Center(*cell), v.frame.Center(*cell)});
       }
       return false;
@@ -566,9 +564,15 @@ class NavigationLoop final : public Policy {
       ++stats_.decisions;
       if (nearest_->Choose(ctx) != pick) ++stats_.decisions_unlike_nearest;
     }
-    if (!ctx.current || *ctx.current != *pick) ++stats_.frontiers_chosen;
+    if (!ctx.current || *ctx.current != *pick) NewGoal(selector_->last_chance());
     const Frontier& f = frontiers[*pick];
     return Follow(v, pose, f.waypoint_cell, Goal{f.centroid, f.waypoint});
+  }
+
+  // A new exploration goal, with the chance its strategy gave it (< 0: none).
+  void NewGoal(double chance) {
+    ++stats_.frontiers_chosen;
+    if (stats_.goals.size() < kMaxGoalChoices) stats_.goals.push_back({step_, chance});
   }
 
   // The reached cell nearest `p` within `radius` m; nullopt when none.

@@ -55,12 +55,22 @@ struct TargetBelief {
 };
 constexpr size_t kMaxBeliefs = 64;
 
+// A new exploration goal (a frontier, a search point, an unexplored region):
+// the step it was chosen and the chance the strategy gave it that the target
+// is found there (GoalSelector::last_chance; < 0: none).
+struct GoalChoice {
+  int step = 0;
+  double chance = -1.0;
+};
+constexpr size_t kMaxGoalChoices = 512;
+
 // What a policy did, for the results (episodes.csv): counts over the episode.
 struct PolicyStats {
   int look_around_steps = 0;        // turns in place to look (the start's spin, looks again, facing a frontier)
   int replans = 0;                  // global paths planned
   int recoveries = 0;               // stuck recoveries started by the follower
   int frontiers_chosen = 0;         // exploration goals chosen (a new frontier each)
+  std::vector<GoalChoice> goals;    // each of them, in step order (the first kMaxGoalChoices)
   int target_first_seen_step = -1;  // first step a detection named the target; -1: never
   // The goal strategy's frontier choices among two or more candidates, and
   // how many of them differ from what nearest-frontier (frontier's rule, with

@@ -87,7 +87,9 @@ std::shared_ptr<CachedReasoner::Store> OpenStore(const std::string& path) {
 Reply FromEntry(const json& e, const std::string& where) {
   Reply r;
   try {
-    for (const json& x : e.at("reply").at("ranked")) r.ranked.push_back({x.at("id").get<int>(), x.at("score").get<double>()});
+    for (const json& x : e.at("reply").at("ranked")) {
+      r.ranked.push_back({x.at("id").get<int>(), x.at("score").get<double>(), x.value("chance", -1.0)});
+    }
     r.reason = e.at("reply").value("reason", "");
     r.failed = e.value("failed", false);
     r.status = e.value("status", "");
@@ -158,7 +160,11 @@ Reply CachedReasoner::Ask(const Request& request) {
   }
   const Reply r = inner_->Ask(request);
   json ranked = json::array();
-  for (const Ranked& x : r.ranked) ranked.push_back({{"id", x.id}, {"score", x.score}});
+  for (const Ranked& x : r.ranked) {
+    json y = {{"id", x.id}, {"score", x.score}};
+    if (x.chance >= 0.0) y["chance"] = x.chance;  // entries of older builds have none: read as none
+    ranked.push_back(std::move(y));
+  }
   const json entry = {{"key", key},
                       {"backend", inner_->name()},
                       {"question", QuestionName(request.question)},

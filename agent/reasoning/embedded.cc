@@ -15,13 +15,14 @@ std::string Fixed(double x) {
   return buf;
 }
 
-// Ranked best first (ties: the earlier candidate).
-Reply RankByScore(const Request& request, const std::vector<double>& score) {
+// Ranked best first (ties: the earlier candidate), with each one's chance
+// where `chance` is given (else none).
+Reply RankByScore(const Request& request, const std::vector<double>& score, const std::vector<double>& chance = {}) {
   std::vector<size_t> order(score.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return score[a] > score[b]; });
   Reply reply;
-  for (size_t i : order) reply.ranked.push_back({request.candidates[i].id, score[i]});
+  for (size_t i : order) reply.ranked.push_back({request.candidates[i].id, score[i], chance.empty() ? -1.0 : chance[i]});
   return reply;
 }
 
@@ -73,6 +74,7 @@ Reply EmbeddedReasoner::Ask(const Request& r) {
     return config_.search_cost / (config_.search_cost + std::max(0.0, c.path_length) + std::max(0.0, c.turn_cost));
   };
   std::vector<double> score;
+  std::vector<double> chance;  // the tour's weights: what a frontier's region or an object's neighbourhood holds
   Reply reply;
   switch (r.question) {
     case Question::kRooms:
@@ -98,9 +100,11 @@ Reply EmbeddedReasoner::Ask(const Request& r) {
           for (double a : c.beyond) valid = valid && std::isfinite(a) && a >= 0.0;
           if (!valid) throw Error("embedded reasoner: frontier " + std::to_string(c.id) + "'s region has a negative or non-finite area");
           score.push_back(found(c) * index(c));
+          chance.push_back(found(c));
         } else {
           if (!c.beyond.empty()) throw Error("embedded reasoner: a candidate's beyond has " + std::to_string(c.beyond.size()) + " room types");
           score.push_back(value(c.rooms) * decay(c));
+          chance.push_back(-1.0);  // the old rule's value is of the seen side: no chance of the region
         }
       }
       break;
@@ -112,6 +116,7 @@ Reply EmbeddedReasoner::Ask(const Request& r) {
         double best = 0.0;
         for (api::ObjectCategory k : c.objects) best = std::max(best, t.Cooccurrence(k, target));
         score.push_back(std::max(0.0, best - base) / std::max(1e-9, 1.0 - base) * decay(c));
+        chance.push_back(best);  // P(target near an object of this kind)
       }
       break;
     }
@@ -123,7 +128,7 @@ Reply EmbeddedReasoner::Ask(const Request& r) {
       }
       break;
   }
-  reply = RankByScore(r, score);
+  reply = RankByScore(r, score, chance);
   if (!reply.ranked.empty()) {
     const int id = reply.ranked[0].id;
     const Candidate* c = nullptr;

@@ -63,7 +63,8 @@ struct Request {
 
 struct Ranked {
   int id = 0;
-  double score = 0.0;
+  double score = 0.0;    // what the ranking is by (a backend's own scale)
+  double chance = -1.0;  // the chance the target is found there, in [0, 1], where the backend gives one; < 0: none
 };
 
 struct Reply {

@@ -116,6 +116,31 @@ int RoomsBeforeTarget(const sim::SceneModel& scene, const sim::Episode& episode,
   return static_cast<int>(entered.size());
 }
 
+std::vector<int> GoalsLedToTarget(const sim::SceneModel& scene, const sim::Episode& episode,
+                                  const std::vector<api::Pose>& trajectory, const std::vector<agent::GoalChoice>& goals) {
+  std::vector<int> led(goals.size(), -1);
+  const scenes::Layout& layout = scene.layout();
+  const std::set<int> target_rooms = TargetRooms(scene, episode, nullptr);
+  if (target_rooms.empty()) return led;
+  auto in_target = [&](size_t k) {
+    return target_rooms.count(RoomAt(layout, trajectory[k].x, trajectory[k].y)) > 0;
+  };
+  const long n = static_cast<long>(trajectory.size());
+  for (size_t i = 0; i < goals.size(); ++i) {
+    const long s = goals[i].step;
+    if (s < 0 || s >= n || in_target(static_cast<size_t>(s))) continue;
+    const long end = i + 1 < goals.size() ? std::min<long>(goals[i + 1].step, n - 1) : n - 1;
+    led[i] = 0;
+    for (long k = s + 1; k <= end; ++k) {
+      if (in_target(static_cast<size_t>(k))) {
+        led[i] = 1;
+        break;
+      }
+    }
+  }
+  return led;
+}
+
 EpisodeContext DescribeEpisode(const sim::SceneModel& scene, const sim::Episode& episode) {
   const scenes::Layout& layout = scene.layout();
   EpisodeContext out;

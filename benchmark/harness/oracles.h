@@ -70,4 +70,14 @@ EpisodeContext DescribeEpisode(const sim::SceneModel& scene, const sim::Episode&
 int RoomsBeforeTarget(const sim::SceneModel& scene, const sim::Episode& episode,
                       const std::vector<api::Pose>& trajectory);
 
+// Where each exploration goal led, for the calibration of the chances the
+// agent gave them (GoalChoice): for goal i, chosen at step s_i, 1 when the
+// trajectory stood in a room holding a target instance that can be seen at
+// some step in (s_i, s_{i+1}] (the next goal's step, or the episode's end),
+// 0 when it did not, -1 when it already stood in one at s_i, when no room
+// holds one, or when s_i is not a step of the trajectory. Ground truth, for
+// the results only.
+std::vector<int> GoalsLedToTarget(const sim::SceneModel& scene, const sim::Episode& episode,
+                                  const std::vector<api::Pose>& trajectory, const std::vector<agent::GoalChoice>& goals);
+
 }  // namespace zsn::bench

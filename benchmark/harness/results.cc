@@ -15,6 +15,7 @@
 #include "agent/planning/path_planner.h"
 #include "agent/sbert/bert.h"
 #include "benchmark/harness/build_info.h"
+#include "benchmark/harness/calibration.h"
 #include "benchmark/harness/machine_info.h"
 #include "benchmark/harness/controls.h"
 #include "benchmark/harness/decisions.h"
@@ -175,7 +176,15 @@ std::string TimingRow(const SuiteConfig& cfg, const sim::Episode& ep, const Epis
 std::string TrajectoryLine(const SuiteConfig& cfg, const sim::Episode& ep, const EpisodeResult& r) {
   nlohmann::json poses = nlohmann::json::array();
   for (const api::Pose& p : r.trajectory) poses.push_back({Mm(p.x), Mm(p.y), Mm(p.yaw)});
-  return nlohmann::json{{"config", cfg.name}, {"episode_id", ep.id}, {"poses", poses}}.dump();
+  nlohmann::json line{{"config", cfg.name}, {"episode_id", ep.id}, {"poses", poses}};
+  // The exploration goals given a chance: [step, chance, where it led (GoalsLedToTarget)].
+  nlohmann::json goals = nlohmann::json::array();
+  const std::vector<agent::GoalChoice>& g = r.telemetry.policy.goals;
+  for (size_t i = 0; i < g.size() && i < r.telemetry.goals_led.size(); ++i) {
+    if (g[i].chance >= 0.0) goals.push_back({g[i].step, std::round(g[i].chance * 1e4) / 1e4, r.telemetry.goals_led[i]});
+  }
+  if (!goals.empty()) line["goals"] = goals;
+  return line.dump();
 }
 
 std::vector<std::string> SplitCsvLine(const std::string& line) {
@@ -568,9 +577,17 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
     std::vector<std::string> names;
     for (const SuiteConfig& c : suite.configs) names.push_back(c.name);
     const std::string reference = suite.reference.empty() ? suite.configs.front().name : suite.reference;
+    const CsvTable table = ParseCsvTable(csv, (fs::path(dir) / "episodes.csv").string());
     scenes::WriteFileAtomic((fs::path(dir) / "decisions.csv").string(),
-                            DecisionsCsv(ParseCsvTable(csv, (fs::path(dir) / "episodes.csv").string()), set.trajectories,
-                                         names, reference, suite.seed + 13));
+                            DecisionsCsv(table, set.trajectories, names, reference, suite.seed + 13));
+    std::vector<std::pair<std::string, std::string>> marked;
+    for (const SuiteConfig& c : suite.configs) marked.emplace_back(c.name, OracleText(c.oracles));
+    const std::string calibration = CalibrationCsv(table, set.trajectories, marked, suite.seed + 17);
+    if (calibration.find('\n') + 1 < calibration.size()) {
+      scenes::WriteFileAtomic((fs::path(dir) / "calibration.csv").string(), calibration);
+    } else {
+      fs::remove(fs::path(dir) / "calibration.csv");  // no goal with a chance (none left from another run)
+    }
   }
 
   nlohmann::json run = Provenance();

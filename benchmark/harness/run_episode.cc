@@ -130,6 +130,7 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
     r.telemetry.observed_share = coverage.observed_share();
     r.telemetry.path_after_seen = PathAfter(r.trajectory, r.telemetry.policy.target_first_seen_step);
     r.telemetry.rooms_before_target = RoomsBeforeTarget(*scene, episode, r.trajectory);
+    r.telemetry.goals_led = GoalsLedToTarget(*scene, episode, r.trajectory, r.telemetry.policy.goals);
     r.outcome.called_stop = env.called_stop();
     r.outcome.final_distance = scene->nav().GeodesicToCategory(o.pose.x, o.pose.y, episode.target);
     r.outcome.path_length = env.path_length();

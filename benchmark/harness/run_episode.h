@@ -69,6 +69,7 @@ struct EpisodeTelemetry {
   double observed_share = 0.0;            // of the house's navigable area seen (ground truth, harness only)
   double path_after_seen = -1.0;          // m walked after the target was first detected; -1: never detected
   int rooms_before_target = -1;           // RoomsBeforeTarget (ground truth, harness only)
+  std::vector<int> goals_led;             // GoalsLedToTarget of policy.goals (ground truth, harness only)
   // The target's sightings, judged by the harness (ground truth): the first
   // detection of the target category, the first on a real target instance
   // (a goal), the agent's first belief and its first belief where a real

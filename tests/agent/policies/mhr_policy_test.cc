@@ -152,6 +152,43 @@ TEST(MhrSelector, WithoutTheTspTheNearestKeptFrontierComesFirst) {
   }
 }
 
+// The tour weighs the chances the reasoner gives, never its scores: A at
+// 2 m is unlikely (0.05), B at 4 m likely (0.9), 4.47 m apart. Searched A
+// then B the expected path is 2 + 0.95 x 4.47 = 6.25 m, B then A 4 + 0.1 x
+// 4.47 = 4.45 m: B first. With the same ranking and no chances (a rank-only
+// backend) the tour is the shortest one: A first (6.47 m against 8.47 m).
+TEST(MhrSelector, TheTourWeighsTheReasonersChancesNotItsScores) {
+  World w({{2.05, 0.05}, {0.05, 4.05}});
+  for (bool chances : {true, false}) {
+    SCOPED_TRACE(chances);
+    auto script = [chances](const rs::Request& q) {
+      rs::Reply r;
+      if (q.question == rs::Question::kRooms) {
+        r.ranked = {{static_cast<int>(api::RoomType::kBathroom), 0.9}};
+      } else if (chances) {
+        r.ranked = {{2, 0.5, 0.9}, {1, 0.45, 0.05}};
+      } else {
+        r.ranked = {{2, 0.5}, {1, 0.45}};
+      }
+      return r;
+    };
+    MhrConfig c;
+    c.frontier_picks = 2;
+    c.keep_score = 0.5;
+    auto s = MakeMhrSelector(c, std::make_unique<rs::ScriptedReasoner>(script));
+    s->Reset(api::ObjectCategory::kToilet, 1);
+    GoalContext ctx = w.Context(0);
+    s->SearchPoint(ctx);
+    EXPECT_EQ(s->Choose(ctx), std::optional<size_t>(chances ? 1 : 0));
+    // The chosen goal's chance, for the harness's calibration (none: < 0).
+    if (chances) {
+      EXPECT_DOUBLE_EQ(s->last_chance(), 0.9);
+    } else {
+      EXPECT_LT(s->last_chance(), 0.0);
+    }
+  }
+}
+
 // The LLM ablation asks only the environment level, as text: no commonsense
 // question, no room vectors, the objects seen near each frontier listed.
 TEST(MhrSelector, TextOnlyAsksTheFrontiersAsTextAndNothingElse) {

@@ -164,6 +164,38 @@ TEST(NavigationLoop, CountsTheDecisionsUnlikeNearestFrontiers) {
   EXPECT_LE(l.stats.decisions_unlike_nearest, l.stats.decisions);
 }
 
+// Each new exploration goal is recorded with its step and the chance its
+// strategy gave it (for the harness's calibration); a strategy that gives
+// none records -1.
+TEST(NavigationLoop, RecordsEachNewGoalWithItsStrategysChance) {
+  class Counting final : public GoalSelector {
+   public:
+    std::optional<size_t> Choose(const GoalContext& c) override {
+      ++calls_;
+      return c.frontiers->size() - 1;
+    }
+    double last_chance() const override { return 1.0 - 1.0 / (calls_ + 1.0); }  // rises with each call, below 1
+
+   private:
+    int calls_ = 0;
+  };
+  const auto scene = TwoRooms();
+  auto loop = MakeNavigationLoop(LoopConfig{}, std::make_unique<Counting>());
+  const LoopRun r = Drive(scene, *loop, {6.5, 2.0, 0.0}, api::ObjectCategory::kToilet);
+  ASSERT_GT(r.stats.frontiers_chosen, 1);
+  ASSERT_EQ(static_cast<int>(r.stats.goals.size()), r.stats.frontiers_chosen);
+  for (size_t i = 1; i < r.stats.goals.size(); ++i) {
+    EXPECT_LE(r.stats.goals[i - 1].step, r.stats.goals[i].step);
+    // A goal taken from the strategy carries the chance of that call: later calls, larger chances.
+    if (r.stats.goals[i].chance >= 0.0) EXPECT_GT(r.stats.goals[i].chance, r.stats.goals[i - 1].chance);
+  }
+  EXPECT_GT(r.stats.goals.front().chance, 0.0);
+  auto nearest = MakeNavigationLoop(LoopConfig{}, MakeNearestFrontierSelector());
+  const LoopRun n = Drive(scene, *nearest, {6.5, 2.0, 0.0}, api::ObjectCategory::kToilet);
+  ASSERT_FALSE(n.stats.goals.empty());
+  for (const GoalChoice& g : n.stats.goals) EXPECT_LT(g.chance, 0.0);
+}
+
 // A strategy that declines every frontier: the loop looks around look_again
 // times, then stops with the reason.
 TEST(NavigationLoop, StopsWhenTheStrategyChoosesNothing) {

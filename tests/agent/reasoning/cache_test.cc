@@ -31,7 +31,7 @@ std::unique_ptr<Reasoner> Counting(int* calls, bool fail = false) {
   return std::make_unique<ScriptedReasoner>([calls, fail](const Request&) {
     ++*calls;
     Reply r;
-    r.ranked = {{2, 0.75}, {1, 0.125}};
+    r.ranked = {{2, 0.75, 0.5}, {1, 0.125}};  // a chance for the first, none for the second
     r.reason = "two";
     r.failed = fail;
     r.status = fail ? "http 500" : "";
@@ -67,6 +67,8 @@ TEST(ResponseCache, RecordThenReplayOnlyGivesTheSameReplyWithoutTheBackend) {
   ASSERT_EQ(b.ranked.size(), 2u);
   EXPECT_EQ(b.ranked[0].id, 2);
   EXPECT_EQ(b.ranked[0].score, 0.75);
+  EXPECT_EQ(b.ranked[0].chance, 0.5);
+  EXPECT_LT(b.ranked[1].chance, 0.0) << "none recorded, none replayed";
   EXPECT_EQ(b.reason, "two");
   EXPECT_EQ(b.prompt_tokens, 10);
   // Another question misses: a failure in replay-only, an answer (appended) in replay.

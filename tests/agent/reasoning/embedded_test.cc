@@ -101,9 +101,15 @@ TEST(EmbeddedReasoner, TheChanceOfARegionByHand) {
   q.candidates = {Opening(1, 0.0, RoomType::kBathroom, 4.0)};
   ASSERT_NEAR(r->tables().ObjectInRoom(RoomType::kBathroom, ObjectCategory::kToilet), 0.7429, 1e-4);
   EXPECT_NEAR(r->Ask(q).ranked[0].score, 0.576, 1e-3);
-  // 20 m of path and 0 m of turns halve it (search_cost 20 m).
+  EXPECT_NEAR(r->Ask(q).ranked[0].chance, 0.576, 1e-3) << "at no cost the score is the chance";
+  // 20 m of path and 0 m of turns halve the score (search_cost 20 m), not the chance.
   q.candidates[0].path_length = 20.0;
   EXPECT_NEAR(r->Ask(q).ranked[0].score, 0.288, 1e-3);
+  EXPECT_NEAR(r->Ask(q).ranked[0].chance, 0.576, 1e-3);
+  // Without a region (the old rule, of the seen side) the reply gives no chance.
+  q.candidates[0].beyond.clear();
+  EXPECT_LT(r->Ask(q).ranked[0].chance, 0.0);
+  q.candidates[0] = Opening(1, 0.0, RoomType::kBathroom, 4.0);
   // A negative or non-finite area is an error.
   q.candidates[0].beyond_unknown = -1.0;
   EXPECT_THROW(r->Ask(q), Error);

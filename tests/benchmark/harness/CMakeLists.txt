@@ -16,3 +16,4 @@ zsn_test(NAME oracles_test SOURCES oracles_test.cc DEPS zsn::benchmark::harness 
 zsn_test(NAME controls_test SOURCES controls_test.cc DEPS zsn::benchmark::harness)
 zsn_test(NAME eam_protocol_test SOURCES eam_protocol_test.cc DEPS zsn::benchmark::harness)
 zsn_test(NAME decisions_test SOURCES decisions_test.cc DEPS zsn::benchmark::harness)
+zsn_test(NAME calibration_test SOURCES calibration_test.cc DEPS zsn::benchmark::harness)

@@ -142,5 +142,27 @@ TEST(EpisodeContext, RoomsEnteredBeforeTheTargetsRoom) {
   EXPECT_EQ(RoomsBeforeTarget(*scene, bed, poses({{6, 2}, {2, 2}})), -1);
 }
 
+// Where each goal led: into the bathroom (the target's room) before the next
+// goal or not; a goal chosen in the bathroom, or at a step the trajectory
+// does not have, has no outcome.
+TEST(EpisodeContext, AGoalLedToTheTargetsRoomWhenTheRobotStoodInItBeforeTheNext) {
+  const auto scene = Scene();
+  std::vector<api::Pose> poses;
+  // Steps 0-2 hallway, 3-4 bedroom, 5 hallway, 6-7 bathroom.
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{6, 2}, {6, 2}, {6, 2}, {2, 2}, {2, 2}, {6, 2}, {10, 2}, {10, 2}}) {
+    poses.push_back({x, y, 0.0});
+  }
+  // Goal 0 (step 0) gave way to goal 1 (step 4) before the bathroom; goal 1
+  // led there (step 6); goal 2 was chosen in it; goal 3's step is past the end.
+  const std::vector<agent::GoalChoice> goals = {{0, 0.1}, {4, 0.5}, {7, 0.9}, {20, 0.2}};
+  EXPECT_EQ(GoalsLedToTarget(*scene, At(6, 2), poses, goals), (std::vector<int>{0, 1, -1, -1}));
+  // The last goal runs to the episode's end.
+  EXPECT_EQ(GoalsLedToTarget(*scene, At(6, 2), poses, {{1, 0.3}}), (std::vector<int>{1}));
+  // No room holds the target: nothing is known.
+  sim::Episode bed = At(6, 2);
+  bed.target = api::ObjectCategory::kBed;
+  EXPECT_EQ(GoalsLedToTarget(*scene, bed, poses, goals), (std::vector<int>(4, -1)));
+}
+
 }  // namespace
 }  // namespace zsn::bench
