@@ -17,8 +17,8 @@
 //   tour               order the kept frontiers and object points from the
 //                      robot by the least expected path to the target: each
 //                      leg weighed by the chance the target was not found at
-//                      the stops before it (the reasoner's scores as those
-//                      chances; with chances near 0 the shortest open tour,
+//                      the stops before it (the reply's chances, never its
+//                      scores; none: 0; with chances near 0 the shortest open tour,
 //                      agent/planning/tsp.h), on path lengths of the agent's
 //                      map, and follow it: each stop a goal of the loop.
 // Every answer comes from a Reasoner (agent/reasoning) chosen by name.
@@ -37,8 +37,8 @@ namespace zsn::agent {
 struct MhrConfig {
   int reason_every = 40;          // steps between environment-level decisions without another event
   int max_candidates = 10;        // frontiers (cheapest first) shown to the reasoner
-  int frontier_picks = 2;         // frontiers kept from its ranking
-  double keep_score = 0.5;        // ... each with at least this share of the best score
+  int frontier_picks = 4;         // frontiers kept from its ranking (2 before issue 32: the tour then seldom mattered)
+  double keep_score = 0.2;        // ... each with at least this share of the best score
   double switch_ratio = 1.5;      // the frontier followed stays first unless another scores this many times as much
   int object_picks = 2;           // object points kept
   double min_object_score = 0.2;  // the least score of a kept object (embedded: its lift over the target's base rate)

@@ -13,6 +13,7 @@
 #include "agent/mapping/object_map.h"
 #include "agent/mapping/occupancy_map.h"
 #include "agent/planning/grid_planner.h"
+#include "agent/planning/path_planner.h"
 #include "agent/planning/field_follower.h"
 #include "agent/policies/frontier_policy.h"
 #include "sim/api/error.h"
@@ -531,7 +532,9 @@ class NavigationLoop final : public Policy {
         selector_->PointDone(*p, false);
         continue;
       }
-      if (!goal_ || !goal_->point || (goal_->centroid - *p).norm() > 1e-6) NewGoal(selector_->last_chance());
+      // A search point's chance is of the robot's own room, not of a region
+      // ahead: recorded without one (the calibration is of frontiers' values).
+      if (!goal_ || !goal_->point || (goal_->centroid - *p).norm() > 1e-6) NewGoal(-1.0);
       Goal g{*p, v.frame.Center(*cell)};
       g.point = true;
       return Follow(v, pose, *cell, g);
@@ -567,6 +570,31 @@ class NavigationLoop final : public Policy {
     if (!ctx.current || *ctx.current != *pick) NewGoal(selector_->last_chance());
     const Frontier& f = frontiers[*pick];
     return Follow(v, pose, f.waypoint_cell, Goal{f.centroid, f.waypoint});
+  }
+
+  // The traversable cells within corridor_width of an RRT-Connect path from
+  // the robot to the goal cell on the agent's map; all of them where the
+  // sampling planner finds no path (counted).
+  cv::Mat SampledCorridor(const PlanView& v, const api::Pose& pose, const cv::Point& cell) {
+    PlannerConfig pc;
+    pc.resolution = v.frame.resolution;
+    const uint64_t seed = task_.seed * 1000003ULL + static_cast<uint64_t>(step_);
+    const PlanResult p = PlanPath(v.traversable, v.frame.origin, {pose.x, pose.y}, v.frame.Center(cell), seed, pc);
+    if (!p.ok) {
+      ++stats_.sampled_path_failures;
+      log_->debug("rrt-connect: {}; the grid field instead", p.reason);
+      return v.traversable;
+    }
+    ++stats_.sampled_paths;
+    std::vector<cv::Point> line;
+    for (const Eigen::Vector2d& q : p.path) line.push_back(v.frame.ToCell(q.x(), q.y()));
+    line.push_back(cell);
+    cv::Mat corridor = cv::Mat::zeros(v.traversable.size(), CV_8U);
+    const int half = std::max(1, static_cast<int>(std::lround(0.5 * config_.corridor_width / v.frame.resolution)));
+    cv::polylines(corridor, line, false, cv::Scalar(255), 2 * half + 1);
+    cv::Mat out;
+    cv::bitwise_and(v.traversable, corridor, out);
+    return out;
   }
 
   // A new exploration goal, with the chance its strategy gave it (< 0: none).
@@ -673,7 +701,8 @@ class NavigationLoop final : public Policy {
       no_plan_reason_ = "no path to any frontier";
       return false;
     }
-    api::DistanceField to_goal = api::WeightedDistances(v.traversable, {cell}, v.frame.resolution, v.weight, v.max_settled);
+    const cv::Mat passable = config_.planner == "rrt-connect" ? SampledCorridor(v, pose, cell) : v.traversable;
+    api::DistanceField to_goal = api::WeightedDistances(passable, {cell}, v.frame.resolution, v.weight, v.max_settled);
     follower_.SetField(std::move(to_goal.cost), v.steppable, v.frame.origin, v.frame.Center(cell));
     goal_ = goal;
     return true;
@@ -746,6 +775,7 @@ const std::vector<ParamSpec>& LoopParams() {
       {"clearance_cost", 2.0, "grid planner: extra step weight at the traversable edge"},
       {"min_unexplored_area", 2.0, "m^2: an unknown region this big next to reachable space forbids a stop"},
       {"explore_only", 0, "1: never go to the target, explore until nothing is left (the EAM's validation)"},
+      {"planner", "grid", "the path followed to a goal: grid (the cost field's) or rrt-connect (OMPL's, on the agent's map)"},
   };
   return p;
 }
@@ -768,6 +798,10 @@ LoopConfig LoopConfigFrom(const Params& params) {
   c.lookahead = static_cast<int>(Param(params, spec, "lookahead"));
   c.min_unexplored_area = Param(params, spec, "min_unexplored_area");
   c.explore_only = Param(params, spec, "explore_only") != 0.0;
+  c.planner = TextParam(params, spec, "planner");
+  if (c.planner != "grid" && c.planner != "rrt-connect") {
+    throw Error("planner must be \"grid\" or \"rrt-connect\", not \"" + c.planner + "\"");
+  }
   return c;
 }
 

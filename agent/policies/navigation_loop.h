@@ -51,6 +51,14 @@ struct LoopConfig {
   double robot_radius = 0.18;      // m
   size_t max_planner_cells = 250000;  // work cap of one grid search
   bool explore_only = false;       // never go to the target: explore until nothing is left (EAM validation)
+  // The path the robot follows to each goal: "grid" (down the grid
+  // planner's cost field to the goal) or "rrt-connect" (OMPL's RRT-Connect
+  // on the same traversable cells of the agent's own map, seeded by the
+  // episode and step, then followed down the cost field inside a corridor
+  // of corridor_width around that path; the grid field where it finds none).
+  // The goals and their costs are the grid planner's either way.
+  std::string planner = "grid";
+  double corridor_width = 0.6;     // m: the rrt-connect path's corridor, across
 };
 
 namespace eam {

@@ -56,8 +56,9 @@ struct TargetBelief {
 constexpr size_t kMaxBeliefs = 64;
 
 // A new exploration goal (a frontier, a search point, an unexplored region):
-// the step it was chosen and the chance the strategy gave it that the target
-// is found there (GoalSelector::last_chance; < 0: none).
+// the step it was chosen and, for a frontier, the chance the strategy gave it
+// that the target is found there (GoalSelector::last_chance; < 0: none, and
+// always none for search points and regions).
 struct GoalChoice {
   int step = 0;
   double chance = -1.0;
@@ -90,6 +91,7 @@ struct PolicyStats {
   // target it believed).
   int dropped_not_believed = 0, dropped_unreachable = 0, dropped_lost = 0;
   int dropped_candidate_steps = 0;  // steps spent going to candidates then dropped (what false detections cost)
+  int sampled_paths = 0, sampled_path_failures = 0;  // planner = "rrt-connect": its paths, and the plans it found none for
   int eam_predictions = 0;          // inpainter calls of the EAM
   double eam_predict_seconds = 0.0; // their time (for timing reports only, never in rows)
   ReasoningStats reasoning;

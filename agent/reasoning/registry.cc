@@ -21,6 +21,9 @@ Reply FallbackReasoner::Ask(const Request& request) {
   r.cache_hit = first.cache_hit;
   r.prompt_tokens += first.prompt_tokens;
   r.completion_tokens += first.completion_tokens;
+  // The primary's kind of answer: a rank-only primary's tour does not mix in
+  // the fallback's chances on the calls that happened to fail.
+  for (Ranked& x : r.ranked) x.chance = -1.0;
   return r;
 }
 

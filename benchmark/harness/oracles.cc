@@ -130,6 +130,8 @@ std::vector<int> GoalsLedToTarget(const sim::SceneModel& scene, const sim::Episo
     const long s = goals[i].step;
     if (s < 0 || s >= n || in_target(static_cast<size_t>(s))) continue;
     const long end = i + 1 < goals.size() ? std::min<long>(goals[i + 1].step, n - 1) : n - 1;
+    // Replaced at its own step (never followed), or chosen at the last step: unknown.
+    if (end <= s) continue;
     led[i] = 0;
     for (long k = s + 1; k <= end; ++k) {
       if (in_target(static_cast<size_t>(k))) {

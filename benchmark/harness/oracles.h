@@ -75,8 +75,9 @@ int RoomsBeforeTarget(const sim::SceneModel& scene, const sim::Episode& episode,
 // trajectory stood in a room holding a target instance that can be seen at
 // some step in (s_i, s_{i+1}] (the next goal's step, or the episode's end),
 // 0 when it did not, -1 when it already stood in one at s_i, when no room
-// holds one, or when s_i is not a step of the trajectory. Ground truth, for
-// the results only.
+// holds one, when s_i is not a step of the trajectory, or when the window is
+// empty (the goal replaced at its own step, or chosen at the last). Ground
+// truth, for the results only.
 std::vector<int> GoalsLedToTarget(const sim::SceneModel& scene, const sim::Episode& episode,
                                   const std::vector<api::Pose>& trajectory, const std::vector<agent::GoalChoice>& goals);
 

@@ -131,6 +131,11 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
     r.telemetry.path_after_seen = PathAfter(r.trajectory, r.telemetry.policy.target_first_seen_step);
     r.telemetry.rooms_before_target = RoomsBeforeTarget(*scene, episode, r.trajectory);
     r.telemetry.goals_led = GoalsLedToTarget(*scene, episode, r.trajectory, r.telemetry.policy.goals);
+    // Past the record's cap (agent::kMaxGoalChoices) the last recorded goal's window is not its own.
+    if (r.telemetry.policy.frontiers_chosen > static_cast<int>(r.telemetry.goals_led.size()) &&
+        !r.telemetry.goals_led.empty()) {
+      r.telemetry.goals_led.back() = -1;
+    }
     r.outcome.called_stop = env.called_stop();
     r.outcome.final_distance = scene->nav().GeodesicToCategory(o.pose.x, o.pose.y, episode.target);
     r.outcome.path_length = env.path_length();

@@ -97,5 +97,38 @@ TEST(RegionsBeyond, ASeenWallClosesTheRegion) {
   EXPECT_THROW(RegionsBeyond(s.eam, s.frontiers, s.frame, {-1.0, 0.0}), Error);
 }
 
+// A wall whose two halves meet only at a corner still closes the region: no
+// diagonal step between two obstacle cells. On the EAM's 0.2 m cells (two
+// of the map's), the right end (EAM column 39) is walled by column 40 down
+// to row 29 and column 41 from row 30 on, the strip's sides by rows 23-24
+// and 35-36; the only way past is the diagonal from (40, 30) to (41, 29).
+TEST(RegionsBeyond, NoRegionLeaksThroughTheCornerOfTwoWalls) {
+  Strip s;
+  s.frame.grid(cv::Rect(80, 46, 2, 14)).setTo(static_cast<int>(Cell::kObstacle));
+  s.frame.grid(cv::Rect(82, 60, 2, 14)).setTo(static_cast<int>(Cell::kObstacle));
+  s.frame.grid(cv::Rect(36, 46, 48, 4)).setTo(static_cast<int>(Cell::kObstacle));
+  s.frame.grid(cv::Rect(36, 70, 48, 4)).setTo(static_cast<int>(Cell::kObstacle));
+  s.eam.SetOccupancy(s.frame);
+  const std::vector<Beyond> b = RegionsBeyond(s.eam, s.frontiers, s.frame, {6.0, 0.0});
+  // The pocket of column 40, rows 30-34: 5 cells of 0.04 m^2, and nothing past it.
+  EXPECT_NEAR(b[1].unknown, 0.2, 1e-6);
+}
+
+// The regions are shared among all the frontiers given (MHR passes every
+// frontier, shown or not): a third frontier in the unknown beyond the left
+// end takes the cells nearer it, and the left end's region shrinks.
+TEST(RegionsBeyond, AnotherFrontierNearerARegionTakesItsCells) {
+  Strip s;
+  const std::vector<Beyond> two = RegionsBeyond(s.eam, s.frontiers, s.frame, {6.0, 0.0});
+  std::vector<Frontier> three = s.frontiers;
+  Frontier f;
+  for (int x = 25; x < 35; ++x) f.cells.push_back({x, 30});  // 2-3 m beyond the left end, unknown cells
+  f.centroid = s.frame.Center({30, 30});
+  three.push_back(f);
+  const std::vector<Beyond> b = RegionsBeyond(s.eam, three, s.frame, {6.0, 0.0});
+  EXPECT_LT(b[0].unknown, two[0].unknown);
+  EXPECT_GT(b[2].unknown, 0.0);
+}
+
 }  // namespace
 }  // namespace zsn::agent::eam

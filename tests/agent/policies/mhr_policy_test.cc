@@ -101,14 +101,15 @@ TEST(MhrSelector, AsksCommonsenseOnceAndFollowsTheEnvironmentLevelsChoice) {
 }
 
 TEST(MhrSelector, TheKeptFrontiersAreVisitedInTourOrder) {
-  // Both kept frontiers score alike; the tour from the robot at the origin
-  // goes to the one at 3 m before the one at 6 m, whatever the ranking says.
+  // Both kept frontiers score alike and no chance is given; the tour from the
+  // robot at the origin goes to the one at 3 m before the one at 6 m,
+  // whatever the ranking says.
   auto reasoner = std::make_unique<rs::ScriptedReasoner>([](const rs::Request& q) {
     rs::Reply r;
     if (q.question == rs::Question::kRooms) {
       r.ranked = {{static_cast<int>(api::RoomType::kBathroom), 0.9}};
     } else {
-      r.ranked = {{2, 0.8}, {1, 0.7}};
+      r.ranked = {{1, 0.8}, {2, 0.7}};
     }
     return r;
   });
@@ -116,29 +117,32 @@ TEST(MhrSelector, TheKeptFrontiersAreVisitedInTourOrder) {
   c.frontier_picks = 2;
   auto s = MakeMhrSelector(c, std::move(reasoner));
   s->Reset(api::ObjectCategory::kToilet, 1);
-  World w({{3, 0}, {6, 0}});
+  // The 3 m frontier second, so that the answer is not Choose's fallback (0).
+  World w({{6, 0}, {3, 0}});
   GoalContext ctx = w.Context(0);
   s->SearchPoint(ctx);
-  EXPECT_EQ(s->Choose(ctx), std::optional<size_t>(0));
+  EXPECT_EQ(s->Choose(ctx), std::optional<size_t>(1));
 }
 
 // Without the TSP (the ablation) the kept points go nearest by path first.
 // From the origin to A (1, 1), B (1.5, 0), C (2, 2): nearest first goes to A
-// (1.41 m) and on (4.59 m in all); the tour goes B, A, C (4.03 m). (With
-// chances this small the search tour is the shortest tour: tsp_test has
-// the cases where they differ.)
+// (1.41 m) and on (4.59 m in all); the tour goes B, A, C (4.03 m). (The
+// reply gives no chances: the search tour is the shortest tour; tsp_test and
+// TheTourWeighsTheReasonersChancesNotItsScores have the cases where they
+// differ.)
 TEST(MhrSelector, WithoutTheTspTheNearestKeptFrontierComesFirst) {
   auto script = [](const rs::Request& q) {
     rs::Reply r;
     if (q.question == rs::Question::kRooms) {
       r.ranked = {{static_cast<int>(api::RoomType::kBathroom), 0.9}};
     } else {
-      // Small chances: the search tour is the shortest tour.
-      r.ranked = {{3, 0.010}, {2, 0.0095}, {1, 0.009}};
+      // Scores only, no chances: the search tour is the shortest tour.
+      r.ranked = {{1, 0.010}, {2, 0.0095}, {3, 0.009}};
     }
     return r;
   };
-  World w({{1.0, 1.0}, {1.5, 0.05}, {2.0, 2.0}});
+  // C, B, A: neither answer is Choose's fallback (index 0).
+  World w({{2.0, 2.0}, {1.5, 0.05}, {1.0, 1.0}});
   for (bool tsp : {true, false}) {
     SCOPED_TRACE(tsp);
     MhrConfig c;
@@ -148,7 +152,7 @@ TEST(MhrSelector, WithoutTheTspTheNearestKeptFrontierComesFirst) {
     s->Reset(api::ObjectCategory::kToilet, 1);
     GoalContext ctx = w.Context(0);
     s->SearchPoint(ctx);
-    EXPECT_EQ(s->Choose(ctx), std::optional<size_t>(tsp ? 1 : 0));
+    EXPECT_EQ(s->Choose(ctx), std::optional<size_t>(tsp ? 1 : 2));
   }
 }
 

@@ -1,8 +1,12 @@
 #include "agent/policies/navigation_loop.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "agent/policies/frontier_policy.h"
+#include "sim/api/error.h"
 #include "sim/env/env.h"
 #include "tests/scenes/fixtures.h"
 
@@ -187,13 +191,44 @@ TEST(NavigationLoop, RecordsEachNewGoalWithItsStrategysChance) {
   for (size_t i = 1; i < r.stats.goals.size(); ++i) {
     EXPECT_LE(r.stats.goals[i - 1].step, r.stats.goals[i].step);
     // A goal taken from the strategy carries the chance of that call: later calls, larger chances.
-    if (r.stats.goals[i].chance >= 0.0) EXPECT_GT(r.stats.goals[i].chance, r.stats.goals[i - 1].chance);
+    if (r.stats.goals[i].chance >= 0.0) {
+      EXPECT_GT(r.stats.goals[i].chance, r.stats.goals[i - 1].chance);
+    }
   }
   EXPECT_GT(r.stats.goals.front().chance, 0.0);
   auto nearest = MakeNavigationLoop(LoopConfig{}, MakeNearestFrontierSelector());
   const LoopRun n = Drive(scene, *nearest, {6.5, 2.0, 0.0}, api::ObjectCategory::kToilet);
   ASSERT_FALSE(n.stats.goals.empty());
   for (const GoalChoice& g : n.stats.goals) EXPECT_LT(g.chance, 0.0);
+}
+
+// The sampling planner (OMPL's RRT-Connect on the agent's map) drives the
+// loop from the living room through the door to the bed: every path it
+// follows is one RRT-Connect found (none fell back to the grid field here),
+// the trajectory is not the grid planner's, and a run repeats itself.
+TEST(NavigationLoop, TheRrtConnectPlannerFindsTheBedThroughTheDoor) {
+  const auto scene = TwoRooms();
+  auto run = [&](const std::string& planner) {
+    Params p;
+    p["planner"] = planner;
+    auto loop = MakeNavigationLoop(LoopConfigFrom(p), MakeNearestFrontierSelector());
+    return Drive(scene, *loop, {6.5, 2.0, M_PI}, api::ObjectCategory::kBed);
+  };
+  const LoopRun rrt = run("rrt-connect"), again = run("rrt-connect"), grid = run("grid");
+  EXPECT_EQ(rrt.reason, "target reached");
+  // Within the success distance (1 m) of the bed's box (2 x 1.6 m at (1.1, 1.5)).
+  EXPECT_LT(std::hypot(std::max(0.0, std::abs(rrt.end.x - 1.1) - 1.0), std::max(0.0, std::abs(rrt.end.y - 1.5) - 0.8)), 1.0);
+  EXPECT_GT(rrt.stats.sampled_paths, 0);
+  EXPECT_EQ(rrt.stats.sampled_path_failures, 0);
+  EXPECT_EQ(grid.stats.sampled_paths, 0);
+  EXPECT_EQ(grid.reason, "target reached");
+  EXPECT_FALSE(rrt.steps == grid.steps && rrt.end.x == grid.end.x && rrt.end.y == grid.end.y) << "the flag changed nothing";
+  EXPECT_EQ(again.steps, rrt.steps);
+  EXPECT_EQ(again.end.x, rrt.end.x);
+  EXPECT_EQ(again.end.y, rrt.end.y);
+  Params bad;
+  bad["planner"] = "prm";
+  EXPECT_THROW(LoopConfigFrom(bad), Error);
 }
 
 // A strategy that declines every frontier: the loop looks around look_again
@@ -224,6 +259,7 @@ TEST(NavigationLoop, TheDeclaredFlagsGiveTheConfigsDefaults) {
   EXPECT_EQ(c.look_again, d.look_again);
   EXPECT_EQ(c.face_turns, d.face_turns);
   EXPECT_EQ(c.min_frontier_cells, d.min_frontier_cells);
+  EXPECT_EQ(c.planner, d.planner);
   EXPECT_EQ(c.clearance_cost, d.clearance_cost);
   EXPECT_EQ(c.turn_penalty, d.turn_penalty);
   EXPECT_EQ(c.lookahead, d.lookahead);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "agent/reasoning/registry.h"
 #include "sim/api/error.h"
 
 namespace zsn::agent::reasoning {
@@ -161,11 +162,38 @@ TEST(EmbeddedReasoner, CommonsenseObjectsAndClassification) {
   sofa.id = 1, sofa.objects = {ObjectCategory::kSofa}, sofa.path_length = 1.0;
   sink.id = 2, sink.objects = {ObjectCategory::kSink}, sink.path_length = 1.0;
   objects.candidates = {sofa, sink};
-  EXPECT_EQ(r->Ask(objects).ranked[0].id, 2);
+  const Reply near = r->Ask(objects);
+  EXPECT_EQ(near.ranked[0].id, 2);
+  // Its chance is P(target | beside a sink), whatever the path.
+  EXPECT_DOUBLE_EQ(near.ranked[0].chance, r->tables().Cooccurrence(ObjectCategory::kSink, ObjectCategory::kToilet));
+  EXPECT_LT(near.ranked[0].score, near.ranked[0].chance);
   Request classify = rooms;
   classify.question = Question::kClassify;
   classify.objects = {ObjectCategory::kStove, ObjectCategory::kRefrigerator};
   EXPECT_EQ(r->Ask(classify).ranked[0].id, static_cast<int>(RoomType::kKitchen));
+}
+
+// The fallback answers a failed call with the primary's kind of answer: a
+// rank-only primary (openai) gets no chances from the embedded fallback.
+TEST(FallbackReasoner, AFallbackReplyCarriesNoChances) {
+  auto failing = std::make_unique<ScriptedReasoner>([](const Request&) {
+    Reply r;
+    r.failed = true;
+    r.status = "timeout";
+    return r;
+  });
+  auto backup = std::make_unique<ScriptedReasoner>([](const Request&) {
+    Reply r;
+    r.ranked = {{2, 0.4, 0.5}, {1, 0.1, 0.2}};
+    return r;
+  });
+  FallbackReasoner f(std::move(failing), std::move(backup));
+  const Reply a = f.Ask(Request{});
+  EXPECT_TRUE(a.fallback);
+  EXPECT_EQ(a.status, "timeout");
+  ASSERT_EQ(a.ranked.size(), 2u);
+  EXPECT_EQ(a.ranked[0].id, 2);
+  for (const Ranked& x : a.ranked) EXPECT_LT(x.chance, 0.0);
 }
 
 TEST(RandomReasoner, APermutationFromTheSeed) {

@@ -158,6 +158,12 @@ TEST(EpisodeContext, AGoalLedToTheTargetsRoomWhenTheRobotStoodInItBeforeTheNext)
   EXPECT_EQ(GoalsLedToTarget(*scene, At(6, 2), poses, goals), (std::vector<int>{0, 1, -1, -1}));
   // The last goal runs to the episode's end.
   EXPECT_EQ(GoalsLedToTarget(*scene, At(6, 2), poses, {{1, 0.3}}), (std::vector<int>{1}));
+  // Chosen in the hallway the step before the bathroom: led (the window starts after its step).
+  EXPECT_EQ(GoalsLedToTarget(*scene, At(6, 2), poses, {{5, 0.3}}), (std::vector<int>{1}));
+  // Replaced at its own step (never followed), or chosen at the last step: unknown.
+  EXPECT_EQ(GoalsLedToTarget(*scene, At(6, 2), poses, {{1, 0.3}, {1, 0.4}}), (std::vector<int>{-1, 1}));
+  const std::vector<api::Pose> head(poses.begin(), poses.begin() + 6);  // ends in the hallway, step 5
+  EXPECT_EQ(GoalsLedToTarget(*scene, At(6, 2), head, {{5, 0.3}}), (std::vector<int>{-1}));
   // No room holds the target: nothing is known.
   sim::Episode bed = At(6, 2);
   bed.target = api::ObjectCategory::kBed;
