@@ -35,6 +35,7 @@ struct PlanView {
   cv::Mat steppable;  // where a step may end: free or trail, half the robot radius from obstacles
   cv::Mat weight;
   size_t max_settled = 0;
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();  // where the grid search starts: the robot's cell, or the nearest passable one
   std::unique_ptr<GridPlanner> planner;
 };
 
@@ -377,6 +378,7 @@ class NavigationLoop final : public Policy {
     }
     v.weight = ClearanceWeight(dist, gc);
     v.max_settled = gc.max_settled;
+    v.start = start;
     v.planner = std::make_unique<GridPlanner>(v.traversable, v.weight, v.frame.origin, start, gc);
     return v;
   }
@@ -572,14 +574,15 @@ class NavigationLoop final : public Policy {
     return Follow(v, pose, f.waypoint_cell, Goal{f.centroid, f.waypoint});
   }
 
-  // The traversable cells within corridor_width of an RRT-Connect path from
-  // the robot to the goal cell on the agent's map; all of them where the
-  // sampling planner finds no path (counted).
-  cv::Mat SampledCorridor(const PlanView& v, const api::Pose& pose, const cv::Point& cell) {
+  // The traversable cells of a corridor corridor_width across around an
+  // RRT-Connect path from the grid search's start (the robot's cell, or the
+  // nearest passable one) to the goal cell on the agent's map; all of them
+  // where the sampling planner finds no path (counted).
+  cv::Mat SampledCorridor(const PlanView& v, const cv::Point& cell) {
     PlannerConfig pc;
     pc.resolution = v.frame.resolution;
     const uint64_t seed = task_.seed * 1000003ULL + static_cast<uint64_t>(step_);
-    const PlanResult p = PlanPath(v.traversable, v.frame.origin, {pose.x, pose.y}, v.frame.Center(cell), seed, pc);
+    const PlanResult p = PlanPath(v.traversable, v.frame.origin, v.start, v.frame.Center(cell), seed, pc);
     if (!p.ok) {
       ++stats_.sampled_path_failures;
       log_->debug("rrt-connect: {}; the grid field instead", p.reason);
@@ -590,8 +593,8 @@ class NavigationLoop final : public Policy {
     for (const Eigen::Vector2d& q : p.path) line.push_back(v.frame.ToCell(q.x(), q.y()));
     line.push_back(cell);
     cv::Mat corridor = cv::Mat::zeros(v.traversable.size(), CV_8U);
-    const int half = std::max(1, static_cast<int>(std::lround(0.5 * config_.corridor_width / v.frame.resolution)));
-    cv::polylines(corridor, line, false, cv::Scalar(255), 2 * half + 1);
+    const int across = std::max(1, static_cast<int>(std::lround(config_.corridor_width / v.frame.resolution)));
+    cv::polylines(corridor, line, false, cv::Scalar(255), across);
     cv::Mat out;
     cv::bitwise_and(v.traversable, corridor, out);
     return out;
@@ -701,8 +704,18 @@ class NavigationLoop final : public Policy {
       no_plan_reason_ = "no path to any frontier";
       return false;
     }
-    const cv::Mat passable = config_.planner == "rrt-connect" ? SampledCorridor(v, pose, cell) : v.traversable;
-    api::DistanceField to_goal = api::WeightedDistances(passable, {cell}, v.frame.resolution, v.weight, v.max_settled);
+    api::DistanceField to_goal;
+    if (config_.planner == "rrt-connect") {
+      to_goal = api::WeightedDistances(SampledCorridor(v, cell), {cell}, v.frame.resolution, v.weight, v.max_settled);
+      // A path that clips a corner can leave the start outside the corridor's field: the grid field then.
+      const cv::Point s = v.frame.ToCell(v.start.x(), v.start.y());
+      if (!v.frame.InBounds(s) || !std::isfinite(to_goal.cost.at<float>(s))) {
+        ++stats_.sampled_path_failures;
+        to_goal = api::WeightedDistances(v.traversable, {cell}, v.frame.resolution, v.weight, v.max_settled);
+      }
+    } else {
+      to_goal = api::WeightedDistances(v.traversable, {cell}, v.frame.resolution, v.weight, v.max_settled);
+    }
     follower_.SetField(std::move(to_goal.cost), v.steppable, v.frame.origin, v.frame.Center(cell));
     goal_ = goal;
     return true;

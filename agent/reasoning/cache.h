@@ -42,6 +42,7 @@ class CachedReasoner final : public Reasoner {
   Reply Ask(const Request& request) override;
   std::string name() const override { return inner_->name(); }
   bool wants_pictures() const override { return inner_->wants_pictures(); }
+  bool gives_chances() const override { return inner_->gives_chances(); }
   // The key of a request (for tests and tools).
   std::string Key(const Request& request) const;
 

@@ -53,6 +53,7 @@ class EmbeddedReasoner final : public Reasoner {
   EmbeddedReasoner(std::shared_ptr<const CommonsenseTables> tables, const EmbeddedConfig& config);
   Reply Ask(const Request& request) override;
   std::string name() const override { return "embedded"; }
+  bool gives_chances() const override { return true; }  // for frontiers with regions and for objects
   const CommonsenseTables& tables() const { return *tables_; }
 
  private:

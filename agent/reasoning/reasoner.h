@@ -88,6 +88,9 @@ class Reasoner {
   virtual std::string name() const = 0;
   // Whether requests should carry the pictures (costly to draw).
   virtual bool wants_pictures() const { return false; }
+  // Whether its replies carry chances (Ranked::chance): rank-only backends
+  // (openai, random) give none.
+  virtual bool gives_chances() const { return false; }
 };
 
 // Scripted fake for tests: replies with a function.

@@ -23,7 +23,9 @@ Reply FallbackReasoner::Ask(const Request& request) {
   r.completion_tokens += first.completion_tokens;
   // The primary's kind of answer: a rank-only primary's tour does not mix in
   // the fallback's chances on the calls that happened to fail.
-  for (Ranked& x : r.ranked) x.chance = -1.0;
+  if (!primary_->gives_chances()) {
+    for (Ranked& x : r.ranked) x.chance = -1.0;
+  }
   return r;
 }
 

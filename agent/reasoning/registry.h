@@ -42,6 +42,7 @@ class FallbackReasoner final : public Reasoner {
   Reply Ask(const Request& request) override;
   std::string name() const override { return primary_->name(); }
   bool wants_pictures() const override { return primary_->wants_pictures(); }
+  bool gives_chances() const override { return primary_->gives_chances(); }
 
  private:
   std::unique_ptr<Reasoner> primary_, fallback_;

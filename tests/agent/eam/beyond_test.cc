@@ -110,6 +110,7 @@ TEST(RegionsBeyond, NoRegionLeaksThroughTheCornerOfTwoWalls) {
   s.frame.grid(cv::Rect(36, 70, 48, 4)).setTo(static_cast<int>(Cell::kObstacle));
   s.eam.SetOccupancy(s.frame);
   const std::vector<Beyond> b = RegionsBeyond(s.eam, s.frontiers, s.frame, {6.0, 0.0});
+  ASSERT_EQ(b.size(), 2u);
   // The pocket of column 40, rows 30-34: 5 cells of 0.04 m^2, and nothing past it.
   EXPECT_NEAR(b[1].unknown, 0.2, 1e-6);
 }
@@ -126,6 +127,7 @@ TEST(RegionsBeyond, AnotherFrontierNearerARegionTakesItsCells) {
   f.centroid = s.frame.Center({30, 30});
   three.push_back(f);
   const std::vector<Beyond> b = RegionsBeyond(s.eam, three, s.frame, {6.0, 0.0});
+  ASSERT_EQ(b.size(), 3u);
   EXPECT_LT(b[0].unknown, two[0].unknown);
   EXPECT_GT(b[2].unknown, 0.0);
 }

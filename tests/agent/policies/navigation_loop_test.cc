@@ -169,11 +169,18 @@ TEST(NavigationLoop, CountsTheDecisionsUnlikeNearestFrontiers) {
 }
 
 // Each new exploration goal is recorded with its step and the chance its
-// strategy gave it (for the harness's calibration); a strategy that gives
-// none records -1.
+// strategy gave it (for the harness's calibration); a search point is
+// recorded without one (its chance is of the robot's own room), and so is
+// every goal of a strategy that gives none.
 TEST(NavigationLoop, RecordsEachNewGoalWithItsStrategysChance) {
   class Counting final : public GoalSelector {
    public:
+    std::optional<Eigen::Vector2d> SearchPoint(const GoalContext&) override {
+      if (point_given_) return std::nullopt;
+      ++calls_;
+      return Eigen::Vector2d(6.0, 1.5);  // in the living room, in reach: the first goal
+    }
+    void PointDone(const Eigen::Vector2d&, bool) override { point_given_ = true; }
     std::optional<size_t> Choose(const GoalContext& c) override {
       ++calls_;
       return c.frontiers->size() - 1;
@@ -182,20 +189,25 @@ TEST(NavigationLoop, RecordsEachNewGoalWithItsStrategysChance) {
 
    private:
     int calls_ = 0;
+    bool point_given_ = false;
   };
   const auto scene = TwoRooms();
   auto loop = MakeNavigationLoop(LoopConfig{}, std::make_unique<Counting>());
   const LoopRun r = Drive(scene, *loop, {6.5, 2.0, 0.0}, api::ObjectCategory::kToilet);
-  ASSERT_GT(r.stats.frontiers_chosen, 1);
+  ASSERT_GT(r.stats.frontiers_chosen, 2);
   ASSERT_EQ(static_cast<int>(r.stats.goals.size()), r.stats.frontiers_chosen);
-  for (size_t i = 1; i < r.stats.goals.size(); ++i) {
-    EXPECT_LE(r.stats.goals[i - 1].step, r.stats.goals[i].step);
-    // A goal taken from the strategy carries the chance of that call: later calls, larger chances.
-    if (r.stats.goals[i].chance >= 0.0) {
-      EXPECT_GT(r.stats.goals[i].chance, r.stats.goals[i - 1].chance);
-    }
+  EXPECT_LT(r.stats.goals.front().chance, 0.0) << "the search point, though the strategy's last_chance() is positive";
+  double last = -1.0;  // the last chance recorded
+  int with_chance = 0;
+  for (size_t i = 0; i < r.stats.goals.size(); ++i) {
+    if (i > 0) EXPECT_LE(r.stats.goals[i - 1].step, r.stats.goals[i].step);
+    if (r.stats.goals[i].chance < 0.0) continue;
+    // A frontier taken from the strategy carries the chance of that call: later calls, larger chances.
+    EXPECT_GT(r.stats.goals[i].chance, last);
+    last = r.stats.goals[i].chance;
+    ++with_chance;
   }
-  EXPECT_GT(r.stats.goals.front().chance, 0.0);
+  EXPECT_GT(with_chance, 1);
   auto nearest = MakeNavigationLoop(LoopConfig{}, MakeNearestFrontierSelector());
   const LoopRun n = Drive(scene, *nearest, {6.5, 2.0, 0.0}, api::ObjectCategory::kToilet);
   ASSERT_FALSE(n.stats.goals.empty());

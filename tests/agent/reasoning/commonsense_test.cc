@@ -7,6 +7,7 @@
 #include "agent/reasoning/training/count_commonsense.h"
 #include "sim/api/error.h"
 #include "sim/api/file_io.h"
+#include "tests/scenes/data_dir.h"
 
 namespace zsn::agent::reasoning {
 namespace {
@@ -62,10 +63,8 @@ TEST(Commonsense, JsonRoundTripsAndBadFilesAreNamed) {
 }
 
 TEST(Commonsense, CountingTheSharedDataReproducesTheShippedTables) {
-  const std::string data = "../shared/data";
-  if (!std::filesystem::exists(data + "/mp3d-rooms/mp3d_rooms_mpcat40_train.jsonl")) {
-    GTEST_SKIP() << "../shared/data/mp3d-rooms is absent: cannot recount the commonsense tables";
-  }
+  ZSN_REQUIRE_SHARED_DATA("mp3d-rooms/mp3d_rooms_mpcat40_train.jsonl");
+  const std::string data = ::zsn::testing::SharedDataDir();
   EXPECT_EQ(CountCommonsense(data).ToJson(), api::ReadFile(kCommonsensePath));
 }
 

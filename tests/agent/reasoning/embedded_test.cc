@@ -160,13 +160,17 @@ TEST(EmbeddedReasoner, CommonsenseObjectsAndClassification) {
   objects.target = ObjectCategory::kToilet;
   Candidate sofa, sink;
   sofa.id = 1, sofa.objects = {ObjectCategory::kSofa}, sofa.path_length = 1.0;
-  sink.id = 2, sink.objects = {ObjectCategory::kSink}, sink.path_length = 1.0;
+  sink.id = 2, sink.objects = {ObjectCategory::kSink}, sink.path_length = 3.0;
   objects.candidates = {sofa, sink};
   const Reply near = r->Ask(objects);
   EXPECT_EQ(near.ranked[0].id, 2);
-  // Its chance is P(target | beside a sink), whatever the path.
-  EXPECT_DOUBLE_EQ(near.ranked[0].chance, r->tables().Cooccurrence(ObjectCategory::kSink, ObjectCategory::kToilet));
-  EXPECT_LT(near.ranked[0].score, near.ranked[0].chance);
+  // Its chance is P(target | beside a sink), whatever the path; the score falls with the path.
+  const double p_sink = r->tables().Cooccurrence(ObjectCategory::kSink, ObjectCategory::kToilet);
+  EXPECT_DOUBLE_EQ(near.ranked[0].chance, p_sink);
+  objects.candidates[1].path_length = 1.0;
+  const Reply nearer = r->Ask(objects);
+  EXPECT_DOUBLE_EQ(nearer.ranked[0].chance, p_sink);
+  EXPECT_LT(near.ranked[0].score, nearer.ranked[0].score);
   Request classify = rooms;
   classify.question = Question::kClassify;
   classify.objects = {ObjectCategory::kStove, ObjectCategory::kRefrigerator};
@@ -188,12 +192,40 @@ TEST(FallbackReasoner, AFallbackReplyCarriesNoChances) {
     return r;
   });
   FallbackReasoner f(std::move(failing), std::move(backup));
+  EXPECT_FALSE(f.gives_chances());
   const Reply a = f.Ask(Request{});
   EXPECT_TRUE(a.fallback);
   EXPECT_EQ(a.status, "timeout");
   ASSERT_EQ(a.ranked.size(), 2u);
   EXPECT_EQ(a.ranked[0].id, 2);
   for (const Ranked& x : a.ranked) EXPECT_LT(x.chance, 0.0);
+}
+
+// A primary that gives chances (the embedded reasoner behind a replay-only
+// cache) keeps the fallback's: its misses answer like its hits.
+TEST(FallbackReasoner, APrimaryWithChancesKeepsTheFallbacksChances) {
+  class Missing final : public Reasoner {
+   public:
+    Reply Ask(const Request&) override {
+      Reply r;
+      r.failed = true;
+      r.status = "cache miss";
+      return r;
+    }
+    std::string name() const override { return "missing"; }
+    bool gives_chances() const override { return true; }
+  };
+  FallbackReasoner f(std::make_unique<Missing>(), EmbeddedReasoner::Make({}));
+  EXPECT_TRUE(f.gives_chances());
+  Request q;
+  q.question = Question::kFrontiers;
+  q.target = ObjectCategory::kToilet;
+  q.candidates = {Opening(1, 3.0, RoomType::kBathroom, 6.0)};
+  const Reply a = f.Ask(q);
+  EXPECT_TRUE(a.fallback);
+  ASSERT_EQ(a.ranked.size(), 1u);
+  EXPECT_GT(a.ranked[0].chance, 0.0);
+  EXPECT_TRUE(EmbeddedReasoner::Make({})->gives_chances());
 }
 
 TEST(RandomReasoner, APermutationFromTheSeed) {
