@@ -576,9 +576,9 @@ class NavigationLoop final : public Policy {
 
   // The traversable cells of a corridor corridor_width across around an
   // RRT-Connect path from the grid search's start (the robot's cell, or the
-  // nearest passable one) to the goal cell on the agent's map; all of them
-  // where the sampling planner finds no path (counted).
-  cv::Mat SampledCorridor(const PlanView& v, const cv::Point& cell) {
+  // nearest passable one) to the goal cell on the agent's map; nullopt where
+  // the sampling planner finds no path (counted).
+  std::optional<cv::Mat> SampledCorridor(const PlanView& v, const cv::Point& cell) {
     PlannerConfig pc;
     pc.resolution = v.frame.resolution;
     const uint64_t seed = task_.seed * 1000003ULL + static_cast<uint64_t>(step_);
@@ -586,7 +586,7 @@ class NavigationLoop final : public Policy {
     if (!p.ok) {
       ++stats_.sampled_path_failures;
       log_->debug("rrt-connect: {}; the grid field instead", p.reason);
-      return v.traversable;
+      return std::nullopt;
     }
     ++stats_.sampled_paths;
     std::vector<cv::Point> line;
@@ -706,14 +706,17 @@ class NavigationLoop final : public Policy {
     }
     api::DistanceField to_goal;
     if (config_.planner == "rrt-connect") {
-      to_goal = api::WeightedDistances(SampledCorridor(v, cell), {cell}, v.frame.resolution, v.weight, v.max_settled);
-      // A path that clips a corner can leave the start outside the corridor's field: the grid field then.
-      const cv::Point s = v.frame.ToCell(v.start.x(), v.start.y());
-      if (!v.frame.InBounds(s) || !std::isfinite(to_goal.cost.at<float>(s))) {
-        ++stats_.sampled_path_failures;
-        to_goal = api::WeightedDistances(v.traversable, {cell}, v.frame.resolution, v.weight, v.max_settled);
+      if (const std::optional<cv::Mat> corridor = SampledCorridor(v, cell)) {
+        to_goal = api::WeightedDistances(*corridor, {cell}, v.frame.resolution, v.weight, v.max_settled);
+        // A path that clips a corner can leave the start outside the corridor's field: the grid field then.
+        const cv::Point s = v.frame.ToCell(v.start.x(), v.start.y());
+        if (!v.frame.InBounds(s) || !std::isfinite(to_goal.cost.at<float>(s))) {
+          ++stats_.sampled_path_failures;
+          to_goal = {};
+        }
       }
-    } else {
+    }
+    if (to_goal.cost.empty()) {
       to_goal = api::WeightedDistances(v.traversable, {cell}, v.frame.resolution, v.weight, v.max_settled);
     }
     follower_.SetField(std::move(to_goal.cost), v.steppable, v.frame.origin, v.frame.Center(cell));

@@ -99,8 +99,9 @@ Reply EmbeddedReasoner::Ask(const Request& r) {
           bool valid = std::isfinite(c.beyond_unknown) && c.beyond_unknown >= 0.0;
           for (double a : c.beyond) valid = valid && std::isfinite(a) && a >= 0.0;
           if (!valid) throw Error("embedded reasoner: frontier " + std::to_string(c.id) + "'s region has a negative or non-finite area");
-          score.push_back(found(c) * index(c));
-          chance.push_back(found(c));
+          const double p = found(c);
+          score.push_back(p * index(c));
+          chance.push_back(p);
         } else {
           if (!c.beyond.empty()) throw Error("embedded reasoner: a candidate's beyond has " + std::to_string(c.beyond.size()) + " room types");
           score.push_back(value(c.rooms) * decay(c));

@@ -18,6 +18,7 @@ struct Goal {
 // The goals of a trajectories.jsonl line with a known outcome.
 std::vector<Goal> Goals(const std::string& line, const std::string& house) {
   std::vector<Goal> out;
+  if (line.find("\"goals\"") == std::string::npos) return out;  // no goals: the poses need not be parsed
   try {
     const nlohmann::json j = nlohmann::json::parse(line);
     if (!j.contains("goals")) return out;
