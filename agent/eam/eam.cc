@@ -86,14 +86,14 @@ int RegionCores(const cv::Mat& clearance, double start, cv::Mat& labels) {
 }  // namespace
 
 EnvironmentalAttributesMap::EnvironmentalAttributesMap(const OccupancyMap& occupancy, const EamConfig& config,
-                                                       std::shared_ptr<const sbert::SceneClassifier> classifier,
+                                                       std::shared_ptr<const RoomClassifier> classifier,
                                                        std::shared_ptr<const diffusion::Inpainter> inpainter)
     : EnvironmentalAttributesMap(occupancy.origin(), occupancy.config().size, config, std::move(classifier),
                                  std::move(inpainter)) {}
 
 EnvironmentalAttributesMap::EnvironmentalAttributesMap(const Eigen::Vector2d& origin, double map_size,
                                                        const EamConfig& config,
-                                                       std::shared_ptr<const sbert::SceneClassifier> classifier,
+                                                       std::shared_ptr<const RoomClassifier> classifier,
                                                        std::shared_ptr<const diffusion::Inpainter> inpainter)
     : config_(config), classifier_(std::move(classifier)), inpainter_(std::move(inpainter)), origin_(origin) {
   if (config_.cell <= 0.0 || map_size <= 0.0) throw Error("EAM: cell and map size must be > 0");
@@ -126,7 +126,7 @@ std::vector<double> EnvironmentalAttributesMap::Classify(const std::vector<std::
   auto it = cache_.find(key);
   if (it == cache_.end()) {
     ++stats_.classifications;
-    std::vector<double> p = classifier_->Classify(objects);
+    std::vector<double> p = classifier_->Classify({objects, nullptr});
     if (p.size() != static_cast<size_t>(kRooms)) throw Error("EAM: room classifier " + classifier_->name() + " gave a vector of the wrong size");
     it = cache_.emplace(key, std::move(p)).first;
   }
@@ -249,11 +249,16 @@ void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::S
   }
 
   // Room-type layer: C_t, classified, written on the near floor.
-  if ((!classifier_ && !visual_) || (stats_.frames - 1) % config_.classify_every != 0) return;
-  if (visual_) {
+  if (!classifier_ || (stats_.frames - 1) % config_.classify_every != 0) return;
+  if (classifier_->reads_pixels()) {
+    // A frame's answer, from its pixels, on the whole near view (there is no
+    // object to centre it on).
     ++stats_.classifications;
     ++stats_.descriptions;
-    const std::vector<double> p = visual_->Classify(o.rgb);
+    FrameEvidence evidence;
+    evidence.rgb = &o.rgb;
+    const std::vector<double> p = classifier_->Classify(evidence);
+    if (p.size() != static_cast<size_t>(kRooms)) throw Error("EAM: room classifier " + classifier_->name() + " gave a vector of the wrong size");
     const double w = Sureness(p);
     if (w <= 0.0) return;
     for (size_t i : write) {

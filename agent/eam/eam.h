@@ -52,7 +52,7 @@
 #include "agent/diffusion/inpainter.h"
 #include "agent/eam/inpainter_input.h"
 #include "agent/eam/room_type_map.h"
-#include "agent/eam/visual_room.h"
+#include "agent/eam/room_classifier.h"
 #include "agent/mapping/frontiers.h"
 #include "agent/mapping/occupancy_map.h"
 #include "agent/perception/detector.h"
@@ -128,11 +128,11 @@ class EnvironmentalAttributesMap {
   // The grid covers the occupancy map's square (its origin and size). A null
   // classifier leaves the room layer empty; a null inpainter predicts nothing.
   EnvironmentalAttributesMap(const OccupancyMap& occupancy, const EamConfig& config,
-                             std::shared_ptr<const sbert::SceneClassifier> classifier,
+                             std::shared_ptr<const RoomClassifier> classifier,
                              std::shared_ptr<const diffusion::Inpainter> inpainter);
   // The same on a given frame geometry (origin, cells of `resolution`, size).
   EnvironmentalAttributesMap(const Eigen::Vector2d& origin, double map_size, const EamConfig& config,
-                             std::shared_ptr<const sbert::SceneClassifier> classifier,
+                             std::shared_ptr<const RoomClassifier> classifier,
                              std::shared_ptr<const diffusion::Inpainter> inpainter);
 
   // One frame: Observe, then Refresh.
@@ -146,11 +146,6 @@ class EnvironmentalAttributesMap {
   // calls Observe every frame and Refresh after its own read, so the map is
   // projected once.
   void Refresh(const Eigen::Vector2d& robot, const std::function<MapFrame()>& occupancy);
-
-  // A room classifier of whole frames (GLIP-EAM: agent/eam/visual_room.h):
-  // when set, each frame's room vector comes from its pixels instead of C_t,
-  // written on the whole near view (there is no object to centre it on).
-  void SetVisualClassifier(std::shared_ptr<const VisualRoomClassifier> visual) { visual_ = std::move(visual); }
 
   // The parts, for tests and callers with their own schedule.
   void Observe(const api::Observation& observation, const api::SensorSpec& sensor,
@@ -217,9 +212,8 @@ class EnvironmentalAttributesMap {
   void ResetRoomFromEvidence(size_t i);
 
   EamConfig config_;
-  std::shared_ptr<const sbert::SceneClassifier> classifier_;
+  std::shared_ptr<const RoomClassifier> classifier_;
   std::shared_ptr<const diffusion::Inpainter> inpainter_;
-  std::shared_ptr<const VisualRoomClassifier> visual_;
   Eigen::Vector2d origin_;
   int rows_ = 0, cols_ = 0;
   std::vector<uint8_t> seen_, state_;

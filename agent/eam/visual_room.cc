@@ -8,6 +8,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "agent/eam/room_classifiers.h"
 #include "agent/eam/visual_net.h"
 #include "agent/sbert/safetensors.h"
 #include "sim/api/error.h"
@@ -112,6 +113,37 @@ std::vector<double> VisualRoomClassifier::Classify(const api::Image<uint8_t>& rg
   const torch::Tensor p = torch::softmax(impl_->net->forward(in), 1).contiguous();
   const float* q = p.data_ptr<float>();
   return std::vector<double>(q, q + api::kNumRoomTypes);
+}
+
+
+namespace {
+class VisualFrameClassifier final : public RoomClassifier {
+ public:
+  explicit VisualFrameClassifier(std::shared_ptr<const VisualRoomClassifier> net) : net_(std::move(net)) {}
+  std::vector<double> Classify(const FrameEvidence& e) const override {
+    ZSN_CHECK(e.rgb != nullptr);
+    return net_->Classify(*e.rgb);
+  }
+  bool reads_pixels() const override { return true; }
+  std::string name() const override { return "visual"; }
+
+ private:
+  std::shared_ptr<const VisualRoomClassifier> net_;
+};
+}  // namespace
+
+std::shared_ptr<const RoomClassifier> AsRoomClassifier(std::shared_ptr<const VisualRoomClassifier> net) {
+  ZSN_CHECK(net != nullptr);
+  return std::make_shared<VisualFrameClassifier>(std::move(net));
+}
+
+// The room classifier "visual" (zsn_part in CMakeLists.txt).
+void RegisterVisualRoomClassifier(ClassifierRegistry& registry) {
+  registry.Add({"visual", "GLIP-EAM: a small CNN on the whole RGB frame",
+                {{"visual_model", "agent/eam/models/visual_room", "weights of the frame classifier (room_classifier=visual)"}},
+                [](const api::Params& p) -> std::shared_ptr<const RoomClassifier> {
+                  return AsRoomClassifier(VisualRoomClassifier::Load(p.at("visual_model").text()));
+                }});
 }
 
 }  // namespace zsn::agent::eam

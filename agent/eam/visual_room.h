@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "agent/eam/room_classifier.h"
 #include "sim/api/types.h"
 
 namespace zsn::agent::eam {
@@ -46,5 +47,8 @@ class VisualRoomClassifier {
   explicit VisualRoomClassifier(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
+
+// The network as the EAM's room classifier (reads the pixels; "visual").
+std::shared_ptr<const RoomClassifier> AsRoomClassifier(std::shared_ptr<const VisualRoomClassifier> net);
 
 }  // namespace zsn::agent::eam

@@ -15,14 +15,16 @@
 
 namespace zsn::agent {
 
-// The EAM's declared parameters (with defaults).
-const std::vector<ParamSpec>& EamParams();
+// The EAM's declared parameters (with defaults): the room classifier's
+// (room_classifier and each registered kind's own flags), then the map's and
+// the inpainter's.
+std::vector<ParamSpec> EamParams();
 // The inpainter's wall rule from the eam_wall_* parameters.
 eam::WallRule WallRuleFrom(const Params& params, const std::vector<ParamSpec>& specs);
-// The factory for an EAM with these parameters; the classifier and the
-// diffusion model are loaded once per process and shared. Unknown classifier
-// names are errors naming the known ones.
-EamFactory EamFactoryFrom(const Params& params, const std::vector<ParamSpec>& specs);
-void RegisterEamPolicies(PolicyRegistry& registry);
+// The factory for an EAM with the flags in `given` (absent ones at their
+// defaults); the classifier and the diffusion model are loaded once per
+// process and shared. Unknown classifier names are errors naming the known
+// ones.
+EamFactory EamFactoryFrom(const Params& given);
 
 }  // namespace zsn::agent

@@ -7,6 +7,8 @@
 
 #include "agent/policies/navigation_loop.h"
 #include "agent/policies/reasoner_params.h"
+#include "agent/policies/strategies.h"
+#include "agent/reasoning/registry.h"
 #include "agent/reasoning/commonsense.h"
 #include "sim/api/error.h"
 #include "sim/api/log.h"
@@ -209,25 +211,19 @@ class EscSelector final : public GoalSelector {
   std::unique_ptr<Commonsense> commonsense_;
 };
 
-std::vector<ParamSpec> BuildEscParams() {
-  std::vector<ParamSpec> p = LoopParams();
-  const EscConfig d;
-  p.push_back({"w_object", d.w_object, "weight of the object rule (the target near objects it co-occurs with)"});
-  p.push_back({"w_room", d.w_room, "weight of the room rule (the target in rooms that hold it, rooms guessed from objects)"});
-  p.push_back({"w_distance", d.w_distance, "weight of the distance rule (path length over the longest candidate's)"});
-  p.push_back({"near_distance", d.near_distance, "m: objects this near a frontier's centroid count for it"});
-  p.push_back({"switch_margin", d.switch_margin, "score the current frontier is given over the others"});
-  p.push_back({"object_confidence", d.min_confidence, "summed detection scores before an object counts as seen"});
-  const std::vector<ParamSpec> reasoner = ReasonerParams(
-      "tables", "tables (the rules over the commonsense tables, read directly) or a reasoner asked for them: embedded, "
-                "openai or random");
-  p.insert(p.end(), reasoner.begin(), reasoner.end());
-  return p;
-}
-
-const std::vector<ParamSpec>& EscParams() {
-  static const std::vector<ParamSpec> p = BuildEscParams();
-  return p;
+const ParamTable<EscConfig>& EscTable() {
+  static const ParamTable<EscConfig> t = [] {
+    using E = EscConfig;
+    ParamTable<E> t;
+    t.Add("w_object", &E::w_object, "weight of the object rule (the target near objects it co-occurs with)")
+        .Add("w_room", &E::w_room, "weight of the room rule (the target in rooms that hold it, rooms guessed from objects)")
+        .Add("w_distance", &E::w_distance, "weight of the distance rule (path length over the longest candidate's)")
+        .Add("near_distance", &E::near_distance, "m: objects this near a frontier's centroid count for it")
+        .Add("switch_margin", &E::switch_margin, "score the current frontier is given over the others")
+        .Add("object_confidence", &E::min_confidence, "summed detection scores before an object counts as seen");
+    return t;
+  }();
+  return t;
 }
 
 }  // namespace
@@ -240,27 +236,24 @@ std::unique_ptr<GoalSelector> MakeEscSelector(const EscConfig& config, std::uniq
   return std::make_unique<EscSelector>(config, std::make_unique<ReasonerCommonsense>(std::move(reasoner)));
 }
 
-void RegisterEscPolicies(PolicyRegistry& registry) {
+// The strategy "esc" (zsn_part in CMakeLists.txt).
+void RegisterEscStrategy(StrategyRegistry& registry) {
   registry.Add({"esc",
                 "ESC-style soft commonsense frontier scoring (Zhou et al. 2023): objects, guessed rooms, distance; the "
                 "probabilities from the commonsense tables or a reasoner by name",
-                EscParams(), [](const Params& p) {
-                  const std::vector<ParamSpec>& specs = EscParams();
-                  EscConfig c;
-                  c.w_object = Param(p, specs, "w_object");
-                  c.w_room = Param(p, specs, "w_room");
-                  c.w_distance = Param(p, specs, "w_distance");
-                  c.near_distance = Param(p, specs, "near_distance");
-                  c.switch_margin = Param(p, specs, "switch_margin");
-                  c.min_confidence = Param(p, specs, "object_confidence");
-                  c.commonsense = TextParam(p, specs, "commonsense_tables");
-                  const rs::ReasonerConfig r = ReasonerConfigFrom(p, specs);
-                  if (r.backend == "tables") return MakeNavigationLoop(LoopConfigFrom(p), MakeEscSelector(c));
-                  const std::vector<std::string>& known = rs::ReasonerNames();
-                  if (std::find(known.begin(), known.end(), r.backend) == known.end()) {
-                    throw Error("esc: unknown reasoner \"" + r.backend + "\" (known: tables, embedded, openai, random)");
+                false,
+                api::MergeSpecs(EscTable().Specs(),
+                                rs::ReasonerParams("tables", "tables (the rules over the commonsense tables, read "
+                                                             "directly) or a reasoner asked for them")),
+                {}, [](const Params& p) {
+                  EscConfig c = EscTable().Bind(p);
+                  c.commonsense = p.at("commonsense_tables").text();  // the embedded reasoner's flag
+                  const std::string backend = p.at("reasoner").text();
+                  if (backend == "tables") return MakeEscSelector(c);
+                  if (!rs::Backends().Find(backend)) {
+                    throw Error("esc: unknown reasoner \"" + backend + "\" (known: tables, " + rs::Backends().KnownNames() + ")");
                   }
-                  return MakeNavigationLoop(LoopConfigFrom(p), MakeEscSelector(c, rs::MakeReasoner(r)));
+                  return MakeEscSelector(c, rs::MakeReasoner(p));
                 }});
 }
 

@@ -49,6 +49,5 @@ struct EscConfig {
 std::unique_ptr<GoalSelector> MakeEscSelector(const EscConfig& config);
 // The rules over a Reasoner's answers (config.commonsense unused).
 std::unique_ptr<GoalSelector> MakeEscSelector(const EscConfig& config, std::unique_ptr<reasoning::Reasoner> reasoner);
-void RegisterEscPolicies(class PolicyRegistry& registry);
 
 }  // namespace zsn::agent

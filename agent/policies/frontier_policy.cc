@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "agent/policies/navigation_loop.h"
+#include "agent/policies/strategies.h"
 
 namespace zsn::agent {
 namespace {
@@ -45,17 +45,23 @@ class RandomFrontier final : public GoalSelector {
   bool keep_;
 };
 
-std::vector<ParamSpec> NearestParams() {
-  std::vector<ParamSpec> p = LoopParams();
-  p.push_back({"switch_margin", kSwitchMargin, "m: another frontier must be this much cheaper to replace the current one"});
-  p.push_back({"turn_cost", kTurnCost, "m added per 30-degree turn needed to set off toward a frontier"});
-  return p;
-}
+struct NearestConfig {
+  double switch_margin = kSwitchMargin;
+  double turn_cost = kTurnCost;
+};
+struct RandomConfig {
+  bool keep_goal = false;
+};
 
-std::vector<ParamSpec> RandomParams() {
-  std::vector<ParamSpec> p = LoopParams();
-  p.push_back({"keep_goal", 0, "1: keep the current frontier while it lasts; 0: a new random one at every plan"});
-  return p;
+const ParamTable<NearestConfig>& NearestTable() {
+  static const ParamTable<NearestConfig> t = [] {
+    ParamTable<NearestConfig> t;
+    t.Add("switch_margin", &NearestConfig::switch_margin,
+          "m: another frontier must be this much cheaper to replace the current one")
+        .Add("turn_cost", &NearestConfig::turn_cost, "m added per 30-degree turn needed to set off toward a frontier");
+    return t;
+  }();
+  return t;
 }
 
 }  // namespace
@@ -67,18 +73,27 @@ std::unique_ptr<GoalSelector> MakeRandomFrontierSelector(bool keep_goal) {
   return std::make_unique<RandomFrontier>(keep_goal);
 }
 
-void RegisterFrontierPolicies(PolicyRegistry& registry) {
-  registry.Add({"frontier", "nearest frontier by path cost (Yamauchi 1997); go to the target once detected",
-                NearestParams(), [](const Params& p) {
-                  return MakeNavigationLoop(LoopConfigFrom(p),
-                                            MakeNearestFrontierSelector(Param(p, NearestParams(), "switch_margin"),
-                                                                        Param(p, NearestParams(), "turn_cost")));
+const std::vector<ParamSpec>& NearestFrontierParams() {
+  static const std::vector<ParamSpec> p = NearestTable().Specs();
+  return p;
+}
+
+// The strategies "frontier" and "random" (zsn_part in CMakeLists.txt).
+void RegisterFrontierStrategies(StrategyRegistry& registry) {
+  registry.Add({"frontier", "nearest frontier by path cost (Yamauchi 1997); go to the target once detected", false,
+                NearestFrontierParams(), {}, [](const Params& p) {
+                  const NearestConfig c = NearestTable().Bind(p);
+                  return MakeNearestFrontierSelector(c.switch_margin, c.turn_cost);
                 }});
-  registry.Add({"random", "a random frontier each time it plans; go to the target once detected", RandomParams(),
-                [](const Params& p) {
-                  return MakeNavigationLoop(LoopConfigFrom(p),
-                                            MakeRandomFrontierSelector(Param(p, RandomParams(), "keep_goal") != 0.0));
-                }});
+  static const ParamTable<RandomConfig> random_table = [] {
+    ParamTable<RandomConfig> t;
+    t.Add("keep_goal", &RandomConfig::keep_goal,
+          "1: keep the current frontier while it lasts; 0: a new random one at every plan");
+    return t;
+  }();
+  registry.Add({"random", "a random frontier each time it plans; go to the target once detected", false,
+                random_table.Specs(), {},
+                [](const Params& p) { return MakeRandomFrontierSelector(random_table.Bind(p).keep_goal); }});
 }
 
 }  // namespace zsn::agent

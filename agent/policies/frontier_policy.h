@@ -7,6 +7,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "agent/policies/goal_selector.h"
 #include "agent/policies/policy.h"
@@ -20,6 +21,7 @@ constexpr double kTurnCost = 1.0;      // m per 30-degree turn to set off
 std::unique_ptr<GoalSelector> MakeNearestFrontierSelector(double switch_margin = kSwitchMargin,
                                                           double turn_cost = kTurnCost);
 std::unique_ptr<GoalSelector> MakeRandomFrontierSelector(bool keep_goal = false);
-void RegisterFrontierPolicies(class PolicyRegistry& registry);
+// The nearest-frontier strategy's flags (switch_margin, turn_cost), for eam-frontier.
+const std::vector<ParamSpec>& NearestFrontierParams();
 
 }  // namespace zsn::agent

@@ -12,6 +12,7 @@
 #include "agent/planning/tsp.h"
 #include "agent/policies/eam_policy.h"
 #include "agent/policies/reasoner_params.h"
+#include "agent/policies/strategies.h"
 #include "agent/reasoning/pictures.h"
 #include "agent/reasoning/registry.h"
 #include "sim/api/error.h"
@@ -343,43 +344,35 @@ class MhrSelector final : public GoalSelector {
   std::shared_ptr<spdlog::logger> log_;
 };
 
-std::vector<ParamSpec> BuildMhrParams() {
-  std::vector<ParamSpec> p = LoopParams();
-  for (ParamSpec s : EamParams()) {
-    // Cheaper inpainting than eam-frontier's (2 samples, at least 50 frames
-    // apart): on the procgen-val long episodes as good and 1.6x Frontier's
-    // time a step instead of 2.4x (docs/reasoning.md).
-    if (s.name == "diffusion_samples") s.default_value = 2;
-    if (s.name == "diffusion_min_gap") s.default_value = 50;
-    p.push_back(s);
-  }
-  const MhrConfig m;
-  const std::vector<ParamSpec> mhr = {
-      {"reason_every", m.reason_every, "steps between environment-level decisions when nothing else calls for one"},
-      {"max_candidates", m.max_candidates, "frontiers (cheapest first) shown to the reasoner"},
-      {"frontier_picks", m.frontier_picks, "frontiers kept from the environment level's ranking"},
-      {"keep_score", m.keep_score, "a kept frontier scores at least this share of the best"},
-      {"switch_ratio", m.switch_ratio, "the frontier followed stays first unless another scores this many times as much"},
-      {"object_picks", m.object_picks, "object points kept from the object level (0: no object level)"},
-      {"min_object_score", m.min_object_score, "the least score of a kept object"},
-      {"object_radius", m.object_radius, "m: detected objects this near the robot are object-level candidates"},
-      {"min_object_confidence", m.min_object_confidence, "summed detection scores of an object candidate"},
-      {"likely_mass", m.likely_mass, "E_Q: the likeliest room types up to this probability"},
-      {"max_likely", m.max_likely, "E_Q: at most this many room types"},
-      {"room_confidence", m.room_confidence, "the EAM's type under the robot counts when this probable"},
-      {"picture_dir", "", "a folder: every EAM and object picture drawn for a question is also written there"},
-      {"beyond_depth", m.beyond_depth, "m into the unknown: the region behind a frontier that its value is read from"},
-      {"context_depth", m.context_depth, "m: unknown cells this near a frontier, with no belief, continue its seen room"},
-      {"turn_cost", m.turn_cost, "m a 30-degree turn to set off toward a frontier is worth"},
-      {"tsp", 1, "1: the chosen frontiers and object points in a TSP tour; 0: nearest by path first (the ablation)"},
-      {"text_only", 0,
-       "1: the LLM ablation: the environment level only, frontiers as text (path length, objects near), no EAM rooms, "
-       "pictures, commonsense or object level"},
-  };
-  p.insert(p.end(), mhr.begin(), mhr.end());
-  const std::vector<ParamSpec> reasoner = ReasonerParams("embedded", "embedded, openai or random");
-  p.insert(p.end(), reasoner.begin(), reasoner.end());
-  return p;
+const ParamTable<MhrConfig>& MhrTable() {
+  static const ParamTable<MhrConfig> t = [] {
+    using M = MhrConfig;
+    ParamTable<M> t;
+    t.Add("reason_every", &M::reason_every, "steps between environment-level decisions when nothing else calls for one")
+        .Add("max_candidates", &M::max_candidates, "frontiers (cheapest first) shown to the reasoner")
+        .Add("frontier_picks", &M::frontier_picks, "frontiers kept from the environment level's ranking")
+        .Add("keep_score", &M::keep_score, "a kept frontier scores at least this share of the best")
+        .Add("switch_ratio", &M::switch_ratio,
+             "the frontier followed stays first unless another scores this many times as much")
+        .Add("object_picks", &M::object_picks, "object points kept from the object level (0: no object level)")
+        .Add("min_object_score", &M::min_object_score, "the least score of a kept object")
+        .Add("object_radius", &M::object_radius, "m: detected objects this near the robot are object-level candidates")
+        .Add("min_object_confidence", &M::min_object_confidence, "summed detection scores of an object candidate")
+        .Add("likely_mass", &M::likely_mass, "E_Q: the likeliest room types up to this probability")
+        .Add("max_likely", &M::max_likely, "E_Q: at most this many room types")
+        .Add("room_confidence", &M::room_confidence, "the EAM's type under the robot counts when this probable")
+        .Add("picture_dir", &M::picture_dir, "a folder: every EAM and object picture drawn for a question is also written there")
+        .Add("beyond_depth", &M::beyond_depth, "m into the unknown: the region behind a frontier that its value is read from")
+        .Add("context_depth", &M::context_depth,
+             "m: unknown cells this near a frontier, with no belief, continue its seen room")
+        .Add("turn_cost", &M::turn_cost, "m a 30-degree turn to set off toward a frontier is worth")
+        .Add("tsp", &M::tsp, "1: the chosen frontiers and object points in a TSP tour; 0: nearest by path first (the ablation)")
+        .Add("text_only", &M::text_only,
+             "1: the LLM ablation: the environment level only, frontiers as text (path length, objects near), no EAM "
+             "rooms, pictures, commonsense or object level");
+    return t;
+  }();
+  return t;
 }
 
 }  // namespace
@@ -389,46 +382,30 @@ std::unique_ptr<GoalSelector> MakeMhrSelector(const MhrConfig& config, std::uniq
   return std::make_unique<MhrSelector>(config, std::move(reasoner));
 }
 
-const std::vector<ParamSpec>& MhrParams() {
-  static const std::vector<ParamSpec> p = BuildMhrParams();
-  return p;
-}
-
-void RegisterMhrPolicies(PolicyRegistry& registry) {
-  registry.Add({"eam-mhr",
-                "the paper's agent: the Environmental Attributes Map and MLLM Hierarchical Reasoning (commonsense, "
-                "environment and object levels) with a TSP tour; reasoner by name (embedded, openai, random)",
-                MhrParams(), [](const Params& p) {
-                  const std::vector<ParamSpec>& s = MhrParams();
-                  MhrConfig m;
-                  m.reason_every = static_cast<int>(Param(p, s, "reason_every"));
-                  m.max_candidates = static_cast<int>(Param(p, s, "max_candidates"));
-                  m.frontier_picks = static_cast<int>(Param(p, s, "frontier_picks"));
-                  m.keep_score = Param(p, s, "keep_score");
-                  m.switch_ratio = Param(p, s, "switch_ratio");
-                  m.object_picks = static_cast<int>(Param(p, s, "object_picks"));
-                  m.min_object_score = Param(p, s, "min_object_score");
-                  m.object_radius = Param(p, s, "object_radius");
-                  m.min_object_confidence = Param(p, s, "min_object_confidence");
-                  m.likely_mass = Param(p, s, "likely_mass");
-                  m.max_likely = static_cast<int>(Param(p, s, "max_likely"));
-                  m.room_confidence = Param(p, s, "room_confidence");
-                  m.picture_dir = TextParam(p, s, "picture_dir");
-                  m.beyond_depth = Param(p, s, "beyond_depth");
-                  m.context_depth = Param(p, s, "context_depth");
-                  m.turn_cost = Param(p, s, "turn_cost");
-                  if (!(m.beyond_depth >= 0.0) || !(m.context_depth >= 0.0) || !(m.turn_cost >= 0.0)) {
-                    throw Error("eam-mhr: beyond_depth, context_depth and turn_cost must be >= 0");
-                  }
-                  m.tsp = Param(p, s, "tsp") != 0.0;
-                  m.text_only = Param(p, s, "text_only") != 0.0;
-                  if (m.reason_every < 1 || m.max_candidates < 1 || m.frontier_picks < 1 || m.max_likely < 1) {
-                    throw Error("eam-mhr: reason_every, max_candidates, frontier_picks and max_likely must be >= 1");
-                  }
-                  const rs::ReasonerConfig r = ReasonerConfigFrom(p, s);
-                  return MakeNavigationLoop(LoopConfigFrom(p), MakeMhrSelector(m, rs::MakeReasoner(r)), nullptr,
-                                            EamFactoryFrom(p, s));
-                }});
+// The strategy "eam-mhr" (zsn_part in CMakeLists.txt).
+void RegisterMhrStrategy(StrategyRegistry& registry) {
+  StrategyEntry e;
+  e.name = "eam-mhr";
+  e.summary =
+      "the paper's agent: the Environmental Attributes Map and MLLM Hierarchical Reasoning (commonsense, environment "
+      "and object levels) with a TSP tour; reasoner by name (" + rs::Backends().KnownNames() + ")";
+  e.keeps_eam = true;
+  e.params = api::MergeSpecs(MhrTable().Specs(), rs::ReasonerParams("embedded"));
+  // Cheaper inpainting than eam-frontier's (2 samples, at least 50 frames
+  // apart): on the procgen-val long episodes as good and 1.6x Frontier's time
+  // a step instead of 2.4x (docs/reasoning.md).
+  e.eam_defaults = {{"diffusion_samples", 2}, {"diffusion_min_gap", 50}};
+  e.make = [](const Params& p) {
+    const MhrConfig m = MhrTable().Bind(p);
+    if (!(m.beyond_depth >= 0.0) || !(m.context_depth >= 0.0) || !(m.turn_cost >= 0.0)) {
+      throw Error("eam-mhr: beyond_depth, context_depth and turn_cost must be >= 0");
+    }
+    if (m.reason_every < 1 || m.max_candidates < 1 || m.frontier_picks < 1 || m.max_likely < 1) {
+      throw Error("eam-mhr: reason_every, max_candidates, frontier_picks and max_likely must be >= 1");
+    }
+    return MakeMhrSelector(m, rs::MakeReasoner(p));
+  };
+  registry.Add(std::move(e));
 }
 
 }  // namespace zsn::agent

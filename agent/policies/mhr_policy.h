@@ -61,8 +61,5 @@ struct MhrConfig {
 // A GoalSelector asking `reasoner` (owned) the paper's three questions.
 std::unique_ptr<GoalSelector> MakeMhrSelector(const MhrConfig& config, std::unique_ptr<reasoning::Reasoner> reasoner);
 
-// The declared parameters of "eam-mhr" (loop, EAM, MHR, reasoner) and the registration.
-const std::vector<ParamSpec>& MhrParams();
-void RegisterMhrPolicies(PolicyRegistry& registry);
 
 }  // namespace zsn::agent

@@ -774,47 +774,48 @@ std::unique_ptr<Policy> MakeNavigationLoop(const LoopConfig& config, std::unique
   return std::make_unique<NavigationLoop>(config, std::move(selector), std::move(detector), std::move(make_eam));
 }
 
+namespace {
+// The loop's flags, declared once: LoopParams lists them, LoopConfigFrom binds them.
+const ParamTable<LoopConfig>& LoopTable() {
+  static const ParamTable<LoopConfig> t = [] {
+    using C = LoopConfig;
+    ParamTable<C> t;
+    t.Add("stop_distance", &C::stop_distance, "m from the detected target's estimated position at which to stop")
+        .Add("min_confidence", &C::min_confidence, "summed detection scores before the target is believed")
+        .Add("min_share", &C::min_share,
+             "share of the labels at a hypothesis's detections' spots (0.35 m) that must name the target")
+        .Add("min_detections", &C::min_detections,
+             "detections of a hypothesis at a known range (not at the depth clamp) before it is believed")
+        .Add("candidate_confidence", &C::candidate_confidence,
+             "summed scores at which a detected, not yet believed target is approached (0: never)")
+        .Add("replan_every", &C::replan_every, "steps between replans on the way to a goal")
+        .Add("initial_spin", &C::initial_spin, "30-degree turns in place at the start")
+        .Add("face_turns", &C::face_turns, "turns at most to face a frontier whose waypoint was reached, before it is spent")
+        .Add("look_again", &C::look_again, "full looks around when nothing is left to go to, before stopping")
+        .Add("min_frontier_cells", &C::min_frontier_cells,
+             "frontier segments smaller than this (0.1 m cells) are goals only when no bigger one is left")
+        .Add("turn_penalty", &C::turn_penalty, "m of cost-to-go a turn must save (the follower)")
+        .Add("lookahead", &C::lookahead, "forward steps the follower looks ahead on each heading")
+        .Add("clearance_cost", &C::clearance_cost, "grid planner: extra step weight at the traversable edge")
+        .Add("min_unexplored_area", &C::min_unexplored_area,
+             "m^2: an unknown region this big next to reachable space forbids a stop")
+        .Add("explore_only", &C::explore_only,
+             "1: never go to the target, explore until nothing is left (the EAM's validation)")
+        .Add("planner", &C::planner,
+             "the path followed to a goal: grid (the cost field's) or rrt-connect (OMPL's, on the agent's map)");
+    return t;
+  }();
+  return t;
+}
+}  // namespace
+
 const std::vector<ParamSpec>& LoopParams() {
-  static const std::vector<ParamSpec> p = {
-      {"stop_distance", 0.6, "m from the detected target's estimated position at which to stop"},
-      {"min_confidence", 1.5, "summed detection scores before the target is believed"},
-      {"min_share", 0.5, "share of the labels at a hypothesis's detections' spots (0.35 m) that must name the target"},
-      {"min_detections", 3, "detections of a hypothesis at a known range (not at the depth clamp) before it is believed"},
-      {"candidate_confidence", 0.5, "summed scores at which a detected, not yet believed target is approached (0: never)"},
-      {"replan_every", 5, "steps between replans on the way to a goal"},
-      {"initial_spin", 12, "30-degree turns in place at the start"},
-      {"face_turns", 6, "turns at most to face a frontier whose waypoint was reached, before it is spent"},
-      {"look_again", 3, "full looks around when nothing is left to go to, before stopping"},
-      {"min_frontier_cells", 15, "frontier segments smaller than this (0.1 m cells) are goals only when no bigger one is left"},
-      {"turn_penalty", 0.4, "m of cost-to-go a turn must save (the follower)"},
-      {"lookahead", 3, "forward steps the follower looks ahead on each heading"},
-      {"clearance_cost", 2.0, "grid planner: extra step weight at the traversable edge"},
-      {"min_unexplored_area", 2.0, "m^2: an unknown region this big next to reachable space forbids a stop"},
-      {"explore_only", 0, "1: never go to the target, explore until nothing is left (the EAM's validation)"},
-      {"planner", "grid", "the path followed to a goal: grid (the cost field's) or rrt-connect (OMPL's, on the agent's map)"},
-  };
+  static const std::vector<ParamSpec> p = LoopTable().Specs();
   return p;
 }
 
 LoopConfig LoopConfigFrom(const Params& params) {
-  const auto& spec = LoopParams();
-  LoopConfig c;
-  c.stop_distance = Param(params, spec, "stop_distance");
-  c.min_confidence = Param(params, spec, "min_confidence");
-  c.min_share = Param(params, spec, "min_share");
-  c.min_detections = static_cast<int>(Param(params, spec, "min_detections"));
-  c.candidate_confidence = Param(params, spec, "candidate_confidence");
-  c.replan_every = static_cast<int>(Param(params, spec, "replan_every"));
-  c.initial_spin = static_cast<int>(Param(params, spec, "initial_spin"));
-  c.look_again = static_cast<int>(Param(params, spec, "look_again"));
-  c.face_turns = static_cast<int>(Param(params, spec, "face_turns"));
-  c.min_frontier_cells = static_cast<int>(Param(params, spec, "min_frontier_cells"));
-  c.clearance_cost = Param(params, spec, "clearance_cost");
-  c.turn_penalty = Param(params, spec, "turn_penalty");
-  c.lookahead = static_cast<int>(Param(params, spec, "lookahead"));
-  c.min_unexplored_area = Param(params, spec, "min_unexplored_area");
-  c.explore_only = Param(params, spec, "explore_only") != 0.0;
-  c.planner = TextParam(params, spec, "planner");
+  const LoopConfig c = LoopTable().Bind(params);
   if (c.planner != "grid" && c.planner != "rrt-connect") {
     throw Error("planner must be \"grid\" or \"rrt-connect\", not \"" + c.planner + "\"");
   }

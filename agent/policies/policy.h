@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "agent/eam/room_type_map.h"
+#include "sim/api/params.h"
+#include "sim/api/registry.h"
 #include "sim/api/taxonomy.h"
 #include "sim/api/types.h"
 
@@ -139,65 +141,46 @@ class Policy {
   virtual bool Grant(const Privileged& /*truth*/) { return false; }
 };
 
-// A policy parameter's value: a number, or a text (a model folder, a backend
-// name). A parameter's kind is its default's; a value of the other kind is an
-// error naming the parameter.
-class ParamValue {
- public:
-  ParamValue() = default;
-  template <typename T, typename = std::enable_if_t<std::is_arithmetic_v<T>>>
-  ParamValue(T number) : number_(static_cast<double>(number)) {}  // NOLINT: implicit by design
-  ParamValue(const char* text) : text_(text), is_text_(true) {}   // NOLINT
-  ParamValue(std::string text) : text_(std::move(text)), is_text_(true) {}  // NOLINT
-  bool is_text() const { return is_text_; }
-  double number() const { return number_; }
-  const std::string& text() const { return text_; }
-  // "%.6f" for a number (as results files write numbers), the text as it is.
-  std::string ToString() const;
-  // A number when `s` reads wholly as one, else a text.
-  static ParamValue Parse(const std::string& s);
-  bool operator==(const ParamValue& o) const {
-    return is_text_ == o.is_text_ && (is_text_ ? text_ == o.text_ : number_ == o.number_);
-  }
-
- private:
-  double number_ = 0.0;
-  std::string text_;
-  bool is_text_ = false;
-};
-
-struct ParamSpec {
-  std::string name;
-  ParamValue default_value;
-  std::string help;
-};
-
-using Params = std::map<std::string, ParamValue>;
+// Parameters (sim/api/params.h): declared once per part, listed by
+// `zsonbench policies`, recorded in configs.json.
+using api::Param;
+using api::Params;
+using api::ParamSpec;
+using api::ParamTable;
+using api::ParamValue;
+using api::TextParam;
 
 struct PolicyEntry {
   std::string name;
   std::string summary;
   std::vector<ParamSpec> params;
+  // Makes the policy from the flags' values: every declared one, the given
+  // value or its default (PolicyRegistry::Make resolves them).
   std::function<std::unique_ptr<Policy>(const Params&)> make;
 };
 
+// Policies by name. Default() holds the policies of agent/policies'
+// zsn_part(policy ...) lines and one per goal strategy (a strategy is a
+// policy: the shared loop with it, agent/policies/strategies.h), registered
+// the first time it is used; a test adds its own with Add. A policy's flags
+// are listed when it is added: add reasoner backends and room classifiers
+// before the first use of Default().
 class PolicyRegistry {
  public:
-  // The registry with every built-in policy, filled explicitly.
-  static const PolicyRegistry& Default();
-  void Add(PolicyEntry entry);
-  const PolicyEntry* Find(const std::string& name) const;
-  const std::vector<PolicyEntry>& entries() const { return entries_; }
+  static PolicyRegistry& Default();
+  PolicyRegistry() : entries_("policy") {}
+  void Add(PolicyEntry entry) { entries_.Add(std::move(entry)); }
+  void Remove(const std::string& name) { entries_.Remove(name); }
+  const PolicyEntry* Find(const std::string& name) const { return entries_.Find(name); }
+  // In name order.
+  std::vector<const PolicyEntry*> entries() const { return entries_.entries(); }
   // Makes a policy; unknown names and unknown parameters are errors naming them.
   std::unique_ptr<Policy> Make(const std::string& name, const Params& params) const;
 
  private:
-  std::vector<PolicyEntry> entries_;
+  api::NamedRegistry<PolicyEntry> entries_;
 };
-
-// The value of a declared parameter: the given one or its default (numbers
-// and texts; Make has checked the kinds).
-double Param(const Params& given, const std::vector<ParamSpec>& specs, const std::string& name);
-std::string TextParam(const Params& given, const std::vector<ParamSpec>& specs, const std::string& name);
+// Written by the build from the zsn_part(policy ...) lines.
+void RegisterBuiltinPolicies(PolicyRegistry& registry);
 
 }  // namespace zsn::agent

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "agent/reasoning/registry.h"
 #include "sim/api/error.h"
 
 namespace zsn::agent::reasoning {
@@ -159,6 +160,35 @@ Reply RandomReasoner::Ask(const Request& r) {
   }
   reply.reason = "a random order";
   return reply;
+}
+
+
+// The backends "embedded" and "random" (zsn_part in CMakeLists.txt).
+void RegisterEmbeddedReasoners(BackendRegistry& registry) {
+  static const api::ParamTable<EmbeddedConfig> table = [] {
+    api::ParamTable<EmbeddedConfig> t;
+    t.Add("commonsense_tables", &EmbeddedConfig::tables, "the embedded reasoner's tables")
+        .Add("distance_scale", &EmbeddedConfig::distance_scale,
+             "embedded: m at which a candidate's value falls to 1/e (without the region behind frontiers)")
+        .Add("room_area", &EmbeddedConfig::room_area,
+             "embedded: m^2 of a room type behind a frontier that make 1 - 1/e of a room of it")
+        .Add("unknown_room_area", &EmbeddedConfig::unknown_room_area,
+             "embedded: m^2 of unknown floor behind a frontier per room")
+        .Add("unknown_floor", &EmbeddedConfig::unknown_floor,
+             "embedded: the share of unknown area behind a frontier taken to be rooms")
+        .Add("search_cost", &EmbeddedConfig::search_cost,
+             "embedded: m of looking over a frontier's region once there (the search index's constant)");
+    return t;
+  }();
+  registry.Add({"embedded",
+                "the commonsense tables (co-occurrence, rooms) scoring each candidate by its chance against its cost; "
+                "no network",
+                table.Specs(),
+                [](const api::Params& p) -> std::unique_ptr<Reasoner> { return EmbeddedReasoner::Make(table.Bind(p)); },
+                false});
+  registry.Add({"random", "the candidates in a random order from the episode's seed (the paper's Random ablation)", {},
+                [](const api::Params&) -> std::unique_ptr<Reasoner> { return std::make_unique<RandomReasoner>(); },
+                false});
 }
 
 }  // namespace zsn::agent::reasoning

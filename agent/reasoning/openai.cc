@@ -7,6 +7,7 @@
 #include <curl/curl.h>
 #include <nlohmann/json.hpp>
 
+#include "agent/reasoning/registry.h"
 #include "sim/api/error.h"
 #include "sim/api/log.h"
 
@@ -183,6 +184,30 @@ Reply OpenAiReasoner::Ask(const Request& request) {
                         {"content", "Your reply could not be read (" + error +
                                         "). Answer again with only the JSON object described, using only the listed ids."}});
   }
+}
+
+
+// The backend "openai" (zsn_part in CMakeLists.txt).
+void RegisterOpenAiReasoner(BackendRegistry& registry) {
+  static const api::ParamTable<OpenAiConfig> table = [] {
+    api::ParamTable<OpenAiConfig> t;
+    t.Add("prompts", &OpenAiConfig::prompts, "the prompt templates' folder")
+        .Add("llm_base_url", &OpenAiConfig::base_url, "openai: the endpoint up to /chat/completions")
+        .Add("llm_model", &OpenAiConfig::model, "openai: the model name")
+        .Add("llm_temperature", &OpenAiConfig::temperature, "openai: sampling temperature")
+        .Add("llm_max_tokens", &OpenAiConfig::max_tokens, "openai: the most tokens of a reply")
+        .Add("llm_api_key_env", &OpenAiConfig::api_key_env,
+             "openai: the NAME of the environment variable holding the key (never the key)")
+        .Add("llm_timeout_s", &OpenAiConfig::timeout_s, "openai: seconds per attempt")
+        .Add("llm_retries", &OpenAiConfig::max_retries, "openai: retries after a timeout, 429 or 5xx")
+        .Add("llm_backoff_s", &OpenAiConfig::backoff_s, "openai: the first wait before a retry (doubles)")
+        .Add("llm_images", &OpenAiConfig::images, "openai: 1 sends the EAM and object pictures");
+    return t;
+  }();
+  registry.Add({"openai", "an OpenAI-compatible chat endpoint (a multimodal LLM: the paper's MLLM), with the pictures",
+                table.Specs(),
+                [](const api::Params& p) -> std::unique_ptr<Reasoner> { return OpenAiReasoner::Make(table.Bind(p)); },
+                true});
 }
 
 }  // namespace zsn::agent::reasoning

@@ -1,13 +1,31 @@
 #include "agent/reasoning/registry.h"
 
+#include "agent/reasoning/cache.h"
+#include "agent/reasoning/prompts.h"
 #include "sim/api/error.h"
 #include "sim/api/log.h"
 
 namespace zsn::agent::reasoning {
 
-const std::vector<std::string>& ReasonerNames() {
-  static const std::vector<std::string> names = {"embedded", "openai", "random"};
-  return names;
+BackendRegistry& Backends() {
+  static BackendRegistry registry = [] {
+    BackendRegistry r("reasoner");
+    RegisterBuiltinBackends(r);
+    return r;
+  }();
+  return registry;
+}
+
+std::vector<api::ParamSpec> ReasonerParams(const std::string& default_backend, const std::string& backend_help) {
+  const BackendRegistry& backends = Backends();
+  std::vector<api::ParamSpec> p = {
+      {"reasoner", default_backend, backend_help + (backend_help.empty() ? "" : "; ") + "a backend: " + backends.KnownNames()},
+      {"prompts", kPromptsDir, "the prompt templates' folder"},
+      {"reasoner_cache", "", "a response cache file (JSONL; empty: none)"},
+      {"reasoner_cache_mode", "replay", "record, replay or replay-only"},
+  };
+  for (const BackendEntry* e : backends.entries()) p = api::MergeSpecs(std::move(p), e->params);
+  return p;
 }
 
 Reply FallbackReasoner::Ask(const Request& request) {
@@ -29,28 +47,23 @@ Reply FallbackReasoner::Ask(const Request& request) {
   return r;
 }
 
-std::unique_ptr<Reasoner> MakeReasoner(const ReasonerConfig& c) {
-  std::unique_ptr<Reasoner> base;
-  if (c.backend == "embedded") {
-    base = EmbeddedReasoner::Make(c.embedded);
-  } else if (c.backend == "openai") {
-    base = OpenAiReasoner::Make(c.openai);
-  } else if (c.backend == "random") {
-    base = std::make_unique<RandomReasoner>();
-  } else {
-    throw Error("unknown reasoner \"" + c.backend + "\" (known: embedded, openai, random)");
-  }
-  if (!c.cache.empty()) {
-    CacheConfig cc;
-    cc.path = c.cache;
-    cc.mode = CacheModeFromName(c.cache_mode);
-    cc.prompts = c.openai.prompts;
+std::unique_ptr<Reasoner> MakeReasoner(const api::Params& given) {
+  const std::vector<api::ParamSpec> specs = ReasonerParams();
+  const api::Params p = api::Resolve(given, specs);
+  const std::string backend = p.at("reasoner").text();
+  const BackendEntry& entry = Backends().Get(backend);
+  std::unique_ptr<Reasoner> base = entry.make(p);
+  const std::string cache = p.at("reasoner_cache").text();
+  const std::string mode = p.at("reasoner_cache_mode").text();
+  CacheConfig cc;
+  cc.mode = CacheModeFromName(mode);  // a bad mode is an error even without a file
+  if (!cache.empty()) {
+    cc.path = cache;
+    cc.prompts = p.at("prompts").text();
     base = CachedReasoner::Make(std::move(base), cc);
-  } else {
-    CacheModeFromName(c.cache_mode);  // a bad mode is an error even without a file
   }
-  if (c.backend == "openai" || (!c.cache.empty() && c.cache_mode == "replay-only")) {
-    return std::make_unique<FallbackReasoner>(std::move(base), EmbeddedReasoner::Make(c.embedded));
+  if (entry.falls_back || (!cache.empty() && mode == "replay-only")) {
+    return std::make_unique<FallbackReasoner>(std::move(base), Backends().Get("embedded").make(p));
   }
   return base;
 }

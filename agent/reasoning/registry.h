@@ -1,33 +1,54 @@
-// Reasoners by name, for suite files: "embedded" (default), "openai",
-// "random"; any of them behind a response cache when a cache file is given.
-// An "openai" reasoner answers through a fallback: a failed reply (timeout,
-// HTTP error, malformed, cache miss in replay-only) is recorded and the
-// embedded reasoner answers instead (the reply says `fallback`).
+// Reasoners by name, for suite files: the backends registered in this folder
+// (embedded, the default; openai; random: each one file with a zsn_part line
+// in CMakeLists.txt) and any added with Backends().Add; any of them behind a
+// response cache when a cache file is given. A backend that `falls_back` (a
+// remote endpoint: openai) answers through a fallback: a failed reply
+// (timeout, HTTP error, malformed, cache miss in replay-only) is recorded and
+// the embedded reasoner answers instead (the reply says `fallback`); so does
+// any backend behind a replay-only cache.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "agent/reasoning/cache.h"
-#include "agent/reasoning/embedded.h"
-#include "agent/reasoning/openai.h"
 #include "agent/reasoning/reasoner.h"
+#include "sim/api/params.h"
+#include "sim/api/registry.h"
 
 namespace zsn::agent::reasoning {
 
-struct ReasonerConfig {
-  std::string backend = "embedded";  // embedded, openai, random
-  EmbeddedConfig embedded;
-  OpenAiConfig openai;
-  std::string cache;                 // a response cache file ("": none)
-  std::string cache_mode = "replay"; // record, replay, replay-only
+struct BackendEntry {
+  std::string name;
+  std::string summary;
+  // Its own flags (beside reasoner, prompts and the cache's, which every
+  // backend has), declared once (api::ParamTable).
+  std::vector<api::ParamSpec> params;
+  // Makes it from the flags' values (every declared one present).
+  std::function<std::unique_ptr<Reasoner>(const api::Params&)> make;
+  bool falls_back = false;  // failed replies are answered by the embedded reasoner
 };
+using BackendRegistry = api::NamedRegistry<BackendEntry>;
 
-const std::vector<std::string>& ReasonerNames();
+// The registry: the backends of this folder's zsn_part lines, and any added
+// since (a test's fake).
+BackendRegistry& Backends();
+// Written by the build from the zsn_part(reasoner ...) lines.
+void RegisterBuiltinBackends(BackendRegistry& registry);
 
-// Unknown names and modes are errors naming the known ones.
-std::unique_ptr<Reasoner> MakeReasoner(const ReasonerConfig& config);
+// The reasoner's flags, one list for every policy that asks a Reasoner:
+// `reasoner` (the backend by name; `default_backend`, and `backend_help`
+// before the registered names: a policy may accept a name of its own, as
+// esc's "tables"), the prompt templates, the response cache, then each
+// registered backend's own flags.
+std::vector<api::ParamSpec> ReasonerParams(const std::string& default_backend = "embedded",
+                                           const std::string& backend_help = "");
+
+// The reasoner the flags in `given` describe (other names in it are ignored;
+// an absent flag takes its default, the backend "embedded"). Unknown
+// backends and cache modes are errors naming the known ones.
+std::unique_ptr<Reasoner> MakeReasoner(const api::Params& given);
 
 // Asks `primary`; when it fails, `fallback` answers (the reply keeps the
 // failure's status and says fallback).

@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "agent/eam/room_classifiers.h"
 #include "agent/policies/policy.h"
+#include "agent/reasoning/registry.h"
 #include "benchmark/harness/mpi_runner.h"
 #include "benchmark/harness/controls.h"
 #include "benchmark/harness/paired.h"
@@ -215,16 +217,22 @@ void AddBenchCommands(CLI::App& app) {
     if (!f.note.empty()) std::printf("note: %s\n", f.note.c_str());
   });
 
-  auto* pol = app.add_subcommand("policies", "list the policies and their parameters with defaults");
+  auto* pol = app.add_subcommand("policies",
+                                  "list the policies and their parameters with defaults, then the reasoner backends "
+                                  "and room classifiers they take by name");
   pol->callback([] {
-    for (const agent::PolicyEntry& e : agent::PolicyRegistry::Default().entries()) {
-      std::printf("%s: %s\n", e.name.c_str(), e.summary.c_str());
-      for (const agent::ParamSpec& p : e.params) {
+    for (const agent::PolicyEntry* e : agent::PolicyRegistry::Default().entries()) {
+      std::printf("%s: %s\n", e->name.c_str(), e->summary.c_str());
+      for (const agent::ParamSpec& p : e->params) {
         const std::string d = p.default_value.is_text() ? "\"" + p.default_value.text() + "\""
                                                         : fmt::format("{:g}", p.default_value.number());
         std::printf("  --param %s=%s    %s\n", p.name.c_str(), d.c_str(), p.help.c_str());
       }
     }
+    std::printf("\nreasoner backends (--param reasoner=NAME):\n");
+    for (const auto* b : agent::reasoning::Backends().entries()) std::printf("  %s: %s\n", b->name.c_str(), b->summary.c_str());
+    std::printf("\nroom classifiers (--param room_classifier=NAME):\n");
+    for (const auto* c : agent::eam::RoomClassifiers().entries()) std::printf("  %s: %s\n", c->name.c_str(), c->summary.c_str());
   });
 }
 

@@ -41,8 +41,25 @@ void CountTables(const CountArgs& a) {
 
 struct ReasonArgs {
   std::string target = "toilet";
-  rs::ReasonerConfig reasoner;
+  std::string backend = "embedded";
+  std::string base_url, model, api_key_env, cache;
+  double timeout_s = 30.0;
+  std::string cache_mode = "replay";
+  std::vector<std::string> params;  // NAME=VALUE, any reasoner flag (ReasonerParams)
   bool show_prompt = false;
+  // The reasoner flags these give.
+  api::Params Flags() const {
+    api::Params p = {{"reasoner", backend},       {"llm_base_url", base_url}, {"llm_model", model},
+                     {"llm_api_key_env", api_key_env}, {"llm_timeout_s", timeout_s}, {"reasoner_cache", cache},
+                     {"reasoner_cache_mode", cache_mode}};
+    for (const std::string& kv : params) {
+      const size_t eq = kv.find('=');
+      if (eq == std::string::npos) throw Error("--param " + kv + ": expected NAME=VALUE");
+      p[kv.substr(0, eq)] = api::ParamValue::Parse(kv.substr(eq + 1));
+    }
+    api::CheckParams(p, rs::ReasonerParams(), "the reasoner");
+    return p;
+  }
 };
 
 // The commonsense question (all room types as candidates) to the chosen reasoner.
@@ -59,10 +76,10 @@ void AskRooms(const ReasonArgs& a) {
     q.candidates.push_back(c);
   }
   if (a.show_prompt) {
-    const rs::PromptSet prompts = rs::PromptSet::Load(a.reasoner.openai.prompts);
+    const rs::PromptSet prompts = rs::PromptSet::Load(api::Resolve(a.Flags(), rs::ReasonerParams()).at("prompts").text());
     std::printf("--- system\n%s--- user\n%s\n---\n", prompts.system.c_str(), rs::RenderPrompt(prompts, q).c_str());
   }
-  std::unique_ptr<rs::Reasoner> reasoner = rs::MakeReasoner(a.reasoner);
+  std::unique_ptr<rs::Reasoner> reasoner = rs::MakeReasoner(a.Flags());
   reasoner->Reset(0);
   const rs::Reply r = reasoner->Ask(q);
   if (r.failed) std::printf("failed: %s%s\n", r.status.c_str(), r.fallback ? " (the embedded reasoner answered)" : "");
@@ -85,13 +102,14 @@ void AddReasoningCommands(CLI::App& app, CLI::App& train) {
   auto ra = std::make_shared<ReasonArgs>();
   auto* r = app.add_subcommand("reason", "ask a reasoner the commonsense question: which rooms hold TARGET");
   r->add_option("--target", ra->target, "the object category")->capture_default_str();
-  r->add_option("--reasoner", ra->reasoner.backend, "embedded, openai or random")->capture_default_str();
-  r->add_option("--base-url", ra->reasoner.openai.base_url, "openai: the endpoint, up to /chat/completions");
-  r->add_option("--model", ra->reasoner.openai.model, "openai: the model");
-  r->add_option("--api-key-env", ra->reasoner.openai.api_key_env, "openai: the NAME of the variable holding the key");
-  r->add_option("--timeout", ra->reasoner.openai.timeout_s, "openai: seconds per attempt")->capture_default_str();
-  r->add_option("--cache", ra->reasoner.cache, "a response cache file");
-  r->add_option("--cache-mode", ra->reasoner.cache_mode, "record, replay, replay-only")->capture_default_str();
+  r->add_option("--reasoner", ra->backend, "a backend: " + rs::Backends().KnownNames())->capture_default_str();
+  r->add_option("--base-url", ra->base_url, "openai: the endpoint, up to /chat/completions");
+  r->add_option("--model", ra->model, "openai: the model");
+  r->add_option("--api-key-env", ra->api_key_env, "openai: the NAME of the variable holding the key");
+  r->add_option("--timeout", ra->timeout_s, "openai: seconds per attempt")->capture_default_str();
+  r->add_option("--cache", ra->cache, "a response cache file");
+  r->add_option("--cache-mode", ra->cache_mode, "record, replay, replay-only")->capture_default_str();
+  r->add_option("--param", ra->params, "NAME=VALUE for any other reasoner flag (repeatable; zsonbench policies lists them)");
   r->add_flag("--show-prompt", ra->show_prompt, "print the prompt first");
   r->callback([ra] { AskRooms(*ra); });
 }

@@ -52,17 +52,13 @@ std::shared_ptr<const agent::diffusion::Inpainter> OfflineInpainter(const agent:
 // The classifier on the true rooms' object lists of the evaluated houses.
 void ListCeilingOf(EamEvalRow& row, const std::vector<EvalHouse>& houses, SceneCache& scenes, const agent::Params& params) {
   row.list_ceiling_rooms = row.list_ceiling_area = std::nan("");
-  agent::eam::ClassifierPaths paths;
-  const std::vector<agent::ParamSpec>& specs = agent::EamParams();
-  paths.sbert = agent::TextParam(params, specs, "sbert_model");
-  paths.sbert_base = agent::TextParam(params, specs, "sbert_base_model");
-  paths.naive_bayes = agent::TextParam(params, specs, "naive_bayes_model");
-  paths.visual = agent::TextParam(params, specs, "visual_model");
-  const agent::eam::RoomClassifier c = agent::eam::LoadRoomClassifier(row.classifier, paths);
-  if (!c.scene) return;
+  agent::Params p = params;
+  p["room_classifier"] = row.classifier;
+  const std::shared_ptr<const agent::eam::RoomClassifier> c = agent::eam::LoadRoomClassifier(p);
+  if (c->reads_pixels()) return;
   ListCeiling total;
   for (const EvalHouse& h : houses) {
-    const ListCeiling l = ClassifyRoomLists(scenes.Get((fs::path(h.folder) / h.episode.scene).string())->layout(), *c.scene);
+    const ListCeiling l = ClassifyRoomLists(scenes.Get((fs::path(h.folder) / h.episode.scene).string())->layout(), *c);
     total.rooms += l.rooms, total.rooms_right += l.rooms_right, total.area += l.area, total.area_right += l.area_right;
   }
   if (total.rooms > 0) row.list_ceiling_rooms = static_cast<double>(total.rooms_right) / total.rooms;

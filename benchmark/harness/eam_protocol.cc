@@ -149,7 +149,7 @@ ShareScore ScoreAtShare(const agent::RoomTypeMap& map, const Eigen::Vector2d& ro
   return s;
 }
 
-ListCeiling ClassifyRoomLists(const scenes::Layout& layout, const agent::sbert::SceneClassifier& classifier) {
+ListCeiling ClassifyRoomLists(const scenes::Layout& layout, const agent::eam::RoomClassifier& classifier) {
   ListCeiling out;
   for (const scenes::Room& room : layout.rooms) {
     std::vector<std::string> names;
@@ -162,7 +162,7 @@ ListCeiling ClassifyRoomLists(const scenes::Layout& layout, const agent::sbert::
     ++out.rooms;
     out.area += area;
     if (names.empty()) continue;
-    const std::vector<double> p = classifier.Classify(names);
+    const std::vector<double> p = classifier.Classify({names, nullptr});
     const int best = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
     if (best == static_cast<int>(room.type)) {
       ++out.rooms_right;

@@ -18,7 +18,7 @@
 #include "agent/diffusion/inpainter.h"
 #include "agent/eam/inpainter_input.h"
 #include "agent/eam/room_type_map.h"
-#include "agent/sbert/classifier.h"
+#include "agent/eam/room_classifier.h"
 #include "benchmark/metrics/room_map_metrics.h"
 #include "scenes/layout/layout.h"
 
@@ -59,6 +59,6 @@ struct ListCeiling {
   int rooms = 0, rooms_right = 0;
   double area = 0.0, area_right = 0.0;
 };
-ListCeiling ClassifyRoomLists(const scenes::Layout& layout, const agent::sbert::SceneClassifier& classifier);
+ListCeiling ClassifyRoomLists(const scenes::Layout& layout, const agent::eam::RoomClassifier& classifier);
 
 }  // namespace zsn::bench

@@ -117,7 +117,7 @@ BENCHMARK(BM_MapIntegrate)
 void BM_EamUpdate(benchmark::State& state) {
   const Drive& d = TheDrive();
   zsn::agent::sbert::SetTorchThreads(1);
-  const auto classifier = agent::eam::LoadRoomClassifier("sbert").scene;
+  const auto classifier = agent::eam::LoadRoomClassifier("sbert");
   agent::OccupancyMap map(d.frames.front().pose);
   std::vector<agent::MapFrame> frames;
   for (const api::Observation& o : d.frames) {

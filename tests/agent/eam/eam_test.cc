@@ -1,4 +1,5 @@
 #include "agent/eam/eam.h"
+#include "agent/eam/visual_room.h"
 
 #include <gtest/gtest.h>
 
@@ -90,7 +91,8 @@ RoomVector OneHot(RoomType t) {
 // A 12 m square map whose origin is at (-6, -6).
 EnvironmentalAttributesMap Map(EamConfig config = {}, std::shared_ptr<const sbert::SceneClassifier> c = nullptr,
                                std::shared_ptr<const diffusion::Inpainter> inpainter = nullptr) {
-  return EnvironmentalAttributesMap(Eigen::Vector2d(-6.0, -6.0), 12.0, config, std::move(c), std::move(inpainter));
+  return EnvironmentalAttributesMap(Eigen::Vector2d(-6.0, -6.0), 12.0, config, c ? FromSceneClassifier(c) : nullptr,
+                                    std::move(inpainter));
 }
 
 // An occupancy frame matching the map: two rooms x < 0 and x > 0 split by a
@@ -247,8 +249,7 @@ TEST(EamRoomLayer, AFrameClassifierWritesItsAnswerOnTheNearViewWithoutDetections
   const auto visual = VisualRoomClassifier::Create(vc, 3);
   EamConfig config;
   config.write_range = 1.5;
-  EnvironmentalAttributesMap m = Map(config);
-  m.SetVisualClassifier(visual);
+  EnvironmentalAttributesMap m(Eigen::Vector2d(-6.0, -6.0), 12.0, config, AsRoomClassifier(visual), nullptr);
   api::Observation o = Frame(3.0);
   o.rgb.width = o.depth.width;
   o.rgb.height = o.depth.height;

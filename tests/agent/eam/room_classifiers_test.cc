@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "agent/sbert/classifier.h"
 #include "sim/api/error.h"
 #include "sim/api/taxonomy.h"
 
@@ -12,25 +13,32 @@ namespace {
 
 int Top(const std::vector<double>& p) { return static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin()); }
 
+std::vector<double> Objects(const RoomClassifier& c, std::vector<std::string> names) {
+  FrameEvidence e;
+  e.objects = std::move(names);
+  return c.Classify(e);
+}
+
 TEST(RoomClassifiers, EachShippedOneLoadsByNameAndClassifies) {
   for (const std::string name : {"sbert", "sbert-base", "naive-bayes", "reasoner"}) {
     SCOPED_TRACE(name);
-    const auto c = LoadRoomClassifier(name).scene;
+    const auto c = LoadRoomClassifier(name);
     ASSERT_NE(c, nullptr);
     EXPECT_EQ(c->name(), name);
-    const std::vector<double> p = c->Classify({"bed", "chest of drawers"});
+    EXPECT_FALSE(c->reads_pixels());
+    const std::vector<double> p = Objects(*c, {"bed", "chest of drawers"});
     ASSERT_EQ(p.size(), static_cast<size_t>(api::kNumRoomTypes));
     double s = 0.0;
     for (double x : p) s += x;
     EXPECT_NEAR(s, 1.0, 1e-6);
-    EXPECT_EQ(LoadRoomClassifier(name).scene, c);  // loaded once, shared
+    EXPECT_EQ(LoadRoomClassifier(name), c);  // loaded once, shared
   }
   // The trained ones know a bedroom and a kitchen when they see one.
   for (const std::string name : {"sbert", "naive-bayes", "reasoner"}) {
     SCOPED_TRACE(name);
-    const auto c = LoadRoomClassifier(name).scene;
-    EXPECT_EQ(Top(c->Classify({"bed", "chest of drawers"})), static_cast<int>(api::RoomType::kBedroom));
-    EXPECT_EQ(Top(c->Classify({"refrigerator", "stove", "counter"})), static_cast<int>(api::RoomType::kKitchen));
+    const auto c = LoadRoomClassifier(name);
+    EXPECT_EQ(Top(Objects(*c, {"bed", "chest of drawers"})), static_cast<int>(api::RoomType::kBedroom));
+    EXPECT_EQ(Top(Objects(*c, {"refrigerator", "stove", "counter"})), static_cast<int>(api::RoomType::kKitchen));
   }
 }
 
@@ -38,12 +46,12 @@ TEST(RoomClassifiers, EachShippedOneLoadsByNameAndClassifies) {
 // the workers): asked again, or asked after other descriptions, they answer
 // exactly what the bare encoder does.
 TEST(RoomClassifiers, TheSharedMemoAnswersWhatTheEncoderDoes) {
-  const auto memo = LoadRoomClassifier("sbert").scene;
-  const auto bare = LoadEmbeddingClassifier(ClassifierPaths{}.sbert, "sbert");
+  const auto memo = LoadRoomClassifier("sbert");
+  const auto bare = LoadEmbeddingClassifier("agent/sbert/models/rooms", "sbert");
   const std::vector<std::vector<std::string>> scenes = {
       {"bed", "chest of drawers"}, {"refrigerator", "stove", "counter"}, {"toilet"}, {"bed", "chest of drawers"}};
   for (int round = 0; round < 2; ++round) {
-    for (const auto& s : scenes) EXPECT_EQ(memo->Classify(s), bare->Classify(s));
+    for (const auto& s : scenes) EXPECT_EQ(Objects(*memo, s), bare->Classify(s));
   }
 }
 
@@ -54,11 +62,27 @@ TEST(RoomClassifiers, UnknownNamesAndMissingFilesAreErrors) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("sbert-base"), std::string::npos) << e.what();
   }
-  ClassifierPaths missing;
-  missing.naive_bayes = "/nonexistent/naive_bayes.json";
-  EXPECT_THROW(LoadRoomClassifier("naive-bayes", missing), Error);
-  missing.commonsense = "/nonexistent/commonsense.json";
-  EXPECT_THROW(LoadRoomClassifier("reasoner", missing), Error);
+  EXPECT_THROW(LoadRoomClassifier({{"room_classifier", "naive-bayes"}, {"naive_bayes_model", "/nonexistent/naive_bayes.json"}}),
+               Error);
+  EXPECT_THROW(LoadRoomClassifier({{"room_classifier", "reasoner"}, {"classifier_tables", "/nonexistent/commonsense.json"}}),
+               Error);
+}
+
+// Each kind's own flags are the EAM's: listed once, with the kind's defaults.
+TEST(RoomClassifiers, EachKindDeclaresItsFlags) {
+  const std::vector<api::ParamSpec> p = RoomClassifierParams();
+  ASSERT_FALSE(p.empty());
+  EXPECT_EQ(p.front().name, "room_classifier");
+  EXPECT_EQ(p.front().default_value.text(), "sbert");
+  for (const ClassifierEntry* e : RoomClassifiers().entries()) {
+    for (const api::ParamSpec& s : e->params) {
+      EXPECT_EQ(std::count_if(p.begin(), p.end(), [&](const api::ParamSpec& x) { return x.name == s.name; }), 1) << s.name;
+    }
+  }
+  const std::vector<std::string> names = RoomClassifiers().names();
+  for (const char* want : {"naive-bayes", "reasoner", "sbert", "sbert-base", "visual"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
+  }
 }
 
 }  // namespace

@@ -59,10 +59,15 @@ TEST(VisualRoomClassifier, SavesAndLoadsTheSameNetwork) {
 }
 
 TEST(VisualRoomClassifier, TheShippedOneLoadsByName) {
-  const RoomClassifier c = LoadRoomClassifier("visual");
-  ASSERT_NE(c.visual, nullptr);
-  EXPECT_EQ(c.scene, nullptr);
-  const std::vector<double> p = c.visual->Classify(Frame(128, 128, 128));
+  const std::shared_ptr<const RoomClassifier> c = LoadRoomClassifier("visual");
+  ASSERT_NE(c, nullptr);
+  EXPECT_TRUE(c->reads_pixels());
+  EXPECT_EQ(c->name(), "visual");
+  const api::Image<uint8_t> frame = Frame(128, 128, 128);
+  FrameEvidence e;
+  e.rgb = &frame;
+  const std::vector<double> p = c->Classify(e);
+  EXPECT_EQ(p, VisualRoomClassifier::Load("agent/eam/models/visual_room")->Classify(frame));
   EXPECT_NEAR(std::accumulate(p.begin(), p.end(), 0.0), 1.0, 1e-5);
 }
 

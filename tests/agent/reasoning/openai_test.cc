@@ -223,12 +223,16 @@ TEST(OpenAiReasoner, FailuresFallBackToTheEmbeddedReasonerAndReplayOffline) {
   {
     // The endpoint answers the first question and fails the second (500 thrice).
     FakeEndpoint e({{200, Completion(kGood)}, {500, "{}"}});
-    ReasonerConfig rc;
-    rc.backend = "openai";
-    rc.openai = Config(e);
-    rc.cache = cache.string();
-    rc.cache_mode = "record";
-    auto r = MakeReasoner(rc);
+    const OpenAiConfig c = Config(e);
+    auto r = MakeReasoner({{"reasoner", "openai"},
+                           {"llm_base_url", c.base_url},
+                           {"llm_model", c.model},
+                           {"llm_api_key_env", c.api_key_env},
+                           {"llm_timeout_s", c.timeout_s},
+                           {"llm_retries", c.max_retries},
+                           {"llm_backoff_s", c.backoff_s},
+                           {"reasoner_cache", cache.string()},
+                           {"reasoner_cache_mode", "record"}});
     recorded_ok = r->Ask(ok);
     recorded_down = r->Ask(down);
   }
@@ -238,13 +242,11 @@ TEST(OpenAiReasoner, FailuresFallBackToTheEmbeddedReasonerAndReplayOffline) {
   EXPECT_EQ(recorded_down.status, "http 500");
   ASSERT_FALSE(recorded_down.ranked.empty());  // the embedded reasoner's answer
   // Offline: no server; replay-only gives the same replies, fallbacks included.
-  ReasonerConfig offline;
-  offline.backend = "openai";
-  offline.openai.base_url = "http://127.0.0.1:1/v1";
-  offline.openai.model = "test-vlm";
-  offline.cache = cache.string();
-  offline.cache_mode = "replay-only";
-  auto replay = MakeReasoner(offline);
+  auto replay = MakeReasoner({{"reasoner", "openai"},
+                               {"llm_base_url", "http://127.0.0.1:1/v1"},
+                               {"llm_model", "test-vlm"},
+                               {"reasoner_cache", cache.string()},
+                               {"reasoner_cache_mode", "replay-only"}});
   const Reply a = replay->Ask(ok), b = replay->Ask(down);
   EXPECT_TRUE(a.cache_hit);
   ASSERT_EQ(a.ranked.size(), recorded_ok.ranked.size());

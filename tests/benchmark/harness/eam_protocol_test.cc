@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "agent/sbert/classifier.h"
 #include "sim/api/taxonomy.h"
 #include "tests/agent/diffusion/test_plans.h"
 
@@ -182,7 +183,7 @@ TEST(EamProtocol, TheClassifiersCeilingOnTheTrueRoomsObjectLists) {
   bed.category = api::ObjectCategory::kBed;
   bed.room = 0;
   layout.objects.push_back(bed);
-  const ListCeiling l = ClassifyRoomLists(layout, BedForBedrooms());
+  const ListCeiling l = ClassifyRoomLists(layout, *agent::eam::FromSceneClassifier(std::make_shared<BedForBedrooms>()));
   EXPECT_EQ(l.rooms, 2);
   EXPECT_EQ(l.rooms_right, 1);  // the kitchen has no objects: wrong
   EXPECT_NEAR(l.area_right / l.area, 0.5, 1e-9);
@@ -191,7 +192,7 @@ TEST(EamProtocol, TheClassifiersCeilingOnTheTrueRoomsObjectLists) {
   sink.category = api::ObjectCategory::kSink;
   sink.room = 1;
   layout.objects.push_back(sink);
-  EXPECT_EQ(ClassifyRoomLists(layout, BedForBedrooms()).rooms_right, 1);  // a living room from the sink: wrong
+  EXPECT_EQ(ClassifyRoomLists(layout, *agent::eam::FromSceneClassifier(std::make_shared<BedForBedrooms>())).rooms_right, 1);  // a living room from the sink: wrong
 }
 
 }  // namespace

@@ -577,7 +577,7 @@ TEST_F(RunnerTest, BadSuitesStopBeforeAnyWork) {
   };
   EXPECT_NE(error("[suite]\nname='x'\ndataset='tiny'\ncolour=1\n[[config]]\nname='a'\npolicy='frontier'\n")
                 .find("suite: unknown key 'colour'"), std::string::npos);
-  EXPECT_NE(error("[suite]\nname='x'\ndataset='tiny'\n[[config]]\nname='a'\npolicy='teleport'\n").find("unknown policy 'teleport'"),
+  EXPECT_NE(error("[suite]\nname='x'\ndataset='tiny'\n[[config]]\nname='a'\npolicy='teleport'\n").find("unknown policy \"teleport\""),
             std::string::npos);
   EXPECT_NE(error("[suite]\nname='x'\ndataset='tiny'\n[[config]]\nname='a'\npolicy='frontier'\n[config.params]\nwarp=1\n")
                 .find("has no parameter 'warp'"), std::string::npos);
