@@ -56,7 +56,8 @@ void WritePng(const std::string& path, const cv::Mat& m) {
   scenes::WriteFileAtomic(path, std::string(png.begin(), png.end()));
 }
 
-void WriteObservation(const std::string& stem, const api::Observation& o) {
+// The observation's images and the simulator's instance ids of the same frame.
+void WriteObservation(const std::string& stem, const api::Observation& o, const api::Image<uint32_t>& instance) {
   cv::Mat rgb(o.rgb.height, o.rgb.width, CV_8UC3, const_cast<uint8_t*>(o.rgb.data.data()));
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
@@ -67,7 +68,7 @@ void WriteObservation(const std::string& stem, const api::Observation& o) {
   depth.convertTo(mm, CV_16U, 1000.0);
   WritePng(stem + "_depth.png", mm);
   // Instance ids as 16-bit values.
-  cv::Mat ids(o.instance.height, o.instance.width, CV_32S, const_cast<uint32_t*>(o.instance.data.data()));
+  cv::Mat ids(instance.height, instance.width, CV_32S, const_cast<uint32_t*>(instance.data.data()));
   cv::Mat ids16;
   ids.convertTo(ids16, CV_16U);
   WritePng(stem + "_instance.png", ids16);
@@ -123,7 +124,7 @@ void RunRender(const RenderArgs& a) {
   e.start = a.pose.empty() ? DefaultStart(*scene) : ParsePose(a.pose);
   const api::Observation o = env.Reset(e);
   fs::create_directories(a.out);
-  WriteObservation((fs::path(a.out) / "view").string(), o);
+  WriteObservation((fs::path(a.out) / "view").string(), o, env.instance());
   std::cout << a.out << "/view_{rgb,depth,instance}.png at (" << e.start.x << ", " << e.start.y << ", " << e.start.yaw
             << ")\n";
 }
@@ -138,7 +139,7 @@ void RunDrive(const DriveArgs& a) {
   e.start = a.start.empty() ? DefaultStart(*scene) : ParsePose(a.start);
   fs::create_directories(a.out);
   api::Observation o = env.Reset(e);
-  if (a.frames) WriteObservation((fs::path(a.out) / "frame_000").string(), o);
+  if (a.frames) WriteObservation((fs::path(a.out) / "frame_000").string(), o, env.instance());
   int i = 0;
   for (char ch : a.actions) {
     const auto act = api::ActionFromLetter(ch);
@@ -149,7 +150,7 @@ void RunDrive(const DriveArgs& a) {
     if (a.frames) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%03d", i);
-      WriteObservation((fs::path(a.out) / name).string(), o);
+      WriteObservation((fs::path(a.out) / name).string(), o, env.instance());
     }
   }
   // The trajectory on the top-down picture.

@@ -695,7 +695,7 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
     if (t == trajectories.end() || t->second.empty()) return std::nullopt;
     const scenes::Layout* layout = houses.Get(row[scene_col]);
     if (!layout) return std::nullopt;
-    return TrajectoryPicture(*layout, row, t->second, nullptr, SightingMarks(episodes.header, row));
+    return TrajectoryPicture(*layout, episodes.header, row, t->second, nullptr, SightingMarks(episodes.header, row));
   };
   std::vector<std::pair<std::string, std::string>> md_pictures;  // (configuration, relative path)
   if (trajectories.empty()) notes.push_back("no trajectory pictures: the folder has no trajectories.jsonl");

@@ -82,7 +82,7 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
     const RoomTruth truth{nav.room_type(), Eigen::Vector2d(nav.spec().origin.x(), nav.spec().origin.y()), nav.spec().cell};
     agent::RoomTypeMap room_map;
     TargetSightings sightings(*scene, episode.target);
-    sightings.Observe(o);
+    sightings.Observe(o, env.instance());
     coverage.Add(o, ec.sensor);
     r.trajectory.push_back(o.pose);
     const auto t0 = std::chrono::steady_clock::now();
@@ -95,7 +95,7 @@ EpisodeResult RunEpisode(const std::shared_ptr<const sim::SceneModel>& scene, co
       r.telemetry.forward_steps += a == api::Action::kMoveForward;
       r.telemetry.turn_steps += a == api::Action::kTurnLeft || a == api::Action::kTurnRight;
       o = env.Step(a);
-      sightings.Observe(o);
+      sightings.Observe(o, env.instance());
       coverage.Add(o, ec.sensor);
       r.trajectory.push_back(o.pose);
       if (settings.observer) settings.observer(env.steps(), *policy);

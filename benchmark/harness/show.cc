@@ -135,7 +135,7 @@ void WriteVideo(const std::string& path, const sim::SceneModel& scene, const std
   cv::VideoWriter writer(tmp, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, size);
   if (!writer.isOpened()) throw IoError(path + ": OpenCV cannot write MP4 here (its FFmpeg video writer is missing)");
   std::vector<cv::Point> path_px;
-  api::Observation o;
+  sim::Frame o;
   for (const api::Pose& pose : poses) {
     renderer->Render(pose, &o);
     const cv::Mat rgb(o.rgb.height, o.rgb.width, CV_8UC3, o.rgb.data.data());
@@ -182,13 +182,25 @@ std::vector<TrajectoryMark> SightingMarks(const std::vector<std::string>& header
   return marks;
 }
 
-cv::Mat TrajectoryPicture(const scenes::Layout& layout, const std::vector<std::string>& row,
-                          const std::vector<cv::Point2d>& poses, cv::Mat* bare_map,
-                          const std::vector<TrajectoryMark>& marks) {
-  if (row.size() < 20) throw FormatError("a trajectory picture needs a row of episodes.csv (20 columns or more)");
+namespace {
+// A row's field by its column's name.
+const std::string& Field(const std::vector<std::string>& header, const std::vector<std::string>& row,
+                         const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) throw FormatError("episodes.csv: no column '" + name + "'");
+  const size_t i = static_cast<size_t>(it - header.begin());
+  if (i >= row.size()) throw FormatError("episodes.csv: a row shorter than its header (no '" + name + "')");
+  return row[i];
+}
+}  // namespace
+
+cv::Mat TrajectoryPicture(const scenes::Layout& layout, const std::vector<std::string>& header,
+                          const std::vector<std::string>& row, const std::vector<cv::Point2d>& poses,
+                          cv::Mat* bare_map, const std::vector<TrajectoryMark>& marks) {
   if (poses.empty()) throw Error("a trajectory picture needs at least one pose");
-  const std::string& config = row[0];
-  const std::string& episode_id = row[3];
+  auto field = [&](const char* name) -> const std::string& { return Field(header, row, name); };
+  const std::string& config = field("config");
+  const std::string& episode_id = field("episode_id");
   scenes::TopDownOptions td;
   cv::Mat img = scenes::DrawTopDown(layout, td);
   auto px = [&](double x, double y) {
@@ -196,7 +208,8 @@ cv::Mat TrajectoryPicture(const scenes::Layout& layout, const std::vector<std::s
     return cv::Point(cvRound(q.x), cvRound(q.y));
   };
   // The target category's objects.
-  const auto target = api::ObjectCategoryFromName(row[5]);
+  const std::string& target_name = field("target");
+  const auto target = api::ObjectCategoryFromName(target_name);
   for (const scenes::ObjectInstance& o : layout.objects) {
     if (target && o.category == *target) {
       cv::circle(img, px(o.position.x(), o.position.y()), 16, cv::Scalar(200, 0, 200), 3, cv::LINE_AA);
@@ -207,7 +220,7 @@ cv::Mat TrajectoryPicture(const scenes::Layout& layout, const std::vector<std::s
   for (const cv::Point2d& p : poses) path.push_back(px(p.x, p.y));
   cv::polylines(img, path, false, cv::Scalar(160, 60, 0), 2, cv::LINE_AA);
   cv::circle(img, path.front(), 7, cv::Scalar(0, 160, 0), cv::FILLED, cv::LINE_AA);
-  const bool success = row[12] == "1";
+  const bool success = field("success") == "1";
   cv::circle(img, path.back(), 7, success ? cv::Scalar(0, 160, 0) : cv::Scalar(0, 0, 210), 3, cv::LINE_AA);
   // The target's sightings on the path: a diamond and its label each (labels at one point stacked).
   std::map<size_t, int> at_point;
@@ -223,18 +236,20 @@ cv::Mat TrajectoryPicture(const scenes::Layout& layout, const std::vector<std::s
   }
   // Caption band on top.
   // How it ended: the stop reason ("step budget spent" without one) and the failure reason; or the error.
-  std::string end = row[18].empty() ? "step budget spent" : row[18];
-  if (IsErrorReason(row[19])) {
-    end = row[19].rfind("error", 0) == 0 ? row[19] : "error: " + row[19];
-  } else if (!row[19].empty()) {
-    end += " (" + row[19] + ")";
+  const std::string& stop = field("stop_reason");
+  const std::string& failure = field("failure_reason");
+  std::string end = stop.empty() ? "step budget spent" : stop;
+  if (IsErrorReason(failure)) {
+    end = failure.rfind("error", 0) == 0 ? failure : "error: " + failure;
+  } else if (!failure.empty()) {
+    end += " (" + failure + ")";
   }
   char caption[512];
   try {
     std::snprintf(caption, sizeof caption, "%s | %s | find %s | d0 %.1f m | %s | SPL %.2f | %s steps, path %.1f m | %s",
-                  config.c_str(), episode_id.c_str(), row[5].c_str(), std::stod(row[9]), success ? "success" : "failure",
-                  std::stod(row[13]), row[10].c_str(), std::stod(row[16]),
-                  end.c_str());
+                  config.c_str(), episode_id.c_str(), target_name.c_str(), std::stod(field("d0")),
+                  success ? "success" : "failure", std::stod(field("spl")), field("steps").c_str(),
+                  std::stod(field("path_length")), end.c_str());
   } catch (const std::exception&) {
     throw FormatError("episodes.csv row " + config + " / " + episode_id + ": d0, spl or path_length is not a number");
   }
@@ -255,18 +270,16 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
   const nlohmann::json run = nlohmann::json::parse(scenes::ReadFile(run_path));
   const std::string dataset = run.at("suite").at("dataset").get<std::string>();
 
-  // The row(s) of this episode.
-  std::istringstream csv(scenes::ReadFile((dir / "episodes.csv").string()));
-  std::string line;
-  std::getline(csv, line);
-  const std::vector<std::string> header = SplitCsvLine(line);
+  // The row(s) of this episode, by column name.
+  const CsvTable episodes = ReadCsvTable((dir / "episodes.csv").string());
+  const std::vector<std::string>& header = episodes.header;
+  const int config_col = episodes.Need("config"), id_col = episodes.Need("episode_id");
   std::vector<std::vector<std::string>> rows;
   std::set<std::string> configs;
-  while (std::getline(csv, line)) {
-    std::vector<std::string> f = SplitCsvLine(line);
-    if (f.size() < 20 || f[3] != episode_id) continue;
-    configs.insert(f[0]);
-    if (options.config.empty() || f[0] == options.config) rows.push_back(std::move(f));
+  for (const std::vector<std::string>& f : episodes.rows) {
+    if (f[id_col] != episode_id) continue;
+    configs.insert(f[config_col]);
+    if (options.config.empty() || f[config_col] == options.config) rows.push_back(f);
   }
   if (configs.empty()) throw Error(results_dir + ": no row for episode '" + episode_id + "' in episodes.csv");
   if (rows.empty()) throw Error(results_dir + ": episode '" + episode_id + "' has no row for configuration '" + options.config + "'");
@@ -277,14 +290,15 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
                 "): choose one with --config");
   }
   const std::vector<std::string>& row = rows.front();
-  const std::string config = row[0];
+  auto field = [&](const char* name) -> const std::string& { return row[episodes.Need(name)]; };
+  const std::string config = field("config");
 
   // Its trajectory.
   std::vector<cv::Point2d> poses;
   std::vector<api::Pose> full;  // with the heading, for the video
   {
     std::istringstream in(scenes::ReadFile((dir / "trajectories.jsonl").string()));
-    while (std::getline(in, line)) {
+    for (std::string line; std::getline(in, line);) {
       if (line.find(episode_id) == std::string::npos) continue;
       const nlohmann::json j = nlohmann::json::parse(line);
       if (j.at("config") != config || j.at("episode_id") != episode_id) continue;
@@ -297,14 +311,14 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
   if (poses.empty()) throw Error(results_dir + ": no trajectory for " + config + " / " + episode_id + " in trajectories.jsonl");
 
   const std::string cache = options.cache_dir.empty() ? scenes::DefaultCacheDir() : options.cache_dir;
-  const std::string scene_path = (fs::path(scenes::DatasetFolder(dataset, cache)) / row[4]).string();
+  const std::string scene_path = (fs::path(scenes::DatasetFolder(dataset, cache)) / field("scene")).string();
   if (!fs::exists(scene_path)) {
     throw Error(scene_path + " does not exist: the scene of " + episode_id + " (make it with zsonbench scenes build " +
                 dataset + ")");
   }
   const auto scene = sim::SceneModel::Load(scene_path);
   cv::Mat bare_map;  // the video draws the path step by step
-  const cv::Mat out = TrajectoryPicture(scene->layout(), row, poses, &bare_map, SightingMarks(header, row));
+  const cv::Mat out = TrajectoryPicture(scene->layout(), header, row, poses, &bare_map, SightingMarks(header, row));
   const scenes::Layout& layout = scene->layout();
   const scenes::TopDownOptions td;
   auto px = [&](double x, double y) {
@@ -330,7 +344,7 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
     // Replay the row: the same policy, parameters, seed and sensor noise give the same steps.
     const nlohmann::json& suite = run.at("suite");
     EpisodeSettings s;
-    s.policy = row[1];
+    s.policy = field("policy");
     s.detector = DetectorFromJson(suite.at("detector"));
     for (const auto& c : suite.at("configs")) {
       if (c.at("name") != config) continue;
@@ -340,9 +354,9 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
       if (c.contains("detector")) s.detector = DetectorFromJson(c.at("detector"));
       if (c.contains("privileged")) s.oracles = c.at("privileged").get<std::vector<std::string>>();
     }
-    s.seed = std::stoull(row[6]);
-    s.max_steps = std::stoi(row[7]);
-    s.success_distance = std::stod(row[8]);
+    s.seed = std::stoull(field("seed"));
+    s.max_steps = std::stoi(field("max_steps"));
+    s.success_distance = std::stod(field("success_distance"));
     const std::string episodes_path = (fs::path(scenes::DatasetFolder(dataset, cache)) / suite.at("episodes").get<std::string>()).string();
     std::optional<sim::Episode> episode;
     // A suite with seeds names its rows "<id>@s<seed>".

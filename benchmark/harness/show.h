@@ -54,9 +54,11 @@ struct TrajectoryMark {
   int step = 0;
   std::string label;
 };
-cv::Mat TrajectoryPicture(const scenes::Layout& layout, const std::vector<std::string>& row,
-                          const std::vector<cv::Point2d>& poses, cv::Mat* bare_map = nullptr,
-                          const std::vector<TrajectoryMark>& marks = {});
+// The row's columns are read by name from `header` (episodes.csv's): a
+// missing one is a FormatError naming it.
+cv::Mat TrajectoryPicture(const scenes::Layout& layout, const std::vector<std::string>& header,
+                          const std::vector<std::string>& row, const std::vector<cv::Point2d>& poses,
+                          cv::Mat* bare_map = nullptr, const std::vector<TrajectoryMark>& marks = {});
 
 // The points of a row worth marking, from its columns by name (none for rows
 // of older builds): the first detection of the target ("seen"), the first

@@ -88,10 +88,10 @@ double TargetSightings::DistanceAt(const api::Pose& pose) const {
   return scene_.nav().GeodesicToCategory(pose.x, pose.y, target_);
 }
 
-void TargetSightings::Observe(const api::Observation& o) {
+void TargetSightings::Observe(const api::Observation& o, const api::Image<uint32_t>& instance) {
   for (const api::Detection& d : o.detections) {
     if (d.category != target_) continue;
-    const TargetTruth t = JudgeDetection(d, o.instance, scene_, target_);
+    const TargetTruth t = JudgeDetection(d, instance, scene_, target_);
     if (first_.step < 0) first_ = {o.step, DistanceAt(o.pose)};
     if (t == TargetTruth::kTarget) {
       ++true_;

@@ -44,8 +44,9 @@ double PathAfter(const std::vector<api::Pose>& trajectory, int step);
 class TargetSightings {
  public:
   TargetSightings(const sim::SceneModel& scene, api::ObjectCategory target) : scene_(scene), target_(target) {}
-  // One observation, with the simulator's detections.
-  void Observe(const api::Observation& o);
+  // One observation, with the simulator's detections, and the frame's
+  // instance ids (sim::Env::instance()) to judge them by.
+  void Observe(const api::Observation& o, const api::Image<uint32_t>& instance);
 
   const Sighting& first() const { return first_; }        // any detection of the target category
   const Sighting& first_true() const { return first_true_; }  // the first on a real target instance

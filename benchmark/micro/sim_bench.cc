@@ -73,7 +73,7 @@ void BM_Render(benchmark::State& state) {
   c.sensor = Size(state);
   c.cull = state.range(2) != 0;
   auto r = sim::Renderer::Make(h.mesh, c);
-  api::Observation o;
+  sim::Frame o;
   api::Pose p = h.view;
   double drawn = 0.0;
   for (auto _ : state) {
@@ -93,7 +93,7 @@ BENCHMARK(BM_Render)->Args({80, 60, 1})->Args({160, 120, 1})->Args({160, 120, 0}
 void BM_RendererMakeAndFirstFrame(benchmark::State& state) {
   const House& h = TheHouse();
   sim::RendererConfig c;
-  api::Observation o;
+  sim::Frame o;
   for (auto _ : state) {
     auto r = sim::Renderer::Make(h.mesh, c);
     r->Render(h.view, &o);

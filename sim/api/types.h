@@ -98,7 +98,6 @@ struct Observation {
   // than max_depth" (too far, or nothing at all). Neither is a surface at
   // that distance.
   Image<float> depth;
-  Image<uint32_t> instance;  // instance id per pixel (0 = structure or nothing)
   Pose pose;                 // noiseless GPS + compass
   int step = 0;
   bool collided = false;     // the last action met an obstacle

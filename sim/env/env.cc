@@ -94,18 +94,21 @@ api::Observation Env::Step(api::Action action) {
 }
 
 api::Observation Env::Observe(bool collided) {
-  api::Observation obs;
   const auto t0 = std::chrono::steady_clock::now();
-  renderer_->Render(world_->pose(), &obs);
+  renderer_->Render(world_->pose(), &frame_);
   timing_.render += Seconds(t0);
+  api::Observation obs;
   obs.pose = world_->pose();
   obs.step = steps_;
   obs.collided = collided;
   if (detector_) {
     const auto t1 = std::chrono::steady_clock::now();
-    obs.detections = detector_->Detect(obs, config_.sensor);
+    obs.detections = detector_->Detect(frame_.instance, frame_.depth, obs.pose, obs.step, config_.sensor);
     timing_.detect += Seconds(t1);
   }
+  // The robot's images go to the agent; the instance ids stay here.
+  obs.rgb = std::move(frame_.rgb);
+  obs.depth = std::move(frame_.depth);
   return obs;
 }
 

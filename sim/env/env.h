@@ -1,7 +1,8 @@
 // One episode's simulation: Reset(episode) -> Observation, Step(action) ->
-// Observation. The observation holds RGB, depth, the instance-id image, the
-// pose (noiseless GPS + compass), the step count and the collided flag; the
-// agent gets nothing else from the scene. One Env per worker thread (it owns a
+// Observation. The observation holds RGB, depth, the pose (noiseless GPS +
+// compass), the step count, the collided flag and the simulated detector's
+// detections; the agent gets nothing else from the scene. The instance-id
+// image the detector reads stays on the simulator's side (instance()). One Env per worker thread (it owns a
 // renderer and a physics world); the SceneModel is shared.
 #pragma once
 
@@ -77,6 +78,10 @@ class Env {
   const Episode& episode() const { return episode_; }
   const SceneModel& scene() const { return *scene_; }
   const EnvTiming& timing() const { return timing_; }
+  // The last frame's instance-id image (0 = structure or nothing): the
+  // simulator's ground truth, for the harness's judging of detections and
+  // for pictures; the observations never carry it.
+  const api::Image<uint32_t>& instance() const { return frame_.instance; }
 
  private:
   api::Observation Observe(bool collided);
@@ -86,6 +91,7 @@ class Env {
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<RobotWorld> world_;
   std::unique_ptr<InstanceDetector> detector_;
+  Frame frame_;  // the last render (its rgb and depth moved into the observation)
   Episode episode_;
   bool done_ = true, called_stop_ = false;
   int steps_ = 0, collisions_ = 0;

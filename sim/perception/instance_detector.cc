@@ -85,15 +85,16 @@ void InstanceDetector::Reset(const std::map<int, api::ObjectCategory>& semantics
   seed_ = seed;
 }
 
-std::vector<api::Detection> InstanceDetector::Detect(const api::Observation& o, const api::SensorSpec& s) const {
+std::vector<api::Detection> InstanceDetector::Detect(const api::Image<uint32_t>& instance, const api::Image<float>& depth,
+                                                   const api::Pose& pose, int step, const api::SensorSpec& s) const {
   // One random stream per (episode seed, step): the same run gives the same detections.
-  Rng rng(seed_ ^ (0x9e3779b97f4a7c15ULL * static_cast<uint64_t>(o.step + 1)));
-  const int w = o.instance.width, h = o.instance.height;
+  Rng rng(seed_ ^ (0x9e3779b97f4a7c15ULL * static_cast<uint64_t>(step + 1)));
+  const int w = instance.width, h = instance.height;
   std::unordered_map<uint32_t, api::Detection> by_instance;
   std::vector<int> structure;  // pixels of no object, for false positives
   for (int r = 0; r < h; ++r) {
     for (int c = 0; c < w; ++c) {
-      const uint32_t id = o.instance.at(r, c);
+      const uint32_t id = instance.at(r, c);
       if (id == 0) {
         if ((r % 8 == 0) && (c % 8 == 0)) structure.push_back(r * w + c);
         continue;
@@ -114,7 +115,7 @@ std::vector<api::Detection> InstanceDetector::Detect(const api::Observation& o, 
   for (const auto& [id, d] : by_instance) ids.push_back(id);
   std::sort(ids.begin(), ids.end());  // a fixed order for the random draws
   std::vector<api::Detection> out;
-  const api::BackProjector back_project(o.pose, s);
+  const api::BackProjector back_project(pose, s);
   for (uint32_t id : ids) {
     api::Detection& d = by_instance[id];
     auto sem = semantics_.find(static_cast<int>(id));
@@ -123,7 +124,7 @@ std::vector<api::Detection> InstanceDetector::Detect(const api::Observation& o, 
     std::vector<double> xs, ys, zs, ds;
     for (size_t k = 0; k < d.pixels.size(); k += static_cast<size_t>(std::max(1, config_.stride))) {
       const int p = d.pixels[k];
-      const double z = o.depth.data[static_cast<size_t>(p)];
+      const double z = depth.data[static_cast<size_t>(p)];
       const Eigen::Vector3d q = back_project(p / w, p % w, z);
       xs.push_back(q.x());
       ys.push_back(q.y());
@@ -169,8 +170,8 @@ std::vector<api::Detection> InstanceDetector::Detect(const api::Observation& o, 
     for (int r = d.min_row; r <= d.max_row; ++r) {
       for (int c = d.min_col; c <= d.max_col; ++c) d.pixels.push_back(r * w + c);
     }
-    d.distance = o.depth.data[static_cast<size_t>(p)];
-    d.position = api::BackProject(o.pose, s, r0, c0, d.distance);
+    d.distance = depth.data[static_cast<size_t>(p)];
+    d.position = api::BackProject(pose, s, r0, c0, d.distance);
     out.push_back(std::move(d));
   }
   return out;

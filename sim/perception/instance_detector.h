@@ -60,7 +60,10 @@ class InstanceDetector {
   static std::unique_ptr<InstanceDetector> Make(const InstanceDetectorConfig& config = {});
   // A new episode: the scene's labels and the episode's noise seed.
   void Reset(const std::map<int, api::ObjectCategory>& semantics, uint64_t seed);
-  std::vector<api::Detection> Detect(const api::Observation& observation, const api::SensorSpec& sensor) const;
+  // The detections of the frame rendered at `pose` on episode step `step`
+  // (the step seeds the frame's noise): from its instance ids and depth.
+  std::vector<api::Detection> Detect(const api::Image<uint32_t>& instance, const api::Image<float>& depth,
+                                     const api::Pose& pose, int step, const api::SensorSpec& sensor) const;
   const InstanceDetectorConfig& config() const { return config_; }
 
  private:

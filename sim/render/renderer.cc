@@ -254,7 +254,7 @@ std::unique_ptr<Renderer> Renderer::Make(const scenes::HouseMesh& mesh, const Re
   return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
 
-void Renderer::Render(const api::Pose& pose, api::Observation* out) {
+void Renderer::Render(const api::Pose& pose, Frame* out) {
   Impl& r = *impl_;
   const api::SensorSpec& s = r.config.sensor;
   r.MakeCurrent();

@@ -37,6 +37,16 @@ struct RendererConfig {
   }
 };
 
+// What the renderer draws at a pose: the robot's images (RGB, depth) and the
+// simulator's own instance-id image (ground truth: for the detector and the
+// harness's judging of detections, never handed to an agent).
+struct Frame {
+  api::Image<uint8_t> rgb;        // 3 channels
+  api::Image<float> depth;        // the depth contract of api::Observation
+  api::Image<uint32_t> instance;  // instance id per pixel (0 = structure or nothing)
+  api::Pose pose;                 // the camera's
+};
+
 class Renderer {
  public:
   // Uploads the mesh. Throws zsn::Error if no GL 4.5 context can be made.
@@ -46,8 +56,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Renders the view of a camera at `pose` (camera_height above the floor,
-  // looking level along yaw) into the observation's images.
-  void Render(const api::Pose& pose, api::Observation* out);
+  // looking level along yaw) into the frame's images.
+  void Render(const api::Pose& pose, Frame* out);
 
   const RendererConfig& config() const;
   size_t triangles() const;

@@ -77,12 +77,13 @@ TEST(TargetSightings, FirstAndFirstTrueWithTheirDistances) {
   const auto scene = Scene();
   TargetSightings s(*scene, kToilet);
   api::Observation o;
-  o.instance.width = 2;
-  o.instance.height = 1;
-  o.instance.data = {2, 1};  // the sink, the toilet
+  api::Image<uint32_t> instance;
+  instance.width = 2;
+  instance.height = 1;
+  instance.data = {2, 1};  // the sink, the toilet
   o.pose = {1.0, 2.0, 0.0};
   o.step = 0;
-  s.Observe(o);  // no detections
+  s.Observe(o, instance);  // no detections
   EXPECT_EQ(s.first().step, -1);
   api::Detection confused;
   confused.category = kToilet;
@@ -92,7 +93,7 @@ TEST(TargetSightings, FirstAndFirstTrueWithTheirDistances) {
   sink.pixels = {0};  // not the target's category: not counted
   o.step = 4;
   o.detections = {confused, sink};
-  s.Observe(o);
+  s.Observe(o, instance);
   EXPECT_EQ(s.first().step, 4);
   EXPECT_EQ(s.first_true().step, -1);
   EXPECT_EQ(s.confused_detections(), 1);
@@ -102,9 +103,9 @@ TEST(TargetSightings, FirstAndFirstTrueWithTheirDistances) {
   o.step = 9;
   o.pose = {2.0, 2.0, 0.0};
   o.detections = {real};
-  s.Observe(o);
+  s.Observe(o, instance);
   o.step = 10;
-  s.Observe(o);
+  s.Observe(o, instance);
   EXPECT_EQ(s.first().step, 4);
   EXPECT_EQ(s.first_true().step, 9);
   EXPECT_EQ(s.true_detections(), 2);

@@ -70,23 +70,31 @@ TEST(Env, TheStepBudgetEndsTheEpisode) {
 TEST(Env, ARendererKeptBetweenEpisodesGivesTheSameImages) {
   const auto house = TwoRooms();
   const std::string walk = "FFLFFRFFFLLF";
+  struct Seen {
+    api::Observation observation;
+    api::Image<uint32_t> instance;
+  };
   auto drive = [&](Env& env, const Episode& e) {
-    std::vector<api::Observation> seen{env.Reset(e)};
-    for (char a : walk) seen.push_back(env.Step(*api::ActionFromLetter(a)));
+    std::vector<Seen> seen{{env.Reset(e), env.instance()}};
+    for (char a : walk) {
+      api::Observation o = env.Step(*api::ActionFromLetter(a));
+      seen.push_back({std::move(o), env.instance()});
+    }
     return seen;
   };
   RendererCache cache;
   { Env first(house, {}, &cache); drive(first, At(6.0, 1.5, M_PI)); }
   EXPECT_EQ(cache.made(), 1u);
-  std::vector<api::Observation> kept, fresh;
+  std::vector<Seen> kept, fresh;
   { Env second(house, {}, &cache); kept = drive(second, At(3.1, 1.5, M_PI)); }
   EXPECT_EQ(cache.made(), 1u);  // the same renderer
   { Env alone(house, {}); fresh = drive(alone, At(3.1, 1.5, M_PI)); }
   ASSERT_EQ(kept.size(), fresh.size());
   for (size_t i = 0; i < kept.size(); ++i) {
-    EXPECT_EQ(kept[i].rgb.data, fresh[i].rgb.data) << i;
-    EXPECT_EQ(kept[i].depth.data, fresh[i].depth.data) << i;
+    EXPECT_EQ(kept[i].observation.rgb.data, fresh[i].observation.rgb.data) << i;
+    EXPECT_EQ(kept[i].observation.depth.data, fresh[i].observation.depth.data) << i;
     EXPECT_EQ(kept[i].instance.data, fresh[i].instance.data) << i;
+    EXPECT_FALSE(kept[i].instance.data.empty()) << i;
   }
   { Env other(TwoRooms(), {}, &cache); }  // another house (the same plan, another SceneModel)
   EXPECT_EQ(cache.made(), 2u);

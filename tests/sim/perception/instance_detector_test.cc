@@ -9,8 +9,16 @@ namespace {
 
 // A 160x120 frame: a 20x20-pixel object (instance 7) at the centre, 2 m away,
 // everything else structure at 3 m.
-api::Observation Frame(double depth_of_object = 2.0, int size = 20) {
-  api::Observation o;
+// What the detector reads of a rendered frame.
+struct Shot {
+  api::Image<uint32_t> instance;
+  api::Image<float> depth;
+  api::Pose pose;
+  int step = 0;
+};
+
+Shot Frame(double depth_of_object = 2.0, int size = 20) {
+  Shot o;
   const int w = 160, h = 120;
   o.instance = {w, h, 1, std::vector<uint32_t>(w * h, 0)};
   o.depth = {w, h, 1, std::vector<float>(w * h, 3.0f)};
@@ -22,6 +30,10 @@ api::Observation Frame(double depth_of_object = 2.0, int size = 20) {
   }
   o.pose = {1.0, 2.0, M_PI / 2};  // facing +y
   return o;
+}
+
+std::vector<api::Detection> Detect(const InstanceDetector& d, const Shot& f) {
+  return d.Detect(f.instance, f.depth, f.pose, f.step, {});
 }
 
 const std::map<int, api::ObjectCategory> kSemantics = {{7, api::ObjectCategory::kToilet}};
@@ -47,7 +59,7 @@ TEST(InstanceDetector, BackProjectsTheCentre) {
 TEST(InstanceDetector, PerfectDetectorFindsTheObject) {
   auto d = InstanceDetector::Make(Perfect());
   d->Reset(kSemantics, 1);
-  const auto out = d->Detect(Frame(), {});
+  const auto out = Detect(*d, Frame());
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].category, api::ObjectCategory::kToilet);
   EXPECT_EQ(out[0].pixels.size(), 400u);
@@ -61,7 +73,7 @@ TEST(InstanceDetector, PerfectDetectorFindsTheObject) {
 TEST(InstanceDetector, UnknownInstancesAreNotDetected) {
   auto d = InstanceDetector::Make(Perfect());
   d->Reset({}, 1);
-  EXPECT_TRUE(d->Detect(Frame(), {}).empty());
+  EXPECT_TRUE(Detect(*d, Frame()).empty());
 }
 
 TEST(InstanceDetector, RecallFallsWithDistanceAndSize) {
@@ -73,7 +85,7 @@ TEST(InstanceDetector, RecallFallsWithDistanceAndSize) {
     int hits = 0;
     for (int ep = 0; ep < 400; ++ep) {
       d->Reset(kSemantics, static_cast<uint64_t>(ep));
-      hits += !d->Detect(Frame(depth, size), {}).empty();
+      hits += !Detect(*d, Frame(depth, size)).empty();
     }
     return hits / 400.0;
   };
@@ -90,7 +102,7 @@ TEST(InstanceDetector, ConfusionAndFalsePositivesHappenAtTheirRates) {
   int confused = 0, extra = 0;
   for (int ep = 0; ep < 400; ++ep) {
     d->Reset(kSemantics, static_cast<uint64_t>(ep));
-    const auto out = d->Detect(Frame(), {});
+    const auto out = Detect(*d, Frame());
     ASSERT_GE(out.size(), 1u);
     confused += out[0].category == api::ObjectCategory::kSink;  // the toilet's only look-alike
     extra += out.size() > 1;
@@ -103,8 +115,8 @@ TEST(InstanceDetector, SameSeedSameDetections) {
   auto a = InstanceDetector::Make(), b = InstanceDetector::Make();
   a->Reset(kSemantics, 42);
   b->Reset(kSemantics, 42);
-  const api::Observation f = Frame(4.0);
-  const auto x = a->Detect(f, {}), y = b->Detect(f, {});
+  const Shot f = Frame(4.0);
+  const auto x = Detect(*a, f), y = Detect(*b, f);
   ASSERT_EQ(x.size(), y.size());
   for (size_t i = 0; i < x.size(); ++i) EXPECT_EQ(x[i].category, y[i].category);
 }
@@ -122,9 +134,9 @@ TEST(InstanceDetector, TheIdealPresetSeesEverythingAsItIs) {
   int found = 0, others = 0;
   for (int step = 0; step < 50; ++step) {
     d->Reset(kSemantics, 100 + step);
-    api::Observation o = Frame(4.9, 2);
+    Shot o = Frame(4.9, 2);
     o.step = step;
-    for (const api::Detection& x : d->Detect(o, {})) {
+    for (const api::Detection& x : Detect(*d, o)) {
       if (x.category == api::ObjectCategory::kToilet && x.pixels.size() == 4u && x.score == 1.0f) {
         ++found;
       } else {

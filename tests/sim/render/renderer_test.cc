@@ -27,7 +27,7 @@ RendererConfig Config(int w = 160, int h = 120) {
 
 TEST(Renderer, DepthOfAWallTwoMetresAhead) {
   auto r = Renderer::Make(TwoRoomMesh(), Config());
-  api::Observation obs;
+  Frame obs;
   // Facing +x from x = 1.95: the partition wall's face is at x = 3.95, 2.0 m ahead.
   // (y = 2.6 keeps the bed out of view below the centre row.)
   r->Render({1.95, 2.6, 0.0}, &obs);
@@ -44,7 +44,7 @@ TEST(Renderer, DepthOfAWallTwoMetresAhead) {
 
 TEST(Renderer, InstanceIdOfTheObjectInFront) {
   auto r = Renderer::Make(TwoRoomMesh(), Config());
-  api::Observation obs;
+  Frame obs;
   // Standing at (3.5, 1.5) facing -x, looking down at the bed is not possible
   // (level camera at 0.88 m), but the bed top at 0.6 m fills the lower centre.
   r->Render({3.5, 1.5, M_PI}, &obs);
@@ -55,7 +55,7 @@ TEST(Renderer, InstanceIdOfTheObjectInFront) {
 
 TEST(Renderer, AViewOfARoomIsNotBlank) {
   auto r = Renderer::Make(TwoRoomMesh(), Config(640, 480));
-  api::Observation obs;
+  Frame obs;
   r->Render({4.6, 0.6, 0.5}, &obs);  // across the living room to its far corner
   ASSERT_EQ(obs.rgb.data.size(), 640u * 480u * 3u);
   std::set<int> colours;
@@ -73,7 +73,7 @@ TEST(Renderer, AViewOfARoomIsNotBlank) {
 
 TEST(Renderer, ParallelContextsAgree) {
   const scenes::HouseMesh mesh = TwoRoomMesh();
-  api::Observation a, b;
+  Frame a, b;
   std::thread t1([&] { Renderer::Make(mesh, Config())->Render({1.95, 2.6, 0.0}, &a); });
   std::thread t2([&] { Renderer::Make(mesh, Config())->Render({1.95, 2.6, 0.0}, &b); });
   t1.join();
@@ -102,7 +102,7 @@ TEST(Renderer, CullingGivesTheSameImagesAsDrawingEverything) {
     c /= static_cast<double>(room.polygon.size());
     for (int k = 0; k < 8; ++k) {
       const api::Pose pose{c.x(), c.y(), 0.3 + k * M_PI / 4};
-      api::Observation a, b;
+      Frame a, b;
       culled->Render(pose, &a);
       full->Render(pose, &b);
       ASSERT_EQ(a.rgb.data, b.rgb.data) << room.id << " " << k;
