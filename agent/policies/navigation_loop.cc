@@ -72,14 +72,13 @@ class NavigationLoop final : public Policy {
     fc.lookahead = config_.lookahead;
     follower_ = FieldFollower(fc);
     goal_.reset();
-    chasing_ = false;
-    candidate_ = false;
     unreachable_plans_ = 0;
     checked_.clear();
     given_up_.clear();
     spent_.clear();
     steps_since_plan_ = 0;
     spins_left_ = config_.initial_spin;
+    state_ = spins_left_ > 0 ? State::kLookAround : State::kExplore;
     looked_again_ = 0;
     region_visits_ = 0;
     facing_turns_ = 0;
@@ -129,7 +128,7 @@ class NavigationLoop final : public Policy {
   }
   PolicyStats stats() const override {
     PolicyStats s = stats_;
-    s.approaching_at_end = chasing_ && !candidate_ && last_action_ != api::Action::kStop;
+    s.approaching_at_end = state_ == State::kApproach && last_action_ != api::Action::kStop;
     if (s.approaching_at_end) s.end_target = target_;
     s.recoveries = follower_.recoveries();
     s.reasoning = selector_->reasoning();
@@ -150,126 +149,188 @@ class NavigationLoop final : public Policy {
     bool target = false; // a cell near the target (not a frontier)
   };
 
+  // What the loop is doing. The transitions, all through Enter():
+  //   look-around -> explore      the turns are done (LookAroundStep)
+  //   explore -> look-around      nothing left to go to, a look again left (StopOrLookAgain)
+  //   any -> approach             a target is believed, or another one replaces it (Believe)
+  //   explore/look-around -> verify   a detection of the target not yet believed (StartVerify)
+  //   approach/verify -> explore or look-around   the target dropped: not believed, lost, out of
+  //                               reach (DropTarget; a look around the chase interrupted goes on)
+  //   approach -> stopped         within reach of the believed target; any -> stopped: nothing left
+  // Facing a frontier at its waypoint and the follower's stuck recovery are
+  // steps of the state that follows a goal (explore or approach).
+  enum class State {
+    kLookAround,  // turning in place: the start's full turn, or a look again
+    kExplore,     // following the strategy's goal (a frontier, a search point, an unexplored region)
+    kApproach,    // following the way to the believed target
+    kVerify,      // following the way to a detected, not yet believed target, to look closer
+    kStopped,
+  };
+  static const char* StateName(State s) {
+    switch (s) {
+      case State::kLookAround: return "look-around";
+      case State::kExplore: return "explore";
+      case State::kApproach: return "approach";
+      case State::kVerify: return "verify";
+      case State::kStopped: return "stopped";
+    }
+    return "?";
+  }
+  void Enter(State next, const char* why) {
+    if (next != state_) log_->debug("step {}: {} -> {} ({})", step_, StateName(state_), StateName(next), why);
+    state_ = next;
+  }
+  bool chasing() const { return state_ == State::kApproach || state_ == State::kVerify; }
+  // After a chase: the look around it interrupted, or exploring.
+  void Resume(const char* why) { Enter(spins_left_ > 0 ? State::kLookAround : State::kExplore, why); }
+
   api::Action Decide(const api::Observation& o) {
     if (o.step > 0) Observe(o);
     step_ = o.step;
+    if (state_ == State::kStopped) return api::Action::kStop;
     const Eigen::Vector2d here(o.pose.x, o.pose.y);
     // Target believed: head for it, stop within reach. Not yet believed but
-    // detected: go and look closer (a candidate), stopping only once believed.
+    // detected: go and look closer (verify), stopping only once believed.
     const ObjectHypothesis* t =
         config_.explore_only ? nullptr : objects_.Best(task_.target, config_.min_confidence, config_.min_share,
                                                              config_.min_detections);
     if (t && Checked(t->position.head<2>(), given_up_)) t = nullptr;
     if (t) {
-      const Eigen::Vector2d target = t->position.head<2>();
-      if (!chasing_ || candidate_ || (target - target_).norm() > 0.3) {
-        if (chasing_ && !candidate_ && (target - target_).norm() > 1.0) ++stats_.dropped_lost;  // another target now
-        chasing_ = true;
-        candidate_ = false;
-        target_ = target;
-        goal_.reset();
-        if (stats_.beliefs.size() < kMaxBeliefs &&
-            (stats_.beliefs.empty() || (stats_.beliefs.back().position - target).norm() > 0.3)) {
-          stats_.beliefs.push_back({o.step, target});
-        }
-        unreachable_plans_ = 0;
-        if (log_->should_log(spdlog::level::debug)) {
-          log_->debug("believed {} at ({:.2f}, {:.2f}, {:.2f}): confidence {:.2f}, {} detections ({} ranged), share {:.2f}",
-                      api::ObjectCategoryName(t->category), t->position.x(), t->position.y(), t->position.z(),
-                      t->confidence, t->observations, t->ranged, objects_.Share(*t));
-        }
-      }
-      if ((target - here).norm() < config_.stop_distance) return StopAtTarget(target);
-    } else if (!chasing_ && config_.candidate_confidence > 0.0 && !config_.explore_only) {
-      // The nearest detection of the target not yet ruled out, its label not
-      // outweighed at its spots (a lead at the depth clamp has none: it goes).
-      const ObjectHypothesis* best = nullptr;
-      for (const ObjectHypothesis& h : objects_.objects()) {
-        if (h.category != task_.target || h.confidence < config_.candidate_confidence) continue;
-        if (Checked(h.position.head<2>(), checked_) || Checked(h.position.head<2>(), given_up_)) continue;
-        if (best && (h.position.head<2>() - here).norm() >= (best->position.head<2>() - here).norm()) continue;
-        if (h.ranged > 0 && objects_.Share(h) < config_.min_share) continue;
-        best = &h;
-      }
-      if (best) {
-        chasing_ = true;
-        candidate_ = true;
-        candidate_index_ = static_cast<size_t>(best - objects_.objects().data());
-        candidate_steps_ = 0;
-        target_ = best->position.head<2>();
-        goal_.reset();
-      }
+      Believe(*t, o.step);
+      const Eigen::Vector2d at = t->position.head<2>();  // this frame's estimate (target_ moves only past 0.3 m)
+      if ((at - here).norm() < config_.stop_distance) return StopAtTarget(at);
+    } else if (!chasing() && config_.candidate_confidence > 0.0 && !config_.explore_only) {
+      StartVerify(here);
     }
-    if (chasing_ && candidate_) {
-      // Going to look closer: a candidate is dropped, not believed, as soon as
-      // other labels outweigh it at its spots (a confusion shows itself as the
-      // robot nears), or when it is as near as stop_distance and still not
-      // believed. That bounds what a false detection costs.
-      ++candidate_steps_;
-      ZSN_CHECK(candidate_index_ < objects_.objects().size());
-      const ObjectHypothesis& h = objects_.objects()[candidate_index_];
-      // Its estimate moves as detections come (a lead placed by its first ranged one): follow it.
-      if ((h.position.head<2>() - target_).norm() > 0.5) {
-        target_ = h.position.head<2>();
-        goal_.reset();
-      }
-      if ((target_ - here).norm() < config_.stop_distance || (h.ranged > 0 && objects_.Share(h) < config_.min_share)) {
-        DropTarget(checked_, &stats_.dropped_not_believed);
-      }
+    if (state_ == State::kVerify) VerifyStep(here);
+    if (state_ == State::kLookAround) return LookAroundStep();
+    return FollowStep(o, t != nullptr);
+  }
+
+  // `t` is believed: the target from now on (a new one, or one that moved).
+  void Believe(const ObjectHypothesis& t, int step) {
+    const Eigen::Vector2d target = t.position.head<2>();
+    if (state_ == State::kApproach && (target - target_).norm() <= 0.3) return;
+    if (state_ == State::kApproach && (target - target_).norm() > 1.0) ++stats_.dropped_lost;  // another target now
+    Enter(State::kApproach, "a target believed");
+    target_ = target;
+    goal_.reset();
+    if (stats_.beliefs.size() < kMaxBeliefs &&
+        (stats_.beliefs.empty() || (stats_.beliefs.back().position - target).norm() > 0.3)) {
+      stats_.beliefs.push_back({step, target});
     }
-    if (spins_left_ > 0 && !chasing_) {
-      --spins_left_;
-      ++stats_.look_around_steps;
-      return api::Action::kTurnLeft;
+    unreachable_plans_ = 0;
+    if (log_->should_log(spdlog::level::debug)) {
+      log_->debug("believed {} at ({:.2f}, {:.2f}, {:.2f}): confidence {:.2f}, {} detections ({} ranged), share {:.2f}",
+                  api::ObjectCategoryName(t.category), t.position.x(), t.position.y(), t.position.z(), t.confidence,
+                  t.observations, t.ranged, objects_.Share(t));
     }
+  }
+
+  // The nearest detection of the target not yet ruled out, its label not
+  // outweighed at its spots (a lead at the depth clamp has none: it goes),
+  // to be looked at closer.
+  void StartVerify(const Eigen::Vector2d& here) {
+    const ObjectHypothesis* best = nullptr;
+    for (const ObjectHypothesis& h : objects_.objects()) {
+      if (h.category != task_.target || h.confidence < config_.candidate_confidence) continue;
+      if (Checked(h.position.head<2>(), checked_) || Checked(h.position.head<2>(), given_up_)) continue;
+      if (best && (h.position.head<2>() - here).norm() >= (best->position.head<2>() - here).norm()) continue;
+      if (h.ranged > 0 && objects_.Share(h) < config_.min_share) continue;
+      best = &h;
+    }
+    if (!best) return;
+    Enter(State::kVerify, "a detection to look at closer");
+    candidate_index_ = static_cast<size_t>(best - objects_.objects().data());
+    candidate_steps_ = 0;
+    target_ = best->position.head<2>();
+    goal_.reset();
+  }
+
+  // Going to look closer: a candidate is dropped, not believed, as soon as
+  // other labels outweigh it at its spots (a confusion shows itself as the
+  // robot nears), or when it is as near as stop_distance and still not
+  // believed. That bounds what a false detection costs.
+  void VerifyStep(const Eigen::Vector2d& here) {
+    ++candidate_steps_;
+    ZSN_CHECK(candidate_index_ < objects_.objects().size());
+    const ObjectHypothesis& h = objects_.objects()[candidate_index_];
+    // Its estimate moves as detections come (a lead placed by its first ranged one): follow it.
+    if ((h.position.head<2>() - target_).norm() > 0.5) {
+      target_ = h.position.head<2>();
+      goal_.reset();
+    }
+    if ((target_ - here).norm() < config_.stop_distance || (h.ranged > 0 && objects_.Share(h) < config_.min_share)) {
+      DropTarget(checked_, &stats_.dropped_not_believed);
+    }
+  }
+
+  api::Action LookAroundStep() {
+    if (--spins_left_ == 0) Enter(State::kExplore, "the turns are done");
+    ++stats_.look_around_steps;
+    return api::Action::kTurnLeft;
+  }
+
+  // Explore, approach or verify: plan when due, follow the goal's field, and
+  // at the goal see to it (ArriveAtTarget, ArriveAtGoal) and plan again.
+  api::Action FollowStep(const api::Observation& o, bool believed) {
     const bool due = ++steps_since_plan_ >= config_.replan_every;
     if (!goal_ || follower_.needs_replan() || due) {
       if (!Plan(o.pose)) return StopOrLookAgain();
     }
     std::optional<api::Action> a = follower_.Next(o.pose, o.collided);
+    if (a) return *a;
+    if (chasing() && goal_ && goal_->target) {
+      if (const std::optional<api::Action> stop = ArriveAtTarget(Eigen::Vector2d(o.pose.x, o.pose.y), believed)) {
+        return *stop;
+      }
+    } else if (goal_) {
+      if (const std::optional<api::Action> turn = ArriveAtGoal(o.pose)) return *turn;
+    }
+    facing_turns_ = 0;
+    goal_.reset();
+    if (!Plan(o.pose)) return StopOrLookAgain();
+    a = follower_.Next(o.pose, false);
     if (!a) {
-      // At the goal. Near the target: stop if it is within reach. At a
-      // frontier's waypoint while the frontier is still there: it cannot be
-      // seen from here; not chosen again.
-      if (chasing_ && goal_ && goal_->target) {
-        // Within reach: stop if it is still believed (t is then this target:
-        // another would have taken its place); a target no longer believed is
-        // dropped as lost.
-        if (!candidate_ && (target_ - here).norm() < config_.reach_distance) {
-          if (t) return StopAtTarget(target_);
-          DropTarget(checked_, &stats_.dropped_lost);
-        } else if (candidate_) {
-          // As near as the map allows, and not believed or not within reach: not chased again.
-          DropTarget(checked_, &stats_.dropped_not_believed);
-        } else {
-          DropTarget(given_up_, &stats_.dropped_unreachable);
-        }
-      } else if (goal_) {
-        // At a frontier's waypoint: face the frontier first (it may lie to
-        // the side or behind); it is spent if it is still there once faced.
-        const Eigen::Vector2d d = goal_->centroid - here;
-        const double error = std::remainder(std::atan2(d.y(), d.x()) - o.pose.yaw, 2.0 * M_PI);
-        if (d.norm() > 0.3 && std::abs(error) > kFaceTolerance && facing_turns_ < config_.face_turns) {
-          ++facing_turns_;
-          ++stats_.look_around_steps;
-          return error > 0 ? api::Action::kTurnLeft : api::Action::kTurnRight;
-        }
-        if (goal_->point) {
-          selector_->PointDone(goal_->centroid, true);
-        } else {
-          spent_.push_back(goal_->waypoint);
-        }
-      }
-      facing_turns_ = 0;
-      goal_.reset();
-      if (!Plan(o.pose)) return StopOrLookAgain();
-      a = follower_.Next(o.pose, false);
-      if (!a) {
-        ++stats_.look_around_steps;
-        return api::Action::kTurnLeft;
-      }
+      ++stats_.look_around_steps;
+      return api::Action::kTurnLeft;
     }
     return *a;
+  }
+
+  // At the cell planned near the target: stop if it is within reach and
+  // still believed (`believed`: it is then this target; another would have
+  // taken its place); else it is dropped: lost, not believed, or out of reach.
+  std::optional<api::Action> ArriveAtTarget(const Eigen::Vector2d& here, bool believed) {
+    if (state_ == State::kApproach && (target_ - here).norm() < config_.reach_distance) {
+      if (believed) return StopAtTarget(target_);
+      DropTarget(checked_, &stats_.dropped_lost);
+    } else if (state_ == State::kVerify) {
+      // As near as the map allows, and not believed or not within reach: not chased again.
+      DropTarget(checked_, &stats_.dropped_not_believed);
+    } else {
+      DropTarget(given_up_, &stats_.dropped_unreachable);
+    }
+    return std::nullopt;
+  }
+
+  // At a frontier's waypoint: face the frontier first (it may lie to the side
+  // or behind); it is spent if it is still there once faced. A search point
+  // reached and faced is done.
+  std::optional<api::Action> ArriveAtGoal(const api::Pose& pose) {
+    const Eigen::Vector2d d = goal_->centroid - Eigen::Vector2d(pose.x, pose.y);
+    const double error = std::remainder(std::atan2(d.y(), d.x()) - pose.yaw, 2.0 * M_PI);
+    if (d.norm() > 0.3 && std::abs(error) > kFaceTolerance && facing_turns_ < config_.face_turns) {
+      ++facing_turns_;
+      ++stats_.look_around_steps;
+      return error > 0 ? api::Action::kTurnLeft : api::Action::kTurnRight;
+    }
+    if (goal_->point) {
+      selector_->PointDone(goal_->centroid, true);
+    } else {
+      spent_.push_back(goal_->waypoint);
+    }
+    return std::nullopt;
   }
 
   bool Checked(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& list) const {
@@ -282,15 +343,15 @@ class NavigationLoop final : public Policy {
   // Stops going to the target (`count` counts why) and keeps it in `list`.
   void DropTarget(std::vector<Eigen::Vector2d>& list, int* count) {
     ++*count;
-    if (candidate_) stats_.dropped_candidate_steps += candidate_steps_;
+    if (state_ == State::kVerify) stats_.dropped_candidate_steps += candidate_steps_;
     list.push_back(target_);
-    chasing_ = false;
-    candidate_ = false;
+    Resume("the target dropped");
     goal_.reset();
   }
 
   api::Action Stop(const std::string& reason) {
     stop_reason_ = reason;
+    Enter(State::kStopped, reason.c_str());
     return api::Action::kStop;
   }
 
@@ -333,6 +394,7 @@ class NavigationLoop final : public Policy {
     if (looked_again_ < config_.look_again) {
       ++looked_again_;
       spins_left_ = 10;  // this turn and ten more: eleven turns in place
+      Enter(State::kLookAround, "nothing left to go to: a look again");
       goal_.reset();
       ++stats_.look_around_steps;
       return api::Action::kTurnLeft;
@@ -401,7 +463,7 @@ class NavigationLoop final : public Policy {
       if (!views[squeeze]) views[squeeze] = View(pose, squeeze);
       return *views[squeeze];
     };
-    if (chasing_) {
+    if (chasing()) {
       // The target first, squeezed through if need be (a door the map has
       // narrowed by bumps: the target is worth the try before any frontier).
       for (int squeeze : {0, 1, 2}) {
@@ -414,7 +476,7 @@ class NavigationLoop final : public Policy {
       // Not reachable on the map yet: a candidate is dropped; a believed
       // target is kept, and the frontier toward it explored (tried again at
       // every replan, kMaxUnreachablePlans times at most).
-      if (candidate_) {
+      if (state_ == State::kVerify) {
         DropTarget(checked_, &stats_.dropped_unreachable);
       } else if (++unreachable_plans_ > kMaxUnreachablePlans) {
         DropTarget(given_up_, &stats_.dropped_unreachable);
@@ -430,7 +492,7 @@ class NavigationLoop final : public Policy {
     }
     // Nothing to go to, the target out of reach too: it is given up (the
     // looks around that follow may open a way to something else).
-    if (chasing_ && !candidate_) DropTarget(given_up_, &stats_.dropped_unreachable);
+    if (state_ == State::kApproach) DropTarget(given_up_, &stats_.dropped_unreachable);
     return false;
   }
 
@@ -498,7 +560,7 @@ class NavigationLoop final : public Policy {
       const Eigen::Vector2d d = ahead - Eigen::Vector2d(pose.x, pose.y);
       if (d.norm() > 1e-6) f.initial_turn = std::remainder(std::atan2(d.y(), d.x()) - pose.yaw, 2.0 * M_PI);
     }
-    if (chasing_ && !candidate_ && !frontiers.empty()) {
+    if (state_ == State::kApproach && !frontiers.empty()) {
       // A believed target the map cannot reach yet: the frontier that opens
       // the way toward it (the path there plus the straight line on to it).
       size_t best = frontiers.size();
@@ -553,7 +615,7 @@ class NavigationLoop final : public Policy {
       }
       return false;
     }
-    if (goal_ && !chasing_ && !goal_->point) {
+    if (goal_ && !chasing() && !goal_->point) {
       // The goal's frontier, if still there: the segment with a cell nearest
       // the goal's centroid, within keep_goal_distance (a segment grows and
       // splits as the robot nears it, so its centroid moves).
@@ -698,7 +760,7 @@ class NavigationLoop final : public Policy {
   // Follows the cost-to-go field of a reached cell: one more grid search, from the goal.
   bool Follow(const PlanView& v, const api::Pose& pose, const cv::Point& cell, const Goal& goal) {
     log_->debug("plan at ({:.2f}, {:.2f}, {:.0f} deg): {} goal ({:.2f}, {:.2f}) waypoint ({:.2f}, {:.2f}) cost {:.2f}",
-                        pose.x, pose.y, pose.yaw * 180.0 / M_PI, chasing_ ? "target" : "frontier", goal.centroid.x(),
+                        pose.x, pose.y, pose.yaw * 180.0 / M_PI, chasing() ? "target" : "frontier", goal.centroid.x(),
                         goal.centroid.y(), goal.waypoint.x(), goal.waypoint.y(), v.planner->Cost(cell));
     if (!v.planner->Reached(cell)) {
       no_plan_reason_ = "no path to any frontier";
@@ -738,9 +800,8 @@ class NavigationLoop final : public Policy {
   FieldFollower follower_;
   std::optional<Goal> goal_;
   Eigen::Vector2d target_ = Eigen::Vector2d::Zero();
-  bool chasing_ = false;
-  bool candidate_ = false;                  // chasing a detection not yet believed
-  size_t candidate_index_ = 0;              // its hypothesis in the object map
+  State state_ = State::kLookAround;
+  size_t candidate_index_ = 0;              // verify: the hypothesis in the object map
   int candidate_steps_ = 0;                 // steps spent going to the candidate
   int unreachable_plans_ = 0;               // plans in a row the believed target was out of the map's reach
   std::vector<Eigen::Vector2d> checked_;    // candidates looked at closely and not believed
@@ -749,7 +810,7 @@ class NavigationLoop final : public Policy {
   api::Pose last_pose_;                     // where the last observation was made
   int steps_since_plan_ = 0;
   int step_ = 0;                              // the step being decided
-  int spins_left_ = 0;
+  int spins_left_ = 0;                      // look-around: turns left (kept while a chase interrupts it)
   int looked_again_ = 0;
   int region_visits_ = 0;
   int facing_turns_ = 0;                      // turns made to face the frontier reached

@@ -32,6 +32,21 @@ std::string SummaryTable(const std::string& text, const std::string& where) {
     rows[0].push_back(m.title);
     columns.push_back({column(m.name), column(std::string(m.name) + "_lo"), column(std::string(m.name) + "_hi")});
   }
+  // The room map's scores (the EAM policies'; "-" for the others), where
+  // the summary has them and some configuration does.
+  struct RoomScore {
+    const char* name;
+    const char* title;
+  };
+  std::vector<std::pair<RoomScore, int>> room_scores;
+  for (const RoomScore r : {RoomScore{"suc", "SUC %"}, RoomScore{"epp", "EPP %"}}) {
+    const int c = t.Column(r.name);
+    if (c < 0) continue;
+    const bool any = std::any_of(t.rows.begin(), t.rows.end(), [&](const auto& f) { return !f[c].empty(); });
+    if (!any) continue;
+    room_scores.push_back({r, c});
+    rows[0].push_back(r.title);
+  }
   const int privileged = t.Column("privileged");
   int number = 1;
   for (const std::vector<std::string>& f : t.rows) {
@@ -50,6 +65,15 @@ std::string SummaryTable(const std::string& text, const std::string& where) {
       } catch (const std::exception&) {
         throw FormatError(where + ":" + std::to_string(number) + ": " + m.name + " is not a number");
       }
+      row.push_back(buf);
+    }
+    for (const auto& [r, c] : room_scores) {
+      if (f[c].empty()) {
+        row.push_back("-");
+        continue;
+      }
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.1f", 100.0 * CsvNumber(f[c], where + ":" + std::to_string(number) + ": " + r.name));
       row.push_back(buf);
     }
     rows.push_back(row);

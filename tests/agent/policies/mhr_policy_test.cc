@@ -1,6 +1,7 @@
 #include "agent/policies/mhr_policy.h"
 
 #include <atomic>
+#include <map>
 #include <filesystem>
 #include <regex>
 #include <thread>
@@ -10,6 +11,7 @@
 
 #include "agent/eam/eam.h"
 #include "agent/reasoning/embedded.h"
+#include "agent/reasoning/registry.h"
 #include "benchmark/metrics/metrics.h"
 #include "sim/env/env.h"
 #include "scenes/furnish/furnisher.h"
@@ -416,8 +418,14 @@ TEST(EamMhrPolicy, FindsTheBedThroughTheDoorAndRepeatsItself) {
   size_t steps[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
     const EpisodeTrace r = RunEpisode(h, {{"diffusion", 0}}, 1);
-    EXPECT_TRUE(r.called_stop);
-    EXPECT_LT(r.dtg, 1.0) << "stopped: " << r.stop_reason << " after " << r.poses.size() << " steps";
+    // The benchmark's success rule: stop called within the success distance of a view point of a bed.
+    bench::EpisodeOutcome out;
+    out.called_stop = r.called_stop;
+    out.final_distance = r.dtg;
+    out.d0 = h.scene->nav().GeodesicToCategory(h.start.x, h.start.y, api::ObjectCategory::kBed);
+    out.steps = static_cast<int>(r.poses.size());
+    EXPECT_TRUE(bench::ComputeMetrics(out).success)
+        << "stopped: " << r.stop_reason << " after " << r.poses.size() << " steps, dtg " << r.dtg;
     EXPECT_TRUE(r.stats.reasoning.active);
     EXPECT_EQ(r.stats.reasoning.failures, 0);
     steps[k] = r.poses.size();
@@ -425,17 +433,51 @@ TEST(EamMhrPolicy, FindsTheBedThroughTheDoorAndRepeatsItself) {
   EXPECT_EQ(steps[0], steps[1]);
 }
 
-TEST(EamMhrPolicy, ReasonsAtEachLevelInAHouseAndRepeatsItself) {
+// The embedded reasoner, counting the questions it is asked by kind.
+std::map<rs::Question, int> asked;
+class CountingReasoner final : public rs::Reasoner {
+ public:
+  explicit CountingReasoner(std::unique_ptr<rs::Reasoner> inner) : inner_(std::move(inner)) {}
+  void Reset(uint64_t seed) override { inner_->Reset(seed); }
+  rs::Reply Ask(const rs::Request& r) override {
+    ++asked[r.question];
+    return inner_->Ask(r);
+  }
+  std::string name() const override { return inner_->name(); }
+  bool gives_chances() const override { return inner_->gives_chances(); }
+
+ private:
+  std::unique_ptr<rs::Reasoner> inner_;
+};
+
+TEST(EamMhrPolicy, AsksTheCommonsenseLevelOnceAndTheEnvironmentLevelInAHouseAndRepeatsItself) {
+  if (!rs::Backends().Find("counting")) {
+    rs::Backends().Add({"counting", "the embedded reasoner, counting its questions", {}, [](const api::Params& p) {
+                          return std::unique_ptr<rs::Reasoner>(
+                              std::make_unique<CountingReasoner>(rs::Backends().Get("embedded").make(p)));
+                        }, false});
+  }
   const House h = GeneratedHouse();
   std::vector<EpisodeTrace> runs;
+  std::vector<std::map<rs::Question, int>> questions;
   for (int k = 0; k < 2; ++k) {
-    runs.push_back(RunEpisode(h, {{"diffusion", 0}}, 5));
+    asked.clear();
+    runs.push_back(RunEpisode(h, {{"diffusion", 0}, {"reasoner", "counting"}}, 5));
+    questions.push_back(asked);
     const PolicyStats& st = runs.back().stats;
-    EXPECT_GE(st.reasoning.calls, 2) << "commonsense and at least one environment-level question";
+    EXPECT_EQ(asked[rs::Question::kRooms], 1) << "the commonsense level, once an episode";
+    EXPECT_GE(asked[rs::Question::kFrontiers], 1) << "the environment level";
+    EXPECT_EQ(asked[rs::Question::kChooseText], 0);
+    int total = 0;
+    for (const auto& [q, n] : asked) total += n;
+    EXPECT_EQ(st.reasoning.calls, total);
     EXPECT_EQ(st.reasoning.fallbacks, 0);
     EXPECT_EQ(st.reasoning.tokens, 0);  // the embedded reasoner reports none
-    EXPECT_GT(runs.back().reasoning_s, 0.0);
   }
+  EXPECT_EQ(questions[0], questions[1]);
+  // The object level is not reached in this house's episodes (nor with seeds
+  // 6-9): the reasoner's object question is tested in embedded_test; MHR's
+  // object-level detours in an episode are not (left open in issue 33's note).
   EXPECT_EQ(runs[0].stats.reasoning.calls, runs[1].stats.reasoning.calls);
   ASSERT_EQ(runs[0].poses.size(), runs[1].poses.size());
   for (size_t i = 0; i < runs[0].poses.size(); ++i) EXPECT_EQ(runs[0].poses[i].x, runs[1].poses[i].x);

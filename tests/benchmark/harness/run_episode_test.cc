@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "agent/eam/room_classifiers.h"
 #include "benchmark/harness/coverage.h"
 #include "scenes/layout/layout_json.h"
 #include "scenes/mesh/house_mesh.h"
@@ -107,8 +108,7 @@ TEST(RunEpisode, AnEamPolicysRoomMapIsScored) {
   ASSERT_TRUE(r.failure.empty()) << r.failure;
   ASSERT_TRUE(r.telemetry.has_room_map);
   EXPECT_GT(r.telemetry.room.observed, 100);  // cells of 0.2 m inside the rooms
-  EXPECT_GE(r.telemetry.room.suc, 0.0);
-  EXPECT_LE(r.telemetry.room.suc, 1.0);
+  // (SUC's values against the rooms: SucScoresTheRoomMapAgainstTheRooms.)
   EXPECT_EQ(r.telemetry.room_curve.size(), static_cast<size_t>(r.outcome.steps / 40));
   EXPECT_GT(r.parts.eam, 0.0);
   EXPECT_GE(r.telemetry.policy.eam_predictions, 2);
@@ -118,6 +118,59 @@ TEST(RunEpisode, AnEamPolicysRoomMapIsScored) {
   EXPECT_FALSE(f.telemetry.has_room_map);
   EXPECT_TRUE(f.telemetry.room_curve.empty());
   EXPECT_EQ(f.parts.eam, 0.0);
+}
+
+// A classifier of pixels that calls every frame one room type.
+class EveryFrame final : public agent::eam::RoomClassifier {
+ public:
+  explicit EveryFrame(api::RoomType t) : t_(t) {}
+  std::vector<double> Classify(const agent::eam::FrameEvidence&) const override {
+    std::vector<double> p(api::kNumRoomTypes, 0.0);
+    p[static_cast<int>(t_)] = 1.0;
+    return p;
+  }
+  bool reads_pixels() const override { return true; }
+  std::string name() const override { return "every-frame"; }
+
+ private:
+  api::RoomType t_;
+};
+
+// SUC scores the room map against the house's rooms: calling every frame a
+// kitchen (the house has none) scores 0, calling it the living room, where
+// the robot starts and looks around, scores the living room's cells, and no
+// more than the share of the observed cells that lie in it.
+TEST(RunEpisode, SucScoresTheRoomMapAgainstTheRooms) {
+  for (const auto& [name, type] : {std::pair<std::string, api::RoomType>{"every-frame-kitchen", api::RoomType::kKitchen},
+                                   {"every-frame-living-room", api::RoomType::kLivingRoom}}) {
+    if (!agent::eam::RoomClassifiers().Find(name)) {
+      agent::eam::RoomClassifiers().Add({name, "a test's", {}, [type = type](const api::Params&) {
+                                           return std::shared_ptr<const agent::eam::RoomClassifier>(
+                                               std::make_shared<EveryFrame>(type));
+                                         }});
+    }
+  }
+  const scenes::Layout l = scenes::LayoutFromJson(nlohmann::json::parse(kFarRoom), "far_room");
+  const auto scene = sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
+  sim::Episode e;
+  e.id = "far";
+  e.start = {1.5, 2.0, 0.0};
+  e.target = api::ObjectCategory::kToilet;
+  e.d0 = 10.0;
+  EpisodeSettings s;
+  s.policy = "eam-frontier";
+  s.params = {{"explore_only", 1}, {"diffusion", 0}};
+  s.max_steps = 60;
+  s.params["room_classifier"] = "every-frame-kitchen";
+  const EpisodeResult kitchen = RunEpisode(scene, e, s);
+  s.params["room_classifier"] = "every-frame-living-room";
+  const EpisodeResult living = RunEpisode(scene, e, s);
+  ASSERT_TRUE(kitchen.failure.empty() && living.failure.empty()) << kitchen.failure << living.failure;
+  EXPECT_EQ(kitchen.telemetry.room.observed_correct, 0);
+  EXPECT_EQ(kitchen.telemetry.room.suc, 0.0);
+  EXPECT_GT(living.telemetry.room.observed_correct, 50);
+  EXPECT_GT(living.telemetry.room.suc, 0.3);
+  EXPECT_LT(living.telemetry.room.suc, 1.0) << "the hallway's cells seen from the living room are typed wrong or not at all";
 }
 
 // d0 is the grid's when the episode runs, not the episode file's (made by

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include "benchmark/harness/results.h"
 #include "sim/api/error.h"
 
@@ -25,6 +29,31 @@ TEST(Tables, SummaryTableShowsTheAllRowsAligned) {
   } catch (const FormatError& e) {
     EXPECT_NE(std::string(e.what()).find("old.csv: no column 'sr'"), std::string::npos) << e.what();
   }
+}
+
+// SUC and EPP of the policies that keep a room map, "-" for the others.
+TEST(Tables, TheRoomMapsScoresBesideTheEamPolicies) {
+  const std::string csv =
+      "config,target,n,sr,sr_lo,sr_hi,spl,spl_lo,spl_hi,soft_spl,soft_spl_lo,soft_spl_hi,dtg,dtg_lo,dtg_hi,suc,epp\n"
+      "frontier,all,2,0.5,0,1,0.2,0,0.4,0.2,0,0.4,1,0,2,,\n"
+      "eam-mhr,all,2,1,1,1,0.5,0.4,0.6,0.5,0.4,0.6,0,0,0,0.541683,0.058742\n";
+  const std::string t = SummaryTable(csv, "summary.csv");
+  const std::vector<std::string> lines = [&] {
+    std::vector<std::string> out;
+    std::istringstream in(t);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+  }();
+  ASSERT_EQ(lines.size(), 3u) << t;
+  EXPECT_NE(lines[0].find("SUC %   EPP %"), std::string::npos) << t;
+  EXPECT_EQ(lines[1].substr(lines[1].size() - 13), "    -       -") << t;
+  EXPECT_EQ(lines[2].substr(lines[2].size() - 13), " 54.2     5.9") << t;
+  // Without a configuration that keeps a room map, no such columns.
+  EXPECT_EQ(SummaryTable("config,target,n,sr,sr_lo,sr_hi,spl,spl_lo,spl_hi,soft_spl,soft_spl_lo,soft_spl_hi,dtg,dtg_lo,"
+                         "dtg_hi,suc,epp\nfrontier,all,2,0.5,0,1,0.2,0,0.4,0.2,0,0.4,1,0,2,,\n",
+                         "summary.csv")
+                .find("SUC"),
+            std::string::npos);
 }
 
 // An upper bound is marked beside its name (benchmark/harness/oracles.h).
