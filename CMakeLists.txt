@@ -53,6 +53,7 @@ add_custom_target(zsn_git_revision
   BYPRODUCTS ${ZSN_GIT_REVISION_SOURCE}
   COMMENT "git revision")
 
+add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(scenes)
 add_subdirectory(agent)
@@ -66,7 +67,7 @@ endif()
 
 # cmake --install build --prefix PREFIX: the command in PREFIX/bin, the files
 # it ships (models, prompts, tables, priors, recipes, suites) in
-# PREFIX/share/zsonbench, where it finds them (sim/api/shipped.h).
+# PREFIX/share/zsonbench, where it finds them (core/shipped.h).
 install(TARGETS zsonbench RUNTIME DESTINATION bin)
 foreach(dir agent/sbert/models agent/diffusion/models agent/eam/models agent/reasoning/models agent/reasoning/prompts
         scenes/recipes benchmark/suites)

@@ -34,7 +34,7 @@ function(zsn_test)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# Swappable parts by name (sim/api/registry.h). A registry's module declares
+# Swappable parts by name (core/registry.h). A registry's module declares
 # its kind once:
 #   zsn_part_kind(<kind> TARGET <target> NAMESPACE <ns> REGISTRY <type> HEADER <header> BUILTINS <function>)
 # and each part is one line in its folder's CMakeLists:

@@ -1,4 +1,5 @@
 include(GoogleTest)
+add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(scenes)
 add_subdirectory(benchmark)

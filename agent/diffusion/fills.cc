@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "agent/diffusion/inpainter.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::diffusion {
 

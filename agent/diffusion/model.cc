@@ -1,6 +1,6 @@
 #include "agent/diffusion/model.h"
 
-#include "sim/api/shipped.h"
+#include "core/shipped.h"
 
 #include <ATen/CPUGeneratorImpl.h>
 #include <malloc.h>
@@ -14,8 +14,8 @@
 
 #include "agent/diffusion/unet.h"
 #include "agent/sbert/safetensors.h"
-#include "sim/api/file_io.h"
-#include "sim/api/error.h"
+#include "core/file_io.h"
+#include "core/error.h"
 
 namespace zsn::agent::diffusion {
 namespace fs = std::filesystem;

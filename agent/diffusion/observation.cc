@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <queue>
 
-#include "sim/api/error.h"
-#include "sim/api/rng.h"
+#include "core/error.h"
+#include "core/rng.h"
 
 namespace zsn::agent::diffusion {
 namespace {

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::diffusion {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/api/taxonomy.h"
+#include "core/taxonomy.h"
 
 namespace zsn::agent::diffusion {
 

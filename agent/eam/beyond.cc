@@ -4,7 +4,7 @@
 #include <limits>
 #include <queue>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::eam {
 

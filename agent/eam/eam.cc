@@ -12,7 +12,7 @@
 #include "agent/eam/inpainter_input.h"
 #include "agent/eam/plan_window.h"
 #include "agent/sbert/rooms.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::eam {
 namespace {
@@ -163,11 +163,28 @@ void EnvironmentalAttributesMap::Refresh(const Eigen::Vector2d& robot, const std
 void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::SensorSpec& s,
                                          const std::vector<Detection>& detections) {
   ++stats_.frames;
+  std::vector<size_t> view, write;  // the cells in view; those the frame's room vector is written on
+  if (!ObserveView(o, s, &view, &write)) return;
+  ObserveObjects(o, s, detections, view);
+  // Room-type layer: C_t, classified, written on the near floor.
+  if (!classifier_ || (stats_.frames - 1) % config_.classify_every != 0) return;
+  if (classifier_->reads_pixels()) {
+    WriteFrameRooms(o, write);
+  } else {
+    WriteDescribedRooms(detections, Eigen::Vector2d(o.pose.x, o.pose.y), write);
+  }
+}
+
+// The view fan on the grid: the cells seen (marked seen) and the near ones
+// within write_range (not walls) that a room vector is written on; false
+// when the eye is off the grid.
+bool EnvironmentalAttributesMap::ObserveView(const api::Observation& o, const api::SensorSpec& s,
+                                             std::vector<size_t>* view, std::vector<size_t>* write) {
   const Eigen::Vector2d eye(o.pose.x, o.pose.y);
   const cv::Point ec = ToCell(eye);
   const int reach = static_cast<int>(std::ceil(s.max_depth / config_.cell)) + 2;
   const cv::Rect local = cv::Rect(ec.x - reach, ec.y - reach, 2 * reach + 1, 2 * reach + 1) & cv::Rect(0, 0, cols_, rows_);
-  if (local.empty()) return;
+  if (local.empty()) return false;
   // The view fan: the eye, then each sampled column's farthest point of a
   // surface (a reading clamped at max_depth hit nothing: through a window it
   // is not the floor outside that is seen); and the same clipped to
@@ -204,22 +221,27 @@ void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::S
     cv::fillPoly(fan_mask, std::vector<std::vector<cv::Point>>{fan}, cv::Scalar(1), cv::LINE_8);
     cv::fillPoly(near_mask, std::vector<std::vector<cv::Point>>{near}, cv::Scalar(1), cv::LINE_8);
   }
-  std::vector<size_t> view, write;
   for (int r = 0; r < local.height; ++r) {
     const uint8_t* f = fan_mask.ptr<uint8_t>(r);
     const uint8_t* w = near_mask.ptr<uint8_t>(r);
     for (int c = 0; c < local.width; ++c) {
       if (!f[c] && !w[c]) continue;
       const size_t i = static_cast<size_t>(local.y + r) * cols_ + local.x + c;
-      view.push_back(i);
-      if (w[c] && state_[i] != 2) write.push_back(i);
+      view->push_back(i);
+      if (w[c] && state_[i] != 2) write->push_back(i);
       if (!seen_[i]) {
         seen_[i] = 1;
         known_ = known_.empty() ? cv::Rect(local.x + c, local.y + r, 1, 1) : known_ | cv::Rect(local.x + c, local.y + r, 1, 1);
       }
     }
   }
+  return true;
+}
 
+void EnvironmentalAttributesMap::ObserveObjects(const api::Observation& o, const api::SensorSpec& s,
+                                                const std::vector<Detection>& detections,
+                                                const std::vector<size_t>& view) {
+  const api::BackProjector back_project(o.pose, s);
   // Object layer: misses on every seen cell, then hits under the masks.
   const float miss = static_cast<float>(config_.miss);
   for (size_t i : view) {
@@ -247,27 +269,30 @@ void EnvironmentalAttributesMap::Observe(const api::Observation& o, const api::S
       v = std::min(top, v + gain);
     }
   }
+}
 
-  // Room-type layer: C_t, classified, written on the near floor.
-  if (!classifier_ || (stats_.frames - 1) % config_.classify_every != 0) return;
-  if (classifier_->reads_pixels()) {
-    // A frame's answer, from its pixels, on the whole near view (there is no
-    // object to centre it on).
-    ++stats_.classifications;
-    ++stats_.descriptions;
-    FrameEvidence evidence;
-    evidence.rgb = &o.rgb;
-    const std::vector<double> p = classifier_->Classify(evidence);
-    if (p.size() != static_cast<size_t>(kRooms)) throw Error("EAM: room classifier " + classifier_->name() + " gave a vector of the wrong size");
-    const double w = Sureness(p);
-    if (w <= 0.0) return;
-    for (size_t i : write) {
-      float* e = evidence_.data() + i * kRooms;
-      for (int k = 0; k < kRooms; ++k) e[k] += static_cast<float>(w * p[k]);
-      ResetRoomFromEvidence(i);
-    }
-    return;
+void EnvironmentalAttributesMap::WriteFrameRooms(const api::Observation& o, const std::vector<size_t>& write) {
+  // A frame's answer, from its pixels, on the whole near view (there is no
+  // object to centre it on).
+  ++stats_.classifications;
+  ++stats_.descriptions;
+  FrameEvidence evidence;
+  evidence.rgb = &o.rgb;
+  const std::vector<double> p = classifier_->Classify(evidence);
+  if (p.size() != static_cast<size_t>(kRooms)) throw Error("EAM: room classifier " + classifier_->name() + " gave a vector of the wrong size");
+  const double w = Sureness(p);
+  if (w <= 0.0) return;
+  for (size_t i : write) {
+    float* e = evidence_.data() + i * kRooms;
+    for (int k = 0; k < kRooms; ++k) e[k] += static_cast<float>(w * p[k]);
+    ResetRoomFromEvidence(i);
   }
+}
+
+// The frame's objects' descriptions (the whole C_t, per region, or per
+// object), classified and written around the objects described.
+void EnvironmentalAttributesMap::WriteDescribedRooms(const std::vector<Detection>& detections, const Eigen::Vector2d& eye,
+                                                     const std::vector<size_t>& write) {
   std::vector<const Detection*> seen_objects;
   for (const Detection& d : detections) {
     if (d.score >= config_.min_score) seen_objects.push_back(&d);

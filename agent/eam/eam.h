@@ -57,7 +57,7 @@
 #include "agent/mapping/occupancy_map.h"
 #include "agent/perception/detector.h"
 #include "agent/sbert/classifier.h"
-#include "sim/api/taxonomy.h"
+#include "core/taxonomy.h"
 #include "sim/api/types.h"
 
 namespace zsn::agent::eam {
@@ -210,6 +210,15 @@ class EnvironmentalAttributesMap {
   bool ObservedRooms(size_t i, float* out) const;
   // A cell just given evidence: its room vector is the evidence normalised.
   void ResetRoomFromEvidence(size_t i);
+  // Observe's parts: the view fan, the object layer, the room layer (from
+  // the pixels, or from the objects' descriptions).
+  bool ObserveView(const api::Observation& o, const api::SensorSpec& s, std::vector<size_t>* view,
+                   std::vector<size_t>* write);
+  void ObserveObjects(const api::Observation& o, const api::SensorSpec& s, const std::vector<Detection>& detections,
+                      const std::vector<size_t>& view);
+  void WriteFrameRooms(const api::Observation& o, const std::vector<size_t>& write);
+  void WriteDescribedRooms(const std::vector<Detection>& detections, const Eigen::Vector2d& eye,
+                           const std::vector<size_t>& write);
 
   EamConfig config_;
   std::shared_ptr<const RoomClassifier> classifier_;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::eam {
 

@@ -7,7 +7,7 @@
 #include "agent/reasoning/embedded.h"
 #include "agent/sbert/classifier.h"
 #include "agent/sbert/rooms.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::eam {
 namespace {

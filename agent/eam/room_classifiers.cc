@@ -4,7 +4,7 @@
 #include <mutex>
 
 #include "agent/sbert/classifier.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::eam {
 namespace {

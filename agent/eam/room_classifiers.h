@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "agent/eam/room_classifier.h"
-#include "sim/api/params.h"
-#include "sim/api/registry.h"
+#include "core/params.h"
+#include "core/registry.h"
 
 namespace zsn::agent::sbert {
 class SceneClassifier;

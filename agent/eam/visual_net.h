@@ -5,7 +5,7 @@
 #include <torch/torch.h>
 
 #include "agent/eam/visual_room.h"
-#include "sim/api/taxonomy.h"
+#include "core/taxonomy.h"
 
 namespace zsn::agent::eam {
 

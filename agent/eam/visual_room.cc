@@ -1,6 +1,6 @@
 #include "agent/eam/visual_room.h"
 
-#include "sim/api/shipped.h"
+#include "core/shipped.h"
 
 #include <filesystem>
 #include <mutex>
@@ -11,8 +11,8 @@
 #include "agent/eam/room_classifiers.h"
 #include "agent/eam/visual_net.h"
 #include "agent/sbert/safetensors.h"
-#include "sim/api/error.h"
-#include "sim/api/file_io.h"
+#include "core/error.h"
+#include "core/file_io.h"
 
 namespace zsn::agent::eam {
 namespace fs = std::filesystem;

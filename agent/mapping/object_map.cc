@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent {
 

@@ -8,7 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "agent/perception/detector.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent {
 namespace {

@@ -1,6 +1,6 @@
 // Follows a cost-to-go field with the discrete actions (Habitat's greedy
 // geodesic follower, on the agent's own map): the field is a grid search from
-// the goal over the traversable cells (sim/api/grid_search.h), and each step
+// the goal over the traversable cells (core/grid_search.h), and each step
 // rates every heading the robot can turn to by the best cost-to-go within
 // `lookahead` forward steps on it, plus `turn_penalty` per turn needed, among
 // the headings whose first step gets nearer the goal; it moves forward when

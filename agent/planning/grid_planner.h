@@ -1,5 +1,5 @@
 // Global paths on the agent's 2D map by grid search: one weighted Dijkstra
-// from the robot over the traversable cells (sim/api/grid_search.h), where each
+// from the robot over the traversable cells (core/grid_search.h), where each
 // step costs its length times a clearance weight (1 far from obstacles, up to
 // 1 + clearance_cost at the traversable edge), so paths keep to the middle of
 // doorways and corridors. The same field gives the cost to every frontier and
@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "agent/planning/path_planner.h"
-#include "sim/api/grid_search.h"
+#include "core/grid_search.h"
 
 namespace zsn::agent {
 

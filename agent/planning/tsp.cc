@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent {
 namespace {

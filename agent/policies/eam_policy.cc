@@ -9,7 +9,7 @@
 #include "agent/policies/frontier_policy.h"
 #include "agent/policies/strategies.h"
 #include "agent/sbert/bert.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent {
 namespace {

@@ -10,8 +10,8 @@
 #include "agent/policies/strategies.h"
 #include "agent/reasoning/registry.h"
 #include "agent/reasoning/commonsense.h"
-#include "sim/api/error.h"
-#include "sim/api/log.h"
+#include "core/error.h"
+#include "core/log.h"
 
 namespace zsn::agent {
 namespace {

@@ -15,8 +15,8 @@
 #include "agent/mapping/object_map.h"
 #include "agent/mapping/occupancy_map.h"
 #include "agent/policies/policy.h"
-#include "sim/api/rng.h"
-#include "sim/api/taxonomy.h"
+#include "core/rng.h"
+#include "core/taxonomy.h"
 #include "sim/api/types.h"
 
 namespace zsn::agent {

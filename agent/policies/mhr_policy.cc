@@ -15,8 +15,8 @@
 #include "agent/policies/strategies.h"
 #include "agent/reasoning/pictures.h"
 #include "agent/reasoning/registry.h"
-#include "sim/api/error.h"
-#include "sim/api/log.h"
+#include "core/error.h"
+#include "core/log.h"
 
 namespace zsn::agent {
 namespace {

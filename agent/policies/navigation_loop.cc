@@ -16,10 +16,10 @@
 #include "agent/planning/path_planner.h"
 #include "agent/planning/field_follower.h"
 #include "agent/policies/frontier_policy.h"
-#include "sim/api/error.h"
-#include "sim/api/grid_search.h"
-#include "sim/api/log.h"
-#include "sim/api/rng.h"
+#include "core/error.h"
+#include "core/grid_search.h"
+#include "core/log.h"
+#include "core/rng.h"
 
 namespace zsn::agent {
 namespace {

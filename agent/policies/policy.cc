@@ -1,7 +1,7 @@
 #include "agent/policies/policy.h"
 
 #include "agent/policies/strategies.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent {
 

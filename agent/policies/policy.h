@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "agent/eam/room_type_map.h"
-#include "sim/api/params.h"
-#include "sim/api/registry.h"
-#include "sim/api/taxonomy.h"
+#include "core/params.h"
+#include "core/registry.h"
+#include "core/taxonomy.h"
 #include "sim/api/types.h"
 
 namespace zsn::agent {
@@ -141,7 +141,7 @@ class Policy {
   virtual bool Grant(const Privileged& /*truth*/) { return false; }
 };
 
-// Parameters (sim/api/params.h): declared once per part, listed by
+// Parameters (core/params.h): declared once per part, listed by
 // `zsonbench policies`, recorded in configs.json.
 using api::Param;
 using api::Params;

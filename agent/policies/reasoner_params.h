@@ -8,7 +8,7 @@
 
 #include "agent/policies/policy.h"
 #include "agent/reasoning/registry.h"
-#include "sim/api/log.h"
+#include "core/log.h"
 
 namespace zsn::agent {
 

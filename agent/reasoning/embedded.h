@@ -33,7 +33,7 @@
 
 #include "agent/reasoning/commonsense.h"
 #include "agent/reasoning/reasoner.h"
-#include "sim/api/rng.h"
+#include "core/rng.h"
 
 namespace zsn::agent::reasoning {
 

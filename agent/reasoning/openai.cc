@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/reasoning/registry.h"
-#include "sim/api/error.h"
-#include "sim/api/log.h"
+#include "core/error.h"
+#include "core/log.h"
 
 namespace zsn::agent::reasoning {
 namespace {

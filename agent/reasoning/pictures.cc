@@ -7,8 +7,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "sim/api/error.h"
-#include "sim/api/palette.h"
+#include "core/error.h"
+#include "core/palette.h"
 
 namespace zsn::agent::reasoning {
 namespace {

@@ -1,6 +1,6 @@
 #include "agent/reasoning/prompts.h"
 
-#include "sim/api/shipped.h"
+#include "core/shipped.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/api/error.h"
-#include "sim/api/file_io.h"
+#include "core/error.h"
+#include "core/file_io.h"
 
 namespace zsn::agent::reasoning {
 namespace {

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/api/taxonomy.h"
+#include "core/taxonomy.h"
 
 namespace zsn::agent::reasoning {
 

@@ -2,8 +2,8 @@
 
 #include "agent/reasoning/cache.h"
 #include "agent/reasoning/prompts.h"
-#include "sim/api/error.h"
-#include "sim/api/log.h"
+#include "core/error.h"
+#include "core/log.h"
 
 namespace zsn::agent::reasoning {
 

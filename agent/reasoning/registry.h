@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "agent/reasoning/reasoner.h"
-#include "sim/api/params.h"
-#include "sim/api/registry.h"
+#include "core/params.h"
+#include "core/registry.h"
 
 namespace zsn::agent::reasoning {
 

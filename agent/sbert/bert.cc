@@ -1,6 +1,6 @@
 #include "agent/sbert/bert.h"
 
-#include "sim/api/shipped.h"
+#include "core/shipped.h"
 
 #include <cmath>
 #include <filesystem>
@@ -11,8 +11,8 @@
 
 #include "agent/sbert/bert_module.h"
 #include "agent/sbert/safetensors.h"
-#include "sim/api/file_io.h"
-#include "sim/api/error.h"
+#include "core/file_io.h"
+#include "core/error.h"
 
 namespace zsn::agent::sbert {
 namespace {

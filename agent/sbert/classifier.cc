@@ -1,6 +1,6 @@
 #include "agent/sbert/classifier.h"
 
-#include "sim/api/shipped.h"
+#include "core/shipped.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/api/error.h"
-#include "sim/api/file_io.h"
+#include "core/error.h"
+#include "core/file_io.h"
 
 namespace zsn::agent::sbert {
 namespace {

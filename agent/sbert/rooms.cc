@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::sbert {
 

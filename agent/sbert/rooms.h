@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/api/taxonomy.h"
+#include "core/taxonomy.h"
 
 namespace zsn::agent::sbert {
 

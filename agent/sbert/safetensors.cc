@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/api/file_io.h"
-#include "sim/api/error.h"
+#include "core/file_io.h"
+#include "core/error.h"
 
 namespace zsn::agent::sbert {
 namespace {

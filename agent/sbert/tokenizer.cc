@@ -3,7 +3,7 @@
 #include <fstream>
 #include <utility>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::sbert {
 namespace {

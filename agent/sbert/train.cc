@@ -8,8 +8,8 @@
 
 #include "agent/sbert/bert_module.h"
 #include "agent/sbert/classifier.h"
-#include "sim/api/error.h"
-#include "sim/api/rng.h"
+#include "core/error.h"
+#include "core/rng.h"
 
 namespace zsn::agent::sbert {
 namespace {

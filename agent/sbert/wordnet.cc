@@ -6,7 +6,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::sbert {
 namespace {

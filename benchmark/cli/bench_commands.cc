@@ -25,8 +25,8 @@
 #include "benchmark/harness/suite.h"
 #include "benchmark/harness/tables.h"
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
-#include "sim/api/shipped.h"
+#include "core/error.h"
+#include "core/shipped.h"
 
 #include <nlohmann/json.hpp>
 
@@ -68,9 +68,8 @@ struct ReportArgs {
   bench::ReportOptions options;
 };
 
-}  // namespace
-
-void AddBenchCommands(CLI::App& app) {
+// `zsonbench run`.
+void AddRunCommand(CLI::App& app) {
   auto ra = std::make_shared<RunArgs>();
   auto* rs = app.add_subcommand("run", "run a benchmark suite (TOML): every configuration on every episode");
   rs->add_option("SUITE", ra->suite, "a suite file (benchmark/suites/*.toml)")->required();
@@ -110,7 +109,10 @@ void AddBenchCommands(CLI::App& app) {
                 r.missing ? (", " + std::to_string(r.missing) + " in other shards").c_str() : "");
     Report(r.out_dir);
   });
+}
 
+// `zsonbench compare`.
+void AddCompareCommand(CLI::App& app) {
   auto ca = std::make_shared<std::vector<std::string>>();
   auto want = std::make_shared<std::pair<double, double>>(0.0, 0.0);  // SR, SPL points to detect
   auto* cp = app.add_subcommand("compare", "paired differences of two configurations of a results folder (A - B)");
@@ -154,7 +156,10 @@ void AddBenchCommands(CLI::App& app) {
       std::printf("\n");
     }
   });
+}
 
+// `zsonbench merge`.
+void AddMergeCommand(CLI::App& app) {
   auto ma = std::make_shared<MergeArgs>();
   auto* mg = app.add_subcommand("merge", "merge the result folders of zsonbench run --shard K/N into one");
   mg->add_option("SUITE", ma->suite, "the suite file the shards ran")->required();
@@ -172,7 +177,10 @@ void AddBenchCommands(CLI::App& app) {
     }
     Report(r.out_dir);
   });
+}
 
+// `zsonbench plot`.
+void AddPlotCommand(CLI::App& app) {
   auto plot_dir = std::make_shared<std::string>();
   auto* pl = app.add_subcommand("plot", "redraw the plots of a results folder (gnuplot, PNG and SVG)");
   pl->add_option("RESULTS", *plot_dir, "a results folder")->required();
@@ -181,7 +189,10 @@ void AddBenchCommands(CLI::App& app) {
     if (!plots.note.empty()) std::printf("%s\n", plots.note.c_str());
     for (const std::string& f : plots.files) std::printf("plot: %s\n", f.c_str());
   });
+}
 
+// `zsonbench show`.
+void AddShowCommand(CLI::App& app) {
   auto sa = std::make_shared<ShowArgs>();
   auto* sh = app.add_subcommand("show", "draw one episode's trajectory on the house's top-down picture");
   sh->add_option("RESULTS", sa->results, "a results folder")->required();
@@ -199,7 +210,10 @@ void AddBenchCommands(CLI::App& app) {
     if (!eam.empty()) std::printf("%s\n", eam.c_str());
     if (!video.empty()) std::printf("%s\n", video.c_str());
   });
+}
 
+// `zsonbench report`.
+void AddReportCommand(CLI::App& app) {
   auto rep = std::make_shared<ReportArgs>();
   auto* rp = app.add_subcommand("report", "write the report of a results folder: report.md (and with --html, report.html)");
   rp->add_option("RESULTS", rep->results, "a results folder")->required();
@@ -216,7 +230,10 @@ void AddBenchCommands(CLI::App& app) {
     if (!f.html.empty()) std::printf("page: %s (%d episode pictures)\n", f.html.c_str(), f.embedded_pictures);
     if (!f.note.empty()) std::printf("note: %s\n", f.note.c_str());
   });
+}
 
+// `zsonbench policies`.
+void AddPoliciesCommand(CLI::App& app) {
   auto* pol = app.add_subcommand("policies",
                                   "list the policies and their parameters with defaults, then the reasoner backends "
                                   "and room classifiers they take by name");
@@ -234,6 +251,18 @@ void AddBenchCommands(CLI::App& app) {
     std::printf("\nroom classifiers (--param room_classifier=NAME):\n");
     for (const auto* c : agent::eam::RoomClassifiers().entries()) std::printf("  %s: %s\n", c->name.c_str(), c->summary.c_str());
   });
+}
+
+}  // namespace
+
+void AddBenchCommands(CLI::App& app) {
+  AddRunCommand(app);
+  AddCompareCommand(app);
+  AddMergeCommand(app);
+  AddPlotCommand(app);
+  AddShowCommand(app);
+  AddReportCommand(app);
+  AddPoliciesCommand(app);
 }
 
 }  // namespace zsn::cli

@@ -20,7 +20,7 @@
 #include "benchmark/cli/training_log.h"
 #include "scenes/layout/file_io.h"
 #include "benchmark/harness/progress.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::cli {
 namespace {

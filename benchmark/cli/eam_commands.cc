@@ -19,8 +19,8 @@
 #include "benchmark/harness/eam_eval.h"
 #include "benchmark/harness/inpainter_pairs.h"
 #include "agent/diffusion/training/plan_pairs.h"
-#include "sim/api/error.h"
-#include "sim/api/file_io.h"
+#include "core/error.h"
+#include "core/file_io.h"
 
 namespace zsn::cli {
 namespace {

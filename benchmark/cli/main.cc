@@ -13,7 +13,7 @@
 #include "benchmark/cli/sbert_commands.h"
 #include "benchmark/cli/scenes_commands.h"
 #include "benchmark/cli/sim_commands.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 int main(int argc, char** argv) {
   // glibc trimming makes large per-frame allocations slow (DESIGN.md).

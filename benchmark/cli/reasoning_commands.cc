@@ -8,7 +8,7 @@
 #include "agent/reasoning/prompts.h"
 #include "agent/reasoning/registry.h"
 #include "agent/reasoning/training/count_commonsense.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::cli {
 namespace {

@@ -17,7 +17,7 @@
 #include "scenes/procgen/house_generator.h"
 #include "benchmark/cli/training_log.h"
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::cli {
 namespace {

@@ -18,8 +18,8 @@
 #include "scenes/dataset/house_stats.h"
 #include "scenes/layout/layout_json.h"
 #include "scenes/topdown/topdown.h"
-#include "sim/api/error.h"
-#include "sim/api/shipped.h"
+#include "core/error.h"
+#include "core/shipped.h"
 #include "sim/nav/reachability.h"
 
 namespace zsn::cli {

@@ -17,7 +17,7 @@
 #include "scenes/dataset/recipe.h"
 #include "scenes/layout/file_io.h"
 #include "scenes/topdown/topdown.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "sim/env/env.h"
 #include "sim/env/episode.h"
 #include "sim/env/habitat_episodes.h"

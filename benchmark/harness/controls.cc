@@ -9,7 +9,7 @@
 
 #include "benchmark/harness/oracles.h"
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::bench {
 namespace {

@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include "benchmark/metrics/clustered.h"
-#include "sim/api/error.h"
-#include "sim/api/file_io.h"
+#include "core/error.h"
+#include "core/file_io.h"
 
 namespace zsn::bench {
 namespace {

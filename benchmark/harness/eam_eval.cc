@@ -16,7 +16,7 @@
 #include "agent/policies/eam_policy.h"
 #include "benchmark/harness/run_episode.h"
 #include "scenes/dataset/recipe.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "sim/env/episode.h"
 #include "sim/env/scene_model.h"
 
@@ -92,6 +92,150 @@ std::vector<EamShareRow> ShareRows(const std::vector<const EamEvalEpisode*>& epi
   return rows;
 }
 
+// How the room maps at the observed shares are scored: the inpainter of the
+// offline ceiling (null without shares or diffusion) and the policy's rules.
+struct ShareScoring {
+  std::shared_ptr<const agent::diffusion::Inpainter> offline;
+  double min_floor = 0.0;
+  agent::eam::WallRule wall_rule;
+};
+
+// One exploration (eam-frontier, explore only) of house `h` with the room
+// classifier and diffusion given, scored into `e`.
+void Explore(const EamEvalOptions& o, const EvalHouse& h, const std::string& classifier, int diffusion,
+             SceneCache& scenes, const ShareScoring& scoring, std::mutex& log_mutex, EamEvalEpisode& e) {
+  const std::shared_ptr<const sim::SceneModel> scene = scenes.Get((fs::path(h.folder) / h.episode.scene).string());
+  EpisodeSettings s;
+  s.policy = "eam-frontier";
+  s.params = o.params;
+  s.params["explore_only"] = 1;
+  s.params["room_classifier"] = classifier;
+  s.params["diffusion"] = diffusion;
+  s.seed = o.seed;
+  s.max_steps = o.max_steps;
+  s.room_score_every = o.score_every;
+  s.room_score_shares = o.shares;
+  const EpisodeResult r = RunEpisode(scene, h.episode, s);
+  e.dataset = h.dataset;
+  e.episode_id = h.episode.id;
+  e.classifier = classifier;
+  e.diffusion = diffusion != 0;
+  e.steps = r.outcome.steps;
+  e.failure = r.failure;
+  e.suc = r.telemetry.room.suc;
+  e.epp = r.telemetry.room.epp;
+  e.suc_no_living = r.telemetry.room.suc_no_living;
+  e.predicted_precision = r.telemetry.room.predicted_precision;
+  if (!r.telemetry.has_room_map) e.suc = e.epp = e.suc_no_living = e.predicted_precision = std::nan("");
+  e.observed_share = r.telemetry.observed_share;
+  if (std::getenv("ZSN_EAM_DEBUG") && r.telemetry.has_room_map) {
+    std::lock_guard<std::mutex> lock(log_mutex);
+    for (int g = 0; g < api::kNumRoomTypes; ++g) {
+      int n = 0;
+      for (int v : r.telemetry.confusion[g]) n += v;
+      if (n == 0) continue;
+      std::fprintf(stderr, "  %-12s", std::string(api::RoomTypeName(static_cast<api::RoomType>(g))).c_str());
+      for (int v : r.telemetry.confusion[g]) std::fprintf(stderr, " %4d", v);
+      std::fprintf(stderr, "\n");
+    }
+    std::fprintf(stderr, "%s %s: observed %d correct %d untyped %d\n", e.episode_id.c_str(), classifier.c_str(),
+                 r.telemetry.room.observed, r.telemetry.room.observed_correct, r.telemetry.room.observed_untyped);
+  }
+  e.predictions = r.telemetry.policy.eam_predictions;
+  e.predict_s = r.telemetry.policy.eam_predict_seconds;
+  e.eam_s = r.parts.eam;
+  e.agent_s = r.agent_s;
+  std::vector<double> exploring;
+  for (const RoomScoreAt& a : r.telemetry.room_curve) {
+    e.suc_curve.emplace_back(a.step, a.score.suc);
+    e.epp_curve.emplace_back(a.step, a.score.epp);
+    if (std::isfinite(a.score.epp)) exploring.push_back(a.score.epp);
+  }
+  if (exploring.empty() && std::isfinite(e.epp)) exploring.push_back(e.epp);
+  e.epp_exploring = Mean(exploring);
+  if (r.failure.empty()) {
+    const sim::NavGrid& nav = scene->nav();
+    const RoomTruth truth{nav.room_type(), Eigen::Vector2d(nav.spec().origin.x(), nav.spec().origin.y()), nav.spec().cell};
+    for (const RoomMapAtShare& a : r.telemetry.room_at_share) {
+      ShareScore sc = ScoreAtShare(a.map, a.robot, truth, scene->layout(), diffusion ? scoring.offline.get() : nullptr,
+                                   scoring.min_floor, scoring.wall_rule);
+      sc.share = a.share, sc.observed = a.observed, sc.step = a.step;
+      e.at_share.push_back(sc);
+    }
+  }
+}
+
+// The table row of combination `c` (classifier, diffusion): means over its
+// explorations (results[t] is tasks[t]'s), its curve and its shares.
+EamEvalRow ComboRow(const EamEvalOptions& o, size_t c, const std::pair<std::string, int>& combo,
+                    const std::vector<Task>& tasks, const std::vector<EamEvalEpisode>& results,
+                    const std::vector<EvalHouse>& houses, SceneCache& scenes) {
+  const int points = o.max_steps / o.score_every;
+  EamEvalRow row;
+  row.classifier = combo.first;
+  row.diffusion = combo.second != 0;
+  std::vector<double> suc, epp, nl, prec, share;
+  std::vector<const EamEvalEpisode*> scored;
+  std::vector<std::vector<double>> sc(points), ec(points);
+  double eam_s = 0.0, agent_s = 0.0, predict_s = 0.0;
+  long steps = 0, calls = 0;
+  int episodes = 0;
+  for (size_t t = 0; t < tasks.size(); ++t) {
+    if (tasks[t].combo != c) continue;
+    const EamEvalEpisode& e = results[t];
+    if (!e.failure.empty()) {
+      ++row.failures;
+      continue;
+    }
+    ++episodes;
+    scored.push_back(&e);
+    if (std::isfinite(e.suc)) suc.push_back(e.suc);
+    if (std::isfinite(e.epp_exploring)) epp.push_back(e.epp_exploring);
+    if (std::isfinite(e.suc_no_living)) nl.push_back(e.suc_no_living);
+    if (std::isfinite(e.predicted_precision)) prec.push_back(e.predicted_precision);
+    share.push_back(e.observed_share);
+    eam_s += e.eam_s;
+    agent_s += e.agent_s;
+    predict_s += e.predict_s;
+    steps += e.steps;
+    calls += e.predictions;
+    if (e.agent_s > row.slowest_episode_s) {
+      row.slowest_episode_s = e.agent_s;
+      row.slowest_episode = e.episode_id;
+    }
+    // The curve: the score at each step; an episode that ended keeps its final one.
+    for (int k = 0; k < points; ++k) {
+      const int step = (k + 1) * o.score_every;
+      double s = std::nan(""), p = std::nan("");
+      for (size_t j = 0; j < e.suc_curve.size(); ++j) {
+        if (e.suc_curve[j].first > step) break;
+        s = e.suc_curve[j].second;
+        p = e.epp_curve[j].second;
+      }
+      if (step > e.steps) s = e.suc, p = e.epp;
+      if (std::isfinite(s)) sc[k].push_back(s), ec[k].push_back(p);
+    }
+  }
+  row.n = static_cast<int>(suc.size());
+  row.suc = BootstrapMean(suc, o.seed + 11);
+  row.epp = BootstrapMean(epp, o.seed + 12);
+  row.suc_no_living = BootstrapMean(nl, o.seed + 13);
+  row.predicted_precision = Mean(prec);
+  row.observed_share = Mean(share);
+  row.predictions_per_episode = episodes > 0 ? static_cast<double>(calls) / episodes : 0.0;
+  row.predict_s_per_call = calls > 0 ? predict_s / calls : 0.0;
+  row.eam_ms_per_step = steps > 0 ? 1000.0 * eam_s / steps : 0.0;
+  row.agent_ms_per_step = steps > 0 ? 1000.0 * agent_s / steps : 0.0;
+  for (int k = 0; k < points; ++k) {
+    row.steps.push_back((k + 1) * o.score_every);
+    row.suc_curve.push_back(Mean(sc[k]));
+    row.epp_curve.push_back(Mean(ec[k]));
+  }
+  row.shares = ShareRows(scored, o.shares, o.seed);
+  ListCeilingOf(row, houses, scenes, o.params);
+  return row;
+}
+
 }  // namespace
 
 std::vector<EvalHouse> FirstHouses(const std::vector<std::string>& datasets, int houses, int per_house,
@@ -154,10 +298,10 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
       throw Error("eval eam: observed shares must ascend within (0, 1]");
     }
   }
-  std::shared_ptr<const agent::diffusion::Inpainter> offline;
-  const double min_floor = agent::Param(o.params, agent::EamParams(), "eam_min_floor");
-  const agent::eam::WallRule wall_rule = agent::WallRuleFrom(o.params, agent::EamParams());
-  if (!o.shares.empty() && std::count(o.diffusion.begin(), o.diffusion.end(), 1) > 0) offline = OfflineInpainter(o.params);
+  ShareScoring scoring;
+  scoring.min_floor = agent::Param(o.params, agent::EamParams(), "eam_min_floor");
+  scoring.wall_rule = agent::WallRuleFrom(o.params, agent::EamParams());
+  if (!o.shares.empty() && std::count(o.diffusion.begin(), o.diffusion.end(), 1) > 0) scoring.offline = OfflineInpainter(o.params);
   std::vector<Task> tasks;
   for (size_t h = 0; h < houses.size(); ++h) {
     for (size_t c = 0; c < combos.size(); ++c) tasks.push_back({h, c});
@@ -170,66 +314,7 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
     for (size_t t = next++; t < tasks.size(); t = next++) {
       const EvalHouse& h = houses[tasks[t].house];
       const auto& [classifier, diffusion] = combos[tasks[t].combo];
-      const std::shared_ptr<const sim::SceneModel> scene = scenes.Get((fs::path(h.folder) / h.episode.scene).string());
-      EpisodeSettings s;
-      s.policy = "eam-frontier";
-      s.params = o.params;
-      s.params["explore_only"] = 1;
-      s.params["room_classifier"] = classifier;
-      s.params["diffusion"] = diffusion;
-      s.seed = o.seed;
-      s.max_steps = o.max_steps;
-      s.room_score_every = o.score_every;
-      s.room_score_shares = o.shares;
-      const EpisodeResult r = RunEpisode(scene, h.episode, s);
-      EamEvalEpisode& e = results[t];
-      e.dataset = h.dataset;
-      e.episode_id = h.episode.id;
-      e.classifier = classifier;
-      e.diffusion = diffusion != 0;
-      e.steps = r.outcome.steps;
-      e.failure = r.failure;
-      e.suc = r.telemetry.room.suc;
-      e.epp = r.telemetry.room.epp;
-      e.suc_no_living = r.telemetry.room.suc_no_living;
-      e.predicted_precision = r.telemetry.room.predicted_precision;
-      if (!r.telemetry.has_room_map) e.suc = e.epp = e.suc_no_living = e.predicted_precision = std::nan("");
-      e.observed_share = r.telemetry.observed_share;
-      if (std::getenv("ZSN_EAM_DEBUG") && r.telemetry.has_room_map) {
-        std::lock_guard<std::mutex> lock(log_mutex);
-        for (int g = 0; g < api::kNumRoomTypes; ++g) {
-          int n = 0;
-          for (int v : r.telemetry.confusion[g]) n += v;
-          if (n == 0) continue;
-          std::fprintf(stderr, "  %-12s", std::string(api::RoomTypeName(static_cast<api::RoomType>(g))).c_str());
-          for (int v : r.telemetry.confusion[g]) std::fprintf(stderr, " %4d", v);
-          std::fprintf(stderr, "\n");
-        }
-        std::fprintf(stderr, "%s %s: observed %d correct %d untyped %d\n", e.episode_id.c_str(), classifier.c_str(),
-                     r.telemetry.room.observed, r.telemetry.room.observed_correct, r.telemetry.room.observed_untyped);
-      }
-      e.predictions = r.telemetry.policy.eam_predictions;
-      e.predict_s = r.telemetry.policy.eam_predict_seconds;
-      e.eam_s = r.parts.eam;
-      e.agent_s = r.agent_s;
-      std::vector<double> exploring;
-      for (const RoomScoreAt& a : r.telemetry.room_curve) {
-        e.suc_curve.emplace_back(a.step, a.score.suc);
-        e.epp_curve.emplace_back(a.step, a.score.epp);
-        if (std::isfinite(a.score.epp)) exploring.push_back(a.score.epp);
-      }
-      if (exploring.empty() && std::isfinite(e.epp)) exploring.push_back(e.epp);
-      e.epp_exploring = Mean(exploring);
-      if (r.failure.empty()) {
-        const sim::NavGrid& nav = scene->nav();
-        const RoomTruth truth{nav.room_type(), Eigen::Vector2d(nav.spec().origin.x(), nav.spec().origin.y()), nav.spec().cell};
-        for (const RoomMapAtShare& a : r.telemetry.room_at_share) {
-          ShareScore sc = ScoreAtShare(a.map, a.robot, truth, scene->layout(), diffusion ? offline.get() : nullptr, min_floor,
-                                       wall_rule);
-          sc.share = a.share, sc.observed = a.observed, sc.step = a.step;
-          e.at_share.push_back(sc);
-        }
-      }
+      Explore(o, h, classifier, diffusion, scenes, scoring, log_mutex, results[t]);
       const size_t finished = ++done;
       if (o.progress && (finished % 10 == 0 || finished == tasks.size())) {
         std::fprintf(stderr, "eval eam: %zu / %zu explorations\n", finished, tasks.size());
@@ -241,72 +326,7 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
   for (auto& th : threads) th.join();
 
   EamEvalReport report;
-  const int points = o.max_steps / o.score_every;
-  for (size_t c = 0; c < combos.size(); ++c) {
-    EamEvalRow row;
-    row.classifier = combos[c].first;
-    row.diffusion = combos[c].second != 0;
-    std::vector<double> suc, epp, nl, prec, share;
-    std::vector<const EamEvalEpisode*> scored;
-    std::vector<std::vector<double>> sc(points), ec(points);
-    double eam_s = 0.0, agent_s = 0.0, predict_s = 0.0;
-    long steps = 0, calls = 0;
-    int episodes = 0;
-    for (size_t t = 0; t < tasks.size(); ++t) {
-      if (tasks[t].combo != c) continue;
-      const EamEvalEpisode& e = results[t];
-      if (!e.failure.empty()) {
-        ++row.failures;
-        continue;
-      }
-      ++episodes;
-      scored.push_back(&e);
-      if (std::isfinite(e.suc)) suc.push_back(e.suc);
-      if (std::isfinite(e.epp_exploring)) epp.push_back(e.epp_exploring);
-      if (std::isfinite(e.suc_no_living)) nl.push_back(e.suc_no_living);
-      if (std::isfinite(e.predicted_precision)) prec.push_back(e.predicted_precision);
-      share.push_back(e.observed_share);
-      eam_s += e.eam_s;
-      agent_s += e.agent_s;
-      predict_s += e.predict_s;
-      steps += e.steps;
-      calls += e.predictions;
-      if (e.agent_s > row.slowest_episode_s) {
-        row.slowest_episode_s = e.agent_s;
-        row.slowest_episode = e.episode_id;
-      }
-      // The curve: the score at each step; an episode that ended keeps its final one.
-      for (int k = 0; k < points; ++k) {
-        const int step = (k + 1) * o.score_every;
-        double s = std::nan(""), p = std::nan("");
-        for (size_t j = 0; j < e.suc_curve.size(); ++j) {
-          if (e.suc_curve[j].first > step) break;
-          s = e.suc_curve[j].second;
-          p = e.epp_curve[j].second;
-        }
-        if (step > e.steps) s = e.suc, p = e.epp;
-        if (std::isfinite(s)) sc[k].push_back(s), ec[k].push_back(p);
-      }
-    }
-    row.n = static_cast<int>(suc.size());
-    row.suc = BootstrapMean(suc, o.seed + 11);
-    row.epp = BootstrapMean(epp, o.seed + 12);
-    row.suc_no_living = BootstrapMean(nl, o.seed + 13);
-    row.predicted_precision = Mean(prec);
-    row.observed_share = Mean(share);
-    row.predictions_per_episode = episodes > 0 ? static_cast<double>(calls) / episodes : 0.0;
-    row.predict_s_per_call = calls > 0 ? predict_s / calls : 0.0;
-    row.eam_ms_per_step = steps > 0 ? 1000.0 * eam_s / steps : 0.0;
-    row.agent_ms_per_step = steps > 0 ? 1000.0 * agent_s / steps : 0.0;
-    for (int k = 0; k < points; ++k) {
-      row.steps.push_back((k + 1) * o.score_every);
-      row.suc_curve.push_back(Mean(sc[k]));
-      row.epp_curve.push_back(Mean(ec[k]));
-    }
-    row.shares = ShareRows(scored, o.shares, o.seed);
-    ListCeilingOf(row, houses, scenes, o.params);
-    report.rows.push_back(std::move(row));
-  }
+  for (size_t c = 0; c < combos.size(); ++c) report.rows.push_back(ComboRow(o, c, combos[c], tasks, results, houses, scenes));
   report.episodes = std::move(results);
   return report;
 }

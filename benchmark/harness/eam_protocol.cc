@@ -7,7 +7,7 @@
 #include "agent/diffusion/training/rasterize.h"
 #include "agent/eam/inpainter_input.h"
 #include "agent/eam/plan_window.h"
-#include "sim/api/taxonomy.h"
+#include "core/taxonomy.h"
 
 namespace zsn::bench {
 namespace {

@@ -10,7 +10,7 @@
 #include "agent/policies/eam_policy.h"
 #include "benchmark/harness/eam_eval.h"
 #include "benchmark/harness/run_episode.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::bench {
 namespace fs = std::filesystem;

@@ -10,7 +10,7 @@
 
 #include "benchmark/harness/progress.h"
 #include "benchmark/harness/suite_run.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::bench {
 namespace {

@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::bench {
 

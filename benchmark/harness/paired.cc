@@ -7,7 +7,7 @@
 
 #include "benchmark/harness/results.h"
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::bench {
 namespace {

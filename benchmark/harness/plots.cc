@@ -11,7 +11,7 @@
 
 #include "benchmark/harness/results.h"
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::bench {
 namespace {
@@ -135,14 +135,12 @@ std::string SweepPlotName(const std::string& param) {
   return name;
 }
 
-PlotReport WritePlots(const std::string& results_dir) {
-  const fs::path dir(results_dir);
-  const fs::path plots = dir / "plots";
-  fs::create_directories(plots);
-  const CsvTable summary = ReadCsvTable((dir / "summary.csv").string());
-  const CsvTable episodes = ReadCsvTable((dir / "episodes.csv").string());
-  const int s_config = summary.Need("config"), s_target = summary.Need("target");
+namespace {
 
+// sr_spl.dat and sr_spl.gp from the summary; the configurations of its "all"
+// rows, in its order.
+std::vector<std::string> SrSplPlot(const CsvTable& summary, int s_config, int s_target, const fs::path& plots,
+                                   const std::string& results_dir) {
   // SR and SPL per configuration (the "all" rows), in percent.
   std::string bars = "# config sr sr_lo sr_hi spl spl_lo spl_hi (percent; 95% bootstrap intervals)\n";
   std::vector<std::string> configs;
@@ -167,7 +165,11 @@ PlotReport WritePlots(const std::string& results_dir) {
       "plot 'sr_spl.dat' using 2:3:4:xtic(1) title 'SR' lc rgb '#3c78b4', \\\n"
       "     '' using 5:6:7 title 'SPL' lc rgb '#e69632'\n";
   scenes::WriteFileAtomic((plots / "sr_spl.gp").string(), gp);
+  return configs;
+}
 
+// spl_d0.dat, spl_d0_bins.dat and spl_d0.gp: the episodes' SPL against d0.
+void SplD0Plot(const CsvTable& episodes, const std::vector<std::string>& configs, const fs::path& plots) {
   // SPL against d0: points per configuration, and the means of 2 m bins.
   std::map<std::string, std::vector<std::pair<double, double>>> points;
   const int e_config = episodes.Need("config"), e_d0 = episodes.Need("d0"), e_spl = episodes.Need("spl");
@@ -211,40 +213,41 @@ PlotReport WritePlots(const std::string& results_dir) {
       "set yrange [-0.02:1.02]\nset grid\nset key top right noenhanced\n" +
       (block > 0 ? plot + "\n" : "plot NaN notitle\n");
   scenes::WriteFileAtomic((plots / "spl_d0.gp").string(), gp2);
+}
 
+// suc_epp.dat and suc_epp.gp where a configuration keeps a room map (its
+// summary rows have suc and epp); adds the plot to `names` when written.
+void SucEppPlot(const CsvTable& summary, int s_config, int s_target, const fs::path& plots,
+                std::vector<std::string>& names) {
   // SUC and EPP per configuration that keeps a room map (the "all" rows).
-  std::vector<std::string> names = {"sr_spl", "spl_d0"};
-  {
-    const int suc = summary.Column("suc"), epp = summary.Column("epp");
-    std::string room = "# config suc epp (percent; policies with a room map)\n";
-    int with = 0;
-    if (suc >= 0 && epp >= 0) {
-      for (const auto& f : summary.rows) {
-        if (f[s_target] != "all" || f[suc].empty() || f[epp].empty()) continue;
-        room += GpString(f[s_config]) + " " + Pct(f[suc]) + " " + Pct(f[epp]) + "\n";
-        ++with;
-      }
-    }
-    if (with > 0) {
-      scenes::WriteFileAtomic((plots / "suc_epp.dat").string(), room);
-      scenes::WriteFileAtomic((plots / "suc_epp.gp").string(),
-                              ScriptHead("suc_epp", "SUC and EPP per configuration with a room map") +
-                                  "set title 'Room maps: SUC and EPP per configuration (episode ends)'\n"
-                                  "set ylabel 'percent'\nset yrange [0:100]\nset grid ytics\n"
-                                  "set style data histogram\nset style histogram clustered gap 2\n"
-                                  "set style fill solid 0.75 border -1\nset boxwidth 0.9\nset key top right\n"
-                                  "set xtics noenhanced rotate by -30\n"
-                                  "plot 'suc_epp.dat' using 2:xtic(1) title 'SUC' lc rgb '#50a050', \\\n"
-                                  "     '' using 3 title 'EPP' lc rgb '#8c64b4'\n");
-      names.push_back("suc_epp");
+  const int suc = summary.Column("suc"), epp = summary.Column("epp");
+  std::string room = "# config suc epp (percent; policies with a room map)\n";
+  int with = 0;
+  if (suc >= 0 && epp >= 0) {
+    for (const auto& f : summary.rows) {
+      if (f[s_target] != "all" || f[suc].empty() || f[epp].empty()) continue;
+      room += GpString(f[s_config]) + " " + Pct(f[suc]) + " " + Pct(f[epp]) + "\n";
+      ++with;
     }
   }
-
-  // Sweeps: SR and SPL against the swept value, a line a swept configuration with its 95% band.
-  if (fs::exists(dir / "sweeps.csv")) {
-    for (std::string& name : SweepPlots(ReadCsvTable((dir / "sweeps.csv").string()), plots)) names.push_back(std::move(name));
+  if (with > 0) {
+    scenes::WriteFileAtomic((plots / "suc_epp.dat").string(), room);
+    scenes::WriteFileAtomic((plots / "suc_epp.gp").string(),
+                            ScriptHead("suc_epp", "SUC and EPP per configuration with a room map") +
+                                "set title 'Room maps: SUC and EPP per configuration (episode ends)'\n"
+                                "set ylabel 'percent'\nset yrange [0:100]\nset grid ytics\n"
+                                "set style data histogram\nset style histogram clustered gap 2\n"
+                                "set style fill solid 0.75 border -1\nset boxwidth 0.9\nset key top right\n"
+                                "set xtics noenhanced rotate by -30\n"
+                                "plot 'suc_epp.dat' using 2:xtic(1) title 'SUC' lc rgb '#50a050', \\\n"
+                                "     '' using 3 title 'EPP' lc rgb '#8c64b4'\n");
+    names.push_back("suc_epp");
   }
+}
 
+// Each plot of `names` drawn by gnuplot (PNG and SVG), or a note where there
+// is no gnuplot.
+PlotReport DrawPlots(const std::vector<std::string>& names, const fs::path& plots) {
   PlotReport report;
   if (!HaveGnuplot()) {
     report.note = "gnuplot not found: the data and scripts are in " + plots.string();
@@ -269,6 +272,30 @@ PlotReport WritePlots(const std::string& results_dir) {
     fs::remove(plots / (std::string(name) + ".log"));
   }
   return report;
+}
+
+}  // namespace
+
+PlotReport WritePlots(const std::string& results_dir) {
+  const fs::path dir(results_dir);
+  const fs::path plots = dir / "plots";
+  fs::create_directories(plots);
+  const CsvTable summary = ReadCsvTable((dir / "summary.csv").string());
+  const CsvTable episodes = ReadCsvTable((dir / "episodes.csv").string());
+  const int s_config = summary.Need("config"), s_target = summary.Need("target");
+
+  const std::vector<std::string> configs = SrSplPlot(summary, s_config, s_target, plots, results_dir);
+  SplD0Plot(episodes, configs, plots);
+
+  std::vector<std::string> names = {"sr_spl", "spl_d0"};
+  SucEppPlot(summary, s_config, s_target, plots, names);
+
+  // Sweeps: SR and SPL against the swept value, a line a swept configuration with its 95% band.
+  if (fs::exists(dir / "sweeps.csv")) {
+    for (std::string& name : SweepPlots(ReadCsvTable((dir / "sweeps.csv").string()), plots)) names.push_back(std::move(name));
+  }
+
+  return DrawPlots(names, plots);
 }
 
 }  // namespace zsn::bench

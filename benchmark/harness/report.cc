@@ -26,8 +26,8 @@
 #include "scenes/dataset/recipe.h"
 #include "scenes/layout/file_io.h"
 #include "scenes/layout/layout_json.h"
-#include "sim/api/error.h"
-#include "sim/api/shipped.h"
+#include "core/error.h"
+#include "core/shipped.h"
 
 namespace zsn::bench {
 namespace {
@@ -606,30 +606,43 @@ std::string SectionsHtml(const std::vector<Section>& sections) {
   return h;
 }
 
-ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& options) {
-  const fs::path dir(results_dir);
+namespace {
+
+// What the report is made from: run.json (and its suite's name and data set)
+// and the results folder's tables (paired.csv and timing.csv where there).
+struct ReportInputs {
+  nlohmann::json run, suite;
+  std::string name, dataset;
+  Csv summary, episodes;
+  std::optional<Csv> paired, timing;
+};
+
+// The files of the results folder `dir` the report reads, or why it cannot be made.
+ReportInputs ReadReportInputs(const fs::path& dir, const std::string& results_dir) {
   const fs::path run_path = dir / "run.json";
   if (!fs::exists(run_path)) throw Error(results_dir + ": no run.json (not a results folder of zsonbench run)");
   if (!fs::exists(dir / "summary.csv") || !fs::exists(dir / "episodes.csv")) {
     throw Error(results_dir + ": no summary.csv or episodes.csv (the run has not finished: zsonbench run resumes it)");
   }
-  nlohmann::json run;
+  ReportInputs in;
   try {
-    run = nlohmann::json::parse(scenes::ReadFile(run_path.string()));
+    in.run = nlohmann::json::parse(scenes::ReadFile(run_path.string()));
   } catch (const nlohmann::json::exception& e) {
     throw FormatError(run_path.string() + ": " + e.what());
   }
-  const nlohmann::json suite = run.value("suite", nlohmann::json::object());
-  const std::string name = suite.value("name", dir.filename().string());
-  const std::string dataset = suite.value("dataset", "");
-  const Csv summary = ReadCsv(dir / "summary.csv");
-  const Csv episodes = ReadCsv(dir / "episodes.csv");
-  std::optional<Csv> paired, timing;
-  if (fs::exists(dir / "paired.csv")) paired = ReadCsv(dir / "paired.csv");
-  if (fs::exists(dir / "timing.csv")) timing = ReadCsv(dir / "timing.csv");
+  in.suite = in.run.value("suite", nlohmann::json::object());
+  in.name = in.suite.value("name", dir.filename().string());
+  in.dataset = in.suite.value("dataset", "");
+  in.summary = ReadCsv(dir / "summary.csv");
+  in.episodes = ReadCsv(dir / "episodes.csv");
+  if (fs::exists(dir / "paired.csv")) in.paired = ReadCsv(dir / "paired.csv");
+  if (fs::exists(dir / "timing.csv")) in.timing = ReadCsv(dir / "timing.csv");
+  return in;
+}
 
-  ReportFiles files;
-  std::vector<std::string> notes;
+// The plots the report shows, drawn first where missing (a note to `notes`
+// where they cannot be).
+std::vector<fs::path> ReportPlots(const fs::path& dir, const std::string& results_dir, std::vector<std::string>& notes) {
   // Plots: drawn when missing.
   bool sweep_plots = false;
   if (fs::exists(dir / "plots")) {
@@ -643,20 +656,33 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
   for (const char* plot : {"sr_spl", "spl_d0", "suc_epp"}) {
     if (fs::exists(dir / "plots" / (std::string(plot) + ".svg"))) svgs.push_back(dir / "plots" / (std::string(plot) + ".svg"));
   }
+  return svgs;
+}
 
-  const std::vector<Section> controls = ControlSections(dir);
-  // Every table marks the upper bounds (the summary in its own way).
-  const std::map<std::string, std::string> privileged = PrivilegedConfigs(summary);
-  const Table summary_table = SummaryTable(summary);
-  Table category_table = CategoryTable(summary), worst = WorstCases(episodes, timing ? &*timing : nullptr);
-  Table episode_table = EpisodeTable(episodes);
+// The report's tables, the upper bounds marked in each.
+struct ReportTables {
+  std::vector<Section> controls;
+  Table summary_table, category_table, worst, episode_table;
   std::optional<Table> paired_table;
-  if (paired && !paired->rows.empty()) paired_table = PairedTable(*paired);
-  const std::vector<ApproachSummary> approach = SummariseApproach(episodes);
-  Table failures_table = FromText(FailuresTable(approach)), approach_table = FromText(ApproachTable(approach));
-  for (Table* t : {&category_table, &worst, &episode_table, &failures_table, &approach_table}) MarkPrivileged(*t, privileged);
-  if (paired_table) MarkPrivileged(*paired_table, privileged);
+  std::vector<ApproachSummary> approach;
+  Table failures_table, approach_table;
   PaperSection paper;
+};
+
+// The tables of the report from its inputs and the files of `dir`.
+ReportTables MakeReportTables(const fs::path& dir, const ReportInputs& in, const ReportOptions& options) {
+  ReportTables t;
+  t.controls = ControlSections(dir);
+  // Every table marks the upper bounds (the summary in its own way).
+  const std::map<std::string, std::string> privileged = PrivilegedConfigs(in.summary);
+  t.summary_table = SummaryTable(in.summary);
+  t.category_table = CategoryTable(in.summary), t.worst = WorstCases(in.episodes, in.timing ? &*in.timing : nullptr);
+  t.episode_table = EpisodeTable(in.episodes);
+  if (in.paired && !in.paired->rows.empty()) t.paired_table = PairedTable(*in.paired);
+  t.approach = SummariseApproach(in.episodes);
+  t.failures_table = FromText(FailuresTable(t.approach)), t.approach_table = FromText(ApproachTable(t.approach));
+  for (Table* x : {&t.category_table, &t.worst, &t.episode_table, &t.failures_table, &t.approach_table}) MarkPrivileged(*x, privileged);
+  if (t.paired_table) MarkPrivileged(*t.paired_table, privileged);
   if (!options.paper_tables.empty()) {
     const std::string path = api::ShippedPath(options.paper_tables);
     nlohmann::json tables;
@@ -665,24 +691,49 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
     } catch (const nlohmann::json::exception& e) {
       throw FormatError(path + ": " + e.what());
     }
-    const uint64_t seed = suite.value("seed", uint64_t{0}) + 11;  // the bootstrap seed paired.csv used
-    paper = PaperTables(tables, summary, scenes::ReadFile((dir / "episodes.csv").string()), (dir / "episodes.csv").string(), seed);
+    const uint64_t seed = in.suite.value("seed", uint64_t{0}) + 11;  // the bootstrap seed paired.csv used
+    t.paper = PaperTables(tables, in.summary, scenes::ReadFile((dir / "episodes.csv").string()), (dir / "episodes.csv").string(), seed);
   }
+  return t;
+}
 
+// The trajectory pictures of the rows of episodes.csv: their poses
+// (trajectories.jsonl) on their houses' layouts.
+struct TrajectoryPictures {
+  const Csv& episodes;
+  std::map<RowKey, std::vector<cv::Point2d>> trajectories;
+  Houses houses;
+  int config_col, id_col, scene_col;
+  std::vector<std::string> configs;  // in the order of episodes.csv
+  std::string common;                // the first episode every configuration ran; empty when none
+
+  // A row's picture; none without its poses or its house's layout.
+  std::optional<cv::Mat> Of(const std::vector<std::string>& row) {
+    const auto t = trajectories.find({row[config_col], row[id_col]});
+    if (t == trajectories.end() || t->second.empty()) return std::nullopt;
+    const scenes::Layout* layout = houses.Get(row[scene_col]);
+    if (!layout) return std::nullopt;
+    return TrajectoryPicture(*layout, episodes.header, row, t->second, nullptr, SightingMarks(episodes.header, row));
+  }
+};
+
+// The trajectory pictures of the results folder `dir`, whose houses are
+// those of its data set.
+TrajectoryPictures ReadTrajectoryPictures(const fs::path& dir, const ReportInputs& in, const ReportOptions& options) {
   // Trajectory pictures: one per configuration on the first episode every
   // configuration ran (report.md), and one per row in the page.
-  const auto trajectories = ReadTrajectories(dir / "trajectories.jsonl");
+  auto trajectories = ReadTrajectories(dir / "trajectories.jsonl");
   const std::string cache = options.cache_dir.empty() ? scenes::DefaultCacheDir() : options.cache_dir;
-  Houses houses(dataset.empty() ? std::string() : scenes::DatasetFolder(dataset, cache));
-  const int config_col = episodes.Need("config"), id_col = episodes.Need("episode_id"), scene_col = episodes.Need("scene");
+  Houses houses(in.dataset.empty() ? std::string() : scenes::DatasetFolder(in.dataset, cache));
+  const int config_col = in.episodes.Need("config"), id_col = in.episodes.Need("episode_id"), scene_col = in.episodes.Need("scene");
   std::vector<std::string> configs;
   std::map<std::string, std::set<std::string>> ran;
-  for (const auto& r : episodes.rows) {
+  for (const auto& r : in.episodes.rows) {
     if (!ran.count(r[config_col])) configs.push_back(r[config_col]);
     ran[r[config_col]].insert(r[id_col]);
   }
   std::string common;
-  for (const auto& r : episodes.rows) {
+  for (const auto& r : in.episodes.rows) {
     bool all = true;
     for (const std::string& c : configs) all = all && ran[c].count(r[id_col]);
     if (all) {
@@ -690,143 +741,185 @@ ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& opt
       break;
     }
   }
-  auto picture = [&](const std::vector<std::string>& row) -> std::optional<cv::Mat> {
-    const auto t = trajectories.find({row[config_col], row[id_col]});
-    if (t == trajectories.end() || t->second.empty()) return std::nullopt;
-    const scenes::Layout* layout = houses.Get(row[scene_col]);
-    if (!layout) return std::nullopt;
-    return TrajectoryPicture(*layout, episodes.header, row, t->second, nullptr, SightingMarks(episodes.header, row));
-  };
+  return TrajectoryPictures{in.episodes, std::move(trajectories), std::move(houses), config_col, id_col, scene_col,
+                            std::move(configs), std::move(common)};
+}
+
+// report.md's pictures: one per configuration on the episode every one ran,
+// written under report/; their (configuration, relative path).
+std::vector<std::pair<std::string, std::string>> WriteCommonPictures(const fs::path& dir, TrajectoryPictures& p,
+                                                                     ReportFiles& files, std::vector<std::string>& notes) {
   std::vector<std::pair<std::string, std::string>> md_pictures;  // (configuration, relative path)
-  if (trajectories.empty()) notes.push_back("no trajectory pictures: the folder has no trajectories.jsonl");
-  if (!common.empty()) {
-    for (const auto& r : episodes.rows) {
-      if (r[id_col] != common) continue;
-      const std::optional<cv::Mat> img = picture(r);
+  if (p.trajectories.empty()) notes.push_back("no trajectory pictures: the folder has no trajectories.jsonl");
+  if (!p.common.empty()) {
+    for (const auto& r : p.episodes.rows) {
+      if (r[p.id_col] != p.common) continue;
+      const std::optional<cv::Mat> img = p.Of(r);
       if (!img) continue;
       fs::create_directories(dir / "report");
-      const std::string rel = "report/" + SafeName(r[config_col]) + "__" + SafeName(common) + ".png";
+      const std::string rel = "report/" + SafeName(r[p.config_col]) + "__" + SafeName(p.common) + ".png";
       const std::vector<unsigned char> png = Png(*img, rel);
       scenes::WriteFileAtomic((dir / rel).string(), std::string(png.begin(), png.end()));
       files.pictures.push_back((dir / rel).string());
-      md_pictures.push_back({r[config_col], rel});
+      md_pictures.push_back({r[p.config_col], rel});
     }
   }
+  return md_pictures;
+}
 
-  // report.md
-  std::string md = "# Results: " + name + "\n\n";
-  md += "Made by `zsonbench report " + results_dir + "` from the files of the folder. Data set `" + dataset + "`, " +
-        std::to_string(episodes.rows.size()) + " rows, " + std::to_string(configs.size()) + " configurations; revision `" +
-        run.value("git_revision", std::string("?")) + "`, " + std::to_string(run.value("workers", 0)) + " workers on `" +
-        run.value("host", std::string("?")) + "`.\n\n";
+// report.md's text; the note of houses without scene files to `notes`.
+std::string ReportMarkdown(const std::string& results_dir, const ReportInputs& in, const ReportTables& t,
+                           const std::vector<fs::path>& svgs, const TrajectoryPictures& p,
+                           const std::vector<std::pair<std::string, std::string>>& md_pictures,
+                           std::vector<std::string>& notes) {
+  std::string md = "# Results: " + in.name + "\n\n";
+  md += "Made by `zsonbench report " + results_dir + "` from the files of the folder. Data set `" + in.dataset + "`, " +
+        std::to_string(in.episodes.rows.size()) + " rows, " + std::to_string(p.configs.size()) + " configurations; revision `" +
+        in.run.value("git_revision", std::string("?")) + "`, " + std::to_string(in.run.value("workers", 0)) + " workers on `" +
+        in.run.value("host", std::string("?")) + "`.\n\n";
   md += "## Summary\n\nMeans with 95% bootstrap intervals over houses (the episodes of a house resampled together); SUC and EPP "
         "for policies that keep a room map.\n\n" +
-        Markdown(summary_table) + "\n";
-  if (paired_table) {
+        Markdown(t.summary_table) + "\n";
+  if (t.paired_table) {
     md += "## Paired differences\n\nEach configuration minus the reference on the episodes both ran (percentage points; "
           "paired bootstrap 95% intervals over houses; McNemar's exact test on success as a second opinion). \"Can it "
           "tell\": \"differs\" where the interval lies clear of 0, else \"cannot tell\" with the minimum detectable "
           "difference (80% power at the 5% level, from the observed discordance and the clustering by house): a true "
           "difference below it would often go unseen, so a tie there is no evidence of no effect.\n\n" +
-          Markdown(*paired_table) + "\n";
+          Markdown(*t.paired_table) + "\n";
   }
-  if (!paper.tables.empty()) {
+  if (!t.paper.tables.empty()) {
     md += "## Beside the paper\n\nOur rows (95% bootstrap intervals) beside the paper's (its HM3D and MP3D numbers; " +
           std::string("benchmark/paper/tables.json). The houses, sensor, detector and models differ (docs/), so the ") +
           "orderings are what can reproduce, not the numbers.\n\n";
-    for (const auto& [title, table] : paper.tables) md += "### " + title + "\n\n" + Markdown(table) + "\n";
-    if (!paper.orderings.empty()) {
+    for (const auto& [title, table] : t.paper.tables) md += "### " + title + "\n\n" + Markdown(table) + "\n";
+    if (!t.paper.orderings.empty()) {
       md += "### The paper's orderings\n\n";
-      for (const std::string& o : paper.orderings) md += "- " + o + "\n";
+      for (const std::string& o : t.paper.orderings) md += "- " + o + "\n";
       md += "\n";
     }
   }
-  md += SectionsMarkdown(controls);
-  md += "## Worst cases\n\n" + Markdown(worst) + "\n";
-  if (!approach.empty()) {
-    md += std::string("## Why episodes failed\n\n") + kFailuresText + "\n\n" + Markdown(failures_table) + "\n";
-    md += std::string("## After the target is seen\n\n") + kApproachText + "\n\n" + Markdown(approach_table) + "\n";
+  md += SectionsMarkdown(t.controls);
+  md += "## Worst cases\n\n" + Markdown(t.worst) + "\n";
+  if (!t.approach.empty()) {
+    md += std::string("## Why episodes failed\n\n") + kFailuresText + "\n\n" + Markdown(t.failures_table) + "\n";
+    md += std::string("## After the target is seen\n\n") + kApproachText + "\n\n" + Markdown(t.approach_table) + "\n";
   }
-  md += "## Per target category\n\n" + Markdown(category_table) + "\n";
+  md += "## Per target category\n\n" + Markdown(t.category_table) + "\n";
   if (!svgs.empty()) {
     md += "## Plots\n\n";
     for (const fs::path& s : svgs) md += "![" + s.stem().string() + "](plots/" + s.stem().string() + ".png)\n\n";
   }
   if (!md_pictures.empty()) {
-    md += "## Trajectories on episode " + common + "\n\n";
+    md += "## Trajectories on episode " + p.common + "\n\n";
     for (const auto& [c, rel] : md_pictures) md += "**" + c + "**\n\n![" + c + "](" + rel + ")\n\n";
   }
-  if (!houses.missing().empty()) {
-    notes.push_back("no trajectory pictures for the rows of " + std::to_string(houses.missing().size()) +
-                    " houses whose scene files are not here (first: " + *houses.missing().begin() +
-                    "; make them with zsonbench scenes build " + dataset + ")");
+  if (!p.houses.missing().empty()) {
+    notes.push_back("no trajectory pictures for the rows of " + std::to_string(p.houses.missing().size()) +
+                    " houses whose scene files are not here (first: " + *p.houses.missing().begin() +
+                    "; make them with zsonbench scenes build " + in.dataset + ")");
   }
   for (const std::string& n : notes) md += "_" + n + "_\n\n";
+  return md;
+}
+
+// The page's trajectory cell of each row of episodes.csv (a JPEG inline, at
+// most options.max_pictures of them); the count embedded to `files`.
+std::vector<std::string> EpisodeCells(TrajectoryPictures& p, const ReportOptions& options, ReportFiles& files) {
+  std::vector<std::string> cells;
+  int embedded = 0;
+  for (const auto& r : p.episodes.rows) {
+    std::string cell;
+    if (embedded < options.max_pictures) {
+      if (std::optional<cv::Mat> img = p.Of(r)) {
+        if (options.thumbnail_width > 0 && img->cols > options.thumbnail_width * 2) {
+          const double f = 2.0 * options.thumbnail_width / img->cols;  // twice the shown width: sharp when enlarged
+          cv::resize(*img, *img, cv::Size(), f, f, cv::INTER_AREA);
+        }
+        std::vector<unsigned char> jpeg;
+        if (!cv::imencode(".jpg", *img, jpeg, {cv::IMWRITE_JPEG_QUALITY, 80})) throw IoError(r[p.id_col] + ": JPEG encoding failed");
+        cell = "<img class=\"traj\" loading=\"lazy\" alt=\"trajectory of " + Escape(r[p.config_col] + " " + r[p.id_col]) +
+               "\" src=\"data:image/jpeg;base64," + agent::reasoning::Base64(jpeg) + "\">";
+        ++embedded;
+      }
+    } else if (embedded == options.max_pictures) {
+      cell = "(picture left out: at most " + std::to_string(options.max_pictures) + ")";
+    }
+    cells.push_back(cell);
+  }
+  files.embedded_pictures = embedded;
+  return cells;
+}
+
+// report.html: the page with the tables, the plots inline and the episodes
+// with their pictures.
+std::string ReportHtml(const ReportInputs& in, const ReportTables& t, const std::vector<fs::path>& svgs,
+                       TrajectoryPictures& p, const std::vector<std::string>& notes, const ReportOptions& options,
+                       ReportFiles& files) {
+  std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + Escape(in.name) +
+                  " - zsonbench report</title><style>" + kStyle + "</style><script>" + kErrorScript +
+                  "</script></head><body>\n";
+  h += "<h1>Results: " + Escape(in.name) + "</h1>\n<p>Data set <code>" + Escape(in.dataset) + "</code>, " +
+       std::to_string(in.episodes.rows.size()) + " rows, " + std::to_string(p.configs.size()) + " configurations; revision <code>" +
+       Escape(in.run.value("git_revision", std::string("?"))) + "</code>, " + std::to_string(in.run.value("workers", 0)) +
+       " workers. Click a column's title to sort.</p>\n";
+  h += "<h2>Summary</h2><p>Means with 95% bootstrap intervals over houses.</p>\n" + Html(t.summary_table, "summary");
+  if (t.paired_table) {
+    h += "<h2>Paired differences</h2><p>Each configuration minus the reference on the episodes both ran (percentage "
+         "points; paired bootstrap 95% intervals over houses; McNemar's exact test on success; \"cannot tell\" below the "
+         "minimum detectable difference, 80% power at the 5% level).</p>\n" +
+         Html(*t.paired_table, "paired");
+  }
+  if (!t.paper.tables.empty()) {
+    h += "<h2>Beside the paper</h2><p>Our rows (95% bootstrap intervals) beside the paper's HM3D and MP3D numbers; the "
+         "houses, sensor, detector and models differ, so the orderings are what can reproduce.</p>\n";
+    int k = 0;
+    for (const auto& [title, table] : t.paper.tables) h += "<h3>" + Escape(title) + "</h3>\n" + Html(table, "paper" + std::to_string(k++));
+    if (!t.paper.orderings.empty()) {
+      h += "<h3>The paper's orderings</h3><ul>\n";
+      for (const std::string& o : t.paper.orderings) h += "<li>" + Escape(o) + "</li>\n";
+      h += "</ul>\n";
+    }
+  }
+  h += SectionsHtml(t.controls);
+  h += "<h2>Worst cases</h2>\n" + Html(t.worst, "worst");
+  if (!t.approach.empty()) {
+    h += "<h2>Why episodes failed</h2><p>" + Escape(kFailuresText) + "</p>\n" + Html(t.failures_table, "failures");
+    h += "<h2>After the target is seen</h2><p>" + Escape(kApproachText) + "</p>\n" + Html(t.approach_table, "approach");
+  }
+  h += "<h2>Per target category</h2>\n" + Html(t.category_table, "categories");
+  if (!svgs.empty()) {
+    h += "<h2>Plots</h2>\n";
+    for (const fs::path& s : svgs) h += "<div class=\"plot\">" + InlineSvg(s) + "</div>\n";
+  }
+  const std::vector<std::string> cells = EpisodeCells(p, options, files);
+  h += "<h2>Episodes</h2>\n" + Html(t.episode_table, "episodes", cells, "trajectory");
+  for (const std::string& n : notes) h += "<p><em>" + Escape(n) + "</em></p>\n";
+  h += "<script>" + std::string(kScript) + "</script>\n</body></html>\n";
+  return h;
+}
+
+}  // namespace
+
+ReportFiles WriteReport(const std::string& results_dir, const ReportOptions& options) {
+  const fs::path dir(results_dir);
+  const ReportInputs in = ReadReportInputs(dir, results_dir);
+
+  ReportFiles files;
+  std::vector<std::string> notes;
+  const std::vector<fs::path> svgs = ReportPlots(dir, results_dir, notes);
+
+  const ReportTables t = MakeReportTables(dir, in, options);
+
+  TrajectoryPictures p = ReadTrajectoryPictures(dir, in, options);
+  const std::vector<std::pair<std::string, std::string>> md_pictures = WriteCommonPictures(dir, p, files, notes);
+
+  const std::string md = ReportMarkdown(results_dir, in, t, svgs, p, md_pictures, notes);
   files.markdown = (dir / "report.md").string();
   scenes::WriteFileAtomic(files.markdown, md);
 
   if (options.html) {
-    std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + Escape(name) +
-                    " - zsonbench report</title><style>" + kStyle + "</style><script>" + kErrorScript +
-                    "</script></head><body>\n";
-    h += "<h1>Results: " + Escape(name) + "</h1>\n<p>Data set <code>" + Escape(dataset) + "</code>, " +
-         std::to_string(episodes.rows.size()) + " rows, " + std::to_string(configs.size()) + " configurations; revision <code>" +
-         Escape(run.value("git_revision", std::string("?"))) + "</code>, " + std::to_string(run.value("workers", 0)) +
-         " workers. Click a column's title to sort.</p>\n";
-    h += "<h2>Summary</h2><p>Means with 95% bootstrap intervals over houses.</p>\n" + Html(summary_table, "summary");
-    if (paired_table) {
-      h += "<h2>Paired differences</h2><p>Each configuration minus the reference on the episodes both ran (percentage "
-           "points; paired bootstrap 95% intervals over houses; McNemar's exact test on success; \"cannot tell\" below the "
-           "minimum detectable difference, 80% power at the 5% level).</p>\n" +
-           Html(*paired_table, "paired");
-    }
-    if (!paper.tables.empty()) {
-      h += "<h2>Beside the paper</h2><p>Our rows (95% bootstrap intervals) beside the paper's HM3D and MP3D numbers; the "
-           "houses, sensor, detector and models differ, so the orderings are what can reproduce.</p>\n";
-      int k = 0;
-      for (const auto& [title, table] : paper.tables) h += "<h3>" + Escape(title) + "</h3>\n" + Html(table, "paper" + std::to_string(k++));
-      if (!paper.orderings.empty()) {
-        h += "<h3>The paper's orderings</h3><ul>\n";
-        for (const std::string& o : paper.orderings) h += "<li>" + Escape(o) + "</li>\n";
-        h += "</ul>\n";
-      }
-    }
-    h += SectionsHtml(controls);
-    h += "<h2>Worst cases</h2>\n" + Html(worst, "worst");
-    if (!approach.empty()) {
-      h += "<h2>Why episodes failed</h2><p>" + Escape(kFailuresText) + "</p>\n" + Html(failures_table, "failures");
-      h += "<h2>After the target is seen</h2><p>" + Escape(kApproachText) + "</p>\n" + Html(approach_table, "approach");
-    }
-    h += "<h2>Per target category</h2>\n" + Html(category_table, "categories");
-    if (!svgs.empty()) {
-      h += "<h2>Plots</h2>\n";
-      for (const fs::path& s : svgs) h += "<div class=\"plot\">" + InlineSvg(s) + "</div>\n";
-    }
-    std::vector<std::string> cells;
-    int embedded = 0;
-    for (const auto& r : episodes.rows) {
-      std::string cell;
-      if (embedded < options.max_pictures) {
-        if (std::optional<cv::Mat> img = picture(r)) {
-          if (options.thumbnail_width > 0 && img->cols > options.thumbnail_width * 2) {
-            const double f = 2.0 * options.thumbnail_width / img->cols;  // twice the shown width: sharp when enlarged
-            cv::resize(*img, *img, cv::Size(), f, f, cv::INTER_AREA);
-          }
-          std::vector<unsigned char> jpeg;
-          if (!cv::imencode(".jpg", *img, jpeg, {cv::IMWRITE_JPEG_QUALITY, 80})) throw IoError(r[id_col] + ": JPEG encoding failed");
-          cell = "<img class=\"traj\" loading=\"lazy\" alt=\"trajectory of " + Escape(r[config_col] + " " + r[id_col]) +
-                 "\" src=\"data:image/jpeg;base64," + agent::reasoning::Base64(jpeg) + "\">";
-          ++embedded;
-        }
-      } else if (embedded == options.max_pictures) {
-        cell = "(picture left out: at most " + std::to_string(options.max_pictures) + ")";
-      }
-      cells.push_back(cell);
-    }
-    files.embedded_pictures = embedded;
-    h += "<h2>Episodes</h2>\n" + Html(episode_table, "episodes", cells, "trajectory");
-    for (const std::string& n : notes) h += "<p><em>" + Escape(n) + "</em></p>\n";
-    h += "<script>" + std::string(kScript) + "</script>\n</body></html>\n";
+    const std::string h = ReportHtml(in, t, svgs, p, notes, options, files);
     files.html = (dir / "report.html").string();
     scenes::WriteFileAtomic(files.html, h);
   }

@@ -28,7 +28,7 @@
 #include "scenes/mesh/scene_file.h"
 #include "sim/physics/robot_world.h"
 #include "sim/render/renderer.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 #ifndef ZSN_VERSION
 #define ZSN_VERSION "unknown"

@@ -5,7 +5,7 @@
 
 #include "agent/policies/policy.h"
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::bench {
 namespace {

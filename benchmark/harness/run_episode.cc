@@ -6,7 +6,7 @@
 #include <exception>
 
 #include "benchmark/harness/coverage.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "sim/env/env.h"
 
 namespace zsn::bench {

@@ -20,7 +20,7 @@
 #include "benchmark/harness/suite_run.h"
 #include "scenes/dataset/recipe.h"
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "sim/env/episode.h"
 
 namespace zsn::bench {

@@ -11,8 +11,8 @@
 
 #include "agent/policies/policy.h"
 #include "benchmark/harness/oracles.h"
-#include "sim/api/error.h"
-#include "sim/api/file_io.h"
+#include "core/error.h"
+#include "core/file_io.h"
 
 namespace zsn::bench {
 namespace {
@@ -325,6 +325,105 @@ const toml::array* SweepTables(const toml::table& root, const std::string& path)
   return a;
 }
 
+// The [suite] table's `seeds` into `s` (none: `s.seeds` stays empty).
+void ReadSeeds(const toml::table& t, const std::string& w, Suite& s) {
+  if (const toml::node* seeds = t.get("seeds")) {
+    const toml::array* a = seeds->as_array();
+    if (!a || a->empty()) throw FormatError(w + ".seeds: expected a list of whole numbers, such as [0, 1, 2]");
+    std::set<uint64_t> seen;
+    for (size_t i = 0; i < a->size(); ++i) {
+      const std::optional<int64_t> v = a->get(i)->value<int64_t>();
+      if (!v || *v < 0 || !a->get(i)->is_integer()) {
+        throw FormatError(w + ".seeds[" + std::to_string(i) + "]: expected a whole number >= 0");
+      }
+      if (!seen.insert(static_cast<uint64_t>(*v)).second) {
+        throw FormatError(w + ".seeds: " + std::to_string(*v) + " is listed twice");
+      }
+      s.seeds.push_back(static_cast<uint64_t>(*v));
+    }
+  }
+}
+
+// The [suite] table's settings into `s` (all but `configs`), checked.
+void ReadSuiteSettings(const toml::table& t, const std::string& w, Suite& s) {
+  CheckKeys(t, w, {"name", "dataset", "episodes", "limit", "seed", "seeds", "max_steps", "success_distance",
+                   "detector", "detector_recall", "detector_false_positives", "detector_confusion", "reference",
+                   "configs"});
+  s.name = String(t, "name", w, true);
+  api::CheckInsidePath(s.name, w + ".name");  // results/<name>
+  if (s.name.find('/') != std::string::npos) throw FormatError(w + ".name: '" + s.name + "' holds a '/'; expected one name");
+  s.dataset = String(t, "dataset", w, true);
+  if (const std::string e = String(t, "episodes", w, false); !e.empty()) s.episodes = e;
+  api::CheckInsidePath(s.episodes, w + ".episodes");
+  s.reference = String(t, "reference", w, false);
+  s.limit = static_cast<int>(Whole(t, "limit", w, 0, 0, 100000000));
+  s.seed = static_cast<uint64_t>(Whole(t, "seed", w, 0, 0, std::numeric_limits<int64_t>::max()));
+  ReadSeeds(t, w, s);
+  s.max_steps = static_cast<int>(Whole(t, "max_steps", w, 500, 1, 10000000));
+  s.success_distance = Number(t, "success_distance", w, 0.1);
+  {
+    const DetectorChoice d = ReadDetector(t, w);
+    if (!d.preset.empty()) s.detector = *sim::DetectorPreset(d.preset);
+    ApplyDetectorNumbers(s.detector, d.numbers);
+    if (s.detector.ideal) {
+      throw FormatError(w + ".detector: the ideal detector is privileged: give it to a configuration (oracle = \"detector\")");
+    }
+  }
+  if (s.max_steps <= 0) throw FormatError(w + ".max_steps: expected a positive number");
+  if (s.success_distance <= 0) throw FormatError(w + ".success_distance: expected a positive number");
+}
+
+// A [[config]] row's [config.params] into `sc`: numbers (finite) and strings.
+void ReadConfigParams(const toml::table& c, const std::string& cw, SuiteConfig& sc) {
+  const toml::node* params = c.get("params");
+  if (params && !params->is_table()) throw FormatError(cw + ".params: expected a table ([config.params])");
+  if (const toml::table* p = params ? params->as_table() : nullptr) {
+    for (const auto& [key, value] : *p) {
+      if (value.is_number()) {
+        const double v = value.value<double>().value();
+        if (!std::isfinite(v)) throw FormatError(cw + ".params." + std::string(key.str()) + ": expected a finite number");
+        sc.params[std::string(key.str())] = v;
+      } else if (value.is_string()) {
+        sc.params[std::string(key.str())] = value.as_string()->get();
+      } else {
+        throw FormatError(cw + ".params." + std::string(key.str()) + ": expected a number or a string");
+      }
+    }
+  }
+}
+
+// The [[config]] rows of `path` (null: none), checked, after those already in
+// `s`; `names` holds the names taken and gains each row's.
+void ReadConfigRows(const toml::array* configs, const std::string& path, std::set<std::string>& names, Suite& s) {
+  for (size_t i = 0; configs && i < configs->size(); ++i) {
+    const std::string cw = path + ": config[" + std::to_string(i) + "]";
+    const toml::table* c = configs->get(i)->as_table();
+    if (!c) throw FormatError(cw + ": expected a table");
+    CheckKeys(*c, cw, {"name", "policy", "params", "max_steps", "detector", "detector_recall", "detector_false_positives",
+                       "detector_confusion", "oracle", "bounds"});
+    SuiteConfig sc;
+    sc.name = String(*c, "name", cw, true);
+    sc.policy = String(*c, "policy", cw, true);
+    if (!names.insert(sc.name).second) throw FormatError(cw + ".name: duplicate configuration '" + sc.name + "'");
+    ReadConfigParams(*c, cw, sc);
+    ReadConfigSettings(*c, cw, sc);
+    CheckConfig(sc, cw);
+    s.configs.push_back(std::move(sc));
+  }
+}
+
+// Every `bounds` of the suite names one of its configurations, an unprivileged one.
+void CheckBounds(const Suite& s, const std::string& path) {
+  for (const SuiteConfig& c : s.configs) {
+    if (c.bounds.empty()) continue;
+    const auto b = std::find_if(s.configs.begin(), s.configs.end(), [&](const SuiteConfig& x) { return x.name == c.bounds; });
+    if (b == s.configs.end()) throw FormatError(path + ": config '" + c.name + "'.bounds: no configuration named '" + c.bounds + "'");
+    if (b->privileged()) {
+      throw FormatError(path + ": config '" + c.name + "'.bounds: '" + c.bounds + "' is privileged; an upper bound bounds an agent");
+    }
+  }
+}
+
 // `taken_by`: the suite ("FILE: suite") whose `configs` names this file, which
 // may not name a third; empty for a suite read on its own.
 Suite Parse(const std::string& text, const std::string& path, const std::string& taken_by) {
@@ -340,45 +439,7 @@ Suite Parse(const std::string& text, const std::string& path, const std::string&
   const toml::table* t = root["suite"].as_table();
   if (!t) throw FormatError(path + ": missing table [suite]");
   const std::string w = path + ": suite";
-  CheckKeys(*t, w, {"name", "dataset", "episodes", "limit", "seed", "seeds", "max_steps", "success_distance",
-                    "detector", "detector_recall", "detector_false_positives", "detector_confusion", "reference",
-                    "configs"});
-  s.name = String(*t, "name", w, true);
-  api::CheckInsidePath(s.name, w + ".name");  // results/<name>
-  if (s.name.find('/') != std::string::npos) throw FormatError(w + ".name: '" + s.name + "' holds a '/'; expected one name");
-  s.dataset = String(*t, "dataset", w, true);
-  if (const std::string e = String(*t, "episodes", w, false); !e.empty()) s.episodes = e;
-  api::CheckInsidePath(s.episodes, w + ".episodes");
-  s.reference = String(*t, "reference", w, false);
-  s.limit = static_cast<int>(Whole(*t, "limit", w, 0, 0, 100000000));
-  s.seed = static_cast<uint64_t>(Whole(*t, "seed", w, 0, 0, std::numeric_limits<int64_t>::max()));
-  if (const toml::node* seeds = t->get("seeds")) {
-    const toml::array* a = seeds->as_array();
-    if (!a || a->empty()) throw FormatError(w + ".seeds: expected a list of whole numbers, such as [0, 1, 2]");
-    std::set<uint64_t> seen;
-    for (size_t i = 0; i < a->size(); ++i) {
-      const std::optional<int64_t> v = a->get(i)->value<int64_t>();
-      if (!v || *v < 0 || !a->get(i)->is_integer()) {
-        throw FormatError(w + ".seeds[" + std::to_string(i) + "]: expected a whole number >= 0");
-      }
-      if (!seen.insert(static_cast<uint64_t>(*v)).second) {
-        throw FormatError(w + ".seeds: " + std::to_string(*v) + " is listed twice");
-      }
-      s.seeds.push_back(static_cast<uint64_t>(*v));
-    }
-  }
-  s.max_steps = static_cast<int>(Whole(*t, "max_steps", w, 500, 1, 10000000));
-  s.success_distance = Number(*t, "success_distance", w, 0.1);
-  {
-    const DetectorChoice d = ReadDetector(*t, w);
-    if (!d.preset.empty()) s.detector = *sim::DetectorPreset(d.preset);
-    ApplyDetectorNumbers(s.detector, d.numbers);
-    if (s.detector.ideal) {
-      throw FormatError(w + ".detector: the ideal detector is privileged: give it to a configuration (oracle = \"detector\")");
-    }
-  }
-  if (s.max_steps <= 0) throw FormatError(w + ".max_steps: expected a positive number");
-  if (s.success_distance <= 0) throw FormatError(w + ".success_distance: expected a positive number");
+  ReadSuiteSettings(*t, w, s);
   const std::string configs_from = String(*t, "configs", w, false);
   const toml::array* configs = root["config"].as_array();
   toml::table taken_root;  // the file configs_from names, parsed
@@ -402,48 +463,13 @@ Suite Parse(const std::string& text, const std::string& path, const std::string&
   }
   std::set<std::string> names;
   for (const SuiteConfig& c : s.configs) names.insert(c.name);
-  for (size_t i = 0; configs && i < configs->size(); ++i) {
-    const std::string cw = path + ": config[" + std::to_string(i) + "]";
-    const toml::table* c = configs->get(i)->as_table();
-    if (!c) throw FormatError(cw + ": expected a table");
-    CheckKeys(*c, cw, {"name", "policy", "params", "max_steps", "detector", "detector_recall", "detector_false_positives",
-                       "detector_confusion", "oracle", "bounds"});
-    SuiteConfig sc;
-    sc.name = String(*c, "name", cw, true);
-    sc.policy = String(*c, "policy", cw, true);
-    if (!names.insert(sc.name).second) throw FormatError(cw + ".name: duplicate configuration '" + sc.name + "'");
-    const toml::node* params = c->get("params");
-    if (params && !params->is_table()) throw FormatError(cw + ".params: expected a table ([config.params])");
-    if (const toml::table* p = params ? params->as_table() : nullptr) {
-      for (const auto& [key, value] : *p) {
-        if (value.is_number()) {
-          const double v = value.value<double>().value();
-          if (!std::isfinite(v)) throw FormatError(cw + ".params." + std::string(key.str()) + ": expected a finite number");
-          sc.params[std::string(key.str())] = v;
-        } else if (value.is_string()) {
-          sc.params[std::string(key.str())] = value.as_string()->get();
-        } else {
-          throw FormatError(cw + ".params." + std::string(key.str()) + ": expected a number or a string");
-        }
-      }
-    }
-    ReadConfigSettings(*c, cw, sc);
-    CheckConfig(sc, cw);
-    s.configs.push_back(std::move(sc));
-  }
+  ReadConfigRows(configs, path, names, s);
   const toml::array* own = SweepTables(root, path);
   const toml::array* taken = taken_path.empty() ? nullptr : SweepTables(taken_root, taken_path);
   if (own && taken) throw FormatError(path + ": [[sweep]]: '" + configs_from + "' has sweeps of its own; sweep in one file");
   if (own) ReadSweeps(*own, path, s);
   if (taken) ReadSweeps(*taken, taken_path, s);
-  for (const SuiteConfig& c : s.configs) {
-    if (c.bounds.empty()) continue;
-    const auto b = std::find_if(s.configs.begin(), s.configs.end(), [&](const SuiteConfig& x) { return x.name == c.bounds; });
-    if (b == s.configs.end()) throw FormatError(path + ": config '" + c.name + "'.bounds: no configuration named '" + c.bounds + "'");
-    if (b->privileged()) {
-      throw FormatError(path + ": config '" + c.name + "'.bounds: '" + c.bounds + "' is privileged; an upper bound bounds an agent");
-    }
-  }
+  CheckBounds(s, path);
   if (!s.reference.empty() && !names.count(s.reference)) {
     throw FormatError(w + ".reference: no configuration named '" + s.reference + "'");
   }

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "benchmark/metrics/failure_reasons.h"
-#include "sim/api/taxonomy.h"
+#include "core/taxonomy.h"
 #include "sim/api/types.h"
 #include "sim/env/scene_model.h"
 

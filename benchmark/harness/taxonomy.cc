@@ -4,7 +4,7 @@
 
 #include "benchmark/metrics/failure_reasons.h"
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::bench {
 namespace {

@@ -5,8 +5,8 @@
 #include <limits>
 #include <map>
 
-#include "sim/api/error.h"
-#include "sim/api/rng.h"
+#include "core/error.h"
+#include "core/rng.h"
 
 namespace zsn::bench {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/api/rng.h"
+#include "core/rng.h"
 
 namespace zsn::bench {
 

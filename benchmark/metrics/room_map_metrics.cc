@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/api/error.h"
-#include "sim/api/taxonomy.h"
+#include "core/error.h"
+#include "core/taxonomy.h"
 
 namespace zsn::bench {
 

@@ -24,7 +24,7 @@
 #include "agent/sbert/bert.h"
 #include "agent/mapping/occupancy_map.h"
 #include "agent/planning/grid_planner.h"
-#include "sim/api/grid_search.h"
+#include "core/grid_search.h"
 
 #include <opencv2/imgproc.hpp>
 #include "agent/policies/policy.h"

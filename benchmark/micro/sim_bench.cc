@@ -23,7 +23,7 @@
 #include "scenes/furnish/furnisher.h"
 #include "scenes/mesh/furniture_models.h"
 #include "scenes/procgen/house_generator.h"
-#include "sim/api/grid_search.h"
+#include "core/grid_search.h"
 #include "sim/env/env.h"
 #include "sim/render/bare_draw.h"
 #include "sim/render/renderer.h"

@@ -17,8 +17,8 @@
 #include "scenes/layout/layout_json.h"
 #include "scenes/mesh/furniture_models.h"
 #include "scenes/mesh/scene_file.h"
-#include "sim/api/error.h"
-#include "sim/api/log.h"
+#include "core/error.h"
+#include "core/log.h"
 
 namespace zsn::scenes {
 namespace {

@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "scenes/grid/floor_grid.h"
-#include "sim/api/rng.h"
+#include "core/rng.h"
 
 namespace zsn::scenes {
 namespace {

@@ -1,6 +1,6 @@
 #include "scenes/furnish/priors.h"
 
-#include "sim/api/shipped.h"
+#include "core/shipped.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 
 namespace zsn::scenes {

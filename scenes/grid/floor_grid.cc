@@ -6,7 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "sim/api/grid_search.h"
+#include "core/grid_search.h"
 
 namespace zsn::scenes {
 namespace {

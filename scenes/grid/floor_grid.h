@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "scenes/layout/layout.h"
-#include "sim/api/grid_search.h"
+#include "core/grid_search.h"
 
 namespace zsn::scenes {
 
@@ -58,7 +58,7 @@ class FloorGrid {
   cv::Mat wall_;
 };
 
-// Shortest 8-connected path lengths in metres (sim/api/grid_search.h: the one
+// Shortest 8-connected path lengths in metres (core/grid_search.h: the one
 // Dijkstra of zsonbench).
 using api::GeodesicDistances;
 

@@ -1,8 +1,8 @@
-// File I/O lives in the leaf module (sim/api/file_io.h); the house library
+// File I/O lives in the leaf module (core/file_io.h); the house library
 // uses it under its own namespace.
 #pragma once
 
-#include "sim/api/file_io.h"
+#include "core/file_io.h"
 
 namespace zsn::scenes {
 

@@ -4,7 +4,7 @@
 #include <set>
 
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::scenes {
 namespace {

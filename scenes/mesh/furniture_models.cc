@@ -15,9 +15,9 @@
 #include <filesystem>
 #include <sstream>
 
-#include "sim/api/rng.h"
-#include "sim/api/error.h"
-#include "sim/api/log.h"
+#include "core/rng.h"
+#include "core/error.h"
+#include "core/log.h"
 
 namespace zsn::scenes {
 namespace {

@@ -6,8 +6,8 @@
 
 #include "scenes/mesh/furniture_models.h"
 #include "scenes/topdown/topdown.h"
-#include "sim/api/error.h"
-#include "sim/api/log.h"
+#include "core/error.h"
+#include "core/log.h"
 
 namespace zsn::scenes {
 namespace {
@@ -230,9 +230,11 @@ void AppendBox(MeshPart& part, const Vector3f& centre, const Vector3f& half, flo
   }
 }
 
-HouseMesh BuildHouseMesh(const Layout& layout, const HouseMeshOptions& options) {
-  HouseMesh mesh;
-  const float h = static_cast<float>(layout.wall_height);
+namespace {
+
+// A floor part per room (and a ceiling with options.ceilings), and the floor
+// under each doorway (room polygons stop at the wall faces).
+void AddFloors(const Layout& layout, const HouseMeshOptions& options, float h, HouseMesh& mesh) {
   for (const Room& r : layout.rooms) {
     MeshPart floor;
     floor.name = "floor_" + std::to_string(r.id);
@@ -265,6 +267,10 @@ HouseMesh BuildHouseMesh(const Layout& layout, const HouseMeshOptions& options) 
     AppendHorizontal(sill, {d.a + lo * n, d.b + lo * n, d.b + hi * n, d.a + hi * n}, 0.0f, true);
     mesh.parts.push_back(std::move(sill));
   }
+}
+
+// A wall part per wall: boxes around its openings' cuts.
+void AddWalls(const Layout& layout, float h, HouseMesh& mesh) {
   for (const Wall& w : layout.walls) {
     MeshPart part;
     part.name = "wall_" + std::to_string(w.id);
@@ -296,7 +302,10 @@ HouseMesh BuildHouseMesh(const Layout& layout, const HouseMeshOptions& options) 
     piece(cursor, len + 0.5 * w.thickness, 0.0, h);
     if (!part.indices.empty()) mesh.parts.push_back(std::move(part));
   }
-  // The front door (and any door to the outside) is closed: a leaf in its opening.
+}
+
+// The front door (and any door to the outside) is closed: a leaf in its opening.
+void AddDoorLeaves(const Layout& layout, HouseMesh& mesh) {
   for (const Opening& d : layout.doors) {
     if (!d.exterior || d.width() < 1e-6) continue;
     MeshPart leaf;
@@ -311,37 +320,42 @@ HouseMesh BuildHouseMesh(const Layout& layout, const HouseMeshOptions& options) 
               static_cast<float>(std::atan2(dir.y(), dir.x())));
     mesh.parts.push_back(std::move(leaf));
   }
+}
 
-  // The triangle budget: what the structure and the boxes leave goes to the
-  // modelled pieces, water-filled (a model smaller than its share keeps all of
-  // its triangles and frees the rest for the others).
+// The triangle budget: what the structure and the boxes leave goes to the
+// modelled pieces, water-filled (a model smaller than its share keeps all of
+// its triangles and frees the rest for the others): triangles per instance id.
+std::map<int, size_t> TriangleShares(const Layout& layout, const HouseMeshOptions& options, const HouseMesh& mesh) {
   std::map<int, size_t> share;  // instance id -> triangles
-  {
-    std::vector<std::pair<size_t, int>> wants;  // (model triangles, instance id)
-    size_t boxes = 0;
-    for (const ObjectInstance& o : layout.objects) {
-      const FurnitureModel* m = (options.models && o.mesh.rfind("sh3f:", 0) == 0) ? options.models->Find(o.mesh) : nullptr;
-      size_t n = 0;
-      if (m) {
-        try {
-          n = options.models->Triangles(*m);
-        } catch (const Error&) {
-          n = 0;  // reported when drawn
-        }
+  std::vector<std::pair<size_t, int>> wants;  // (model triangles, instance id)
+  size_t boxes = 0;
+  for (const ObjectInstance& o : layout.objects) {
+    const FurnitureModel* m = (options.models && o.mesh.rfind("sh3f:", 0) == 0) ? options.models->Find(o.mesh) : nullptr;
+    size_t n = 0;
+    if (m) {
+      try {
+        n = options.models->Triangles(*m);
+      } catch (const Error&) {
+        n = 0;  // reported when drawn
       }
-      if (n > 0) wants.push_back({n, o.id});
-      else boxes += 12;
     }
-    std::sort(wants.begin(), wants.end());
-    const size_t used = mesh.triangles() + boxes;
-    size_t left = options.triangle_budget > used ? options.triangle_budget - used : 0;
-    for (size_t i = 0; i < wants.size(); ++i) {
-      const size_t fair = std::max<size_t>(12, left / (wants.size() - i));
-      const size_t give = std::min(wants[i].first, fair);
-      share[wants[i].second] = give;
-      left = left > give ? left - give : 0;
-    }
+    if (n > 0) wants.push_back({n, o.id});
+    else boxes += 12;
   }
+  std::sort(wants.begin(), wants.end());
+  const size_t used = mesh.triangles() + boxes;
+  size_t left = options.triangle_budget > used ? options.triangle_budget - used : 0;
+  for (size_t i = 0; i < wants.size(); ++i) {
+    const size_t fair = std::max<size_t>(12, left / (wants.size() - i));
+    const size_t give = std::min(wants[i].first, fair);
+    share[wants[i].second] = give;
+    left = left > give ? left - give : 0;
+  }
+  return share;
+}
+
+// The objects: their models' pieces (within their triangle shares), or a box.
+void AddObjects(const Layout& layout, const HouseMeshOptions& options, std::map<int, size_t>& share, HouseMesh& mesh) {
   for (const ObjectInstance& o : layout.objects) {
     const std::string name = "object_" + std::to_string(o.id);
     const FurnitureModel* model =
@@ -382,6 +396,18 @@ HouseMesh BuildHouseMesh(const Layout& layout, const HouseMeshOptions& options) 
       mesh.parts.push_back(std::move(part));
     }
   }
+}
+
+}  // namespace
+
+HouseMesh BuildHouseMesh(const Layout& layout, const HouseMeshOptions& options) {
+  HouseMesh mesh;
+  const float h = static_cast<float>(layout.wall_height);
+  AddFloors(layout, options, h, mesh);
+  AddWalls(layout, h, mesh);
+  AddDoorLeaves(layout, mesh);
+  std::map<int, size_t> share = TriangleShares(layout, options, mesh);
+  AddObjects(layout, options, share, mesh);
   return mesh;
 }
 

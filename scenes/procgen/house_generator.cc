@@ -6,8 +6,8 @@
 #include <set>
 
 #include "scenes/grid/floor_grid.h"
-#include "sim/api/rng.h"
-#include "sim/api/error.h"
+#include "core/rng.h"
+#include "core/error.h"
 
 namespace zsn::scenes {
 namespace {
@@ -112,11 +112,24 @@ bool SharedEdge(const Rect& a, const Rect& b, Vec2* p, Vec2* q) {
 
 }  // namespace
 
-Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::string& name) {
-  if (c.min_rooms > c.max_rooms || c.max_rooms < 4 || c.min_rooms > 15) {
-    throw Error("house generator: rooms must lie in 4..15 with min_rooms <= max_rooms");
-  }
-  Rng rng(seed);
+namespace {
+
+// The house as axis-aligned rooms before it is placed: the rooms, the doors
+// between them, its extent, and where its parts are.
+struct RectPlan {
+  std::vector<Rect> rects;
+  std::vector<Door> doors;
+  double width = 0.0, depth = 0.0;  // the extent (scaled by ScaleToArea)
+  bool hallway = false;
+  double hall_w = 0.0;
+  int living = -1, hall = -1, entry = -1, front_room = -1;
+  size_t first_top = 0, first_bottom = 0;  // the private strips' first rects
+};
+
+// The room program, the private rooms in strips along the hallway (or one
+// strip), the public zone beside them.
+RectPlan PlanRooms(Rng& rng, const HouseGeneratorConfig& c) {
+  RectPlan plan;
   const std::vector<RoomType> program = RoomProgram(rng, c);
   std::map<RoomType, std::vector<double>> areas;
   for (RoomType t : program) {
@@ -130,7 +143,7 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
     return a;
   };
   auto count = [&](RoomType t) { return static_cast<int>(std::count(program.begin(), program.end(), t)); };
-  const bool hallway = count(RoomType::kHallway) > 0;
+  const bool hallway = plan.hallway = count(RoomType::kHallway) > 0;
 
   // Private rooms, largest first, shared between the two sides of the hallway.
   std::vector<std::pair<RoomType, double>> priv;
@@ -159,7 +172,7 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
   for (auto* side : {&top, &bottom}) {
     for (size_t i = side->size(); i > 1; --i) std::swap((*side)[i - 1], (*side)[rng.Int(0, static_cast<int>(i) - 1)]);
   }
-  const double hall_w = hallway ? rng.Uniform(1.2, 1.6) : 0.0;
+  const double hall_w = plan.hall_w = hallway ? rng.Uniform(1.2, 1.6) : 0.0;
   const double depth_top = std::clamp(std::sqrt(top_area / std::max<size_t>(1, top.size())) * rng.Uniform(1.0, 1.3), 2.8, 4.6);
   const double depth_bottom = bottom.empty() ? 0.0 : std::clamp(std::sqrt(bottom_area / bottom.size()) * rng.Uniform(1.0, 1.3), 2.8, 4.6);
   auto strip_length = [](const std::vector<std::pair<RoomType, double>>& side, double depth) {
@@ -168,7 +181,7 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
     return len;
   };
   const double length = std::max(strip_length(top, depth_top), strip_length(bottom, depth_bottom));
-  const double depth = depth_bottom + hall_w + depth_top;
+  const double depth = plan.depth = depth_bottom + hall_w + depth_top;
 
   // Public zone: the living room along the private zone, the rest stacked beside it.
   std::vector<std::pair<RoomType, double>> stack;
@@ -180,7 +193,7 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
   const double stack_w = std::clamp(stack_area / depth, 2.6, 5.5);
   const double living_w = std::clamp(take(RoomType::kLivingRoom) / depth, 3.2, 8.0);
 
-  std::vector<Rect> rects;
+  std::vector<Rect>& rects = plan.rects;
   {
     // Column of kitchen, dining, entryway from the north: kitchen on top.
     // Heights in proportion to area, each at least kMinRoomWidth.
@@ -198,21 +211,30 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
       y -= h;
     }
   }
-  const int living = static_cast<int>(rects.size());
+  plan.living = static_cast<int>(rects.size());
   rects.push_back({stack_w, 0.0, stack_w + living_w, depth, RoomType::kLivingRoom});
   const double x_priv = stack_w + living_w;
-  int hall = -1;
+  plan.width = x_priv + length;
   if (hallway) {
-    hall = static_cast<int>(rects.size());
+    plan.hall = static_cast<int>(rects.size());
     rects.push_back({x_priv, depth_bottom, x_priv + length, depth_bottom + hall_w, RoomType::kHallway});
   }
-  const size_t first_top = rects.size();
+  plan.first_top = rects.size();
   LayStrip(rects, top, x_priv, length, depth - depth_top, depth);
-  const size_t first_bottom = rects.size();
+  plan.first_bottom = rects.size();
   if (!bottom.empty()) LayStrip(rects, bottom, x_priv, length, 0.0, depth_bottom);
 
-  // Doors.
-  std::vector<Door> doors;
+  return plan;
+}
+
+// The doors between the rects, the en-suite doors and the front door.
+void PlanDoors(Rng& rng, const HouseGeneratorConfig& c, RectPlan* plan) {
+  std::vector<Door>& doors = plan->doors;
+  const std::vector<Rect>& rects = plan->rects;
+  const int living = plan->living, hall = plan->hall;
+  const size_t first_top = plan->first_top, first_bottom = plan->first_bottom;
+  const bool hallway = plan->hallway;
+  const double hall_w = plan->hall_w;
   auto index_of = [&](RoomType t) {
     for (size_t i = 0; i < rects.size(); ++i) {
       if (rects[i].type == t) return static_cast<int>(i);
@@ -221,7 +243,7 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
   };
   const int kitchen = index_of(RoomType::kKitchen);
   const int dining = index_of(RoomType::kDiningRoom);
-  const int entry = index_of(RoomType::kEntryway);
+  const int entry = plan->entry = index_of(RoomType::kEntryway);
   for (int i = 0; i < living; ++i) {
     if (i == kitchen && dining >= 0) continue;  // the kitchen opens onto the dining room
     doors.push_back({i, living, 0, i == dining ? 1.6 : c.door_width});
@@ -245,38 +267,56 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
       doors.push_back({static_cast<int>(i), static_cast<int>(i) + 1, 0, 0.8});
     }
   }
-  const int front_room = entry >= 0 ? entry : living;
-  doors.push_back({front_room, -1, entry >= 0 ? 0 : 1, c.front_door_width});
+  plan->front_room = entry >= 0 ? entry : living;
+  doors.push_back({plan->front_room, -1, entry >= 0 ? 0 : 1, c.front_door_width});
+}
 
-  // Scale into the area range if needed (sizes only; door widths stay).
+// Scales the rects into the area range if needed (sizes only; door widths stay).
+void ScaleToArea(const HouseGeneratorConfig& c, RectPlan* plan) {
   double area = 0.0;
-  for (const Rect& r : rects) area += (r.x1 - r.x0) * (r.y1 - r.y0);
+  for (const Rect& r : plan->rects) area += (r.x1 - r.x0) * (r.y1 - r.y0);
   const double target = std::clamp(area, c.min_area * 1.08, c.max_area * 0.97);
   const double s = std::sqrt(target / area);
-  for (Rect& r : rects) {
+  for (Rect& r : plan->rects) {
     r.x0 *= s;
     r.y0 *= s;
     r.x1 *= s;
     r.y1 *= s;
   }
-  const double width_all = (x_priv + length) * s;
-  const double depth_all = depth * s;
+  plan->width *= s;
+  plan->depth *= s;
+}
 
-  // Random mirror and quarter turn, the same for everything.
-  const bool flip_x = rng.Bernoulli(0.5), flip_y = rng.Bernoulli(0.5), turn = rng.Bernoulli(0.5);
-  auto place = [&](Vec2 p) {
-    if (flip_x) p.x() = width_all - p.x();
-    if (flip_y) p.y() = depth_all - p.y();
-    if (turn) p = Vec2(depth_all - p.y(), p.x());
+// A random mirror and quarter turn, the same for everything.
+struct HousePlacement {
+  bool flip_x = false, flip_y = false, turn = false;
+  double width = 0.0, depth = 0.0;
+  Vec2 operator()(Vec2 p) const {
+    if (flip_x) p.x() = width - p.x();
+    if (flip_y) p.y() = depth - p.y();
+    if (turn) p = Vec2(depth - p.y(), p.x());
     return p;
-  };
-  auto on_boundary = [&](double v, double hi) { return std::abs(v) < 1e-6 || std::abs(v - hi) < 1e-6; };
+  }
+};
 
-  Layout layout;
-  layout.name = name.empty() ? "procgen-" + std::to_string(seed) : name;
-  layout.source = "procgen";
-  layout.source_id = "seed " + std::to_string(seed);
-  layout.wall_height = c.wall_height;
+bool OnBoundary(double v, double hi) { return std::abs(v) < 1e-6 || std::abs(v - hi) < 1e-6; }
+
+// The id of the wall through `m` (-1: none).
+int WallAt(const Layout& layout, const Vec2& m) {
+  for (const Wall& w : layout.walls) {
+    const Vec2 d = (w.b - w.a).normalized();
+    const double t = (m - w.a).dot(d);
+    if (std::abs((m - w.a).dot(Vec2(-d.y(), d.x()))) < 2e-3 && t >= -2e-3 && t <= (w.b - w.a).norm() + 2e-3) return w.id;
+  }
+  return -1;
+}
+
+// The rooms, inset by half the walls' thickness.
+void AddRooms(const RectPlan& plan, const HousePlacement& place, const HouseGeneratorConfig& c, Layout* out) {
+  Layout& layout = *out;
+  const std::vector<Rect>& rects = plan.rects;
+  const double width_all = plan.width, depth_all = plan.depth;
+  auto on_boundary = OnBoundary;
   for (size_t i = 0; i < rects.size(); ++i) {
     const Rect& r = rects[i];
     auto inset = [&](double v, double hi) { return 0.5 * (on_boundary(v, hi) ? c.exterior_wall : c.interior_wall); };
@@ -290,9 +330,15 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
     if (SignedArea(room.polygon) < 0) std::reverse(room.polygon.begin(), room.polygon.end());
     layout.rooms.push_back(room);
   }
-  // Walls: every room edge, merged per line.
+}
+
+// Walls: every room edge, merged per line.
+void AddWalls(const RectPlan& plan, const HousePlacement& place, const HouseGeneratorConfig& c, Layout* out) {
+  Layout& layout = *out;
+  const double width_all = plan.width, depth_all = plan.depth;
+  auto on_boundary = OnBoundary;
   std::map<std::pair<int, long>, std::vector<std::pair<double, double>>> lines;  // (axis, coord mm) -> spans
-  for (const Rect& r : rects) {
+  for (const Rect& r : plan.rects) {
     auto key = [](int axis, double v) { return std::make_pair(axis, std::lround(v * 1000.0)); };
     lines[key(0, r.y0)].push_back({r.x0, r.x1});  // axis 0: along x at y
     lines[key(0, r.y1)].push_back({r.x0, r.x1});
@@ -320,15 +366,14 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
       layout.walls.push_back(w);
     }
   }
-  auto wall_of = [&](const Vec2& m) {
-    for (const Wall& w : layout.walls) {
-      const Vec2 d = (w.b - w.a).normalized();
-      const double t = (m - w.a).dot(d);
-      if (std::abs((m - w.a).dot(Vec2(-d.y(), d.x()))) < 2e-3 && t >= -2e-3 && t <= (w.b - w.a).norm() + 2e-3) return w.id;
-    }
-    return -1;
-  };
-  for (const Door& d : doors) {
+}
+
+// The planned doors on their shared edges.
+void AddDoors(Rng& rng, const RectPlan& plan, const HousePlacement& place, Layout* out) {
+  Layout& layout = *out;
+  const std::vector<Rect>& rects = plan.rects;
+  auto wall_of = [&](const Vec2& m) { return WallAt(layout, m); };
+  for (const Door& d : plan.doors) {
     Vec2 p, q;
     if (d.b >= 0) {
       if (!SharedEdge(rects[d.a], rects[d.b], &p, &q)) continue;
@@ -359,7 +404,16 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
     if (o.exterior) layout.exterior_door = o.id;
     layout.doors.push_back(o);
   }
-  // Windows on the longest outer edge of each room that has daylight.
+}
+
+// Windows on the longest outer edge of each room that has daylight.
+void AddWindows(const RectPlan& plan, const HousePlacement& place, Layout* out) {
+  Layout& layout = *out;
+  const std::vector<Rect>& rects = plan.rects;
+  const double width_all = plan.width, depth_all = plan.depth;
+  const int front_room = plan.front_room, entry = plan.entry;
+  auto on_boundary = OnBoundary;
+  auto wall_of = [&](const Vec2& m) { return WallAt(layout, m); };
   for (size_t i = 0; i < rects.size(); ++i) {
     const Rect& r = rects[i];
     if (r.type == RoomType::kHallway || r.type == RoomType::kCloset) continue;
@@ -391,6 +445,33 @@ Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::st
     o.height = r.type == RoomType::kBathroom ? 0.6 : 1.2;
     layout.windows.push_back(o);
   }
+}
+
+}  // namespace
+
+Layout GenerateHouse(uint64_t seed, const HouseGeneratorConfig& c, const std::string& name) {
+  if (c.min_rooms > c.max_rooms || c.max_rooms < 4 || c.min_rooms > 15) {
+    throw Error("house generator: rooms must lie in 4..15 with min_rooms <= max_rooms");
+  }
+  Rng rng(seed);
+  RectPlan plan = PlanRooms(rng, c);
+  PlanDoors(rng, c, &plan);
+  ScaleToArea(c, &plan);
+  HousePlacement place;
+  place.flip_x = rng.Bernoulli(0.5);
+  place.flip_y = rng.Bernoulli(0.5);
+  place.turn = rng.Bernoulli(0.5);
+  place.width = plan.width;
+  place.depth = plan.depth;
+  Layout layout;
+  layout.name = name.empty() ? "procgen-" + std::to_string(seed) : name;
+  layout.source = "procgen";
+  layout.source_id = "seed " + std::to_string(seed);
+  layout.wall_height = c.wall_height;
+  AddRooms(plan, place, c, &layout);
+  AddWalls(plan, place, c, &layout);
+  AddDoors(rng, plan, place, &layout);
+  AddWindows(plan, place, &layout);
   return layout;
 }
 

@@ -4,7 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::scenes {
 namespace {

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/api/taxonomy.h"
+#include "core/taxonomy.h"
 
 namespace zsn::api {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <map>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::sim {
 namespace {

@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/api/file_io.h"
-#include "sim/api/rng.h"
-#include "sim/api/error.h"
+#include "core/file_io.h"
+#include "core/rng.h"
+#include "core/error.h"
 #include "sim/env/scene_model.h"
 
 namespace zsn::sim {

@@ -5,8 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "sim/api/error.h"
-#include "sim/api/grid_search.h"
+#include "core/error.h"
+#include "core/grid_search.h"
 
 namespace zsn::sim {
 namespace {

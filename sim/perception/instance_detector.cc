@@ -4,7 +4,7 @@
 #include <cmath>
 #include <unordered_map>
 
-#include "sim/api/rng.h"
+#include "core/rng.h"
 #include "sim/api/types.h"
 
 namespace zsn::sim {

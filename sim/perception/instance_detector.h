@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/api/taxonomy.h"
+#include "core/taxonomy.h"
 #include "sim/api/types.h"
 
 namespace zsn::sim {

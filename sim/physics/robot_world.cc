@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::sim {
 namespace {

@@ -12,7 +12,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::sim {
 

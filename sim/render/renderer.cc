@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::sim {
 namespace {

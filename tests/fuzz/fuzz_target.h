@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <string>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 #define ZSN_FUZZ_TARGET(bytes)                                                      \
   static void ZsnFuzzOne(const std::string& bytes);                                 \

@@ -1,4 +1,3 @@
-add_subdirectory(api)
 add_subdirectory(perception)
 add_subdirectory(render)
 add_subdirectory(physics)

@@ -7,7 +7,7 @@
 #include "scenes/dataset/recipe.h"
 #include "scenes/layout/layout_json.h"
 #include "scenes/procgen/house_generator.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::diffusion {
 namespace fs = std::filesystem;

@@ -3,8 +3,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/api/error.h"
-#include "sim/api/file_io.h"
+#include "core/error.h"
+#include "core/file_io.h"
 
 namespace zsn::agent::diffusion {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::diffusion {
 namespace {

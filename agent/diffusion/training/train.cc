@@ -7,8 +7,8 @@
 
 #include "agent/diffusion/observation.h"
 #include "agent/diffusion/unet.h"
-#include "sim/api/error.h"
-#include "sim/api/rng.h"
+#include "core/error.h"
+#include "core/rng.h"
 
 namespace zsn::agent::diffusion {
 

@@ -8,8 +8,8 @@
 #include <numeric>
 
 #include "agent/eam/visual_net.h"
-#include "sim/api/error.h"
-#include "sim/api/rng.h"
+#include "core/error.h"
+#include "core/rng.h"
 #include "sim/env/env.h"
 #include "sim/env/scene_model.h"
 

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/sbert/rooms.h"
-#include "sim/api/error.h"
-#include "sim/api/file_io.h"
+#include "core/error.h"
+#include "core/file_io.h"
 
 namespace zsn::agent::reasoning {
 namespace {

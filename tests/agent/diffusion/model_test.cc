@@ -11,7 +11,7 @@
 #include "agent/diffusion/training/train.h"
 #include "agent/sbert/safetensors.h"
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "tests/agent/diffusion/test_plans.h"
 
 namespace zsn::agent::diffusion {

@@ -4,7 +4,7 @@
 
 #include <queue>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "tests/agent/diffusion/test_plans.h"
 
 namespace zsn::agent::diffusion {

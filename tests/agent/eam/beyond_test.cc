@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "tests/agent/eam/strip_fixture.h"
 
 namespace zsn::agent::eam {

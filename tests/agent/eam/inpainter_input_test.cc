@@ -4,8 +4,8 @@
 
 #include <queue>
 
-#include "sim/api/error.h"
-#include "sim/api/taxonomy.h"
+#include "core/error.h"
+#include "core/taxonomy.h"
 
 namespace zsn::agent::eam {
 namespace {

@@ -5,8 +5,8 @@
 #include <algorithm>
 
 #include "agent/sbert/classifier.h"
-#include "sim/api/error.h"
-#include "sim/api/taxonomy.h"
+#include "core/error.h"
+#include "core/taxonomy.h"
 
 namespace zsn::agent::eam {
 namespace {

@@ -8,8 +8,8 @@
 #include <unistd.h>
 
 #include "agent/eam/room_classifiers.h"
-#include "sim/api/error.h"
-#include "sim/api/taxonomy.h"
+#include "core/error.h"
+#include "core/taxonomy.h"
 
 namespace zsn::agent::eam {
 namespace {

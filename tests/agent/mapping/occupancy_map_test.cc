@@ -5,7 +5,7 @@
 #include "agent/mapping/frontiers.h"
 #include "scenes/furnish/furnisher.h"
 #include "scenes/procgen/house_generator.h"
-#include "sim/api/rng.h"
+#include "core/rng.h"
 #include "sim/env/env.h"
 #include "tests/scenes/fixtures.h"
 

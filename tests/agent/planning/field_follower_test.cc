@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "sim/api/grid_search.h"
+#include "core/grid_search.h"
 #include "tests/agent/planning/fixtures.h"
 
 namespace zsn::agent {

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/api/error.h"
-#include "sim/api/rng.h"
+#include "core/error.h"
+#include "core/rng.h"
 
 namespace zsn::agent {
 namespace {

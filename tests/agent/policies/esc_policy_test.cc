@@ -9,7 +9,7 @@
 #include "agent/policies/policy.h"
 #include "agent/reasoning/commonsense.h"
 #include "agent/reasoning/registry.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent {
 namespace {

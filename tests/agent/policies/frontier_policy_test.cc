@@ -5,7 +5,7 @@
 #include "benchmark/metrics/metrics.h"
 #include "scenes/furnish/furnisher.h"
 #include "scenes/procgen/house_generator.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "sim/env/env.h"
 #include "tests/scenes/fixtures.h"
 

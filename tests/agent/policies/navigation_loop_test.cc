@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "agent/policies/frontier_policy.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "sim/env/env.h"
 #include "tests/scenes/fixtures.h"
 

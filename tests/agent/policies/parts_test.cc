@@ -15,7 +15,7 @@
 #include "agent/policies/strategies.h"
 #include "agent/reasoning/registry.h"
 #include "scenes/furnish/furnisher.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "sim/env/env.h"
 #include "tests/scenes/fixtures.h"
 

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/api/error.h"
-#include "sim/api/file_io.h"
+#include "core/error.h"
+#include "core/file_io.h"
 
 namespace zsn::agent::reasoning {
 namespace {

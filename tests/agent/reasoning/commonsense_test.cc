@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "agent/reasoning/training/count_commonsense.h"
-#include "sim/api/error.h"
-#include "sim/api/file_io.h"
+#include "core/error.h"
+#include "core/file_io.h"
 #include "tests/scenes/data_dir.h"
 
 namespace zsn::agent::reasoning {

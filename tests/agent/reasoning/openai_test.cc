@@ -14,8 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/reasoning/registry.h"
-#include "sim/api/error.h"
-#include "sim/api/file_io.h"
+#include "core/error.h"
+#include "core/file_io.h"
 #include "tests/agent/reasoning/chat_endpoint.h"
 
 namespace zsn::agent::reasoning {

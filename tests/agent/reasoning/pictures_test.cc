@@ -3,7 +3,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <gtest/gtest.h>
 
-#include "sim/api/palette.h"
+#include "core/palette.h"
 
 namespace zsn::agent::reasoning {
 namespace {

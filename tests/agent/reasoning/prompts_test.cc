@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::reasoning {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "agent/sbert/safetensors.h"
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::sbert {
 namespace {

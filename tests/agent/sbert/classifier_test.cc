@@ -11,7 +11,7 @@
 
 #include <unistd.h>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::sbert {
 namespace {

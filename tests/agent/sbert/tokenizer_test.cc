@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::sbert {
 namespace {

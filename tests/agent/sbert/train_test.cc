@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "agent/sbert/classifier.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::sbert {
 namespace {

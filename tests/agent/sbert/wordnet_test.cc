@@ -8,7 +8,7 @@
 
 #include "agent/sbert/tokenizer.h"
 #include "agent/sbert/vocab.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::sbert {
 namespace {

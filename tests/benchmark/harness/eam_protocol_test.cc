@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "agent/sbert/classifier.h"
-#include "sim/api/taxonomy.h"
+#include "core/taxonomy.h"
 #include "tests/agent/diffusion/test_plans.h"
 
 namespace zsn::bench {

@@ -9,7 +9,7 @@
 #include "benchmark/harness/run_episode.h"
 #include "scenes/layout/layout_json.h"
 #include "scenes/mesh/house_mesh.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::bench {
 namespace {

@@ -15,7 +15,7 @@
 #include "benchmark/harness/runner.h"
 #include "benchmark/harness/suite.h"
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "tests/benchmark/harness/tiny_dataset.h"
 
 namespace zsn::bench {

@@ -26,7 +26,7 @@
 #include "tests/benchmark/harness/tiny_dataset.h"
 #include "scenes/dataset/recipe.h"
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "sim/env/episode.h"
 #include "sim/env/scene_model.h"
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "benchmark/harness/results.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::bench {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "scenes/layout/file_io.h"
 #include "scenes/layout/layout_json.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::scenes {
 namespace {

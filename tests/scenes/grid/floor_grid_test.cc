@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "tests/scenes/fixtures.h"
 
 namespace zsn::scenes {

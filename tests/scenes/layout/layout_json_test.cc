@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "scenes/layout/file_io.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "tests/scenes/fixtures.h"
 
 namespace zsn::scenes {

@@ -8,7 +8,7 @@
 #include "scenes/layout/file_io.h"
 #include "scenes/layout/layout_json.h"
 #include "scenes/procgen/house_generator.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include <nlohmann/json.hpp>
 
 namespace zsn::scenes {

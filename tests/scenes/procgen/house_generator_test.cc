@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "scenes/layout/layout_json.h"
-#include "sim/api/rng.h"
+#include "core/rng.h"
 
 namespace zsn::scenes {
 namespace {

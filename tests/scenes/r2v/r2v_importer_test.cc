@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "scenes/grid/floor_grid.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "tests/scenes/data_dir.h"
 
 namespace zsn::scenes {

@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "scenes/mesh/house_mesh.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "sim/nav/reachability.h"
 #include "tests/scenes/data_dir.h"
 

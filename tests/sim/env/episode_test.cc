@@ -7,7 +7,7 @@
 #include "scenes/furnish/furnisher.h"
 #include "scenes/layout/file_io.h"
 #include "scenes/procgen/house_generator.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "sim/env/scene_model.h"
 
 namespace zsn::sim {

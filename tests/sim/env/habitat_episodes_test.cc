@@ -12,7 +12,7 @@
 #include "scenes/furnish/furnisher.h"
 #include "scenes/mesh/house_mesh.h"
 #include "scenes/procgen/house_generator.h"
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "sim/env/scene_model.h"
 
 namespace zsn::sim {

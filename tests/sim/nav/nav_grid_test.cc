@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "tests/scenes/fixtures.h"
 
 namespace zsn::sim {

@@ -9,7 +9,7 @@
 #include "scenes/furnish/furnisher.h"
 #include "scenes/grid/floor_grid.h"
 #include "scenes/procgen/house_generator.h"
-#include "sim/api/rng.h"
+#include "core/rng.h"
 #include "tests/scenes/fixtures.h"
 
 namespace zsn::sim {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 #include "tests/agent/diffusion/test_plans.h"
 
 namespace zsn::agent::diffusion {

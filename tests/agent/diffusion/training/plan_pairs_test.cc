@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::agent::diffusion {
 namespace {

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::api {
 

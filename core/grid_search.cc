@@ -1,6 +1,6 @@
-#include "sim/api/grid_search.h"
+#include "core/grid_search.h"
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 #include <cmath>
 #include <algorithm>

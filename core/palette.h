@@ -5,7 +5,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "sim/api/taxonomy.h"
+#include "core/taxonomy.h"
 
 namespace zsn::api {
 

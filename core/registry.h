@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::api {
 

@@ -1,4 +1,4 @@
-#include "sim/api/file_io.h"
+#include "core/file_io.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -13,7 +13,7 @@
 #include <sstream>
 #include <thread>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::api {
 

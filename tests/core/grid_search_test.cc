@@ -1,4 +1,4 @@
-#include "sim/api/grid_search.h"
+#include "core/grid_search.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sim/api/params.h"
+#include "core/params.h"
 
 #include <cstdio>
 

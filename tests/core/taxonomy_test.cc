@@ -1,4 +1,4 @@
-#include "sim/api/taxonomy.h"
+#include "core/taxonomy.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sim/api/file_io.h"
+#include "core/file_io.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-#include "sim/api/error.h"
+#include "core/error.h"
 
 namespace zsn::api {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/api/shipped.h"
+#include "core/shipped.h"
 
 #include <unistd.h>
 
