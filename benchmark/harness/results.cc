@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -411,98 +412,126 @@ void WriteControls(const Suite& suite, const std::string& csv, const std::string
 
 }  // namespace
 
-WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& episode_ids, const ResultSet& set,
-                            const std::string& dir, const nlohmann::json& run_info) {
-  fs::create_directories(dir);
-  WrittenResults w;
+namespace {
+// The columns of episodes.csv that the summary reads, by name; `last_used`:
+// the highest of those every row has (rows of older builds may have fewer
+// columns after them).
+struct SummaryColumns {
+  SummaryColumns() {
+    const CsvTable columns = ParseCsvTable(std::string(kEpisodesHeader) + "\n", "episodes.csv");
+    width = columns.header.size();
+    c_scene = columns.Need("scene"), c_target = columns.Need("target"), c_d0 = columns.Need("d0");
+    c_steps = columns.Need("steps"), c_called = columns.Need("called_stop"), c_success = columns.Need("success");
+    c_spl = columns.Need("spl"), c_soft = columns.Need("soft_spl"), c_dtg = columns.Need("dtg");
+    c_failure = columns.Need("failure_reason"), c_forward = columns.Need("forward_steps");
+    c_look = columns.Need("look_around_steps"), c_replans = columns.Need("replans");
+    c_recoveries = columns.Need("recoveries"), c_frontiers = columns.Need("frontiers_chosen");
+    c_after = columns.Need("path_after_seen"), c_observed = columns.Need("observed_share");
+    room = {{{"suc", columns.Need("suc")}, {"epp", columns.Need("epp")}, {"suc_no_living", columns.Need("suc_no_living")}}};
+    for (int c : {c_scene, c_target, c_d0, c_steps, c_called, c_success, c_spl, c_soft, c_dtg, c_failure, c_forward, c_look,
+                  c_replans, c_recoveries, c_frontiers, c_after, c_observed}) {
+      last_used = std::max(last_used, c);
+    }
+    for (const auto& rc : room) last_used = std::max(last_used, rc.second);
+    // Columns of issue 32, absent from the rows of older builds.
+    c_decisions = columns.Need("decisions"), c_unlike = columns.Need("decisions_unlike_nearest");
+    c_rooms_before = columns.Need("rooms_before_target");
+  }
+  size_t width = 0;
+  int c_scene, c_target, c_d0, c_steps, c_called, c_success, c_spl, c_soft, c_dtg, c_failure, c_forward, c_look;
+  int c_replans, c_recoveries, c_frontiers, c_after, c_observed, c_decisions, c_unlike, c_rooms_before;
+  std::array<std::pair<const char*, int>, 3> room;
+  int last_used = 0;
+};
+
+// Per bucket (a configuration, or a configuration and target): metric -> values, and the house of each
+// value of the metrics with intervals (sr, spl, soft_spl, dtg: one a row).
+struct Bucket {
+  std::map<std::string, std::vector<double>> values;
+  std::vector<std::string> houses;
+};
+
+// A row's metrics (its fields `f`, by `c`'s columns) into a bucket.
+void AddToBucket(const std::vector<std::string>& f, const SummaryColumns& c, Bucket* bucket) {
+  const int c_scene = c.c_scene, c_d0 = c.c_d0, c_steps = c.c_steps, c_called = c.c_called, c_success = c.c_success;
+  const int c_spl = c.c_spl, c_soft = c.c_soft, c_dtg = c.c_dtg, c_forward = c.c_forward, c_look = c.c_look;
+  const int c_replans = c.c_replans, c_recoveries = c.c_recoveries, c_frontiers = c.c_frontiers, c_after = c.c_after;
+  const int c_observed = c.c_observed, c_decisions = c.c_decisions, c_unlike = c.c_unlike;
+  const int c_rooms_before = c.c_rooms_before;
+  const auto& room_columns = c.room;
+  const double dtg = f[c_dtg] == "inf" ? std::stod(f[c_d0]) : std::stod(f[c_dtg]);
+  auto& m = bucket->values;
+  bucket->houses.push_back(f[c_scene]);
+  m["sr"].push_back(std::stod(f[c_success]));
+  m["spl"].push_back(std::stod(f[c_spl]));
+  m["soft_spl"].push_back(std::stod(f[c_soft]));
+  m["dtg"].push_back(dtg);
+  const double steps = std::max(1.0, std::stod(f[c_steps]));
+  m["forward_share"].push_back(std::stod(f[c_forward]) / steps);
+  m["look_around_share"].push_back(std::stod(f[c_look]) / steps);
+  m["replans"].push_back(std::stod(f[c_replans]));
+  m["recoveries"].push_back(std::stod(f[c_recoveries]));
+  m["frontiers_chosen"].push_back(std::stod(f[c_frontiers]));
+  if (std::stod(f[c_after]) >= 0.0) m["path_after_seen"].push_back(std::stod(f[c_after]));
+  m["observed_share"].push_back(std::stod(f[c_observed]));
+  m["max_steps"].push_back(f[c_called] == "0" ? 1.0 : 0.0);
+  for (auto [k, col] : room_columns) {
+    if (!f[col].empty()) m[k].push_back(std::stod(f[col]));
+  }
+  if (!f[c_decisions].empty() && !f[c_unlike].empty() && std::stod(f[c_decisions]) > 0.0) {
+    m["unlike_nearest"].push_back(std::stod(f[c_unlike]) / std::stod(f[c_decisions]));
+  }
+  if (!f[c_rooms_before].empty()) {
+    m["rooms_before_target"].push_back(std::stod(f[c_rooms_before]));
+  }
+}
+
+// The rows in suite order (episodes.csv, timing.csv, trajectories.jsonl) and
+// their metrics by configuration and by configuration and target.
+struct CollectedRows {
   std::string csv = std::string(kEpisodesHeader) + "\n", tcsv = std::string(kTimingHeader) + "\n", traj;
-  // Per bucket (a configuration, or a configuration and target): metric -> values, and the house of each
-  // value of the metrics with intervals (sr, spl, soft_spl, dtg: one a row).
-  struct Bucket {
-    std::map<std::string, std::vector<double>> values;
-    std::vector<std::string> houses;
-  };
   std::map<std::string, Bucket> per_config;
   std::map<RowKey, Bucket> per_category;  // (config, target)
-  const CsvTable columns = ParseCsvTable(std::string(kEpisodesHeader) + "\n", "episodes.csv");
-  const int c_scene = columns.Need("scene"), c_target = columns.Need("target"), c_d0 = columns.Need("d0");
-  const int c_steps = columns.Need("steps"), c_called = columns.Need("called_stop"), c_success = columns.Need("success");
-  const int c_spl = columns.Need("spl"), c_soft = columns.Need("soft_spl"), c_dtg = columns.Need("dtg");
-  const int c_failure = columns.Need("failure_reason"), c_forward = columns.Need("forward_steps");
-  const int c_look = columns.Need("look_around_steps"), c_replans = columns.Need("replans");
-  const int c_recoveries = columns.Need("recoveries"), c_frontiers = columns.Need("frontiers_chosen");
-  const int c_after = columns.Need("path_after_seen"), c_observed = columns.Need("observed_share");
-  const std::pair<const char*, int> room_columns[] = {
-      {"suc", columns.Need("suc")}, {"epp", columns.Need("epp")}, {"suc_no_living", columns.Need("suc_no_living")}};
-  int last_used = 0;  // rows of older builds may have fewer columns after the ones read here
-  for (int c : {c_scene, c_target, c_d0, c_steps, c_called, c_success, c_spl, c_soft, c_dtg, c_failure, c_forward, c_look,
-                c_replans, c_recoveries, c_frontiers, c_after, c_observed}) {
-    last_used = std::max(last_used, c);
-  }
-  for (const auto& rc : room_columns) last_used = std::max(last_used, rc.second);
-  // Columns of issue 32, absent from the rows of older builds.
-  const int c_decisions = columns.Need("decisions"), c_unlike = columns.Need("decisions_unlike_nearest");
-  const int c_rooms_before = columns.Need("rooms_before_target");
+};
+
+CollectedRows CollectRows(const Suite& suite, const std::vector<std::string>& episode_ids, const ResultSet& set,
+                          const std::string& dir, WrittenResults* w) {
+  const SummaryColumns cols;
+  CollectedRows out;
   for (const SuiteConfig& cfg : suite.configs) {
     for (const std::string& id : episode_ids) {
       const RowKey key{cfg.name, id};
       auto it = set.rows.find(key);
       if (it == set.rows.end()) {
-        ++w.missing;
+        ++w->missing;
         continue;
       }
       // Metrics back from the row, by the header's column names.
       std::vector<std::string> f = SplitCsvLine(it->second);
-      if (static_cast<int>(f.size()) <= last_used) {
+      if (static_cast<int>(f.size()) <= cols.last_used) {
         throw FormatError(dir + ": a row with " + std::to_string(f.size()) + " fields (at least " +
-                          std::to_string(last_used + 1) + " wanted): " + it->second);
+                          std::to_string(cols.last_used + 1) + " wanted): " + it->second);
       }
       // A row of an older build (resumed) lacks the columns added since: empty.
-      const size_t width = columns.header.size();
-      csv += it->second + (f.size() < width ? std::string(width - f.size(), ',') : std::string()) + "\n";
+      const size_t width = cols.width;
+      out.csv += it->second + (f.size() < width ? std::string(width - f.size(), ',') : std::string()) + "\n";
       if (f.size() < width) f.resize(width);
-      if (auto t = set.timing.find(key); t != set.timing.end()) tcsv += t->second + "\n";
-      if (auto t = set.trajectories.find(key); t != set.trajectories.end()) traj += t->second + "\n";
-      ++w.rows;
-      if (IsErrorReason(f[c_failure])) ++w.failures;
-      const double dtg = f[c_dtg] == "inf" ? std::stod(f[c_d0]) : std::stod(f[c_dtg]);
-      for (Bucket* bucket : {&per_config[cfg.name], &per_category[{cfg.name, f[c_target]}]}) {
-        auto& m = bucket->values;
-        bucket->houses.push_back(f[c_scene]);
-        m["sr"].push_back(std::stod(f[c_success]));
-        m["spl"].push_back(std::stod(f[c_spl]));
-        m["soft_spl"].push_back(std::stod(f[c_soft]));
-        m["dtg"].push_back(dtg);
-        const double steps = std::max(1.0, std::stod(f[c_steps]));
-        m["forward_share"].push_back(std::stod(f[c_forward]) / steps);
-        m["look_around_share"].push_back(std::stod(f[c_look]) / steps);
-        m["replans"].push_back(std::stod(f[c_replans]));
-        m["recoveries"].push_back(std::stod(f[c_recoveries]));
-        m["frontiers_chosen"].push_back(std::stod(f[c_frontiers]));
-        if (std::stod(f[c_after]) >= 0.0) m["path_after_seen"].push_back(std::stod(f[c_after]));
-        m["observed_share"].push_back(std::stod(f[c_observed]));
-        m["max_steps"].push_back(f[c_called] == "0" ? 1.0 : 0.0);
-        for (auto [k, col] : room_columns) {
-          if (!f[col].empty()) m[k].push_back(std::stod(f[col]));
-        }
-        if (!f[c_decisions].empty() && !f[c_unlike].empty() && std::stod(f[c_decisions]) > 0.0) {
-          m["unlike_nearest"].push_back(std::stod(f[c_unlike]) / std::stod(f[c_decisions]));
-        }
-        if (!f[c_rooms_before].empty()) {
-          m["rooms_before_target"].push_back(std::stod(f[c_rooms_before]));
-        }
-      }
+      if (auto t = set.timing.find(key); t != set.timing.end()) out.tcsv += t->second + "\n";
+      if (auto t = set.trajectories.find(key); t != set.trajectories.end()) out.traj += t->second + "\n";
+      ++w->rows;
+      if (IsErrorReason(f[cols.c_failure])) ++w->failures;
+      AddToBucket(f, cols, &out.per_config[cfg.name]);
+      AddToBucket(f, cols, &out.per_category[{cfg.name, f[cols.c_target]}]);
     }
   }
-  scenes::WriteFileAtomic((fs::path(dir) / "episodes.csv").string(), csv);
-  scenes::WriteFileAtomic((fs::path(dir) / "timing.csv").string(), tcsv);
-  scenes::WriteFileAtomic((fs::path(dir) / "trajectories.jsonl").string(), traj);
-  // The failure taxonomy and the approach to the target (issue 29).
-  const std::vector<ApproachSummary> approach =
-      SummariseApproach(ParseCsvTable(csv, (fs::path(dir) / "episodes.csv").string()));
-  scenes::WriteFileAtomic((fs::path(dir) / "failures.csv").string(), FailuresCsv(approach));
-  scenes::WriteFileAtomic((fs::path(dir) / "approach.csv").string(), ApproachCsv(approach));
+  return out;
+}
 
+// summary.csv: per configuration (all targets, then each target) the means
+// with intervals and the telemetry means.
+std::string SummaryCsv(const Suite& suite, CollectedRows& rows) {
+  std::map<std::string, Bucket>& per_config = rows.per_config;
+  std::map<RowKey, Bucket>& per_category = rows.per_category;
   // Telemetry means: forward_share and look_around_share of all steps, replans,
   // recoveries and frontiers chosen per episode, path_after_seen over the
   // episodes that detected the target, observed_share of the navigable area,
@@ -554,9 +583,11 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
       if (key.first == cfg.name) add(cfg.name, key.second, m);
     }
   }
-  scenes::WriteFileAtomic((fs::path(dir) / "summary.csv").string(), summary);
+  return summary;
+}
 
-  // Every configuration against the reference, on the episodes both ran.
+// paired.csv: every configuration against the reference, on the episodes both ran.
+void WritePairedCsv(const Suite& suite, const std::string& csv, const std::string& dir) {
   if (suite.configs.size() > 1) {
     const std::string reference = suite.reference.empty() ? suite.configs.front().name : suite.reference;
     const auto scores = ReadScores(csv, (fs::path(dir) / "episodes.csv").string());
@@ -572,24 +603,46 @@ WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& 
   } else {
     fs::remove(fs::path(dir) / "paired.csv");  // one configuration: nothing to pair (none left from a bigger suite)
   }
-  WriteControls(suite, csv, dir);
-  {
-    std::vector<std::string> names;
-    for (const SuiteConfig& c : suite.configs) names.push_back(c.name);
-    const std::string reference = suite.reference.empty() ? suite.configs.front().name : suite.reference;
-    const CsvTable table = ParseCsvTable(csv, (fs::path(dir) / "episodes.csv").string());
-    scenes::WriteFileAtomic((fs::path(dir) / "decisions.csv").string(),
-                            DecisionsCsv(table, set.trajectories, names, reference, suite.seed + 13));
-    std::vector<std::pair<std::string, std::string>> marked;
-    for (const SuiteConfig& c : suite.configs) marked.emplace_back(c.name, OracleText(c.oracles));
-    const std::string calibration = CalibrationCsv(table, set.trajectories, marked, suite.seed + 17);
-    if (calibration.find('\n') + 1 < calibration.size()) {
-      scenes::WriteFileAtomic((fs::path(dir) / "calibration.csv").string(), calibration);
-    } else {
-      fs::remove(fs::path(dir) / "calibration.csv");  // no goal with a chance (none left from another run)
-    }
-  }
+}
 
+// decisions.csv and calibration.csv (the latter only with goals that have a chance).
+void WriteDecisionsAndCalibration(const Suite& suite, const std::string& csv, const ResultSet& set,
+                                  const std::string& dir) {
+  std::vector<std::string> names;
+  for (const SuiteConfig& c : suite.configs) names.push_back(c.name);
+  const std::string reference = suite.reference.empty() ? suite.configs.front().name : suite.reference;
+  const CsvTable table = ParseCsvTable(csv, (fs::path(dir) / "episodes.csv").string());
+  scenes::WriteFileAtomic((fs::path(dir) / "decisions.csv").string(),
+                          DecisionsCsv(table, set.trajectories, names, reference, suite.seed + 13));
+  std::vector<std::pair<std::string, std::string>> marked;
+  for (const SuiteConfig& c : suite.configs) marked.emplace_back(c.name, OracleText(c.oracles));
+  const std::string calibration = CalibrationCsv(table, set.trajectories, marked, suite.seed + 17);
+  if (calibration.find('\n') + 1 < calibration.size()) {
+    scenes::WriteFileAtomic((fs::path(dir) / "calibration.csv").string(), calibration);
+  } else {
+    fs::remove(fs::path(dir) / "calibration.csv");  // no goal with a chance (none left from another run)
+  }
+}
+}  // namespace
+
+WrittenResults WriteResults(const Suite& suite, const std::vector<std::string>& episode_ids, const ResultSet& set,
+                            const std::string& dir, const nlohmann::json& run_info) {
+  fs::create_directories(dir);
+  WrittenResults w;
+  CollectedRows rows = CollectRows(suite, episode_ids, set, dir, &w);
+  const std::string& csv = rows.csv;
+  scenes::WriteFileAtomic((fs::path(dir) / "episodes.csv").string(), csv);
+  scenes::WriteFileAtomic((fs::path(dir) / "timing.csv").string(), rows.tcsv);
+  scenes::WriteFileAtomic((fs::path(dir) / "trajectories.jsonl").string(), rows.traj);
+  // The failure taxonomy and the approach to the target (issue 29).
+  const std::vector<ApproachSummary> approach =
+      SummariseApproach(ParseCsvTable(csv, (fs::path(dir) / "episodes.csv").string()));
+  scenes::WriteFileAtomic((fs::path(dir) / "failures.csv").string(), FailuresCsv(approach));
+  scenes::WriteFileAtomic((fs::path(dir) / "approach.csv").string(), ApproachCsv(approach));
+  scenes::WriteFileAtomic((fs::path(dir) / "summary.csv").string(), SummaryCsv(suite, rows));
+  WritePairedCsv(suite, csv, dir);
+  WriteControls(suite, csv, dir);
+  WriteDecisionsAndCalibration(suite, csv, set, dir);
   nlohmann::json run = Provenance();
   run["suite"] = SuiteJson(suite);
   run["episodes"] = episode_ids.size();

@@ -262,6 +262,40 @@ cv::Mat TrajectoryPicture(const scenes::Layout& layout, const std::vector<std::s
   return out;
 }
 
+namespace {
+// A row's configuration as the suite in run.json gives it (policy,
+// parameters, detector, oracles), for a replay.
+EpisodeSettings ReplaySettings(const nlohmann::json& suite, const std::string& config, const std::string& policy) {
+  EpisodeSettings s;
+  s.policy = policy;
+  s.detector = DetectorFromJson(suite.at("detector"));
+  for (const auto& c : suite.at("configs")) {
+    if (c.at("name") != config) continue;
+    for (const auto& [k, v] : c.at("params").items()) {
+      s.params[k] = v.is_string() ? agent::ParamValue(v.get<std::string>()) : agent::ParamValue(v.get<double>());
+    }
+    if (c.contains("detector")) s.detector = DetectorFromJson(c.at("detector"));
+    if (c.contains("privileged")) s.oracles = c.at("privileged").get<std::vector<std::string>>();
+  }
+  return s;
+}
+
+// The episode a row ran, from the suite's episodes file; an error when it is not there.
+std::optional<sim::Episode> FindEpisode(const nlohmann::json& suite, const std::string& dataset, const std::string& cache,
+                                        const std::string& episode_id) {
+  const std::string episodes_path = (fs::path(scenes::DatasetFolder(dataset, cache)) / suite.at("episodes").get<std::string>()).string();
+  std::optional<sim::Episode> episode;
+  // A suite with seeds names its rows "<id>@s<seed>".
+  const bool seeded = suite.contains("seeds") && suite.at("seeds").is_array() && !suite.at("seeds").empty();
+  const std::string file_id = seeded ? SplitSeededEpisodeId(episode_id).first : episode_id;
+  for (const sim::Episode& e : sim::ReadEpisodes(episodes_path)) {
+    if (e.id == file_id) episode = e;
+  }
+  if (!episode) throw Error(episodes_path + ": no episode " + episode_id);
+  return episode;
+}
+}  // namespace
+
 std::string ShowEpisode(const std::string& results_dir, const std::string& episode_id, const ShowOptions& options,
                         std::string* eam_png, std::string* video_path) {
   const fs::path dir(results_dir);
@@ -343,29 +377,11 @@ std::string ShowEpisode(const std::string& results_dir, const std::string& episo
   if (options.eam_step >= 0) {
     // Replay the row: the same policy, parameters, seed and sensor noise give the same steps.
     const nlohmann::json& suite = run.at("suite");
-    EpisodeSettings s;
-    s.policy = field("policy");
-    s.detector = DetectorFromJson(suite.at("detector"));
-    for (const auto& c : suite.at("configs")) {
-      if (c.at("name") != config) continue;
-      for (const auto& [k, v] : c.at("params").items()) {
-        s.params[k] = v.is_string() ? agent::ParamValue(v.get<std::string>()) : agent::ParamValue(v.get<double>());
-      }
-      if (c.contains("detector")) s.detector = DetectorFromJson(c.at("detector"));
-      if (c.contains("privileged")) s.oracles = c.at("privileged").get<std::vector<std::string>>();
-    }
+    EpisodeSettings s = ReplaySettings(suite, config, field("policy"));
     s.seed = std::stoull(field("seed"));
     s.max_steps = std::stoi(field("max_steps"));
     s.success_distance = std::stod(field("success_distance"));
-    const std::string episodes_path = (fs::path(scenes::DatasetFolder(dataset, cache)) / suite.at("episodes").get<std::string>()).string();
-    std::optional<sim::Episode> episode;
-    // A suite with seeds names its rows "<id>@s<seed>".
-    const bool seeded = suite.contains("seeds") && suite.at("seeds").is_array() && !suite.at("seeds").empty();
-    const std::string file_id = seeded ? SplitSeededEpisodeId(episode_id).first : episode_id;
-    for (const sim::Episode& e : sim::ReadEpisodes(episodes_path)) {
-      if (e.id == file_id) episode = e;
-    }
-    if (!episode) throw Error(episodes_path + ": no episode " + episode_id);
+    const std::optional<sim::Episode> episode = FindEpisode(suite, dataset, cache, episode_id);
     agent::RoomTypeMap map;
     int at = -1;
     s.observer = [&](int step, const agent::Policy& policy) {

@@ -46,9 +46,11 @@ void SetLr(torch::optim::AdamW& opt, double lr) {
 
 }  // namespace
 
-TrainResult TrainDiffusion(const std::vector<PlanGrid>& plans, const std::vector<double>& weights,
-                           const ModelConfig& config, const TrainOptions& o, const DiffusionLogger& log,
-                           const std::vector<ObservedPlan>& pairs) {
+namespace {
+
+// Errors for training inputs that do not fit the model or each other.
+void CheckTrainingInputs(const std::vector<PlanGrid>& plans, const std::vector<double>& weights,
+                         const ModelConfig& config, const TrainOptions& o, const std::vector<ObservedPlan>& pairs) {
   if (plans.empty()) throw Error("train diffusion: no plans");
   if (!weights.empty() && weights.size() != plans.size()) throw Error("train diffusion: one weight per plan");
   for (const PlanGrid& g : plans) CheckGrid(g, config.size, /*allow_unknown=*/false, "train diffusion: plan " + g.name);
@@ -61,6 +63,76 @@ TrainResult TrainDiffusion(const std::vector<PlanGrid>& plans, const std::vector
     CheckGrid(p.plan, config.size, /*allow_unknown=*/false, "train diffusion: pair " + p.plan.name);
     CheckGrid(p.observed, config.size, /*allow_unknown=*/true, "train diffusion: pair " + p.plan.name);
   }
+}
+
+// The initial weights (a model to start from, when given) and the moving
+// average's copy of them.
+void StartWeights(const TrainOptions& o, const ModelConfig& config, std::vector<torch::Tensor>& params,
+                  std::vector<torch::Tensor>& ema_params) {
+  torch::NoGradGuard no_grad;
+  if (!o.init.empty()) {
+    const std::unique_ptr<DiffusionModel> init = DiffusionModel::Load(o.init);
+    const ModelConfig& ic = init->config();
+    std::vector<torch::Tensor> from = init->impl().net->parameters();
+    bool same = ic.size == config.size && ic.classes == config.classes && ic.base_channels == config.base_channels &&
+                ic.conditional == config.conditional && ic.mults == config.mults && ic.patch == config.patch &&
+                ic.timesteps == config.timesteps && from.size() == params.size();
+    for (size_t i = 0; same && i < params.size(); ++i) same = from[i].sizes() == params[i].sizes();
+    if (!same) throw Error("train diffusion: the model to start from (" + o.init + ") has another shape");
+    for (size_t i = 0; i < params.size(); ++i) params[i].copy_(from[i]);
+  }
+  for (size_t i = 0; i < params.size(); ++i) ema_params[i].copy_(params[i]);
+}
+
+// One step's batch: plans (a pair's, or a plan turned, mirrored and shifted),
+// the agent's observation of each pair (else empty), the noise levels and
+// the observed cells' mask.
+struct TrainingBatch {
+  std::vector<PlanGrid> batch, seen;  // seen: the agent's observation of a pair, else empty
+  std::vector<int64_t> levels;
+  torch::Tensor mask;
+};
+
+TrainingBatch SampleBatch(Rng& rng, const std::vector<PlanGrid>& plans, const std::vector<double>& w,
+                          const std::vector<ObservedPlan>& pairs, const ModelConfig& config, const TrainOptions& o) {
+  const int shift_max = config.size / 2;
+  TrainingBatch out;
+  std::vector<PlanGrid>& batch = out.batch;
+  std::vector<PlanGrid>& seen = out.seen;
+  batch.reserve(o.batch);
+  seen.resize(o.batch);
+  std::vector<int64_t>& levels = out.levels;
+  out.mask = torch::zeros({o.batch, 1, config.size, config.size}, torch::kFloat);
+  float* mp = out.mask.data_ptr<float>();
+  for (int b = 0; b < o.batch; ++b) {
+    if (o.pair_share > 0.0 && rng.Uniform() < o.pair_share) {
+      const ObservedPlan& p = pairs[rng.Int(0, static_cast<int>(pairs.size()) - 1)];
+      const int k = rng.Int(0, 7);
+      batch.push_back(Dihedral(p.plan, k));
+      seen[b] = Dihedral(p.observed, k);
+      levels.push_back(rng.Int(0, config.timesteps - 1));
+      for (size_t i = 0; i < seen[b].cells.size(); ++i) mp[b * seen[b].cells.size() + i] = seen[b].cells[i] != kUnknown;
+      continue;
+    }
+    const PlanGrid& g = plans[rng.Pick(w)];
+    PlanGrid a = Dihedral(g, rng.Int(0, 7));
+    batch.push_back(ShiftWithinMargin(a, rng.Int(-shift_max, shift_max), rng.Int(-shift_max, shift_max)));
+    levels.push_back(rng.Int(0, config.timesteps - 1));
+    // The observation: what a robot sees exploring 10-70% of the house, or nothing.
+    if (config.conditional && rng.Uniform() < o.observed_share) {
+      const Observation obs = Explore(batch.back(), rng.Uniform(o.min_observed, o.max_observed), rng.Next());
+      for (size_t i = 0; i < obs.mask.size(); ++i) mp[b * obs.mask.size() + i] = obs.mask[i];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TrainResult TrainDiffusion(const std::vector<PlanGrid>& plans, const std::vector<double>& weights,
+                           const ModelConfig& config, const TrainOptions& o, const DiffusionLogger& log,
+                           const std::vector<ObservedPlan>& pairs) {
+  CheckTrainingInputs(plans, weights, config, o, pairs);
   const std::vector<double> w = weights.empty() ? std::vector<double>(plans.size(), 1.0) : weights;
 
   TrainResult result;
@@ -70,21 +142,7 @@ TrainResult TrainDiffusion(const std::vector<PlanGrid>& plans, const std::vector
   std::unique_ptr<DiffusionModel> ema_model = DiffusionModel::Create(config, o.seed);
   UNet ema = ema_model->impl().net;
   std::vector<torch::Tensor> params = net->parameters(), ema_params = ema->parameters();
-  {
-    torch::NoGradGuard no_grad;
-    if (!o.init.empty()) {
-      const std::unique_ptr<DiffusionModel> init = DiffusionModel::Load(o.init);
-      const ModelConfig& ic = init->config();
-      std::vector<torch::Tensor> from = init->impl().net->parameters();
-      bool same = ic.size == config.size && ic.classes == config.classes && ic.base_channels == config.base_channels &&
-                  ic.conditional == config.conditional && ic.mults == config.mults && ic.patch == config.patch &&
-                  ic.timesteps == config.timesteps && from.size() == params.size();
-      for (size_t i = 0; same && i < params.size(); ++i) same = from[i].sizes() == params[i].sizes();
-      if (!same) throw Error("train diffusion: the model to start from (" + o.init + ") has another shape");
-      for (size_t i = 0; i < params.size(); ++i) params[i].copy_(from[i]);
-    }
-    for (size_t i = 0; i < params.size(); ++i) ema_params[i].copy_(params[i]);
-  }
+  StartWeights(o, config, params, ema_params);
   torch::manual_seed(o.seed + 1);
   at::Generator gen = at::detail::createCPUGenerator(o.seed + 2);
   Rng rng(o.seed + 3);
@@ -97,34 +155,12 @@ TrainResult TrainDiffusion(const std::vector<PlanGrid>& plans, const std::vector
   const int warm = std::max(1, static_cast<int>(o.warmup * o.steps));
   double window = 0.0;
   int in_window = 0;
-  const int shift_max = config.size / 2;
   for (int step = 1; step <= o.steps; ++step) {
-    std::vector<PlanGrid> batch, seen;  // seen: the agent's observation of a pair, else empty
-    batch.reserve(o.batch);
-    seen.resize(o.batch);
-    std::vector<int64_t> levels;
-    torch::Tensor mask = torch::zeros({o.batch, 1, config.size, config.size}, torch::kFloat);
-    float* mp = mask.data_ptr<float>();
-    for (int b = 0; b < o.batch; ++b) {
-      if (o.pair_share > 0.0 && rng.Uniform() < o.pair_share) {
-        const ObservedPlan& p = pairs[rng.Int(0, static_cast<int>(pairs.size()) - 1)];
-        const int k = rng.Int(0, 7);
-        batch.push_back(Dihedral(p.plan, k));
-        seen[b] = Dihedral(p.observed, k);
-        levels.push_back(rng.Int(0, config.timesteps - 1));
-        for (size_t i = 0; i < seen[b].cells.size(); ++i) mp[b * seen[b].cells.size() + i] = seen[b].cells[i] != kUnknown;
-        continue;
-      }
-      const PlanGrid& g = plans[rng.Pick(w)];
-      PlanGrid a = Dihedral(g, rng.Int(0, 7));
-      batch.push_back(ShiftWithinMargin(a, rng.Int(-shift_max, shift_max), rng.Int(-shift_max, shift_max)));
-      levels.push_back(rng.Int(0, config.timesteps - 1));
-      // The observation: what a robot sees exploring 10-70% of the house, or nothing.
-      if (config.conditional && rng.Uniform() < o.observed_share) {
-        const Observation obs = Explore(batch.back(), rng.Uniform(o.min_observed, o.max_observed), rng.Next());
-        for (size_t i = 0; i < obs.mask.size(); ++i) mp[b * obs.mask.size() + i] = obs.mask[i];
-      }
-    }
+    TrainingBatch tb = SampleBatch(rng, plans, w, pairs, config, o);
+    std::vector<PlanGrid>& batch = tb.batch;
+    std::vector<PlanGrid>& seen = tb.seen;
+    const std::vector<int64_t>& levels = tb.levels;
+    const torch::Tensor& mask = tb.mask;
     std::vector<const PlanGrid*> ptrs;
     for (const PlanGrid& g : batch) ptrs.push_back(&g);
     const torch::Tensor x0 = EncodePlans(ptrs, config.classes);
