@@ -1,3 +1,4 @@
+add_subdirectory(api)
 add_subdirectory(perception)
 add_subdirectory(mapping)
 add_subdirectory(planning)

@@ -44,14 +44,15 @@ Params Resolve(const Params& given, const std::vector<ParamSpec>& specs) {
   return out;
 }
 
-std::vector<ParamSpec> MergeSpecs(std::vector<ParamSpec> a, const std::vector<ParamSpec>& b) {
+std::vector<ParamSpec> MergeSpecs(std::vector<ParamSpec> a, const std::vector<ParamSpec>& b, const std::string& b_from) {
   for (const ParamSpec& s : b) {
     bool found = false;
     for (const ParamSpec& x : a) {
       if (x.name != s.name) continue;
       if (!(x.default_value == s.default_value)) {
         throw Error("parameter '" + s.name + "' is declared twice with different defaults ('" +
-                    x.default_value.ToString() + "', '" + s.default_value.ToString() + "')");
+                    x.default_value.ToString() + "', '" + s.default_value.ToString() + "'" +
+                    (b_from.empty() ? std::string() : " by " + b_from) + ")");
       }
       found = true;
     }

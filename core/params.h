@@ -58,8 +58,10 @@ void CheckParams(const Params& given, const std::vector<ParamSpec>& specs, const
 // Every declared parameter: the given value or its default.
 Params Resolve(const Params& given, const std::vector<ParamSpec>& specs);
 // `a` then the entries of `b` it lacks; a name in both must have one default
-// (else an error naming it: two parts declared one flag two ways).
-std::vector<ParamSpec> MergeSpecs(std::vector<ParamSpec> a, const std::vector<ParamSpec>& b);
+// (else an error naming it and `b_from`, the part that declared `b`: two
+// parts declared one flag two ways).
+std::vector<ParamSpec> MergeSpecs(std::vector<ParamSpec> a, const std::vector<ParamSpec>& b,
+                                  const std::string& b_from = "");
 
 // The value of a declared parameter: the given one or its default (numbers
 // and texts; CheckParams has checked the kinds).

@@ -482,7 +482,10 @@ void EnvironmentalAttributesMap::SetOccupancy(const MapFrame& occ) {
 void EnvironmentalAttributesMap::ClassifyRegions(const cv::Rect& rect, const cv::Mat& nearest_region) {
   std::fill(region_class_.begin(), region_class_.end(), -1);
   region_rooms_.clear();
-  if (!classifier_ || config_.region_weight <= 0.0 || rect.empty()) return;
+  // A region's object list is described to a classifier of objects (one of
+  // pixels has no list to read: the regions keep no answer of their own, as
+  // before the classifiers shared one interface).
+  if (!classifier_ || classifier_->reads_pixels() || config_.region_weight <= 0.0 || rect.empty()) return;
   std::map<int, std::array<bool, kObjects>> present;
   const float floor = static_cast<float>(config_.region_min_logodds);
   for (int r = rect.y; r < rect.br().y; ++r) {

@@ -51,7 +51,7 @@
 
 #include "agent/diffusion/inpainter.h"
 #include "agent/eam/inpainter_input.h"
-#include "agent/eam/room_type_map.h"
+#include "agent/api/room_type_map.h"
 #include "agent/eam/room_classifier.h"
 #include "agent/mapping/frontiers.h"
 #include "agent/mapping/occupancy_map.h"

@@ -22,7 +22,7 @@
 
 #include "agent/diffusion/plan_grid.h"
 #include "agent/eam/plan_window.h"
-#include "agent/eam/room_type_map.h"
+#include "agent/api/room_type_map.h"
 
 namespace zsn::agent::eam {
 

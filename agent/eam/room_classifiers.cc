@@ -38,7 +38,7 @@ ClassifierRegistry& RoomClassifiers() {
 std::vector<api::ParamSpec> RoomClassifierParams() {
   const ClassifierRegistry& kinds = RoomClassifiers();
   std::vector<api::ParamSpec> p = {{"room_classifier", "sbert", "what classifies a frame: " + kinds.KnownNames()}};
-  for (const ClassifierEntry* e : kinds.entries()) p = api::MergeSpecs(std::move(p), e->params);
+  for (const ClassifierEntry* e : kinds.entries()) p = api::MergeSpecs(std::move(p), e->params, "the room classifier " + e->name);
   return p;
 }
 

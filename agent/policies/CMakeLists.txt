@@ -1,6 +1,6 @@
 zsn_module(NAME agent_policies
   SOURCES policy.cc strategies.cc navigation_loop.cc reasoner_params.cc
-  DEPS zsn::sim::api zsn::agent::perception zsn::agent::mapping zsn::agent::planning zsn::agent::eam zsn::agent::reasoning
+  DEPS zsn::sim::api zsn::agent::api zsn::agent::perception zsn::agent::mapping zsn::agent::planning zsn::agent::eam zsn::agent::reasoning
   PRIVATE_DEPS zsn::agent::sbert zsn::agent::diffusion)
 # Policies other than the shared loop with a strategy (agent/policies/policy.h): one line each.
 zsn_part_kind(policy TARGET zsn_agent_policies NAMESPACE zsn::agent REGISTRY PolicyRegistry

@@ -14,7 +14,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "agent/eam/room_type_map.h"
+#include "agent/api/room_type_map.h"
 #include "core/params.h"
 #include "core/registry.h"
 #include "core/taxonomy.h"

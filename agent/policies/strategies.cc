@@ -2,6 +2,7 @@
 
 #include "agent/policies/eam_policy.h"
 #include "agent/policies/navigation_loop.h"
+#include "core/error.h"
 
 namespace zsn::agent {
 
@@ -21,9 +22,9 @@ PolicyEntry LoopPolicy(const StrategyEntry& s) {
     for (ParamSpec& p : eam) {
       if (auto it = s.eam_defaults.find(p.name); it != s.eam_defaults.end()) p.default_value = it->second;
     }
-    specs = api::MergeSpecs(std::move(specs), eam);
+    specs = api::MergeSpecs(std::move(specs), eam, "the EAM");
   }
-  specs = api::MergeSpecs(std::move(specs), s.params);
+  specs = api::MergeSpecs(std::move(specs), s.params, "the goal strategy " + s.name);
   PolicyEntry e;
   e.name = s.name;
   e.summary = s.summary;
@@ -36,6 +37,7 @@ PolicyEntry LoopPolicy(const StrategyEntry& s) {
 
 void AddStrategy(StrategyEntry strategy) {
   PolicyRegistry& policies = PolicyRegistry::Default();  // made first: it lists the strategies already there
+  if (policies.Find(strategy.name)) throw Error("a second policy named \"" + strategy.name + "\"");
   const PolicyEntry entry = LoopPolicy(strategy);
   Strategies().Add(std::move(strategy));
   policies.Add(entry);

@@ -15,7 +15,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "agent/eam/room_type_map.h"
+#include "agent/api/room_type_map.h"
 #include "agent/reasoning/reasoner.h"
 #include "sim/api/types.h"
 

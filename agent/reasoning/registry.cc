@@ -24,7 +24,9 @@ std::vector<api::ParamSpec> ReasonerParams(const std::string& default_backend, c
       {"reasoner_cache", "", "a response cache file (JSONL; empty: none)"},
       {"reasoner_cache_mode", "replay", "record, replay or replay-only"},
   };
-  for (const BackendEntry* e : backends.entries()) p = api::MergeSpecs(std::move(p), e->params);
+  for (const BackendEntry* e : backends.entries()) {
+    p = api::MergeSpecs(std::move(p), e->params, "the reasoner backend " + e->name);
+  }
   return p;
 }
 

@@ -17,7 +17,7 @@
 
 #include "agent/diffusion/inpainter.h"
 #include "agent/eam/inpainter_input.h"
-#include "agent/eam/room_type_map.h"
+#include "agent/api/room_type_map.h"
 #include "agent/eam/room_classifier.h"
 #include "benchmark/metrics/room_map_metrics.h"
 #include "scenes/layout/layout.h"

@@ -1,3 +1,3 @@
 zsn_module(NAME benchmark_metrics
   SOURCES metrics.cc clustered.cc room_map_metrics.cc failure_reasons.cc
-  DEPS zsn::sim::api OpenCV::core)
+  DEPS zsn::sim::api zsn::agent::api OpenCV::core)

@@ -13,7 +13,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "agent/eam/room_type_map.h"
+#include "agent/api/room_type_map.h"
 
 namespace zsn::bench {
 

@@ -76,9 +76,20 @@ TEST(RoomClassifiers, EachKindDeclaresItsFlags) {
   EXPECT_EQ(p.front().default_value.text(), "sbert");
   for (const ClassifierEntry* e : RoomClassifiers().entries()) {
     for (const api::ParamSpec& s : e->params) {
-      EXPECT_EQ(std::count_if(p.begin(), p.end(), [&](const api::ParamSpec& x) { return x.name == s.name; }), 1) << s.name;
+      const auto it = std::find_if(p.begin(), p.end(), [&](const api::ParamSpec& x) { return x.name == s.name; });
+      ASSERT_NE(it, p.end()) << s.name;
+      EXPECT_EQ(it->default_value, s.default_value) << s.name;
+      EXPECT_EQ(it->help, s.help) << s.name;
     }
   }
+  // The shipped models' paths are the defaults.
+  auto default_of = [&](const std::string& name) {
+    const auto it = std::find_if(p.begin(), p.end(), [&](const api::ParamSpec& x) { return x.name == name; });
+    return it == p.end() ? std::string("(none)") : it->default_value.text();
+  };
+  EXPECT_EQ(default_of("sbert_model"), "agent/sbert/models/rooms");
+  EXPECT_EQ(default_of("visual_model"), "agent/eam/models/visual_room");
+  EXPECT_EQ(default_of("classifier_tables"), "agent/reasoning/models/commonsense.json");
   const std::vector<std::string> names = RoomClassifiers().names();
   for (const char* want : {"naive-bayes", "reasoner", "sbert", "sbert-base", "visual"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;

@@ -200,7 +200,9 @@ TEST(NavigationLoop, RecordsEachNewGoalWithItsStrategysChance) {
   double last = -1.0;  // the last chance recorded
   int with_chance = 0;
   for (size_t i = 0; i < r.stats.goals.size(); ++i) {
-    if (i > 0) EXPECT_LE(r.stats.goals[i - 1].step, r.stats.goals[i].step);
+    if (i > 0) {
+      EXPECT_LE(r.stats.goals[i - 1].step, r.stats.goals[i].step);
+    }
     if (r.stats.goals[i].chance < 0.0) continue;
     // A frontier taken from the strategy carries the chance of that call: later calls, larger chances.
     EXPECT_GT(r.stats.goals[i].chance, last);
