@@ -392,6 +392,7 @@ RunReport RunSuite(const Suite& suite, const RunOptions& options) {
         return;
       }
       progress.Tick(++finished);
+      if (options.after_row) options.after_row(static_cast<int>(finished));
     }
   };
   std::vector<std::thread> threads;

@@ -30,6 +30,10 @@ struct RunOptions {
   // (row_settings.h): without force the run stops naming what changed; with
   // it those rows are dropped and run again.
   bool force = false;
+  // Called after each row this run writes is on disk (under the writers'
+  // lock), with the count of rows written so far this run: e.g. a test that
+  // crashes a run at a given row.
+  std::function<void(int rows_written)> after_row;
 };
 
 struct RunReport {

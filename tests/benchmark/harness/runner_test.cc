@@ -343,10 +343,9 @@ TEST_F(RunnerTest, TheEstimateUsesTheRowsAlreadyThere) {
   EXPECT_NE(line.find("(from the times of the rows already here)"), std::string::npos) << line;
 }
 
-// kill -9 three times during a run with two workers (once 2, 4 and 6 of the
-// 8 rows are on disk, wherever the other worker is then), and run again:
-// the files are those of a run never interrupted. The moments vary from run to
-// run; what is asserted does not depend on them.
+// kill -9 three times during a run with two workers (the run kills itself
+// once 2, 4 and 6 of the 8 rows are on disk, wherever the other worker is
+// then), and run again: the files are those of a run never interrupted.
 TEST_F(RunnerTest, KilledThreeTimesThenResumedIsTheUninterruptedRun) {
   const Suite suite = ReadSuite((dir_ / "suite.toml").string());
   RunOptions whole = Options("unkilled", 2);
@@ -360,11 +359,16 @@ TEST_F(RunnerTest, KilledThreeTimesThenResumedIsTheUninterruptedRun) {
   };
   int kills = 0;
   for (const int at : {2, 4, 6}) {
+    const int before = rows_on_disk();
+    ASSERT_LT(before, at);
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
       RunOptions o = Options("killed", 2);
       o.progress = false;
+      o.after_row = [before, at](int written) {
+        if (before + written >= at) ::kill(::getpid(), SIGKILL);
+      };
       try {
         RunSuite(suite, o);
       } catch (...) {
@@ -373,20 +377,11 @@ TEST_F(RunnerTest, KilledThreeTimesThenResumedIsTheUninterruptedRun) {
       ::_exit(0);
     }
     int status = 0;
-    bool exited = false;
-    while (!exited && rows_on_disk() < at) {
-      exited = ::waitpid(pid, &status, WNOHANG) == pid;
-      if (!exited) ::usleep(2000);
-    }
-    if (!exited) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      kills += WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
-    } else {
-      EXPECT_EQ(WEXITSTATUS(status), 0);
-    }
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    kills += WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+    EXPECT_EQ(rows_on_disk(), at);  // killed under the writers' lock: no other row got in
   }
-  EXPECT_GE(kills, 1);  // the child cannot run all 8 rows between two polls 2 ms apart
+  EXPECT_EQ(kills, 3);
   RunOptions last = Options("killed", 2);
   last.progress = false;
   const RunReport r = RunSuite(suite, last);
@@ -663,7 +658,7 @@ TEST_F(RunnerTest, TimingByPartAndTrajectoriesPerRow) {
     const auto t = SplitCsvLine(timing[i]);
     ASSERT_EQ(t.size(), 14u);
     const double perception = std::stod(t[8]), mapping = std::stod(t[9]), planning = std::stod(t[10]);
-    const double eam = std::stod(t[11]), reasoning = std::stod(t[12]), agent = std::stod(t[13]);
+    const double eam = std::stod(t[11]), reasoning = std::stod(t[12]);
     EXPECT_EQ(eam, 0.0);        // frontier keeps no EAM
     EXPECT_EQ(reasoning, 0.0);  // and asks no reasoner
     EXPECT_GT(std::stod(t[7]), 0.0);  // the simulator's detector
