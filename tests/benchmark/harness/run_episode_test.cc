@@ -84,17 +84,27 @@ TEST(RunEpisode, ExploresTheFarRoomBeforeStopping) {
   EXPECT_EQ(r.telemetry.path_after_seen, -1.0);
 }
 
-// A policy that keeps an EAM has its room map scored at the end and along
-// the way; one that does not has none. (The house has no furniture, so no
-// frame names a room: what is measured here is the plumbing.)
-TEST(RunEpisode, AnEamPolicysRoomMapIsScored) {
+std::shared_ptr<const sim::SceneModel> FarRoomScene() {
   const scenes::Layout l = scenes::LayoutFromJson(nlohmann::json::parse(kFarRoom), "far_room");
-  const auto scene = sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
+  return sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
+}
+
+// From the living room, for a toilet the house does not hold.
+sim::Episode FarRoomEpisode() {
   sim::Episode e;
   e.id = "far";
   e.start = {1.5, 2.0, 0.0};
   e.target = api::ObjectCategory::kToilet;
   e.d0 = 10.0;
+  return e;
+}
+
+// A policy that keeps an EAM has its room map scored at the end and along
+// the way; one that does not has none. (The house has no furniture, so no
+// frame names a room: what is measured here is the plumbing.)
+TEST(RunEpisode, AnEamPolicysRoomMapIsScored) {
+  const auto scene = FarRoomScene();
+  const sim::Episode e = FarRoomEpisode();
   EpisodeSettings s;
   s.policy = "eam-frontier";
   s.params["explore_only"] = 1;
@@ -150,13 +160,8 @@ TEST(RunEpisode, SucScoresTheRoomMapAgainstTheRooms) {
                                          }});
     }
   }
-  const scenes::Layout l = scenes::LayoutFromJson(nlohmann::json::parse(kFarRoom), "far_room");
-  const auto scene = sim::SceneModel::FromLayout(l, scenes::BuildHouseMesh(l));
-  sim::Episode e;
-  e.id = "far";
-  e.start = {1.5, 2.0, 0.0};
-  e.target = api::ObjectCategory::kToilet;
-  e.d0 = 10.0;
+  const auto scene = FarRoomScene();
+  const sim::Episode e = FarRoomEpisode();
   EpisodeSettings s;
   s.policy = "eam-frontier";
   s.params = {{"explore_only", 1}, {"diffusion", 0}};
