@@ -438,21 +438,35 @@ void EnvironmentalAttributesMap::SetOccupancy(const MapFrame& occ) {
     }
   }
   if (!config_.regions) return;
-  // Regions: the cores of the free space (cells farther than region_clearance
-  // from every obstacle: a doorway or a passage between furniture has none)
-  // labelled as connected parts; every other free cell takes the nearest
-  // core's label. Unknown cells count as free (a frontier is not a wall).
-  cv::Mat open(rect.size(), CV_8U, cv::Scalar(0));
+  // Regions: the free space split into rooms where the walls narrow it. Only
+  // walls divide (WallCells on this map's own layers: seen at wall height, or
+  // thin and long); furniture stands inside its room. The cores (cells
+  // farther than region_clearance from every wall: a doorway has none) are
+  // labelled as connected parts, and every other cell takes the core it is
+  // reached from first through cells that are not walls (a cell no core
+  // reaches, a wall among them, takes the nearest core). Unknown cells count
+  // as open (a frontier is not a wall).
+  RoomTypeMap layers;  // the walls' inputs on rect
+  layers.rows = rect.height, layers.cols = rect.width;
+  layers.obstacle.assign(layers.size(), 0);
+  layers.tall.assign(layers.size(), 0);
   for (int r = rect.y; r < rect.br().y; ++r) {
     for (int c = rect.x; c < rect.br().x; ++c) {
-      open.at<uint8_t>(r - rect.y, c - rect.x) = state_[static_cast<size_t>(r) * cols_ + c] != 2 ? 255 : 0;
+      const size_t i = static_cast<size_t>(r) * cols_ + c, j = static_cast<size_t>(r - rect.y) * rect.width + (c - rect.x);
+      layers.obstacle[j] = state_[i] == 2;
+      layers.tall[j] = tall_[i];
     }
+  }
+  const std::vector<uint8_t> walls = WallCells(layers, config_.wall);
+  cv::Mat open(rect.size(), CV_8U, cv::Scalar(0));
+  for (int r = 0; r < rect.height; ++r) {
+    for (int c = 0; c < rect.width; ++c) open.at<uint8_t>(r, c) = walls[static_cast<size_t>(r) * rect.width + c] ? 0 : 255;
   }
   cv::Mat clearance, labels, nearest;
   cv::distanceTransform(open, clearance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const int found = RegionCores(clearance, config_.region_clearance / config_.cell, labels);
   cv::Mat core = labels > 0;
-  // Nearest core cell for every cell: distances to the zeros of the inverse, with their labels.
+  // The nearest core cell for every cell: distances to the zeros of the inverse, with their labels.
   cv::Mat not_core = 255 - core, dist;
   cv::distanceTransform(not_core, dist, nearest, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
   // DIST_LABEL_PIXEL numbers each zero pixel; map those numbers to the core's component.
@@ -462,18 +476,43 @@ void EnvironmentalAttributesMap::SetOccupancy(const MapFrame& occ) {
       if (core.at<uint8_t>(r, c) != 0) component.push_back(labels.at<int32_t>(r, c));
     }
   }
+  // The cores grown through the open cells, breadth first (4-neighbours):
+  // a cell behind a wall is not reached from the core in front of it.
+  cv::Mat grown = labels.clone();
+  std::vector<cv::Point> queue;
+  for (int r = 0; r < core.rows; ++r) {
+    for (int c = 0; c < core.cols; ++c) {
+      if (core.at<uint8_t>(r, c) != 0) queue.emplace_back(c, r);
+    }
+  }
+  static const int dr4[4] = {-1, 1, 0, 0}, dc4[4] = {0, 0, -1, 1};
+  for (size_t h = 0; h < queue.size(); ++h) {
+    const cv::Point p = queue[h];
+    for (int n = 0; n < 4; ++n) {
+      const cv::Point q(p.x + dc4[n], p.y + dr4[n]);
+      if (q.x < 0 || q.y < 0 || q.x >= rect.width || q.y >= rect.height) continue;
+      if (grown.at<int32_t>(q) != 0 || open.at<uint8_t>(q) == 0) continue;
+      grown.at<int32_t>(q) = grown.at<int32_t>(p);
+      queue.push_back(q);
+    }
+  }
   region_rect_ = rect;
   region_of_cell_ = cv::Mat(rect.size(), CV_32S, cv::Scalar(0));  // a fresh buffer: a copy of the map keeps its own
   for (int r = rect.y; r < rect.br().y; ++r) {
     for (int c = rect.x; c < rect.br().x; ++c) {
       const size_t i = static_cast<size_t>(r) * cols_ + c;
+      const int lr = r - rect.y, lc = c - rect.x;
       int l = 0;
       if (found > 1) {
-        const int k = nearest.at<int32_t>(r - rect.y, c - rect.x);
-        l = k >= 0 && k < static_cast<int>(component.size()) ? component[k] : 0;
+        l = grown.at<int32_t>(lr, lc);
+        if (l <= 0) {
+          const int k = nearest.at<int32_t>(lr, lc);
+          l = k >= 0 && k < static_cast<int>(component.size()) ? component[k] : 0;
+        }
       }
-      region_of_cell_.at<int32_t>(r - rect.y, c - rect.x) = l > 0 ? regions_ + l : 0;
-      region_[i] = state_[i] == 1 && l > 0 ? regions_ + l : 0;
+      region_of_cell_.at<int32_t>(lr, lc) = l > 0 ? regions_ + l : 0;
+      // Seen cells that are not walls (furniture too) are in their region.
+      region_[i] = seen_[i] && !walls[static_cast<size_t>(lr) * rect.width + lc] && l > 0 ? regions_ + l : 0;
     }
   }
   regions_ += found;

@@ -80,14 +80,16 @@ struct EamConfig {
   double write_range = 3.5;      // m from the camera
   double local_radius = 0.0;     // m: > 0: one description per detected object, of the objects this near it
                                  // (each written around its object); 0: the frame's whole C_t (the paper)
-  // Rooms from the map's structure: the free space split into regions at its
-  // narrows (the cores farther than region_clearance from every obstacle,
-  // labelled, and each free cell given its nearest core's label: a doorway up
-  // to twice region_clearance wide has no core and is cut); a frame's
-  // detections are described region by region (the objects in one region form
-  // its C_t), and each description is written only on its region's cells. A
-  // cell not yet in a region takes the frame's whole C_t. false: the frame's
-  // C_t on every near cell (the paper's rule).
+  // Rooms from the map's structure: the space split into regions where the
+  // walls narrow it (walls only, by the inpainter's wall rule: furniture
+  // stands inside its room; the cores farther than region_clearance from
+  // every wall are labelled, and every other cell takes the core it is
+  // reached from first without crossing a wall: a doorway up to twice
+  // region_clearance wide has no core and is cut); a frame's detections are
+  // described region by region (the objects in one region form its C_t), and
+  // each description is written only on its region's cells. A cell not yet
+  // in a region takes the frame's whole C_t. false: the frame's C_t on every
+  // near cell (the paper's rule).
   bool regions = false;
   double region_clearance = 0.5;  // m
   // Fusion over frames, by region: each region's objects (the object layer's

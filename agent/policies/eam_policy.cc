@@ -45,10 +45,10 @@ const ParamTable<EamSettings>& EamTable() {
         .Field("eam_local_radius", e(&C::local_radius),
                "m: > 0: each detected object's room from the objects this near it (0: the frame's C_t)")
         .Field("eam_regions", e(&C::regions),
-               "1: describe a frame's objects room region by region (free space split at doorways) and write each on "
-               "its region; 0: the frame's C_t everywhere")
+               "1: describe a frame's objects room region by region (the space split at doorways by the walls alone) and "
+               "write each on its region; 0: the frame's C_t everywhere")
         .Field("eam_region_clearance", e(&C::region_clearance),
-               "m: free cells this far from obstacles are region cores (eam_regions)")
+               "m: cells this far from every wall are region cores (eam_regions)")
         .Field("eam_region_weight", e(&C::region_weight),
                "weight of a region's whole object list against a cell's own evidence (0: off)")
         .Field("eam_region_min_logodds", e(&C::region_min_logodds),

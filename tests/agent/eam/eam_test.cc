@@ -200,6 +200,42 @@ TEST(EamRoomLayer, ARegionTakesTheTypeOfAllItsObjectsOnCellsNoFrameWrote) {
   EXPECT_EQ(run(false), -1);
 }
 
+// A west room (x < 0) and an east corridor (thin walls at y = -1.3 and 1.2) joined by a
+// 0.8 m door at x = 0, with a table 0.6 m deep across the corridor at
+// x in [1.6, 2.2], y in [-0.7, 0.7]: it leaves passages 0.5 m wide beside it.
+MapFrame RoomAndFurnishedCorridor() {
+  MapFrame f = TwoRooms(/*door=*/false);
+  f.grid(cv::Rect(60, 47, 60, 1)).setTo(static_cast<int>(Cell::kObstacle));  // the corridor's walls
+  f.grid(cv::Rect(60, 72, 60, 1)).setTo(static_cast<int>(Cell::kObstacle));
+  f.grid(cv::Rect(60, 56, 1, 8)).setTo(static_cast<int>(Cell::kFree));       // the door, y in [-0.4, 0.4]
+  f.grid(cv::Rect(76, 53, 6, 14)).setTo(static_cast<int>(Cell::kObstacle));  // the table
+  return f;
+}
+
+TEST(EamRoomLayer, FurnitureDoesNotSplitARoomIntoRegionsAWallWithADoorDoes) {
+  // From the west room the robot looks east through the door at a bed beyond
+  // the table; frames write only 0.1 m around it. The corridor is one region
+  // with the bed's objects on both sides of the table (the rule of all
+  // obstacles split it there); the west room is another, without them.
+  auto c = std::make_shared<FakeClassifier>();
+  EamConfig config;
+  config.object_radius = 0.0;
+  config.write_range = 0.1;
+  config.regions = true;
+  EnvironmentalAttributesMap m = Map(config, c);
+  const api::SensorSpec s;
+  api::Observation o = Frame(4.9);
+  o.pose.x = -1.5;
+  const Detection bed = Box(ObjectCategory::kBed, o);
+  ASSERT_GT(bed.position.x(), 2.6);  // beyond the table
+  for (int k = 0; k < 5; ++k) m.Update(o, s, {bed}, [] { return RoomAndFurnishedCorridor(); });
+  const int bedroom = static_cast<int>(RoomType::kBedroom);
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(3.0, 0.0))), bedroom);   // by the bed
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(0.9, 0.0))), bedroom);   // this side of the table
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(1.9, 0.95))), bedroom);  // the passage beside it
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(-0.4, 0.0))), -1);       // the west room, behind the door
+}
+
 TEST(EamRoomLayer, TheFramesDescriptionIsClassifiedOnceAndWrittenOnTheNearView) {
   auto c = std::make_shared<FakeClassifier>();
   EamConfig config;
