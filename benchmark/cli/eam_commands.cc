@@ -97,7 +97,8 @@ nlohmann::ordered_json ShareJson(const std::vector<bench::EamShareRow>& shares) 
                    {"predicted_outside", Finite(s.outside)}, {"perfect_epp", Finite(s.perfect)},
                    {"offline_epp", Finite(s.offline_epp)}, {"offline_precision", Finite(s.offline_precision)},
                    {"wall_precision", Finite(s.wall_precision)}, {"wall_recall", Finite(s.wall_recall)},
-                   {"input_rooms_right", Finite(s.input_rooms_right)}});
+                   {"input_rooms_right", Finite(s.input_rooms_right)}, {"suc", Finite(s.suc)},
+                   {"true_rooms_suc", Finite(s.true_rooms_suc)}, {"empty_rooms", Finite(s.empty_rooms)}});
   }
   return out;
 }
@@ -106,13 +107,13 @@ nlohmann::ordered_json ShareJson(const std::vector<bench::EamShareRow>& shares) 
 std::string SharesCsv(const bench::EamEvalReport& r) {
   std::string csv = "dataset,episode_id,classifier,diffusion,share,observed,step,epp,predicted_precision,"
                     "predicted_outside,perfect_epp,offline_epp,offline_precision,wall_precision,wall_recall,"
-                    "input_rooms_right\n";
+                    "input_rooms_right,suc,true_rooms_suc,empty_rooms\n";
   for (const auto& e : r.episodes) {
     for (const bench::ShareScore& s : e.at_share) {
-      char buf[320];
-      std::snprintf(buf, sizeof buf, "%.2f,%.6f,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", s.share, s.observed,
-                    s.step, s.epp, s.precision, s.outside, s.perfect, s.offline_epp, s.offline_precision,
-                    s.wall_precision, s.wall_recall, s.input_rooms_right);
+      char buf[400];
+      std::snprintf(buf, sizeof buf, "%.2f,%.6f,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", s.share,
+                    s.observed, s.step, s.epp, s.precision, s.outside, s.perfect, s.offline_epp, s.offline_precision,
+                    s.wall_precision, s.wall_recall, s.input_rooms_right, s.suc, s.true_rooms_suc, s.empty_rooms);
       csv += e.dataset + "," + e.episode_id + "," + e.classifier + "," + (e.diffusion ? "1" : "0") + "," + buf;
     }
   }
@@ -121,17 +122,21 @@ std::string SharesCsv(const bench::EamEvalReport& r) {
 
 void PrintShares(const bench::EamEvalReport& r) {
   std::printf("\nEPP at fixed observed shares (a prediction made the first step the share is reached), beside the "
-              "perfect predictor and the same inpainter given the true plan on the same seen area (offline)\n");
-  std::printf("%-12s %-9s %5s %3s  %-20s %-7s %-8s %-9s %-12s %-9s %-9s %-9s\n", "classifier", "diffusion", "share", "n",
-              "EPP %", "prec %", "out %", "perfect %", "offline %", "off prec", "walls P/R", "input ok");
+              "perfect predictor and the same inpainter given the true plan on the same seen area (offline); the agent's SUC "
+              "then, its SUC were its regions the true rooms (each with the object cells it found there) and the "
+              "share of its observed room cells in rooms where it found no object\n");
+  std::printf("%-12s %-9s %5s %3s  %-20s %-7s %-8s %-9s %-12s %-9s %-9s %-9s %-6s %-9s %-6s\n", "classifier", "diffusion",
+              "share", "n", "EPP %", "prec %", "out %", "perfect %", "offline %", "off prec", "walls P/R", "input ok", "SUC %",
+              "rooms SUC", "empty");
   for (const auto& row : r.rows) {
     for (const bench::EamShareRow& s : row.shares) {
       char epp[32], walls[24];
       std::snprintf(epp, sizeof epp, "%.1f [%.1f, %.1f]", Pct(s.epp.mean), Pct(s.epp.lo), Pct(s.epp.hi));
       std::snprintf(walls, sizeof walls, "%.0f/%.0f", Pct(s.wall_precision), Pct(s.wall_recall));
-      std::printf("%-12s %-9s %5.0f %3d  %-20s %-7.1f %-8.1f %-9.1f %-12.1f %-9.1f %-9s %-9.1f\n", row.classifier.c_str(),
-                  row.diffusion ? "on" : "off", 100.0 * s.share, s.n, epp, Pct(s.precision), Pct(s.outside),
-                  Pct(s.perfect), Pct(s.offline_epp), Pct(s.offline_precision), walls, Pct(s.input_rooms_right));
+      std::printf("%-12s %-9s %5.0f %3d  %-20s %-7.1f %-8.1f %-9.1f %-12.1f %-9.1f %-9s %-9.1f %-6.1f %-9.1f %-6.1f\n",
+                  row.classifier.c_str(), row.diffusion ? "on" : "off", 100.0 * s.share, s.n, epp, Pct(s.precision),
+                  Pct(s.outside), Pct(s.perfect), Pct(s.offline_epp), Pct(s.offline_precision), walls,
+                  Pct(s.input_rooms_right), Pct(s.suc), Pct(s.true_rooms_suc), Pct(s.empty_rooms));
     }
   }
 }

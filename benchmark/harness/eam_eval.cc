@@ -72,7 +72,7 @@ std::vector<EamShareRow> ShareRows(const std::vector<const EamEvalEpisode*>& epi
   for (size_t k = 0; k < shares.size(); ++k) {
     EamShareRow row;
     row.share = shares[k];
-    std::vector<double> epp, prec, out, perfect, off, offp, wp, wr, ir;
+    std::vector<double> epp, prec, out, perfect, off, offp, wp, wr, ir, suc, tr, er;
     auto add = [](std::vector<double>& v, double x) {
       if (std::isfinite(x)) v.push_back(x);
     };
@@ -82,11 +82,13 @@ std::vector<EamShareRow> ShareRows(const std::vector<const EamEvalEpisode*>& epi
       ++row.n;
       add(epp, a.epp), add(prec, a.precision), add(out, a.outside), add(perfect, a.perfect), add(off, a.offline_epp);
       add(offp, a.offline_precision), add(wp, a.wall_precision), add(wr, a.wall_recall), add(ir, a.input_rooms_right);
+      add(suc, a.suc), add(tr, a.true_rooms_suc), add(er, a.empty_rooms);
     }
     row.epp = BootstrapMean(epp, seed + 20 + k);
     row.precision = Mean(prec), row.outside = Mean(out), row.perfect = Mean(perfect), row.offline_epp = Mean(off);
     row.offline_precision = Mean(offp), row.wall_precision = Mean(wp), row.wall_recall = Mean(wr);
     row.input_rooms_right = Mean(ir);
+    row.suc = Mean(suc), row.true_rooms_suc = Mean(tr), row.empty_rooms = Mean(er);
     rows.push_back(row);
   }
   return rows;
@@ -98,6 +100,8 @@ struct ShareScoring {
   std::shared_ptr<const agent::diffusion::Inpainter> offline;
   double min_floor = 0.0;
   agent::eam::WallRule wall_rule;
+  // Per room classifier that reads object lists: it, for TrueRoomLists.
+  std::map<std::string, std::shared_ptr<const agent::eam::RoomClassifier>> lists;
 };
 
 // One exploration (eam-frontier, explore only) of house `h` with the room
@@ -160,6 +164,8 @@ void Explore(const EamEvalOptions& o, const EvalHouse& h, const std::string& cla
       ShareScore sc = ScoreAtShare(a.map, a.robot, truth, scene->layout(), diffusion ? scoring.offline.get() : nullptr,
                                    scoring.min_floor, scoring.wall_rule);
       sc.share = a.share, sc.observed = a.observed, sc.step = a.step;
+      const auto lists = scoring.lists.find(classifier);
+      if (lists != scoring.lists.end()) TrueRoomLists(a.map, scene->layout(), *lists->second, sc);
       e.at_share.push_back(sc);
     }
   }
@@ -302,6 +308,13 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
   scoring.min_floor = agent::Param(o.params, agent::EamParams(), "eam_min_floor");
   scoring.wall_rule = agent::WallRuleFrom(o.params, agent::EamParams());
   if (!o.shares.empty() && std::count(o.diffusion.begin(), o.diffusion.end(), 1) > 0) scoring.offline = OfflineInpainter(o.params);
+  for (const auto& combo : combos) {
+    if (o.shares.empty() || scoring.lists.count(combo.first)) continue;
+    agent::Params p = o.params;
+    p["room_classifier"] = combo.first;
+    std::shared_ptr<const agent::eam::RoomClassifier> c = agent::eam::LoadRoomClassifier(p);
+    if (!c->reads_pixels()) scoring.lists.emplace(combo.first, std::move(c));
+  }
   std::vector<Task> tasks;
   for (size_t h = 0; h < houses.size(); ++h) {
     for (size_t c = 0; c < combos.size(); ++c) tasks.push_back({h, c});

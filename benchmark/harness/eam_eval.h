@@ -64,6 +64,7 @@ struct EamShareRow {
   MeanInterval epp;
   double precision = 0.0, outside = 0.0, perfect = 0.0, offline_epp = 0.0, offline_precision = 0.0;
   double wall_precision = 0.0, wall_recall = 0.0, input_rooms_right = 0.0;
+  double suc = 0.0, true_rooms_suc = 0.0, empty_rooms = 0.0;  // means (ShareScore)
 };
 
 struct EamEvalRow {

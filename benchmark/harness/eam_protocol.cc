@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "agent/diffusion/training/rasterize.h"
 #include "agent/eam/inpainter_input.h"
 #include "agent/eam/plan_window.h"
+#include "core/error.h"
 #include "core/taxonomy.h"
 
 namespace zsn::bench {
@@ -102,7 +106,9 @@ ShareScore ScoreAtShare(const agent::RoomTypeMap& map, const Eigen::Vector2d& ro
   ShareScore s;
   const RoomMapScore agent = ScoreRoomMap(map, truth);
   s.epp = agent.epp;
+  s.suc = agent.suc;
   s.precision = agent.predicted_precision;
+  s.true_rooms_suc = s.empty_rooms = std::nan("");
   int predicted = 0, outside = 0;
   for (int r = 0; r < map.rows; ++r) {
     for (int c = 0; c < map.cols; ++c) {
@@ -147,6 +153,46 @@ ShareScore ScoreAtShare(const agent::RoomTypeMap& map, const Eigen::Vector2d& ro
   s.wall_recall = Ratio(truth_found, truth_walls);
   s.input_rooms_right = Ratio(typed_right, typed);
   return s;
+}
+
+void TrueRoomLists(const agent::RoomTypeMap& map, const scenes::Layout& layout,
+                   const eam::RoomClassifier& classifier, ShareScore& score) {
+  if (map.object.size() != map.size() || map.observed.size() != map.size() || map.type.size() != map.size()) {
+    throw Error("TrueRoomLists: the map's layers do not match its size");
+  }
+  const size_t rooms = layout.rooms.size();
+  std::vector<std::set<int>> categories(rooms);
+  std::vector<int> observed(rooms, 0);
+  for (int r = 0; r < map.rows; ++r) {
+    for (int c = 0; c < map.cols; ++c) {
+      const size_t i = static_cast<size_t>(r) * map.cols + c;
+      if (!map.observed[i] && map.object[i] < 0) continue;
+      const Eigen::Vector2d p = map.Center(r, c);
+      for (size_t k = 0; k < rooms; ++k) {
+        if (!scenes::Contains(layout.rooms[k].polygon, scenes::Vec2{p.x(), p.y()})) continue;
+        if (map.object[i] >= 0) categories[k].insert(map.object[i]);
+        observed[k] += map.observed[i] != 0;
+        break;
+      }
+    }
+  }
+  int total = 0, right = 0, empty = 0;
+  for (size_t k = 0; k < rooms; ++k) {
+    if (observed[k] == 0) continue;
+    total += observed[k];
+    if (categories[k].empty()) {
+      empty += observed[k];
+      continue;
+    }
+    std::vector<std::string> names;
+    for (int category : categories[k]) names.emplace_back(api::ObjectCategoryText(static_cast<api::ObjectCategory>(category)));
+    std::sort(names.begin(), names.end());
+    const std::vector<double> p = classifier.Classify({names, nullptr});
+    const int best = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+    if (best == static_cast<int>(layout.rooms[k].type)) right += observed[k];
+  }
+  score.true_rooms_suc = Ratio(right, total);
+  score.empty_rooms = Ratio(empty, total);
 }
 
 ListCeiling ClassifyRoomLists(const scenes::Layout& layout, const agent::eam::RoomClassifier& classifier) {

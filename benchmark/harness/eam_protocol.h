@@ -33,6 +33,12 @@ struct ShareScore {
   double offline_epp = 0.0, offline_precision = 0.0;  // NaN without an inpainter
   double wall_precision = 0.0, wall_recall = 0.0;     // of the inpainter's input (NaN without walls)
   double input_rooms_right = 0.0;      // model cells typed in the input whose type is the plan's
+  double suc = 0.0;                    // the agent's SUC then
+  // The room layer's ceiling on the agent's own objects (TrueRoomLists):
+  // its SUC with the true rooms as regions, and the share of the observed
+  // room cells whose room holds none of its object cells (NaN without an
+  // object classifier).
+  double true_rooms_suc = 0.0, empty_rooms = 0.0;
 };
 
 // Unseen room cells / seen room cells on the map's cells (NaN when none is seen).
@@ -60,5 +66,15 @@ struct ListCeiling {
   double area = 0.0, area_right = 0.0;
 };
 ListCeiling ClassifyRoomLists(const scenes::Layout& layout, const agent::eam::RoomClassifier& classifier);
+
+// What the room layer would reach if its regions were the true rooms: each
+// room of `layout` takes `classifier`'s answer to the categories of the
+// map's object cells inside it (RoomTypeMap::object: a category at least 50%
+// likely), each category once, on its observed cells; a room without one has
+// no type. Fills `true_rooms_suc` (right / observed room cells) and
+// `empty_rooms` (observed room cells of rooms without an object cell); both
+// NaN when no room cell is observed.
+void TrueRoomLists(const agent::RoomTypeMap& map, const scenes::Layout& layout,
+                   const agent::eam::RoomClassifier& classifier, ShareScore& score);
 
 }  // namespace zsn::bench

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "agent/sbert/classifier.h"
+#include "core/error.h"
 #include "core/taxonomy.h"
 #include "tests/agent/diffusion/test_plans.h"
 
@@ -193,6 +194,44 @@ TEST(EamProtocol, TheClassifiersCeilingOnTheTrueRoomsObjectLists) {
   sink.room = 1;
   layout.objects.push_back(sink);
   EXPECT_EQ(ClassifyRoomLists(layout, *agent::eam::FromSceneClassifier(std::make_shared<BedForBedrooms>())).rooms_right, 1);  // a living room from the sink: wrong
+}
+
+}  // namespace
+}  // namespace zsn::bench
+
+namespace zsn::bench {
+namespace {
+
+TEST(EamProtocol, WithTheTrueRoomsAsRegionsEachRoomTakesItsObjectCellsAnswer) {
+  const scenes::Layout layout = diffusion::testing::TwoRooms();
+  const auto classifier = agent::eam::FromSceneClassifier(std::make_shared<BedForBedrooms>());
+  // The bedroom seen and believed an office, a bed found in it; 10 kitchen
+  // cells seen, with nothing found there.
+  agent::RoomTypeMap m = BedroomSeenAsOffice();
+  m.object.assign(m.size(), -1);
+  m.object[static_cast<size_t>(10) * kCols + 12] = static_cast<int8_t>(api::ObjectCategory::kBed);
+  m.object[static_cast<size_t>(11) * kCols + 12] = static_cast<int8_t>(api::ObjectCategory::kBed);
+  int bedroom = 0;
+  for (uint8_t o : m.observed) bedroom += o;
+  for (int c = 30; c < 40; ++c) m.observed[static_cast<size_t>(10) * kCols + c] = 1;
+  ShareScore s;
+  TrueRoomLists(m, layout, *classifier, s);
+  EXPECT_NEAR(s.true_rooms_suc, static_cast<double>(bedroom) / (bedroom + 10), 1e-12);
+  EXPECT_NEAR(s.empty_rooms, 10.0 / (bedroom + 10), 1e-12);
+  EXPECT_EQ(ScoreRoomMap(m, Truth()).observed_correct, 0);  // the map's own office is wrong everywhere
+  // A sink found in the kitchen: its list is classified (a living room: wrong), and no room is empty.
+  m.object[static_cast<size_t>(12) * kCols + 35] = static_cast<int8_t>(api::ObjectCategory::kSink);
+  TrueRoomLists(m, layout, *classifier, s);
+  EXPECT_NEAR(s.true_rooms_suc, static_cast<double>(bedroom) / (bedroom + 10), 1e-12);
+  EXPECT_EQ(s.empty_rooms, 0.0);
+  // Nothing seen: no figures; a map without an object layer is an error.
+  ShareScore none;
+  agent::RoomTypeMap unseen = EmptyMap();
+  unseen.object.assign(unseen.size(), -1);
+  TrueRoomLists(unseen, layout, *classifier, none);
+  EXPECT_TRUE(std::isnan(none.true_rooms_suc));
+  EXPECT_TRUE(std::isnan(none.empty_rooms));
+  EXPECT_THROW(TrueRoomLists(EmptyMap(), layout, *classifier, none), Error);
 }
 
 }  // namespace
