@@ -437,10 +437,15 @@ void EnvironmentalAttributesMap::SetOccupancy(const MapFrame& occ) {
       narrow_[i] = state_[i] == 1 && ((hits(r, c, 0, 1) && hits(r, c, 0, -1)) || (hits(r, c, 1, 0) && hits(r, c, -1, 0)));
     }
   }
-  if (!config_.regions) return;
+  if (config_.regions) SplitRegions(rect);
+}
+
+void EnvironmentalAttributesMap::SplitRegions(const cv::Rect& rect) {
   // Regions: the free space split into rooms where the walls narrow it. Only
   // walls divide (WallCells on this map's own layers: seen at wall height, or
-  // thin and long); furniture stands inside its room. The cores (cells
+  // thin and long); furniture, thicker or lower, stands inside its room
+  // (a thin long face seen from one side, or a block in a corner, counts as
+  // wall there, as the inpainter's walls do). The cores (cells
   // farther than region_clearance from every wall: a doorway has none) are
   // labelled as connected parts, and every other cell takes the core it is
   // reached from first through cells that are not walls (a cell no core
@@ -518,7 +523,7 @@ void EnvironmentalAttributesMap::SetOccupancy(const MapFrame& occ) {
   regions_ += found;
 }
 
-void EnvironmentalAttributesMap::ClassifyRegions(const cv::Rect& rect, const cv::Mat& nearest_region) {
+void EnvironmentalAttributesMap::ClassifyRegions(const cv::Rect& rect, const cv::Mat& region_of_cell) {
   std::fill(region_class_.begin(), region_class_.end(), -1);
   region_rooms_.clear();
   // A region's object list is described to a classifier of objects (one of
@@ -529,7 +534,7 @@ void EnvironmentalAttributesMap::ClassifyRegions(const cv::Rect& rect, const cv:
   const float floor = static_cast<float>(config_.region_min_logodds);
   for (int r = rect.y; r < rect.br().y; ++r) {
     for (int c = rect.x; c < rect.br().x; ++c) {
-      const int l = nearest_region.at<int32_t>(r - rect.y, c - rect.x);
+      const int l = region_of_cell.at<int32_t>(r - rect.y, c - rect.x);
       if (l <= 0) continue;
       const float* ob = objects_.data() + (static_cast<size_t>(r) * cols_ + c) * kObjects;
       for (int k = 0; k < kObjects; ++k) {

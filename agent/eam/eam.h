@@ -94,7 +94,8 @@ struct EamConfig {
   double region_clearance = 0.5;  // m
   // Fusion over frames, by region: each region's objects (the object layer's
   // categories at least region_min_logodds above the prior on its cells,
-  // furniture cells going to the nearest region) classified together; the
+  // furniture included; a wall cell counts for the core nearest it)
+  // classified together; the
   // region's seen cells take that answer (weight region_weight against the
   // frames' own evidence, normalised, at 1). 0: off.
   double region_weight = 2.0;
@@ -180,6 +181,9 @@ class EnvironmentalAttributesMap {
   bool predicted(const cv::Point& c) const;
   // 0 unknown, 1 free, 2 obstacle (as last read from the occupancy map).
   uint8_t state(const cv::Point& c) const { return state_[Index(c)]; }
+  // The room region of a seen cell (eam_regions; labels are renewed at each
+  // SetOccupancy), 0 when none: a wall, unseen, or regions off.
+  int region(const cv::Point& c) const { return region_[Index(c)]; }
   // The probability of object category k in the cell.
   double ObjectProbability(const cv::Point& c, api::ObjectCategory k) const;
   // The cell's room vector: its observed / propagated one if it has one, else
@@ -230,14 +234,16 @@ class EnvironmentalAttributesMap {
   std::vector<uint8_t> seen_, state_;
   std::vector<uint8_t> tall_;         // 1: a depth point at wall height seen in the cell
   std::vector<uint8_t> narrow_;       // 1: a free cell in a doorway or passage (from SetOccupancy)
-  std::vector<int> region_;           // per cell: its region (> 0) from SetOccupancy, 0 none (obstacle, narrow, not yet read)
+  std::vector<int> region_;           // per cell: its region (> 0) from SetOccupancy, 0 none (a wall, unseen, not yet read)
   int regions_ = 0;                   // region labels handed out so far
   std::vector<int> region_class_;     // per cell: index into region_rooms_ of its region's answer, -1 none
   std::vector<RoomVector> region_rooms_;
   // The regions' own object lists classified (after each propagation).
-  void ClassifyRegions(const cv::Rect& rect, const cv::Mat& nearest_region);
+  void ClassifyRegions(const cv::Rect& rect, const cv::Mat& region_of_cell);
+  // SetOccupancy's regions on `rect` (state_ read): region_, region_of_cell_.
+  void SplitRegions(const cv::Rect& rect);
   cv::Rect region_rect_;
-  cv::Mat region_of_cell_;            // CV_32S over region_rect_: every cell's nearest region (obstacles too)
+  cv::Mat region_of_cell_;            // CV_32S over region_rect_: every cell's region (walls: the nearest core's)
   // The region an object at p belongs to: that of the first cell in a region
   // on the way from p toward the eye (the face the camera saw), 0 if none.
   int RegionOf(const Eigen::Vector2d& p, const Eigen::Vector2d& eye) const;

@@ -235,7 +235,8 @@ void Run(EamArgs& a) {
 struct VisualArgs {
   std::string train = "procgen-train,r2v-train";
   std::string val = "procgen-val";
-  int houses = 80;      // per training set
+  int houses = 88;         // per training set, the held-out ones included
+  int select_houses = 8;   // of those, per training set, held out to choose the epoch
   int val_houses = 30;
   int frames = 40;      // per house
   agent::eam::VisualTrainOptions train_options;
@@ -250,20 +251,33 @@ void TrainVisual(const VisualArgs& a) {
   fs::create_directories(a.out);
   TrainingLog log_file((fs::path(a.out) / "training_log.txt").string(), "");
   auto log = [&](const std::string& line) { log_file(line); };
-  log("zsonbench train visual-room --train " + a.train + " --houses " + std::to_string(a.houses) + " --frames " +
-      std::to_string(a.frames) + " --val " + a.val + " --val-houses " + std::to_string(a.val_houses) + " --epochs " +
-      std::to_string(a.train_options.epochs) + " --seed " + std::to_string(a.train_options.seed));
+  log("zsonbench train visual-room --train " + a.train + " --houses " + std::to_string(a.houses) + " --select-houses " +
+      std::to_string(a.select_houses) + " --frames " + std::to_string(a.frames) + " --val " + a.val + " --val-houses " +
+      std::to_string(a.val_houses) + " --epochs " + std::to_string(a.train_options.epochs) + " --seed " +
+      std::to_string(a.train_options.seed));
   const std::string cache = a.cache.empty() ? scenes::DefaultCacheDir() : a.cache;
   agent::eam::VisualFrameOptions fo;
   fo.frames_per_house = a.frames;
   fo.seed = a.train_options.seed;
   fo.net = a.net;
-  std::vector<agent::eam::VisualSample> train, val;
+  // Each training set's last select_houses houses choose the epoch; the
+  // validation set only scores the chosen model.
+  std::vector<agent::eam::VisualSample> train, select, val;
   for (const std::string& set : SplitList(a.train)) {
     if (set.rfind("procgen-test", 0) == 0) throw Error("train visual-room: procgen-test is held back for the paper's tables");
-    const std::vector<agent::eam::VisualSample> s = agent::eam::RenderRoomFrames(scenes::DatasetFolder(set, cache), a.houses, fo, log);
-    log(set + ": " + std::to_string(s.size()) + " frames");
+    std::vector<agent::eam::VisualSample> s = agent::eam::RenderRoomFrames(scenes::DatasetFolder(set, cache), a.houses, fo, log);
+    std::vector<agent::eam::VisualSample> held;
+    if (a.select_houses < 1) throw Error("train visual-room: --select-houses must be at least 1 (the epoch is chosen on them)");
+    try {
+      agent::eam::HoldOutHouses(s, a.select_houses, &held);
+    } catch (const Error& e) {
+      throw Error("train visual-room: " + set + ": --select-houses " + std::to_string(a.select_houses) + " of --houses " +
+                  std::to_string(a.houses) + ": " + e.what());
+    }
+    log(set + ": " + std::to_string(s.size()) + " frames to train on, " + std::to_string(held.size()) +
+        " of its last " + std::to_string(a.select_houses) + " houses to choose the epoch");
     train.insert(train.end(), s.begin(), s.end());
+    select.insert(select.end(), held.begin(), held.end());
   }
   fo.seed = a.train_options.seed + 1;
   for (const std::string& set : SplitList(a.val)) {
@@ -279,16 +293,17 @@ void TrainVisual(const VisualArgs& a) {
   }
   log(mix);
   agent::eam::VisualTrainReport report;
-  const auto model = agent::eam::TrainVisualRoom(train, val, a.net, a.train_options, log, &report);
+  const auto model = agent::eam::TrainVisualRoom(train, select, a.net, a.train_options, log, &report);
   std::vector<std::vector<int>> confusion;
   const double top1 = agent::eam::VisualTop1(*model, val, &confusion);
   // The majority class of the training frames, the floor to beat.
   const int majority = static_cast<int>(std::max_element(per.begin(), per.end()) - per.begin());
   int majority_right = 0;
   for (const auto& s : val) majority_right += s.room == majority;
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "best epoch %d: %s top-1 %.1f%% (%zu frames; majority class %s: %.1f%%), train %.1f%%; %lld parameters",
-                report.best_epoch, a.val.c_str(), 100.0 * top1, val.size(),
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "best epoch %d on the held-out training houses (top-1 %.1f%%, %zu frames): %s top-1 %.1f%% "
+                "(%zu frames, not used to choose; majority class %s: %.1f%%), train %.1f%%; %lld parameters",
+                report.best_epoch, 100.0 * report.val_top1, select.size(), a.val.c_str(), 100.0 * top1, val.size(),
                 std::string(api::RoomTypeName(static_cast<api::RoomType>(majority))).c_str(),
                 val.empty() ? 0.0 : 100.0 * majority_right / val.size(), 100.0 * report.train_top1,
                 static_cast<long long>(model->parameters()));
@@ -301,7 +316,9 @@ void TrainVisual(const VisualArgs& a) {
                   n, 100.0 * confusion[t][t] / n);
     log(buf);
   }
-  model->Save(a.out, {{"val_top1", std::to_string(top1)}, {"train", a.train}, {"val", a.val}});
+  model->Save(a.out, {{"val_top1", std::to_string(top1)}, {"select_top1", std::to_string(report.val_top1)},
+                      {"houses", std::to_string(a.houses)}, {"select_houses", std::to_string(a.select_houses)},
+                      {"train", a.train}, {"val", a.val}});
   log("saved to " + a.out);
 }
 
@@ -331,8 +348,11 @@ void AddEamCommands(CLI::App& train, CLI::App& eval) {
   auto v = std::make_shared<VisualArgs>();
   auto* t = train.add_subcommand("visual-room", "train the frame room classifier of the GLIP-EAM ablation (room_classifier=visual)");
   t->add_option("--train", v->train, "data sets to render training frames in (built with zsonbench scenes build)")->capture_default_str();
-  t->add_option("--val", v->val, "data sets for the validation frames")->capture_default_str();
-  t->add_option("--houses", v->houses, "houses per training set")->capture_default_str();
+  t->add_option("--val", v->val, "data sets whose frames score the chosen model (not used to choose it)")->capture_default_str();
+  t->add_option("--select-houses", v->select_houses, "of each training set's houses, the last this many held out to "
+                "choose the epoch on")->capture_default_str();
+  t->add_option("--houses", v->houses, "houses per training set (the first in name order), the held-out ones included")
+      ->capture_default_str();
   t->add_option("--val-houses", v->val_houses, "houses per validation set")->capture_default_str();
   t->add_option("--frames", v->frames, "frames per house")->capture_default_str();
   t->add_option("--epochs", v->train_options.epochs, "epochs")->capture_default_str();

@@ -34,10 +34,10 @@ struct ShareScore {
   double wall_precision = 0.0, wall_recall = 0.0;     // of the inpainter's input (NaN without walls)
   double input_rooms_right = 0.0;      // model cells typed in the input whose type is the plan's
   double suc = 0.0;                    // the agent's SUC then
-  // The room layer's ceiling on the agent's own objects (TrueRoomLists):
-  // its SUC with the true rooms as regions, and the share of the observed
-  // room cells whose room holds none of its object cells (NaN without an
-  // object classifier).
+  // The SUC attribution (TrueRoomLists; not a ceiling: a room without an
+  // object found counts as wrong): the agent's SUC were its regions the true
+  // rooms, and the share of the observed room cells whose room holds none of
+  // its object cells (NaN without an object classifier).
   double true_rooms_suc = 0.0, empty_rooms = 0.0;
 };
 

@@ -16,6 +16,23 @@
 namespace zsn::agent::eam {
 namespace fs = std::filesystem;
 
+void HoldOutHouses(std::vector<VisualSample>& samples, int held_out, std::vector<VisualSample>* held) {
+  if (held_out < 0) throw Error("HoldOutHouses: a negative number of houses");
+  std::vector<std::string> houses;
+  for (const VisualSample& s : samples) houses.push_back(s.house);
+  std::sort(houses.begin(), houses.end());
+  houses.erase(std::unique(houses.begin(), houses.end()), houses.end());
+  if (held_out == 0) return;
+  if (held_out >= static_cast<int>(houses.size())) {
+    throw Error("HoldOutHouses: holding out " + std::to_string(held_out) + " of " + std::to_string(houses.size()) +
+                " houses leaves none to train on");
+  }
+  const std::string& first_held = houses[houses.size() - static_cast<size_t>(held_out)];
+  std::vector<VisualSample> kept;
+  for (VisualSample& s : samples) (s.house >= first_held ? *held : kept).push_back(std::move(s));
+  samples = std::move(kept);
+}
+
 std::vector<VisualSample> RenderRoomFrames(const std::string& folder, int houses, const VisualFrameOptions& o,
                                            const Log& log) {
   std::vector<std::string> scenes;
@@ -172,7 +189,7 @@ std::shared_ptr<VisualRoomClassifier> TrainVisualRoom(const std::vector<VisualSa
     const double tr = VisualTop1(*model, train), va = val.empty() ? tr : VisualTop1(*model, val);
     if (log) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "epoch %d: lr %.5f loss %.4f train top-1 %.1f%% val top-1 %.1f%%", epoch, lr,
+      std::snprintf(buf, sizeof buf, "epoch %d: lr %.5f loss %.4f train top-1 %.1f%% held-out top-1 %.1f%%", epoch, lr,
                     loss_sum / std::max(1, batches), 100.0 * tr, 100.0 * va);
       log(buf);
     }

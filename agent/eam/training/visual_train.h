@@ -37,6 +37,12 @@ using Log = std::function<void(const std::string&)>;
 std::vector<VisualSample> RenderRoomFrames(const std::string& dataset_folder, int houses, const VisualFrameOptions& options,
                                            const Log& log = nullptr);
 
+// Splits `samples` by house: those of the last `held_out` houses (in name
+// order) go to `held`, the rest stay. The training houses' own split for
+// choosing the epoch, so that no validation house chooses it. Throws when
+// `held_out` is negative or leaves no house to train on.
+void HoldOutHouses(std::vector<VisualSample>& samples, int held_out, std::vector<VisualSample>* held);
+
 struct VisualTrainOptions {
   int epochs = 12;
   int batch = 32;
@@ -46,7 +52,7 @@ struct VisualTrainOptions {
 };
 
 struct VisualTrainReport {
-  double train_top1 = 0.0, val_top1 = 0.0;
+  double train_top1 = 0.0, val_top1 = 0.0;  // val: of the frames that chose the epoch
   int best_epoch = 0;
 };
 

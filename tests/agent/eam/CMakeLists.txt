@@ -4,3 +4,4 @@ zsn_test(NAME room_classifiers_test SOURCES room_classifiers_test.cc DEPS zsn::a
 zsn_test(NAME visual_room_test SOURCES visual_room_test.cc DEPS zsn::agent::eam)
 zsn_test(NAME inpainter_input_test SOURCES inpainter_input_test.cc DEPS zsn::agent::eam)
 zsn_test(NAME beyond_test SOURCES beyond_test.cc DEPS zsn::agent::eam)
+add_subdirectory(training)

@@ -233,7 +233,44 @@ TEST(EamRoomLayer, FurnitureDoesNotSplitARoomIntoRegionsAWallWithADoorDoes) {
   EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(3.0, 0.0))), bedroom);   // by the bed
   EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(0.9, 0.0))), bedroom);   // this side of the table
   EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(1.9, 0.95))), bedroom);  // the passage beside it
+  EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(1.9, 0.0))), bedroom);   // the table itself
   EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(-0.4, 0.0))), -1);       // the west room, behind the door
+}
+
+TEST(EamRoomLayer, ACellJoinsTheRegionItIsReachedFromNotTheNearestAcrossAWall) {
+  // A closet 0.8 m wide (no core of its own) runs east from the west room's
+  // wall at x = 0 to a door at x = 3 into the east room. Its west end lies
+  // 0.8 m from the west room's core, across the wall, and over 3 m from the
+  // east room's; it is reached only through the door, so it is the east
+  // room's.
+  MapFrame f;
+  f.resolution = 0.1;
+  f.origin = Eigen::Vector2d(-6.0, -6.0);
+  f.grid = cv::Mat(120, 120, CV_8U, cv::Scalar(static_cast<int>(Cell::kFree)));
+  const int wall = static_cast<int>(Cell::kObstacle);
+  f.grid.col(0).setTo(wall);
+  f.grid.col(119).setTo(wall);
+  f.grid.row(0).setTo(wall);
+  f.grid.row(119).setTo(wall);
+  f.grid.col(60).setTo(wall);                           // x = 0, no door
+  f.grid.col(90).setTo(wall);                           // x = 3
+  f.grid(cv::Rect(90, 56, 1, 8)).setTo(static_cast<int>(Cell::kFree));  // its door, y in [-0.4, 0.4]
+  f.grid(cv::Rect(60, 55, 30, 1)).setTo(wall);          // the closet's walls
+  f.grid(cv::Rect(60, 64, 30, 1)).setTo(wall);
+  EamConfig config;
+  config.regions = true;
+  EnvironmentalAttributesMap m = Map(config);
+  const Eigen::Vector2d west(-2.0, 0.0), closet(0.3, 0.0), east(5.0, 0.0), on_wall(0.1, 0.0);
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(-5.9, -5.9), Eigen::Vector2d(5.9, 5.9), west, closet, east, on_wall}) {
+    m.AddEvidence(m.ToCell(p), RoomVector{}, 0.0);  // seen, nothing said
+  }
+  m.SetOccupancy(f);
+  const int w = m.region(m.ToCell(west)), c = m.region(m.ToCell(closet)), e = m.region(m.ToCell(east));
+  EXPECT_GT(w, 0);
+  EXPECT_GT(e, 0);
+  EXPECT_NE(w, e);
+  EXPECT_EQ(c, e);
+  EXPECT_EQ(m.region(m.ToCell(on_wall)), 0);  // the wall at x = 0, seen: in no region
 }
 
 TEST(EamRoomLayer, TheFramesDescriptionIsClassifiedOnceAndWrittenOnTheNearView) {

@@ -196,12 +196,6 @@ TEST(EamProtocol, TheClassifiersCeilingOnTheTrueRoomsObjectLists) {
   EXPECT_EQ(ClassifyRoomLists(layout, *agent::eam::FromSceneClassifier(std::make_shared<BedForBedrooms>())).rooms_right, 1);  // a living room from the sink: wrong
 }
 
-}  // namespace
-}  // namespace zsn::bench
-
-namespace zsn::bench {
-namespace {
-
 TEST(EamProtocol, WithTheTrueRoomsAsRegionsEachRoomTakesItsObjectCellsAnswer) {
   const scenes::Layout layout = diffusion::testing::TwoRooms();
   const auto classifier = agent::eam::FromSceneClassifier(std::make_shared<BedForBedrooms>());
