@@ -656,7 +656,7 @@ void EnvironmentalAttributesMap::Predict(const Eigen::Vector2d& robot) {
 }
 
 void EnvironmentalAttributesMap::SetRoomOracle(const std::function<int(const Eigen::Vector2d&)>& room_at,
-                                               bool unseen_too) {
+                                               bool unseen_too, bool seen_too) {
   oracle_.assign(static_cast<size_t>(rows_) * cols_, -1);
   for (int r = 0; r < rows_; ++r) {
     for (int c = 0; c < cols_; ++c) {
@@ -665,6 +665,7 @@ void EnvironmentalAttributesMap::SetRoomOracle(const std::function<int(const Eig
     }
   }
   oracle_unseen_ = unseen_too;
+  oracle_seen_ = seen_too;
 }
 
 bool EnvironmentalAttributesMap::predicted(const cv::Point& c) const {
@@ -718,7 +719,7 @@ bool EnvironmentalAttributesMap::ObservedRooms(size_t i, float* out) const {
 RoomVector EnvironmentalAttributesMap::Rooms(const cv::Point& c) const {
   RoomVector v{};
   const size_t i = Index(c);
-  if (!oracle_.empty()) {  // privileged: the truth where the oracle gives it
+  if (!oracle_.empty() && (!seen_[i] || oracle_seen_)) {  // privileged: the truth where the oracle gives it
     if (oracle_[i] >= 0 && (seen_[i] || oracle_unseen_)) v[oracle_[i]] = 1.0f;
     return v;
   }
@@ -802,7 +803,7 @@ RoomTypeMap EnvironmentalAttributesMap::Export() const {
     const int k = static_cast<int>(std::max_element(ob, ob + kObjects) - ob);
     if (ob[k] >= half) m.object[i] = static_cast<int8_t>(k);
     const cv::Point c(static_cast<int>(i % cols_), static_cast<int>(i / cols_));
-    if (!oracle_.empty()) {  // privileged: the truth on the cells the oracle covers
+    if (!oracle_.empty() && (!seen_[i] || oracle_seen_)) {  // privileged: the truth on the cells the oracle covers
       if (oracle_[i] >= 0 && (seen_[i] || oracle_unseen_)) {
         m.type[i] = oracle_[i];
         m.predicted[i] = !seen_[i];

@@ -164,7 +164,9 @@ class EnvironmentalAttributesMap {
   // the ground truth: `room_at` (the true type at a plan point, -1 outside
   // rooms) on the observed cells, or on every cell with `unseen_too`; nothing
   // is predicted. The object and exploration layers stay the agent's own.
-  void SetRoomOracle(const std::function<int(const Eigen::Vector2d&)>& room_at, bool unseen_too);
+  // `seen_too` false: the observed cells keep the agent's own types (the
+  // truth on the unseen ones only: a perfect inpainter).
+  void SetRoomOracle(const std::function<int(const Eigen::Vector2d&)>& room_at, bool unseen_too, bool seen_too = true);
   bool room_oracle() const { return !oracle_.empty(); }
 
   int rows() const { return rows_; }
@@ -252,7 +254,7 @@ class EnvironmentalAttributesMap {
   std::vector<float> pred_, pred_conf_, pred_floor_;
   std::vector<float> objects_;        // log-odds above the prior
   std::vector<int8_t> oracle_;        // the true room type per cell (SetRoomOracle); empty: none
-  bool oracle_unseen_ = false;
+  bool oracle_unseen_ = false, oracle_seen_ = true;
   cv::Rect known_;
   EamStats stats_;
   int last_predict_frame_ = 0;  // the episode start counts as a call: the first comes diffusion_min_gap frames in at the earliest

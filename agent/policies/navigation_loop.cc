@@ -58,7 +58,8 @@ class NavigationLoop final : public Policy {
     map_ = std::make_unique<OccupancyMap>(first.pose);
     eam_ = make_eam_ ? make_eam_(*map_) : nullptr;
     if (eam_ && truth_.rooms != Privileged::Rooms::kNone) {
-      eam_->SetRoomOracle(truth_.room_at, truth_.rooms == Privileged::Rooms::kAll);
+      eam_->SetRoomOracle(truth_.room_at, /*unseen_too=*/truth_.rooms != Privileged::Rooms::kSeen,
+                          /*seen_too=*/truth_.rooms != Privileged::Rooms::kUnseen);
     }
     // A mask whose median depth is the sensor's far clamp lies somewhere beyond
     // max_depth, in the direction of its position: the object map keeps it as

@@ -110,6 +110,7 @@ struct Privileged {
     kNone,  // no room ground truth
     kSeen,  // the true room type on the cells the agent has observed, nothing predicted
     kAll,   // the true room type on every cell of the house, seen or not
+    kUnseen,  // the true room type on the cells not observed (a perfect inpainter); the observed keep the agent's
   };
   Rooms rooms = Rooms::kNone;
   // The true room type (api::RoomType) at a plan point; -1 outside every room.

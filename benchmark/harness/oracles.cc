@@ -13,6 +13,8 @@ const std::vector<OracleInfo>& Oracles() {
   static const std::vector<OracleInfo> list = {
       {"rooms", "the EAM's room-type layer is the ground truth on every cell, seen or not", true},
       {"seen-rooms", "the EAM's room-type layer is the ground truth on the observed cells, nothing predicted", true},
+      {"unseen-rooms", "the EAM's room-type layer is the ground truth on the cells not observed (a perfect inpainter), "
+                       "the agent's own on the observed ones", true},
       {"detector", "the ideal detector: every instance in view, its true category and mask, score 1", false},
   };
   return list;
@@ -42,7 +44,7 @@ void CheckOracles(const std::vector<std::string>& oracles, const std::string& wh
     }
     rooms += info->rooms;
   }
-  if (rooms > 1) throw FormatError(where + ": rooms and seen-rooms exclude each other; name one");
+  if (rooms > 1) throw FormatError(where + ": rooms, seen-rooms and unseen-rooms exclude each other; name one");
 }
 
 agent::Privileged PrivilegedTruth(const std::vector<std::string>& oracles, const sim::SceneModel& scene) {
@@ -50,6 +52,7 @@ agent::Privileged PrivilegedTruth(const std::vector<std::string>& oracles, const
   for (const std::string& o : oracles) {
     if (o == "rooms") p.rooms = agent::Privileged::Rooms::kAll;
     if (o == "seen-rooms") p.rooms = agent::Privileged::Rooms::kSeen;
+    if (o == "unseen-rooms") p.rooms = agent::Privileged::Rooms::kUnseen;
   }
   if (p.rooms == agent::Privileged::Rooms::kNone) return p;
   const sim::NavGrid* nav = &scene.nav();

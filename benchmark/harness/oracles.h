@@ -13,6 +13,8 @@
 //               inpainter);
 //   seen-rooms  the ground truth on the cells the agent has observed, nothing
 //               predicted (a perfect classifier, today's knowledge of the unseen);
+//   unseen-rooms  the ground truth on the cells not observed (a perfect
+//               inpainter), the agent's own types on the observed ones;
 //   detector    the ideal detector (sim::DetectorPreset("ideal")): every
 //               labelled instance in view named, its whole mask, score 1, no
 //               false positives or confusions; any policy.

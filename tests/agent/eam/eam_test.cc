@@ -571,6 +571,18 @@ TEST(Eam, TheRoomOracleIsTheTruthOnTheCellsItCovers) {
     EXPECT_EQ(e.observed[j], 1);
     EXPECT_FLOAT_EQ(e.confidence[j], 1.0f);
   }
+  // The truth on the unseen cells only (a perfect inpainter): the seen cell
+  // keeps the agent's own living room.
+  EnvironmentalAttributesMap inpainted = Map();
+  inpainted.SetRoomOracle(truth, /*unseen_too=*/true, /*seen_too=*/false);
+  const cv::Point seen = inpainted.ToCell({-3.0, 0.0}), unseen = inpainted.ToCell({3.0, 0.0});
+  inpainted.AddEvidence(seen, living);
+  EXPECT_EQ(inpainted.RoomType(seen), static_cast<int>(RoomType::kLivingRoom));
+  EXPECT_EQ(inpainted.RoomType(unseen), static_cast<int>(RoomType::kKitchen));
+  EXPECT_TRUE(inpainted.predicted(unseen));
+  const agent::RoomTypeMap e = inpainted.Export();
+  EXPECT_EQ(e.type[static_cast<size_t>(seen.y) * e.cols + seen.x], static_cast<int8_t>(RoomType::kLivingRoom));
+  EXPECT_EQ(e.type[static_cast<size_t>(unseen.y) * e.cols + unseen.x], static_cast<int8_t>(RoomType::kKitchen));
   // Without the oracle the agent's evidence rules.
   EnvironmentalAttributesMap own = Map();
   EXPECT_FALSE(own.room_oracle());

@@ -66,6 +66,7 @@ TEST(Oracles, TheRoomOraclesReadTheScenesRoomRaster) {
   EXPECT_EQ(all.room_at({10.0, 3.0}), static_cast<int>(api::RoomType::kBathroom));
   EXPECT_EQ(all.room_at({40.0, 40.0}), -1);  // off the grid
   EXPECT_EQ(PrivilegedTruth({"seen-rooms"}, *scene).rooms, agent::Privileged::Rooms::kSeen);
+  EXPECT_EQ(PrivilegedTruth({"unseen-rooms"}, *scene).rooms, agent::Privileged::Rooms::kUnseen);
   // The detector oracle is the simulator's (the ideal detector): nothing for the policy.
   const agent::Privileged none = PrivilegedTruth({"detector"}, *scene);
   EXPECT_EQ(none.rooms, agent::Privileged::Rooms::kNone);
@@ -73,6 +74,7 @@ TEST(Oracles, TheRoomOraclesReadTheScenesRoomRaster) {
   EXPECT_EQ(OracleText({"detector", "rooms"}), "detector+rooms");
   EXPECT_THROW(CheckOracles({"walls"}, "x"), FormatError);
   EXPECT_THROW(CheckOracles({"rooms", "seen-rooms"}, "x"), FormatError);
+  EXPECT_THROW(CheckOracles({"seen-rooms", "unseen-rooms"}, "x"), FormatError);
   EXPECT_NO_THROW(CheckOracles({"detector", "seen-rooms"}, "x"));
 }
 
