@@ -657,6 +657,7 @@ void EnvironmentalAttributesMap::Predict(const Eigen::Vector2d& robot) {
 
 void EnvironmentalAttributesMap::SetRoomOracle(const std::function<int(const Eigen::Vector2d&)>& room_at,
                                                bool unseen_too, bool seen_too) {
+  if (!unseen_too && !seen_too) throw Error("EAM: a room oracle must cover the seen cells, the unseen ones or both");
   oracle_.assign(static_cast<size_t>(rows_) * cols_, -1);
   for (int r = 0; r < rows_; ++r) {
     for (int c = 0; c < cols_; ++c) {

@@ -57,9 +57,13 @@ class NavigationLoop final : public Policy {
     selector_->Reset(task.target, task.seed);
     map_ = std::make_unique<OccupancyMap>(first.pose);
     eam_ = make_eam_ ? make_eam_(*map_) : nullptr;
-    if (eam_ && truth_.rooms != Privileged::Rooms::kNone) {
-      eam_->SetRoomOracle(truth_.room_at, /*unseen_too=*/truth_.rooms != Privileged::Rooms::kSeen,
-                          /*seen_too=*/truth_.rooms != Privileged::Rooms::kUnseen);
+    if (eam_) {
+      switch (truth_.rooms) {
+        case Privileged::Rooms::kNone: break;
+        case Privileged::Rooms::kSeen: eam_->SetRoomOracle(truth_.room_at, /*unseen_too=*/false, /*seen_too=*/true); break;
+        case Privileged::Rooms::kAll: eam_->SetRoomOracle(truth_.room_at, /*unseen_too=*/true, /*seen_too=*/true); break;
+        case Privileged::Rooms::kUnseen: eam_->SetRoomOracle(truth_.room_at, /*unseen_too=*/true, /*seen_too=*/false); break;
+      }
     }
     // A mask whose median depth is the sensor's far clamp lies somewhere beyond
     // max_depth, in the direction of its position: the object map keeps it as

@@ -535,7 +535,7 @@ std::vector<Section> ControlSections(const fs::path& dir) {
   std::vector<Section> out;
   if (fs::exists(dir / "upper_bounds.csv")) {
     Section s = MakeSection("Upper bounds (privileged)",
-              "Configurations given ground truth (benchmark/harness/oracles.h: rooms, seen-rooms, detector): upper "
+              "Configurations given ground truth (benchmark/harness/oracles.h: rooms, seen-rooms, unseen-rooms, detector): upper "
               "bounds, not agents. Each beside the configuration it bounds and the reference, as paired differences "
               "(points; 95% bootstrap intervals over houses; \"cannot tell\" below the minimum detectable difference).");
     s.tables.push_back({"", FromText(UpperBoundsTable(ReadCsv(dir / "upper_bounds.csv")))});

@@ -19,7 +19,7 @@
 //             its own max_steps, detector (a preset) and detector_* numbers
 //             where it differs from the suite; oracle = "NAME" or a list:
 //             the ground truth it is given (oracles.h: rooms, seen-rooms,
-//             detector), which makes it privileged (an upper bound, marked in
+//             unseen-rooms, detector), which makes it privileged (an upper bound, marked in
 //             every file and table); bounds = the configuration it is the
 //             upper bound of (default: the first unprivileged one with the same
 //             policy and parameters)

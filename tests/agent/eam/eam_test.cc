@@ -543,8 +543,8 @@ TEST(Eam, BadConfigsAreErrors) {
 
 
 // The privileged room oracle: the truth replaces the room layer where the
-// oracle gives it (observed cells, or every cell), whatever the evidence says;
-// nothing else is predicted.
+// oracle gives it (observed cells, every cell, or the unseen ones only),
+// whatever the evidence says; nothing else is predicted.
 TEST(Eam, TheRoomOracleIsTheTruthOnTheCellsItCovers) {
   auto truth = [](const Eigen::Vector2d& p) {
     if (std::abs(p.y()) > 5.0) return -1;  // outside the house
@@ -580,9 +580,22 @@ TEST(Eam, TheRoomOracleIsTheTruthOnTheCellsItCovers) {
   EXPECT_EQ(inpainted.RoomType(seen), static_cast<int>(RoomType::kLivingRoom));
   EXPECT_EQ(inpainted.RoomType(unseen), static_cast<int>(RoomType::kKitchen));
   EXPECT_TRUE(inpainted.predicted(unseen));
+  EXPECT_FALSE(inpainted.predicted(seen));
+  RoomVector belief{};
+  double floor = 0.0;
+  EXPECT_FALSE(inpainted.UnseenBelief(seen, &belief, &floor));
+  ASSERT_TRUE(inpainted.UnseenBelief(unseen, &belief, &floor));
+  EXPECT_DOUBLE_EQ(floor, 1.0);
+  EXPECT_FLOAT_EQ(belief[static_cast<int>(RoomType::kKitchen)], 1.0f);
+  EXPECT_EQ(inpainted.RoomType(inpainted.ToCell({3.0, 5.9})), -1);  // outside the house
   const agent::RoomTypeMap e = inpainted.Export();
-  EXPECT_EQ(e.type[static_cast<size_t>(seen.y) * e.cols + seen.x], static_cast<int8_t>(RoomType::kLivingRoom));
-  EXPECT_EQ(e.type[static_cast<size_t>(unseen.y) * e.cols + unseen.x], static_cast<int8_t>(RoomType::kKitchen));
+  const size_t si = static_cast<size_t>(seen.y) * e.cols + seen.x, ui = static_cast<size_t>(unseen.y) * e.cols + unseen.x;
+  EXPECT_EQ(e.type[si], static_cast<int8_t>(RoomType::kLivingRoom));
+  EXPECT_EQ(e.observed[si], 1);
+  EXPECT_EQ(e.predicted[si], 0);
+  EXPECT_EQ(e.type[ui], static_cast<int8_t>(RoomType::kKitchen));
+  EXPECT_EQ(e.predicted[ui], 1);
+  EXPECT_THROW(inpainted.SetRoomOracle(truth, false, false), Error);
   // Without the oracle the agent's evidence rules.
   EnvironmentalAttributesMap own = Map();
   EXPECT_FALSE(own.room_oracle());

@@ -116,6 +116,16 @@ TEST(Oracles, OnlyAGrantedPolicyGetsTheTruth) {
   const EpisodeResult own = RunEpisode(scene, e, s);
   ASSERT_TRUE(own.failure.empty()) << own.failure;
   EXPECT_LT(own.telemetry.room.suc, 1.0);  // an empty bedroom: nothing names it
+
+  // The truth on the unseen cells only: the seen ones keep the agent's own
+  // types (its SUC), every predicted cell is right.
+  s.oracles = {"unseen-rooms"};
+  const EpisodeResult inpainted = RunEpisode(scene, e, s);
+  ASSERT_TRUE(inpainted.failure.empty()) << inpainted.failure;
+  EXPECT_DOUBLE_EQ(inpainted.telemetry.room.suc, own.telemetry.room.suc);
+  EXPECT_GT(inpainted.telemetry.room.predicted, 0);
+  EXPECT_DOUBLE_EQ(inpainted.telemetry.room.predicted_precision, 1.0);
+  EXPECT_EQ(own.telemetry.room.predicted, 0);  // diffusion off: nothing predicted of its own
 }
 
 // Rooms entered before the target's: the bedroom counts, the hallway (a
