@@ -20,4 +20,6 @@ plot 'spl_d0.dat' index 0 using 1:2 with points pt 7 ps 0.5 lc rgb '#3c78b4' not
      'spl_d0.dat' index 4 using 1:2 with points pt 7 ps 0.5 lc rgb '#8c64b4' notitle, \
      'spl_d0_bins.dat' index 4 using 1:2 with linespoints lw 2 pt 5 lc rgb '#8c64b4' title "oracle-rooms (2 m bins)", \
      'spl_d0.dat' index 5 using 1:2 with points pt 7 ps 0.5 lc rgb '#8c5a46' notitle, \
-     'spl_d0_bins.dat' index 5 using 1:2 with linespoints lw 2 pt 5 lc rgb '#8c5a46' title "oracle-unseen-rooms (2 m bins)"
+     'spl_d0_bins.dat' index 5 using 1:2 with linespoints lw 2 pt 5 lc rgb '#8c5a46' title "oracle-unseen-rooms (2 m bins)", \
+     'spl_d0.dat' index 6 using 1:2 with points pt 7 ps 0.5 lc rgb '#d278be' notitle, \
+     'spl_d0_bins.dat' index 6 using 1:2 with linespoints lw 2 pt 5 lc rgb '#d278be' title "eam-mhr-samples16 (2 m bins)"
