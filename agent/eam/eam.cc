@@ -462,11 +462,8 @@ void EnvironmentalAttributesMap::SplitRegions(const cv::Rect& rect) {
       layers.tall[j] = tall_[i];
     }
   }
-  const std::vector<uint8_t> walls = WallCells(layers, config_.wall);
-  cv::Mat open(rect.size(), CV_8U, cv::Scalar(0));
-  for (int r = 0; r < rect.height; ++r) {
-    for (int c = 0; c < rect.width; ++c) open.at<uint8_t>(r, c) = walls[static_cast<size_t>(r) * rect.width + c] ? 0 : 255;
-  }
+  std::vector<uint8_t> walls = WallCells(layers, config_.wall);
+  const cv::Mat open = cv::Mat(rect.size(), CV_8U, walls.data()) == 0;  // 255 where not a wall
   cv::Mat clearance, labels, nearest;
   cv::distanceTransform(open, clearance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const int found = RegionCores(clearance, config_.region_clearance / config_.cell, labels);
@@ -474,22 +471,21 @@ void EnvironmentalAttributesMap::SplitRegions(const cv::Rect& rect) {
   // The nearest core cell for every cell: distances to the zeros of the inverse, with their labels.
   cv::Mat not_core = 255 - core, dist;
   cv::distanceTransform(not_core, dist, nearest, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
-  // DIST_LABEL_PIXEL numbers each zero pixel; map those numbers to the core's component.
+  // DIST_LABEL_PIXEL numbers each zero pixel in raster order; map those
+  // numbers to the core's component. The same core cells, in the same order,
+  // start the growth below.
   std::vector<int> component(1, 0);
+  std::vector<cv::Point> queue;
   for (int r = 0; r < core.rows; ++r) {
     for (int c = 0; c < core.cols; ++c) {
-      if (core.at<uint8_t>(r, c) != 0) component.push_back(labels.at<int32_t>(r, c));
+      if (core.at<uint8_t>(r, c) == 0) continue;
+      component.push_back(labels.at<int32_t>(r, c));
+      queue.emplace_back(c, r);
     }
   }
   // The cores grown through the open cells, breadth first (4-neighbours):
   // a cell behind a wall is not reached from the core in front of it.
   cv::Mat grown = labels.clone();
-  std::vector<cv::Point> queue;
-  for (int r = 0; r < core.rows; ++r) {
-    for (int c = 0; c < core.cols; ++c) {
-      if (core.at<uint8_t>(r, c) != 0) queue.emplace_back(c, r);
-    }
-  }
   static const int dr4[4] = {-1, 1, 0, 0}, dc4[4] = {0, 0, -1, 1};
   for (size_t h = 0; h < queue.size(); ++h) {
     const cv::Point p = queue[h];

@@ -50,12 +50,14 @@ std::shared_ptr<const agent::diffusion::Inpainter> OfflineInpainter(const agent:
 }
 
 // The classifier on the true rooms' object lists of the evaluated houses.
-void ListCeilingOf(EamEvalRow& row, const std::vector<EvalHouse>& houses, SceneCache& scenes, const agent::Params& params) {
+// `lists`: the run's classifiers of object lists by name (ShareScoring::lists);
+// a classifier of pixels has none.
+void ListCeilingOf(EamEvalRow& row, const std::vector<EvalHouse>& houses, SceneCache& scenes,
+                   const std::map<std::string, std::shared_ptr<const agent::eam::RoomClassifier>>& lists) {
   row.list_ceiling_rooms = row.list_ceiling_area = std::nan("");
-  agent::Params p = params;
-  p["room_classifier"] = row.classifier;
-  const std::shared_ptr<const agent::eam::RoomClassifier> c = agent::eam::LoadRoomClassifier(p);
-  if (c->reads_pixels()) return;
+  const auto found = lists.find(row.classifier);
+  if (found == lists.end()) return;
+  const agent::eam::RoomClassifier* c = found->second.get();
   ListCeiling total;
   for (const EvalHouse& h : houses) {
     const ListCeiling l = ClassifyRoomLists(scenes.Get((fs::path(h.folder) / h.episode.scene).string())->layout(), *c);
@@ -100,7 +102,8 @@ struct ShareScoring {
   std::shared_ptr<const agent::diffusion::Inpainter> offline;
   double min_floor = 0.0;
   agent::eam::WallRule wall_rule;
-  // Per room classifier that reads object lists: it, for TrueRoomLists.
+  // Per room classifier that reads object lists: it, for TrueRoomLists and
+  // the classifier's ceiling (ListCeilingOf), loaded once.
   std::map<std::string, std::shared_ptr<const agent::eam::RoomClassifier>> lists;
 };
 
@@ -175,7 +178,8 @@ void Explore(const EamEvalOptions& o, const EvalHouse& h, const std::string& cla
 // explorations (results[t] is tasks[t]'s), its curve and its shares.
 EamEvalRow ComboRow(const EamEvalOptions& o, size_t c, const std::pair<std::string, int>& combo,
                     const std::vector<Task>& tasks, const std::vector<EamEvalEpisode>& results,
-                    const std::vector<EvalHouse>& houses, SceneCache& scenes) {
+                    const std::vector<EvalHouse>& houses, SceneCache& scenes,
+                    const std::map<std::string, std::shared_ptr<const agent::eam::RoomClassifier>>& lists) {
   const int points = o.max_steps / o.score_every;
   EamEvalRow row;
   row.classifier = combo.first;
@@ -238,7 +242,7 @@ EamEvalRow ComboRow(const EamEvalOptions& o, size_t c, const std::pair<std::stri
     row.epp_curve.push_back(Mean(ec[k]));
   }
   row.shares = ShareRows(scored, o.shares, o.seed);
-  ListCeilingOf(row, houses, scenes, o.params);
+  ListCeilingOf(row, houses, scenes, lists);
   return row;
 }
 
@@ -309,7 +313,7 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
   scoring.wall_rule = agent::WallRuleFrom(o.params, agent::EamParams());
   if (!o.shares.empty() && std::count(o.diffusion.begin(), o.diffusion.end(), 1) > 0) scoring.offline = OfflineInpainter(o.params);
   for (const auto& combo : combos) {
-    if (o.shares.empty() || scoring.lists.count(combo.first)) continue;
+    if (scoring.lists.count(combo.first)) continue;
     agent::Params p = o.params;
     p["room_classifier"] = combo.first;
     std::shared_ptr<const agent::eam::RoomClassifier> c = agent::eam::LoadRoomClassifier(p);
@@ -339,7 +343,9 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
   for (auto& th : threads) th.join();
 
   EamEvalReport report;
-  for (size_t c = 0; c < combos.size(); ++c) report.rows.push_back(ComboRow(o, c, combos[c], tasks, results, houses, scenes));
+  for (size_t c = 0; c < combos.size(); ++c) {
+    report.rows.push_back(ComboRow(o, c, combos[c], tasks, results, houses, scenes, scoring.lists));
+  }
   report.episodes = std::move(results);
   return report;
 }
