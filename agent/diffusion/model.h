@@ -33,7 +33,11 @@ struct ModelConfig {
 };
 
 struct SamplerOptions {
-  int steps = 10;     // DDIM steps (strided over the training noise levels)
+  // DDIM steps (strided over the training noise levels). One step is the
+  // network's class probabilities at the noisiest level: its estimate of each
+  // cell's marginal given the observation, which is what the EAM and EPP read
+  // (docs/diffusion.md, "One step"); more steps commit each sample to one plan.
+  int steps = 1;
   int resample = 1;   // RePaint: passes over each step (1 = no resampling jump)
   int samples = 16;   // plans sampled in one batch and averaged
   uint64_t seed = 0;
@@ -77,7 +81,9 @@ std::unique_ptr<Inpainter> MakeDiffusionInpainter(std::shared_ptr<const Diffusio
 std::unique_ptr<Inpainter> MakeRepaintOnlyInpainter(std::shared_ptr<const DiffusionModel> model,
                                                     const SamplerOptions& options = {});
 
-// Unconditional samples (nothing observed), most likely class per cell.
+// Unconditional samples (nothing observed), most likely class per cell. A
+// plausible plan needs several steps (10): one step gives each cell's
+// marginal, whose argmax is no plan.
 std::vector<PlanGrid> SamplePlans(const DiffusionModel& model, const SamplerOptions& options);
 
 // Torch threads for the sampler and training.

@@ -29,7 +29,7 @@ std::shared_ptr<const diffusion::DiffusionModel> LoadModel(const std::string& di
 struct EamSettings {
   eam::EamConfig eam;
   std::string diffusion_model = "agent/diffusion/models/floorplan-eam";
-  int diffusion_steps = 5;
+  int diffusion_steps = 1;
   int diffusion_samples = 4;
   bool diffusion_repaint = true;
 };

@@ -1,5 +1,6 @@
 #include "benchmark/cli/diffusion_commands.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -228,10 +230,14 @@ void Eval(const EvalArgs& a) {
   std::fprintf(stderr, "counting priors on the train plans...\n");
   const TrainSet train = ReadTrainSet(a.data, a.prior_procgen_houses, 0.25);
   const PlanPriors priors = CountPriors(train.grids);
+  // RePaint alone acts only over several steps (with one, its replacement is
+  // noise): its row runs at least 10 (docs/diffusion.md "One step").
+  SamplerOptions repaint_sampler = a.sampler;
+  repaint_sampler.steps = std::max(repaint_sampler.steps, 10);
   const std::unique_ptr<Inpainter> nearest = MakeNearestRoomFill(), majority = MakeMajorityFill(priors),
                                    adjacency = MakeAdjacencyFill(priors),
                                    diffusion = MakeDiffusionInpainter(model, a.sampler),
-                                   repaint_only = MakeRepaintOnlyInpainter(model, a.sampler);
+                                   repaint_only = MakeRepaintOnlyInpainter(model, repaint_sampler);
   // The fills first (the best of them is the bar), then the diffusion model
   // without and with the observation fed to the U-Net.
   std::vector<const Inpainter*> methods = {majority.get(), nearest.get(), adjacency.get()};

@@ -51,8 +51,8 @@ void BM_DiffusionInpaint(benchmark::State& state) {
   state.SetLabel(std::to_string(s.steps) + " steps x " + std::to_string(s.resample) + " passes, " +
                  std::to_string(s.samples) + " samples");
 }
-// (unused), steps, samples, resample; the first row is the shipped setting.
-BENCHMARK(BM_DiffusionInpaint)->Args({2, 10, 16, 1})->Args({2, 10, 8, 2})->Args({2, 10, 4, 2})
+// (unused), steps, samples, resample; the first rows are eval inpaint's and the EAM's settings.
+BENCHMARK(BM_DiffusionInpaint)->Args({2, 1, 16, 1})->Args({2, 1, 4, 1})->Args({2, 10, 16, 1})->Args({2, 10, 8, 2})->Args({2, 10, 4, 2})
     ->Args({2, 20, 16, 1})->Args({2, 5, 16, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One U-Net forward pass on a batch of 4 plans: patch, base channels, levels.

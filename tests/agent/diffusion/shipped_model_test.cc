@@ -38,7 +38,8 @@ TEST(ShippedDiffusionModel, LoadsAndFitsTheGrid) {
   }
 }
 
-// Accuracy of [nearest-room fill, diffusion] on `plans`, one mask each.
+// Accuracy of [nearest-room fill, diffusion] on `plans`, one mask each (the
+// sampler's defaults: one step of 16 samples).
 std::pair<double, double> Score(const std::vector<PlanGrid>& plans, const Inpainter& other) {
   const std::unique_ptr<Inpainter> diffusion = MakeDiffusionInpainter(Shipped());
   EvalOptions o;
@@ -63,6 +64,32 @@ TEST(ShippedDiffusionModel, FarAboveTheMajorityFillOnR2vVal) {
   const std::unique_ptr<Inpainter> majority = MakeMajorityFill(CountPriors(set.grids));
   const auto [fill, diffusion] = Score(set.grids, *majority);
   EXPECT_GT(diffusion, fill + 0.1) << "majority " << fill << ", diffusion " << diffusion;
+}
+
+// The plans-only model under the EAM's sampler, one step of 4 samples (the
+// class probabilities at the noisiest level, each cell's marginal), against
+// the 5 steps x 4 samples the EAM had before (each sample committed to one
+// plan, the mean of 4 plans): righter at a fifth of the network calls, and
+// above nearest room's 47.5% on R2V val (docs/diffusion.md, "One step").
+double Accuracy(const std::vector<PlanGrid>& plans, int steps) {
+  SamplerOptions s;
+  s.steps = steps;
+  s.samples = 4;
+  const std::unique_ptr<Inpainter> inpainter = MakeDiffusionInpainter(Shipped(), s);
+  EvalOptions o;
+  o.masks_per_plan = 1;
+  o.seed = 5;
+  return EvaluateInpainters(plans, {inpainter.get()}, o).methods[0].accuracy;
+}
+
+TEST(ShippedDiffusionModel, OneStepIsRighterThanFiveStepsOnR2vVal) {
+  const std::string plans = ::zsn::testing::SharedDataDir() + "/r2v-floorplans/plans";
+  if (!fs::is_directory(plans)) GTEST_SKIP() << "no R2V plans at " << plans << " (set ZSN_DATA)";
+  PlanSet set = RasterizeAll("r2v", ReadR2vSplit(plans, "val"));
+  set.grids.resize(std::min<size_t>(set.grids.size(), 24));
+  const double one = Accuracy(set.grids, 1), five = Accuracy(set.grids, 5);
+  EXPECT_GT(one, 0.5) << "1 step " << one;
+  EXPECT_GT(one, five + 0.05) << "1 step " << one << ", 5 steps " << five;
 }
 
 }  // namespace
