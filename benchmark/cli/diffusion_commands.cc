@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -261,6 +260,7 @@ void Eval(const EvalArgs& a) {
   nlohmann::json out = {{"model", a.model},
                         {"sampler", {{"steps", a.sampler.steps}, {"resample", a.sampler.resample},
                                      {"samples", a.sampler.samples}, {"seed", a.sampler.seed}}},
+                        {"repaint_only_steps", repaint_sampler.steps},
                         {"masks_per_plan", a.eval.masks_per_plan},
                         {"observed", {a.eval.min_fraction, a.eval.max_fraction}},
                         {"sets", nlohmann::json::array()}};
@@ -302,6 +302,9 @@ void Eval(const EvalArgs& a) {
                   s.name.c_str(), r.plans, s.set.cropped, kGridSize * kCellSize, r.cases.size(),
                   100 * a.eval.min_fraction, 100 * a.eval.max_fraction);
       std::printf("  accuracy over the unobserved floor cells (mean over cases, 95%% interval), EPP\n");
+      const std::string repaint_steps =
+          a.repaint_only ? ", diffusion-repaint-only: " + std::to_string(repaint_sampler.steps) + " steps" : "";
+      std::printf("  diffusion: %d steps x %d samples%s\n", a.sampler.steps, a.sampler.samples, repaint_steps.c_str());
       std::printf("  %-16s %7s %17s %8s %7s | by observed share: 20-30  30-40  40-50  50-60%% | %9s\n", "method",
                   "acc", "interval", "pooled", "EPP", "s/case");
       for (const MethodScore& m : r.methods) {
@@ -368,7 +371,7 @@ void AddDiffusionCommands(CLI::App& train, CLI::App& eval) {
   e->add_option("--min-observed", ea->eval.min_fraction, "least observed share of the house")->capture_default_str();
   e->add_option("--max-observed", ea->eval.max_fraction, "most observed share of the house")->capture_default_str();
   e->add_option("--seed", ea->eval.seed, "seed of the masks")->capture_default_str();
-  e->add_option("--steps", ea->sampler.steps, "DDIM steps")->capture_default_str();
+  e->add_option("--steps", ea->sampler.steps, "DDIM steps (the RePaint-only row runs at least 10)")->capture_default_str();
   e->add_option("--resample", ea->sampler.resample, "RePaint passes per step")->capture_default_str();
   e->add_option("--samples", ea->sampler.samples, "samples averaged per inpainting")->capture_default_str();
   e->add_option("--threads", ea->threads, "libtorch threads")->capture_default_str();

@@ -107,18 +107,16 @@ TEST(DiffusionModel, BadCheckpointsAreErrorsNamingTheProblem) {
   fs::remove_all(dir);
 }
 
-TEST(DiffusionInpainter, OneStepIsOneAnswerAtTheNoisiestLevel) {
+TEST(DiffusionInpainter, OneStepIsTheDefaultAndMoreSamplesAverageMoreNoise) {
   // One step (the default) is the network's answer at the noisiest level,
-  // averaged over the samples: a RePaint pass has no step to redo, and more
-  // samples average more noise draws (docs/diffusion.md "One step").
+  // averaged over the samples' noise draws (docs/diffusion.md "One step"; the
+  // shipped model's test checks what that level does).
   std::shared_ptr<const DiffusionModel> m = DiffusionModel::Create(Small(), 1);
   EXPECT_EQ(SamplerOptions{}.steps, 1);
   PlanGrid obs = Plan();
   Paint(obs, 0, 16, 9, 16, kUnknown);
-  const RoomPrediction one = MakeDiffusionInpainter(m, SamplerOptions{1, 1, 3, 9})->Inpaint(obs);
-  ExpectSame(one, MakeDiffusionInpainter(m, SamplerOptions{1, 2, 3, 9})->Inpaint(obs));
-  EXPECT_NE(one.prob, MakeDiffusionInpainter(m, SamplerOptions{1, 1, 4, 9})->Inpaint(obs).prob);
-  EXPECT_NE(one.prob, MakeDiffusionInpainter(m, SamplerOptions{3, 1, 3, 9})->Inpaint(obs).prob);
+  EXPECT_NE(MakeDiffusionInpainter(m, SamplerOptions{1, 1, 3, 9})->Inpaint(obs).prob,
+            MakeDiffusionInpainter(m, SamplerOptions{1, 1, 4, 9})->Inpaint(obs).prob);
 }
 
 TEST(DiffusionInpainter, KeepsTheObservationAndGivesDistributions) {

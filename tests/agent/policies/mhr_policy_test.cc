@@ -410,6 +410,30 @@ EpisodeTrace RunEpisode(const House& h, const Params& params, uint64_t seed) {
   return r;
 }
 
+// eam-mhr keeps its own sampler (5 DDIM steps of 2 samples, calls 50 frames
+// apart), chosen in navigation, where the EAM (eam-frontier) takes one step of
+// 4 samples every 25 frames (docs/reasoning.md, "The one-step sampler in
+// navigation"): eam-mhr's rows stay those of its references.
+TEST(EamMhrPolicy, KeepsItsOwnSamplerWhereTheEamTakesOneStep) {
+  auto defaults = [](const std::string& policy) {
+    const PolicyEntry* e = PolicyRegistry::Default().Find(policy);
+    EXPECT_NE(e, nullptr) << policy;
+    std::map<std::string, double> d;
+    if (!e) return d;
+    for (const ParamSpec& p : e->params) {
+      if (!p.default_value.is_text()) d[p.name] = p.default_value.number();
+    }
+    return d;
+  };
+  std::map<std::string, double> mhr = defaults("eam-mhr"), eam = defaults("eam-frontier");
+  EXPECT_EQ(mhr["diffusion_steps"], 5);
+  EXPECT_EQ(mhr["diffusion_samples"], 2);
+  EXPECT_EQ(mhr["diffusion_min_gap"], 50);
+  EXPECT_EQ(eam["diffusion_steps"], 1);
+  EXPECT_EQ(eam["diffusion_samples"], 4);
+  EXPECT_EQ(eam["diffusion_min_gap"], 25);
+}
+
 TEST(EamMhrPolicy, FindsTheBedThroughTheDoorAndRepeatsItself) {
   const scenes::Layout l = scenes::testing::TwoRooms();
   House h;
