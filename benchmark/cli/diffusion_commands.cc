@@ -229,8 +229,9 @@ void Eval(const EvalArgs& a) {
   std::fprintf(stderr, "counting priors on the train plans...\n");
   const TrainSet train = ReadTrainSet(a.data, a.prior_procgen_houses, 0.25);
   const PlanPriors priors = CountPriors(train.grids);
-  // RePaint alone acts only over several steps (with one, its replacement is
-  // noise): its row runs at least 10 (docs/diffusion.md "One step").
+  // RePaint alone (no conditioning) tells the network the observation only by
+  // its replacement, which at one step is a 1%-amplitude copy: its row runs
+  // at least 10 steps (docs/diffusion.md "One step").
   SamplerOptions repaint_sampler = a.sampler;
   repaint_sampler.steps = std::max(repaint_sampler.steps, 10);
   const std::unique_ptr<Inpainter> nearest = MakeNearestRoomFill(), majority = MakeMajorityFill(priors),
