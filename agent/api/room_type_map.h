@@ -16,6 +16,10 @@ struct RoomTypeMap {
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // plan point of cell (0, 0)'s corner
   double cell = 0.2;                              // m
   std::vector<int8_t> type;        // api::RoomType per cell, -1: no type believed
+  // The seen cells' types from the observations alone, where `type` also
+  // holds the inpainter's answer on seen cells (EamConfig::seen_prediction):
+  // what the inpainter is shown (inpainter_input.h). Empty: the same as `type`.
+  std::vector<int8_t> observed_type;
   std::vector<uint8_t> observed;   // 1: the agent has seen the cell
   std::vector<uint8_t> predicted;  // 1: not seen, its type predicted (diffusion)
   std::vector<float> confidence;   // of the cell's type, in [0, 1]

@@ -20,6 +20,13 @@ struct RoomPrediction {
   // Per cell, the probability that it is a room at all (not wall, door or
   // outside); empty from inpainters that only fill room types.
   std::vector<float> floor;
+  // The model's own answer on every cell, the observed ones included
+  // (size * size * kNumRooms, each row sums to 1 or is all zero, and its
+  // probability of a room per cell): a model trained against the true plan
+  // on noisy observations (the EAM's maps) gives here its estimate of an
+  // observed cell's true type. Empty from inpainters that only fill, and when
+  // no cell was unknown (no model call).
+  std::vector<float> model, model_floor;
   const float* at(int cell) const { return prob.data() + static_cast<size_t>(cell) * kNumRooms; }
   float* at(int cell) { return prob.data() + static_cast<size_t>(cell) * kNumRooms; }
   int Argmax(int cell) const;

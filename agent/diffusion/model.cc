@@ -340,6 +340,8 @@ class DiffusionInpainter : public Inpainter {
     const float* p = norm.data_ptr<float>();
     const float* f = floor.data_ptr<float>();
     out.floor.assign(obs.cells.size(), 0.0f);
+    out.model.assign(p, p + obs.cells.size() * kNumRooms);
+    out.model_floor.assign(f, f + obs.cells.size());
     for (size_t i = 0; i < obs.cells.size(); ++i) {
       out.floor[i] = IsRoom(obs.cells[i]) ? 1.0f : obs.cells[i] == kUnknown ? f[i] : 0.0f;
       if (obs.cells[i] != kUnknown) continue;

@@ -113,6 +113,13 @@ EnvironmentalAttributesMap::EnvironmentalAttributesMap(const Eigen::Vector2d& or
   pred_.assign(n * kRooms, 0.0f);
   pred_conf_.assign(n, 0.0f);
   pred_floor_.assign(n, -1.0f);  // -1: never inside an inpainter window
+  if (!(config_.seen_prediction >= 0.0 && config_.seen_prediction <= 1.0)) {
+    throw Error("EAM: seen_prediction must lie in [0, 1]");
+  }
+  if (config_.seen_prediction > 0.0) {
+    seen_pred_.assign(n * kRooms, 0.0f);
+    seen_pred_floor_.assign(n, -1.0f);
+  }
   objects_.assign(n * kObjects, 0.0f);
 }
 
@@ -631,14 +638,23 @@ void EnvironmentalAttributesMap::Predict(const Eigen::Vector2d& robot) {
   const auto t0 = std::chrono::steady_clock::now();
   ++stats_.predictions;
   last_predict_frame_ = stats_.frames;
-  const RoomTypeMap map = Export();
+  const RoomTypeMap map = Export();  // InpainterInput reads its observed types
   const PlanWindow window = InpainterWindow(map, robot, diffusion::kGridSize, diffusion::kCellSize);
   const GridGeometry geometry{origin_, config_.cell, rows_, cols_};
   const diffusion::PlanGrid observed = InpainterInput(map, window, config_.wall);
   const diffusion::RoomPrediction pred = inpainter_->Inpaint(observed);
   const std::vector<int> back = MapToWindow(geometry, window);
+  const bool keep_seen = !seen_pred_.empty() && !pred.model.empty();
   for (size_t m = 0; m < back.size(); ++m) {
     const int j = back[m];
+    if (keep_seen) {
+      seen_pred_floor_[m] = -1.0f;
+      if (j >= 0 && seen_[m]) {
+        const float* q = pred.model.data() + static_cast<size_t>(j) * kRooms;
+        std::copy(q, q + kRooms, seen_pred_.data() + m * kRooms);
+        seen_pred_floor_[m] = pred.model_floor[j];
+      }
+    }
     if (j < 0 || seen_[m]) {
       pred_floor_[m] = -1.0f;
       continue;
@@ -698,11 +714,20 @@ double EnvironmentalAttributesMap::ObjectProbability(const cv::Point& c, api::Ob
   return 1.0 / (1.0 + std::exp(-l));
 }
 
-bool EnvironmentalAttributesMap::ObservedRooms(size_t i, float* out) const {
+bool EnvironmentalAttributesMap::ObservedRooms(size_t i, float* out, bool model) const {
   const float* own = room_.data() + i * kRooms;
   const float total = Sum(own);
   const int rc = seen_[i] ? region_class_[i] : -1;
-  if (total <= 0.0f && rc < 0) return false;
+  const float* answer = nullptr;  // the model's, at its last call
+  if (model && !seen_pred_floor_.empty() && seen_[i] && seen_pred_floor_[i] >= 0.0f) {
+    const float* q = seen_pred_.data() + i * kRooms;
+    if (Sum(q) > 0.0f) answer = q;
+  }
+  if (total <= 0.0f && rc < 0) {
+    if (!answer || seen_pred_floor_[i] < config_.min_floor) return false;
+    std::copy(answer, answer + kRooms, out);
+    return true;
+  }
   const float w = static_cast<float>(config_.region_weight);
   float sum = 0.0f;
   for (int k = 0; k < kRooms; ++k) {
@@ -710,6 +735,10 @@ bool EnvironmentalAttributesMap::ObservedRooms(size_t i, float* out) const {
     sum += out[k];
   }
   for (int k = 0; k < kRooms; ++k) out[k] /= sum;
+  if (answer) {
+    const float a = static_cast<float>(config_.seen_prediction);
+    for (int k = 0; k < kRooms; ++k) out[k] = (1.0f - a) * out[k] + a * answer[k];
+  }
   return true;
 }
 
@@ -786,6 +815,7 @@ RoomTypeMap EnvironmentalAttributesMap::Export() const {
   m.cell = config_.cell;
   const size_t n = static_cast<size_t>(rows_) * cols_;
   m.type.assign(n, -1);
+  if (!seen_pred_.empty() && oracle_.empty()) m.observed_type.assign(n, -1);
   m.observed.assign(seen_.begin(), seen_.end());
   m.predicted.assign(n, 0);
   m.confidence.assign(n, 0.0f);
@@ -812,6 +842,9 @@ RoomTypeMap EnvironmentalAttributesMap::Export() const {
         const int t = Argmax(v.data());
         m.type[i] = static_cast<int8_t>(t);
         m.confidence[i] = v[t];
+      }
+      if (!m.observed_type.empty() && ObservedRooms(i, v.data(), /*model=*/false)) {
+        m.observed_type[i] = static_cast<int8_t>(Argmax(v.data()));
       }
     } else if (predicted(c)) {
       const float* v = pred_.data() + i * kRooms;

@@ -33,8 +33,10 @@
 //                     diffusion_min_gap frames apart and after the start) an Inpainter fills the
 //                     unseen cells on its own grid (64 x 64 cells of 0.25 m,
 //                     resampled nearest-cell to and from this map: plan_window.h);
-//                     seen cells keep their observed type, predicted ones the
-//                     model's distribution and confidence.
+//                     predicted ones take the model's distribution and
+//                     confidence; seen ones its answer on them with weight
+//                     seen_prediction (the inpainter is shown their observed
+//                     types).
 //
 // The argmax of a cell's vector is its room type. Everything here depends on
 // the observations only; the harness reads `Export()` to score SUC and EPP.
@@ -115,6 +117,16 @@ struct EamConfig {
   double min_floor = 0.25;       // a predicted cell must be a room with at least this probability
   double min_prediction = 0.0;   // and its type at least this confident
   WallRule wall;                 // which obstacles the inpainter is shown as walls
+  // The model's answer on the seen cells (RoomPrediction::model: the
+  // inpainter trained on the EAM's own maps against the true plan estimates
+  // a seen cell's true type from its noisy one and the context): at each
+  // call every seen cell of the window keeps it; a seen cell's vector is
+  // then (1 - w) its own + w the model's, w = seen_prediction, and one
+  // without its own takes the model's where that gives a room at least
+  // min_floor. 0: off (seen cells keep their observed type). The inpainter's
+  // input is always the observed types, as in training. 0.75 chosen on the
+  // validation houses (docs/eam.md, "The model's answer on the seen cells").
+  double seen_prediction = 0.75;
 };
 
 struct EamStats {
@@ -204,7 +216,8 @@ class EnvironmentalAttributesMap {
   // The frontiers the policy plans over now (cells of `frame`): kept with
   // their room attribute for the exported map (pictures, the MHR prompts).
   void SetFrontiers(const std::vector<Frontier>& frontiers, const MapFrame& frame);
-  // The room-type layer for scoring and pictures.
+  // The room-type layer for scoring and pictures (with seen_prediction, the
+  // observed types alone too: observed_type, the inpainter's input).
   RoomTypeMap Export() const;
   // The last frame's scene description C_t (for logs and pictures).
   const std::string& last_description() const { return last_description_; }
@@ -215,7 +228,9 @@ class EnvironmentalAttributesMap {
   std::vector<double> Classify(const std::vector<std::string>& objects);
   // A seen cell's observed room vector (its propagated evidence, with its
   // region's answer): false when it has none.
-  bool ObservedRooms(size_t i, float* out) const;
+  // With `model`, fused with the model's answer at the last call
+  // (seen_prediction); without, the observation alone (the inpainter's input).
+  bool ObservedRooms(size_t i, float* out, bool model = true) const;
   // A cell just given evidence: its room vector is the evidence normalised.
   void ResetRoomFromEvidence(size_t i);
   // Observe's parts: the view fan, the object layer, the room layer (from
@@ -252,6 +267,7 @@ class EnvironmentalAttributesMap {
   std::vector<float> evidence_;       // summed weighted frame vectors
   std::vector<float> room_;           // propagated; sums to at most 1 (the mass is a confidence; 0 = none)
   std::vector<float> pred_, pred_conf_, pred_floor_;
+  std::vector<float> seen_pred_, seen_pred_floor_;  // the model's answer on cells seen at its call (floor -1: none)
   std::vector<float> objects_;        // log-odds above the prior
   std::vector<int8_t> oracle_;        // the true room type per cell (SetRoomOracle); empty: none
   bool oracle_unseen_ = false, oracle_seen_ = true;

@@ -76,7 +76,11 @@ std::vector<uint8_t> WallCells(const RoomTypeMap& m, const WallRule& rule) {
 }
 
 diffusion::PlanGrid InpainterInput(const RoomTypeMap& m, const PlanWindow& window, const WallRule& rule) {
-  if (m.type.size() != m.size() || m.observed.size() != m.size()) throw Error("InpainterInput: the map's layers do not match its size");
+  if (m.type.size() != m.size() || m.observed.size() != m.size() ||
+      (!m.observed_type.empty() && m.observed_type.size() != m.size())) {
+    throw Error("InpainterInput: the map's layers do not match its size");
+  }
+  const std::vector<int8_t>& types = m.observed_type.empty() ? m.type : m.observed_type;
   const GridGeometry geometry{m.origin, m.cell, m.rows, m.cols};
   const std::vector<uint8_t> walls = WallCells(m, rule);
   diffusion::PlanGrid g(window.size, diffusion::kUnknown, window.cell);
@@ -90,7 +94,7 @@ diffusion::PlanGrid InpainterInput(const RoomTypeMap& m, const PlanWindow& windo
         wall += walls[i];
         continue;
       }
-      const int t = m.type[i];
+      const int t = types[i];
       if (m.observed[i] && t >= 0 && t < diffusion::kNumRooms) ++votes[t], ++typed;
     }
     if (wall > 0) {

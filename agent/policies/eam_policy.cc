@@ -73,6 +73,9 @@ const ParamTable<EamSettings>& EamTable() {
         .Add("diffusion_repaint", &S::diffusion_repaint,
              "1: RePaint's replacement of the observed cells at every step; 0: the conditional U-Net alone")
         .Field("eam_min_floor", e(&C::min_floor), "a predicted cell must be a room with this probability")
+        .Field("eam_seen_prediction", e(&C::seen_prediction),
+               "weight in [0, 1] of the inpainter's answer on the seen cells (its estimate of their true type) against "
+               "the observed type; an untyped seen cell takes the answer (0: off)")
         .Field("eam_wall_thin", [](S& s) -> int& { return s.eam.wall.thin; },
                "cells: an obstacle run at most this thick across is a wall for the inpainter...")
         .Field("eam_wall_run", [](S& s) -> int& { return s.eam.wall.long_run; }, "cells: ...when at least this long along")

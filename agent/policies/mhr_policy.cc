@@ -391,13 +391,14 @@ void RegisterMhrStrategy(StrategyRegistry& registry) {
       "and object levels) with a TSP tour; reasoner by name (" + rs::Backends().KnownNames() + ")";
   e.keeps_eam = true;
   e.params = api::MergeSpecs(MhrTable().Specs(), rs::ReasonerParams("embedded"));
-  // Its own inpainting, chosen on the procgen-val long episodes
-  // (docs/reasoning.md): fewer calls than eam-frontier's (at least 50 frames
-  // apart, not 25) and 5 DDIM steps of 2 samples, not the EAM's one step of
-  // 4. One step costs less (1.28x Frontier's step against 1.40x) and predicts
-  // more in `eval eam`, but navigated no better: SPL -1.2 [-3.6, +0.9] under
-  // three seeds (results/reference/procgen-val-long-seeds).
-  e.eam_defaults = {{"diffusion_steps", 5}, {"diffusion_samples", 2}, {"diffusion_min_gap", 50}};
+  // Its own call gap, chosen on the procgen-val long episodes
+  // (docs/reasoning.md): at least 50 frames apart, not eam-frontier's 25. Its
+  // sampler is the EAM's (one step of 4 samples) since 2026-12-22, with the
+  // model's answer on the seen cells (eam_seen_prediction): against the 5 DDIM
+  // steps of 2 samples before, SUC at the episodes' ends +28.7 points, SPL
+  // +0.5 [-1.9, +3.0] under three seeds, 1.28x Frontier's step against 1.40x
+  // (results/reference/procgen-val-long-seeds).
+  e.eam_defaults = {{"diffusion_min_gap", 50}};
   e.make = [](const Params& p) {
     const MhrConfig m = MhrTable().Bind(p);
     if (!(m.beyond_depth >= 0.0) || !(m.context_depth >= 0.0) || !(m.turn_cost >= 0.0)) {

@@ -133,6 +133,20 @@ TEST(DiffusionInpainter, KeepsTheObservationAndGivesDistributions) {
       ASSERT_FLOAT_EQ(p.confidence[i], 1.0f);
     }
   }
+  // The model's own answer on every cell, observed ones included: a
+  // distribution per cell, the same as the inpainting where it was unknown.
+  ASSERT_EQ(p.model.size(), 256u * kNumRooms);
+  ASSERT_EQ(p.model_floor.size(), 256u);
+  for (int i = 0; i < 256; ++i) {
+    const float* q = p.model.data() + static_cast<size_t>(i) * kNumRooms;
+    ASSERT_NEAR(std::accumulate(q, q + kNumRooms, 0.0f), 1.0f, 1e-4);
+    ASSERT_GE(p.model_floor[i], 0.0f);
+    ASSERT_LE(p.model_floor[i], 1.0f + 1e-5f);
+    if (obs.cells[i] == kUnknown) {
+      for (int k = 0; k < kNumRooms; ++k) ASSERT_FLOAT_EQ(q[k], p.at(i)[k]);
+      ASSERT_FLOAT_EQ(p.model_floor[i], p.floor[i]);
+    }
+  }
   ExpectSame(p, inp->Inpaint(obs));  // seeded
   // The observation reaches the U-Net: without it the answer differs.
   const RoomPrediction blind = MakeRepaintOnlyInpainter(m, SamplerOptions{4, 2, 3, 9})->Inpaint(obs);

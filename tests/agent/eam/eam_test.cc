@@ -35,9 +35,11 @@ class FakeClassifier final : public sbert::SceneClassifier {
 
 // Predicts one room everywhere it is asked, with a floor probability of 0.9,
 // and remembers the grid it was given.
+// With `seen_room` >= 0 its own answer on every cell, observed ones included
+// (RoomPrediction::model), is that room with a floor probability of 0.6.
 class FakeInpainter final : public diffusion::Inpainter {
  public:
-  explicit FakeInpainter(RoomType room) : room_(room) {}
+  explicit FakeInpainter(RoomType room, int seen_room = -1) : room_(room), seen_room_(seen_room) {}
   std::string name() const override { return "fake"; }
   diffusion::RoomPrediction Inpaint(const diffusion::PlanGrid& observed) const override {
     last = observed;
@@ -48,12 +50,18 @@ class FakeInpainter final : public diffusion::Inpainter {
     for (size_t i = 0; i < observed.cells.size(); ++i) {
       if (observed.cells[i] == diffusion::kUnknown) p.confidence[i] = 0.7f;
     }
+    if (seen_room_ >= 0) {
+      p.model.assign(observed.cells.size() * kRooms, 0.0f);
+      for (size_t i = 0; i < observed.cells.size(); ++i) p.model[i * kRooms + seen_room_] = 1.0f;
+      p.model_floor.assign(observed.cells.size(), 0.6f);
+    }
     return p;
   }
   mutable diffusion::PlanGrid last;
 
  private:
   RoomType room_;
+  int seen_room_;
 };
 
 // The robot at the origin facing +x; every pixel reads `z` (a wall `z` m ahead).
@@ -467,6 +475,80 @@ TEST(EamPrediction, UnseenCellsTakeTheModelsRoomSeenOnesKeepTheirs) {
   EXPECT_FALSE(s.predicted(unseen));
 }
 
+// eam_seen_prediction: the model's answer on the seen cells (its estimate of
+// their true type) joins their own with weight w, types a seen cell without
+// one where it gives a room at least min_floor, and never reaches the
+// model's input, which shows the observed types as in training.
+TEST(EamPrediction, SeenCellsTakeTheModelsAnswerWithItsWeightButTheModelIsShownTheirOwn) {
+  auto inpainter = std::make_shared<FakeInpainter>(RoomType::kHallway, static_cast<int>(RoomType::kBathroom));
+  auto build = [&](double w, double min_floor) {
+    EamConfig c;
+    c.seen_prediction = w;
+    c.min_floor = min_floor;
+    EnvironmentalAttributesMap m = Map(c, nullptr, inpainter);
+    const cv::Point seen = m.ToCell(Eigen::Vector2d(-3.0, 0.0));
+    for (int dy = -2; dy <= 2; ++dy) {
+      for (int dx = -2; dx <= 2; ++dx) m.AddEvidence(seen + cv::Point(dx, dy), OneHot(RoomType::kKitchen));
+    }
+    m.AddEvidence(m.ToCell(Eigen::Vector2d(-2.0, -2.0)), RoomVector{});  // seen, no room evidence
+    m.SetOccupancy(TwoRooms(/*door=*/false));
+    return m;
+  };
+  const int kitchen = static_cast<int>(RoomType::kKitchen), bathroom = static_cast<int>(RoomType::kBathroom);
+  {
+    EnvironmentalAttributesMap m = build(1.0, 0.25);
+    const cv::Point seen = m.ToCell(Eigen::Vector2d(-3.0, 0.0)), bare = m.ToCell(Eigen::Vector2d(-2.0, -2.0));
+    EXPECT_EQ(m.RoomType(seen), kitchen);  // no call yet
+    EXPECT_EQ(m.RoomType(bare), -1);
+    m.Predict(Eigen::Vector2d(-3.0, 0.0));
+    EXPECT_EQ(m.RoomType(seen), bathroom);
+    EXPECT_EQ(m.RoomType(bare), bathroom);
+    EXPECT_TRUE(m.seen(bare));
+    EXPECT_FALSE(m.predicted(bare));
+    const RoomTypeMap e = m.Export();
+    ASSERT_EQ(e.observed_type.size(), e.size());
+    const size_t si = static_cast<size_t>(seen.y) * e.cols + seen.x, bi = static_cast<size_t>(bare.y) * e.cols + bare.x;
+    EXPECT_EQ(e.type[si], bathroom);
+    EXPECT_EQ(e.observed_type[si], kitchen);
+    EXPECT_EQ(e.type[bi], bathroom);
+    EXPECT_EQ(e.observed_type[bi], -1);
+    EXPECT_EQ(e.predicted[si], 0);
+    // The next call is shown the kitchen, not the model's bathroom.
+    m.Predict(Eigen::Vector2d(-3.0, 0.0));
+    int kitchens = 0, bathrooms = 0;
+    for (uint8_t v : inpainter->last.cells) kitchens += v == kitchen, bathrooms += v == bathroom;
+    EXPECT_GE(kitchens, 9);
+    EXPECT_EQ(bathrooms, 0);
+    // Unseen cells still take the inpainting.
+    EXPECT_EQ(m.RoomType(m.ToCell(Eigen::Vector2d(-2.0, 2.0))), static_cast<int>(RoomType::kHallway));
+  }
+  {
+    // A weight below one half leaves the observed type first, mixed.
+    EnvironmentalAttributesMap m = build(0.4, 0.25);
+    const cv::Point seen = m.ToCell(Eigen::Vector2d(-3.0, 0.0));
+    m.Predict(Eigen::Vector2d(-3.0, 0.0));
+    const RoomVector v = m.Rooms(seen);
+    EXPECT_NEAR(v[kitchen], 0.6f, 1e-5);
+    EXPECT_NEAR(v[bathroom], 0.4f, 1e-5);
+  }
+  {
+    // The model's floor probability (0.6) below min_floor: an untyped seen cell stays untyped.
+    EnvironmentalAttributesMap m = build(1.0, 0.7);
+    const cv::Point seen = m.ToCell(Eigen::Vector2d(-3.0, 0.0)), bare = m.ToCell(Eigen::Vector2d(-2.0, -2.0));
+    m.Predict(Eigen::Vector2d(-3.0, 0.0));
+    EXPECT_EQ(m.RoomType(bare), -1);
+    EXPECT_EQ(m.RoomType(seen), bathroom);
+  }
+  {
+    // Off: the observed types, and no second layer.
+    EnvironmentalAttributesMap m = build(0.0, 0.25);
+    const cv::Point seen = m.ToCell(Eigen::Vector2d(-3.0, 0.0));
+    m.Predict(Eigen::Vector2d(-3.0, 0.0));
+    EXPECT_EQ(m.RoomType(seen), kitchen);
+    EXPECT_TRUE(m.Export().observed_type.empty());
+  }
+}
+
 TEST(EamPrediction, ThinObstaclesAreWallsForTheModelThickOnesAreNot) {
   auto inpainter = std::make_shared<FakeInpainter>(RoomType::kHallway);
   EnvironmentalAttributesMap m = Map({}, nullptr, inpainter);
@@ -537,6 +619,9 @@ TEST(Eam, BadConfigsAreErrors) {
   EamConfig every;
   every.classify_every = 0;
   EXPECT_THROW(Map(every), Error);
+  EamConfig heavy;
+  heavy.seen_prediction = 1.5;
+  EXPECT_THROW(Map(heavy), Error);
   EnvironmentalAttributesMap m = Map();
   EXPECT_THROW(m.AddEvidence(cv::Point(-1, 0), RoomVector{}), Error);
 }

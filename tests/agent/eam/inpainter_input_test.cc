@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <queue>
 
 #include "core/error.h"
@@ -12,6 +14,7 @@ namespace {
 
 namespace diffusion = agent::diffusion;
 constexpr int kBedroom = static_cast<int>(api::RoomType::kBedroom);
+constexpr int kOffice = static_cast<int>(api::RoomType::kOffice);
 
 // A 12 m square map of 0.2 m cells (60 x 60, origin at 0): one closed room
 // whose walls (one cell thick) run along rows and columns 10 and 50 (x, y
@@ -177,6 +180,26 @@ TEST(InpainterInput, UntypedAndUnseenCellsAreUnknownAndAMapWithoutLayersIsAnErro
   RoomTypeMap broken = Room();
   broken.obstacle.clear();
   EXPECT_THROW(WallCells(broken), Error);
+  RoomTypeMap short_layer = Room();
+  short_layer.observed_type.assign(5, -1);
+  EXPECT_THROW(InpainterInput(short_layer, window), Error);
+}
+
+// A map whose seen types hold the inpainter's own answer (eam_seen_prediction)
+// shows the inpainter the observed types: its input is what it was trained on.
+TEST(InpainterInput, ShowsTheObservedTypesNotTheModelsAnswerOnSeenCells) {
+  RoomTypeMap m = Room();
+  m.observed_type = m.type;                                    // bedroom, as observed
+  std::replace(m.type.begin(), m.type.end(), static_cast<int8_t>(kBedroom), static_cast<int8_t>(kOffice));
+  const PlanWindow window = InpainterWindow(m, Eigen::Vector2d::Zero(), diffusion::kGridSize, diffusion::kCellSize);
+  const diffusion::PlanGrid g = InpainterInput(m, window);
+  int bedrooms = 0, offices = 0;
+  for (uint8_t v : g.cells) bedrooms += v == kBedroom, offices += v == kOffice;
+  EXPECT_GT(bedrooms, 400);  // 7.8 m square seen: about 31 x 31 model cells
+  EXPECT_EQ(offices, 0);
+  m.observed_type.clear();  // without the layer: the types
+  const diffusion::PlanGrid h = InpainterInput(m, window);
+  EXPECT_EQ(std::count(h.cells.begin(), h.cells.end(), static_cast<uint8_t>(kOffice)), bedrooms);
 }
 
 }  // namespace

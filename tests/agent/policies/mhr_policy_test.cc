@@ -410,11 +410,11 @@ EpisodeTrace RunEpisode(const House& h, const Params& params, uint64_t seed) {
   return r;
 }
 
-// eam-mhr keeps its own sampler (5 DDIM steps of 2 samples, calls 50 frames
-// apart), chosen in navigation, where the EAM (eam-frontier) takes one step of
-// 4 samples every 25 frames (docs/reasoning.md, "The one-step sampler in
-// navigation"): eam-mhr's rows stay those of its references.
-TEST(EamMhrPolicy, KeepsItsOwnSamplerWhereTheEamTakesOneStep) {
+// eam-mhr takes the EAM's sampler (one step of 4 samples) and the model's
+// answer on the seen cells, with its own call gap (50 frames, eam-frontier's
+// 25), chosen in navigation (docs/reasoning.md, "The one-step sampler in
+// navigation"): its references' rows rest on these.
+TEST(EamMhrPolicy, TakesTheEamsSamplerWithItsOwnCallGap) {
   auto defaults = [](const std::string& policy) {
     const PolicyEntry* e = PolicyRegistry::Default().Find(policy);
     EXPECT_NE(e, nullptr) << policy;
@@ -426,12 +426,14 @@ TEST(EamMhrPolicy, KeepsItsOwnSamplerWhereTheEamTakesOneStep) {
     return d;
   };
   std::map<std::string, double> mhr = defaults("eam-mhr"), eam = defaults("eam-frontier");
-  EXPECT_EQ(mhr["diffusion_steps"], 5);
-  EXPECT_EQ(mhr["diffusion_samples"], 2);
+  EXPECT_EQ(mhr["diffusion_steps"], 1);
+  EXPECT_EQ(mhr["diffusion_samples"], 4);
   EXPECT_EQ(mhr["diffusion_min_gap"], 50);
+  EXPECT_EQ(mhr["eam_seen_prediction"], 0.75);
   EXPECT_EQ(eam["diffusion_steps"], 1);
   EXPECT_EQ(eam["diffusion_samples"], 4);
   EXPECT_EQ(eam["diffusion_min_gap"], 25);
+  EXPECT_EQ(eam["eam_seen_prediction"], 0.75);
 }
 
 TEST(EamMhrPolicy, FindsTheBedThroughTheDoorAndRepeatsItself) {
