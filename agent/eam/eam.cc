@@ -639,7 +639,8 @@ void EnvironmentalAttributesMap::Predict(const Eigen::Vector2d& robot) {
   ++stats_.predictions;
   last_predict_frame_ = stats_.frames;
   const RoomTypeMap map = Export();  // InpainterInput reads its observed types
-  const PlanWindow window = InpainterWindow(map, robot, diffusion::kGridSize, diffusion::kCellSize);
+  const PlanWindow window =
+      InpainterWindow(map, robot, diffusion::kGridSize, diffusion::kCellSize, config_.window_on_robot);
   const GridGeometry geometry{origin_, config_.cell, rows_, cols_};
   const diffusion::PlanGrid observed = InpainterInput(map, window, config_.wall);
   const diffusion::RoomPrediction pred = inpainter_->Inpaint(observed);
@@ -647,6 +648,7 @@ void EnvironmentalAttributesMap::Predict(const Eigen::Vector2d& robot) {
   const bool keep_seen = !seen_pred_.empty() && !pred.model.empty();
   for (size_t m = 0; m < back.size(); ++m) {
     const int j = back[m];
+    if (j < 0 && config_.keep_beliefs) continue;  // outside this window: the last call's belief stays
     if (keep_seen) {
       seen_pred_floor_[m] = -1.0f;
       if (j >= 0 && seen_[m]) {

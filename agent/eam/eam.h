@@ -127,6 +127,14 @@ struct EamConfig {
   // input is always the observed types, as in training. 0.75 chosen on the
   // validation houses (docs/eam.md, "The model's answer on the seen cells").
   double seen_prediction = 0.75;
+  // Where the inpainter's window lies (16 m square): false, centred on the
+  // seen part while it fits (else on the robot), so a seen part 14 m across
+  // leaves 1 m of prediction beyond its frontiers; true, always on the robot.
+  bool window_on_robot = false;
+  // Cells outside a call's window keep the belief of the last call that
+  // covered them (predicted types, the answer on seen cells); false: they
+  // lose it.
+  bool keep_beliefs = false;
 };
 
 struct EamStats {

@@ -7,10 +7,15 @@
 
 namespace zsn::agent::eam {
 
-PlanWindow InpainterWindow(const RoomTypeMap& map, const Eigen::Vector2d& robot, int size, double cell) {
+PlanWindow InpainterWindow(const RoomTypeMap& map, const Eigen::Vector2d& robot, int size, double cell,
+                           bool on_robot) {
   PlanWindow w;
   w.size = size;
   w.cell = cell;
+  if (on_robot) {
+    w.center = robot;
+    return w;
+  }
   int r0 = map.rows, r1 = -1, c0 = map.cols, c1 = -1;
   for (int r = 0; r < map.rows; ++r) {
     for (int c = 0; c < map.cols; ++c) {

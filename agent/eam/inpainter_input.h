@@ -40,7 +40,10 @@ inline constexpr double kWallBandLow = 2.1, kWallBandHigh = 2.35;
 
 // The window the EAM predicts in: centred on the seen part when it fits the
 // model's 16 m, else on the robot. `size` and `cell` are the model's.
-PlanWindow InpainterWindow(const RoomTypeMap& map, const Eigen::Vector2d& robot, int size, double cell);
+// With `on_robot` the window is always centred on the robot (the frontiers
+// near it, whose regions MHR weighs, lie inside it).
+PlanWindow InpainterWindow(const RoomTypeMap& map, const Eigen::Vector2d& robot, int size, double cell,
+                           bool on_robot = false);
 
 // Per cell of `map`, 1 where it counts as a wall by the rule above.
 std::vector<uint8_t> WallCells(const RoomTypeMap& map, const WallRule& rule = {});

@@ -73,6 +73,10 @@ const ParamTable<EamSettings>& EamTable() {
         .Add("diffusion_repaint", &S::diffusion_repaint,
              "1: RePaint's replacement of the observed cells at every step; 0: the conditional U-Net alone")
         .Field("eam_min_floor", e(&C::min_floor), "a predicted cell must be a room with this probability")
+        .Field("eam_window_on_robot", e(&C::window_on_robot),
+               "1: the inpainter's 16 m window centred on the robot; 0: on the seen part while it fits")
+        .Field("eam_keep_beliefs", e(&C::keep_beliefs),
+               "1: cells outside an inpainter call's window keep the last call's belief; 0: they lose it")
         .Field("eam_seen_prediction", e(&C::seen_prediction),
                "weight in [0, 1] of the inpainter's answer on the seen cells (its estimate of their true type) against "
                "the observed type; an untyped seen cell takes the answer (0: off)")

@@ -398,7 +398,10 @@ void RegisterMhrStrategy(StrategyRegistry& registry) {
   // steps of 2 samples before, SUC at the episodes' ends +28.7 points, SPL
   // +0.5 [-1.9, +3.0] under three seeds, 1.28x Frontier's step against 1.40x
   // (results/reference/procgen-val-long-seeds).
-  e.eam_defaults = {{"diffusion_min_gap", 50}};
+  // Its window is centred on the robot and cells outside a call's window keep
+  // their last belief: SPL +1.9 [+0.2, +3.7], SR +3.4 [+0.5, +6.6] (three
+  // seeds), the learned map 58% of the oracle's gain over Frontier.
+  e.eam_defaults = {{"diffusion_min_gap", 50}, {"eam_window_on_robot", 1}, {"eam_keep_beliefs", 1}};
   e.make = [](const Params& p) {
     const MhrConfig m = MhrTable().Bind(p);
     if (!(m.beyond_depth >= 0.0) || !(m.context_depth >= 0.0) || !(m.turn_cost >= 0.0)) {

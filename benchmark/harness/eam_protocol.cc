@@ -72,8 +72,9 @@ double PerfectEpp(const agent::RoomTypeMap& map, const RoomTruth& truth) {
 
 agent::RoomTypeMap OfflinePrediction(const agent::RoomTypeMap& map, const Eigen::Vector2d& robot,
                                      const scenes::Layout& layout, const diffusion::Inpainter& inpainter,
-                                     double min_floor) {
-  const eam::PlanWindow window = eam::InpainterWindow(map, robot, diffusion::kGridSize, diffusion::kCellSize);
+                                     double min_floor, bool window_on_robot) {
+  const eam::PlanWindow window =
+      eam::InpainterWindow(map, robot, diffusion::kGridSize, diffusion::kCellSize, window_on_robot);
   diffusion::RasterizeOptions ro;
   ro.center = window.center;
   const diffusion::PlanGrid plan = diffusion::Rasterize(layout, ro);
@@ -102,7 +103,7 @@ agent::RoomTypeMap OfflinePrediction(const agent::RoomTypeMap& map, const Eigen:
 
 ShareScore ScoreAtShare(const agent::RoomTypeMap& map, const Eigen::Vector2d& robot, const RoomTruth& truth,
                         const scenes::Layout& layout, const diffusion::Inpainter* inpainter, double min_floor,
-                        const eam::WallRule& rule) {
+                        const eam::WallRule& rule, bool window_on_robot) {
   ShareScore s;
   const RoomMapScore agent = ScoreRoomMap(map, truth);
   s.epp = agent.epp;
@@ -122,12 +123,13 @@ ShareScore ScoreAtShare(const agent::RoomTypeMap& map, const Eigen::Vector2d& ro
   s.perfect = PerfectEpp(map, truth);
   s.offline_epp = s.offline_precision = kNan;
   if (inpainter) {
-    const RoomMapScore off = ScoreRoomMap(OfflinePrediction(map, robot, layout, *inpainter, min_floor), truth);
+    const RoomMapScore off = ScoreRoomMap(OfflinePrediction(map, robot, layout, *inpainter, min_floor, window_on_robot), truth);
     s.offline_epp = off.epp;
     s.offline_precision = off.predicted_precision;
   }
   // The inpainter's input against the plan on the same window.
-  const eam::PlanWindow window = eam::InpainterWindow(map, robot, diffusion::kGridSize, diffusion::kCellSize);
+  const eam::PlanWindow window =
+      eam::InpainterWindow(map, robot, diffusion::kGridSize, diffusion::kCellSize, window_on_robot);
   diffusion::RasterizeOptions ro;
   ro.center = window.center;
   const diffusion::PlanGrid plan = diffusion::Rasterize(layout, ro);

@@ -50,12 +50,12 @@ double PerfectEpp(const agent::RoomTypeMap& map, const RoomTruth& truth);
 // model gives a room at least `min_floor`.
 agent::RoomTypeMap OfflinePrediction(const agent::RoomTypeMap& map, const Eigen::Vector2d& robot,
                                      const scenes::Layout& layout, const agent::diffusion::Inpainter& inpainter,
-                                     double min_floor);
+                                     double min_floor, bool window_on_robot = false);
 
 // Everything above for one map (`inpainter` may be null: no offline figures).
 ShareScore ScoreAtShare(const agent::RoomTypeMap& map, const Eigen::Vector2d& robot, const RoomTruth& truth,
                         const scenes::Layout& layout, const agent::diffusion::Inpainter* inpainter, double min_floor,
-                        const agent::eam::WallRule& rule = {});
+                        const agent::eam::WallRule& rule = {}, bool window_on_robot = false);
 
 // The room classifier's ceiling on a house: each room's whole object list
 // (every instance the layout puts in it, each category once, in the EAM's

@@ -549,6 +549,45 @@ TEST(EamPrediction, SeenCellsTakeTheModelsAnswerWithItsWeightButTheModelIsShownT
   }
 }
 
+// eam_window_on_robot centres the inpainter's 16 m window on the robot, not
+// on the seen part; eam_keep_beliefs keeps the last belief of the cells a
+// later call's window leaves out.
+TEST(EamPrediction, TheWindowCanFollowTheRobotAndCellsItLeavesKeepTheirBelief) {
+  auto inpainter = std::make_shared<FakeInpainter>(RoomType::kHallway, static_cast<int>(RoomType::kBathroom));
+  auto build = [&](bool on_robot, bool keep) {
+    EamConfig c;
+    c.window_on_robot = on_robot;
+    c.keep_beliefs = keep;
+    // A 40 m map, the origin at (-20, -20); a kitchen seen around (-3, 0).
+    EnvironmentalAttributesMap m(Eigen::Vector2d(-20.0, -20.0), 40.0, c, nullptr, inpainter);
+    const cv::Point seen = m.ToCell(Eigen::Vector2d(-3.0, 0.0));
+    for (int dy = -2; dy <= 2; ++dy) {
+      for (int dx = -2; dx <= 2; ++dx) m.AddEvidence(seen + cv::Point(dx, dy), OneHot(RoomType::kKitchen));
+    }
+    return m;
+  };
+  {
+    // On the seen part: (-3, 0) is the window's centre, (-10, 0) inside it.
+    EnvironmentalAttributesMap m = build(false, false);
+    m.Predict(Eigen::Vector2d(6.0, 0.0));
+    EXPECT_TRUE(m.predicted(m.ToCell(Eigen::Vector2d(-10.0, 0.0))));
+    EXPECT_FALSE(m.predicted(m.ToCell(Eigen::Vector2d(12.0, 0.0))));
+  }
+  for (bool keep : {false, true}) {
+    // On the robot at (6, 0): (12, 0) is inside, (-10, 0) is not.
+    EnvironmentalAttributesMap m = build(true, keep);
+    const cv::Point far_west = m.ToCell(Eigen::Vector2d(-10.0, 0.0)), east = m.ToCell(Eigen::Vector2d(12.0, 0.0));
+    const cv::Point kitchen = m.ToCell(Eigen::Vector2d(-3.0, 0.0));
+    m.Predict(Eigen::Vector2d(-3.0, 0.0));  // first on the kitchen: far_west predicted, the kitchen answered
+    EXPECT_TRUE(m.predicted(far_west));
+    EXPECT_EQ(m.RoomType(kitchen), static_cast<int>(RoomType::kBathroom));
+    m.Predict(Eigen::Vector2d(14.0, 0.0));  // then 17 m east: neither in the window
+    EXPECT_TRUE(m.predicted(east));
+    EXPECT_EQ(m.predicted(far_west), keep) << keep;
+    EXPECT_EQ(m.RoomType(kitchen), static_cast<int>(keep ? RoomType::kBathroom : RoomType::kKitchen)) << keep;
+  }
+}
+
 TEST(EamPrediction, ThinObstaclesAreWallsForTheModelThickOnesAreNot) {
   auto inpainter = std::make_shared<FakeInpainter>(RoomType::kHallway);
   EnvironmentalAttributesMap m = Map({}, nullptr, inpainter);

@@ -412,7 +412,7 @@ EpisodeTrace RunEpisode(const House& h, const Params& params, uint64_t seed) {
 
 // eam-mhr takes the EAM's sampler (one step of 4 samples) and the model's
 // answer on the seen cells, with its own call gap (50 frames, eam-frontier's
-// 25), chosen in navigation (docs/reasoning.md, "The one-step sampler in
+// 25), window (on the robot) and kept beliefs, chosen in navigation (docs/reasoning.md, "The one-step sampler in
 // navigation"): its references' rows rest on these.
 TEST(EamMhrPolicy, TakesTheEamsSamplerWithItsOwnCallGap) {
   auto defaults = [](const std::string& policy) {
@@ -430,6 +430,10 @@ TEST(EamMhrPolicy, TakesTheEamsSamplerWithItsOwnCallGap) {
   EXPECT_EQ(mhr["diffusion_samples"], 4);
   EXPECT_EQ(mhr["diffusion_min_gap"], 50);
   EXPECT_EQ(mhr["eam_seen_prediction"], 0.75);
+  EXPECT_EQ(mhr["eam_window_on_robot"], 1);
+  EXPECT_EQ(mhr["eam_keep_beliefs"], 1);
+  EXPECT_EQ(eam["eam_window_on_robot"], 0);
+  EXPECT_EQ(eam["eam_keep_beliefs"], 0);
   EXPECT_EQ(eam["diffusion_steps"], 1);
   EXPECT_EQ(eam["diffusion_samples"], 4);
   EXPECT_EQ(eam["diffusion_min_gap"], 25);

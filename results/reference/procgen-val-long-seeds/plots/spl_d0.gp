@@ -14,7 +14,7 @@ plot 'spl_d0.dat' index 0 using 1:2 with points pt 7 ps 0.5 lc rgb '#3c78b4' not
      'spl_d0.dat' index 1 using 1:2 with points pt 7 ps 0.5 lc rgb '#e69632' notitle, \
      'spl_d0_bins.dat' index 1 using 1:2 with linespoints lw 2 pt 5 lc rgb '#e69632' title "eam-mhr (2 m bins)", \
      'spl_d0.dat' index 2 using 1:2 with points pt 7 ps 0.5 lc rgb '#50a050' notitle, \
-     'spl_d0_bins.dat' index 2 using 1:2 with linespoints lw 2 pt 5 lc rgb '#50a050' title "eam-mhr-observed (2 m bins)", \
+     'spl_d0_bins.dat' index 2 using 1:2 with linespoints lw 2 pt 5 lc rgb '#50a050' title "eam-mhr-seen-window (2 m bins)", \
      'spl_d0.dat' index 3 using 1:2 with points pt 7 ps 0.5 lc rgb '#c83c3c' notitle, \
      'spl_d0_bins.dat' index 3 using 1:2 with linespoints lw 2 pt 5 lc rgb '#c83c3c' title "eam-mhr-5step (2 m bins)", \
      'spl_d0.dat' index 4 using 1:2 with points pt 7 ps 0.5 lc rgb '#8c64b4' notitle, \

@@ -1,0 +1,17 @@
+# SPL against the start geodesic d0. Run: gnuplot -e "term='svg'; out='spl_d0.svg'" spl_d0.gp
+if (!exists('term')) term = 'pngcairo'
+if (!exists('out')) out = 'spl_d0.png'
+eval "set terminal ".term
+set output out
+set title 'SPL against the start geodesic distance d0'
+set xlabel 'd0 (m)'
+set ylabel 'SPL'
+set yrange [-0.02:1.02]
+set grid
+set key top right noenhanced
+plot 'spl_d0.dat' index 0 using 1:2 with points pt 7 ps 0.5 lc rgb '#3c78b4' notitle, \
+     'spl_d0_bins.dat' index 0 using 1:2 with linespoints lw 2 pt 5 lc rgb '#3c78b4' title "frontier (2 m bins)", \
+     'spl_d0.dat' index 1 using 1:2 with points pt 7 ps 0.5 lc rgb '#e69632' notitle, \
+     'spl_d0_bins.dat' index 1 using 1:2 with linespoints lw 2 pt 5 lc rgb '#e69632' title "eam-mhr (2 m bins)", \
+     'spl_d0.dat' index 2 using 1:2 with points pt 7 ps 0.5 lc rgb '#50a050' notitle, \
+     'spl_d0_bins.dat' index 2 using 1:2 with linespoints lw 2 pt 5 lc rgb '#50a050' title "eam-mhr-5step (2 m bins)"
