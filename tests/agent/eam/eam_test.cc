@@ -475,6 +475,14 @@ TEST(EamPrediction, UnseenCellsTakeTheModelsRoomSeenOnesKeepTheirs) {
   EXPECT_FALSE(s.predicted(unseen));
 }
 
+// A kitchen seen on the 5 x 5 cells around `at` (1 m square).
+void SeeKitchen(EnvironmentalAttributesMap& m, const Eigen::Vector2d& at) {
+  const cv::Point seen = m.ToCell(at);
+  for (int dy = -2; dy <= 2; ++dy) {
+    for (int dx = -2; dx <= 2; ++dx) m.AddEvidence(seen + cv::Point(dx, dy), OneHot(RoomType::kKitchen));
+  }
+}
+
 // eam_seen_prediction: the model's answer on the seen cells (its estimate of
 // their true type) joins their own with weight w, types a seen cell without
 // one where it gives a room at least min_floor, and never reaches the
@@ -486,10 +494,7 @@ TEST(EamPrediction, SeenCellsTakeTheModelsAnswerWithItsWeightButTheModelIsShownT
     c.seen_prediction = w;
     c.min_floor = min_floor;
     EnvironmentalAttributesMap m = Map(c, nullptr, inpainter);
-    const cv::Point seen = m.ToCell(Eigen::Vector2d(-3.0, 0.0));
-    for (int dy = -2; dy <= 2; ++dy) {
-      for (int dx = -2; dx <= 2; ++dx) m.AddEvidence(seen + cv::Point(dx, dy), OneHot(RoomType::kKitchen));
-    }
+    SeeKitchen(m, Eigen::Vector2d(-3.0, 0.0));
     m.AddEvidence(m.ToCell(Eigen::Vector2d(-2.0, -2.0)), RoomVector{});  // seen, no room evidence
     m.SetOccupancy(TwoRooms(/*door=*/false));
     return m;
@@ -560,10 +565,7 @@ TEST(EamPrediction, TheWindowCanFollowTheRobotAndCellsItLeavesKeepTheirBelief) {
     c.keep_beliefs = keep;
     // A 40 m map, the origin at (-20, -20); a kitchen seen around (-3, 0).
     EnvironmentalAttributesMap m(Eigen::Vector2d(-20.0, -20.0), 40.0, c, nullptr, inpainter);
-    const cv::Point seen = m.ToCell(Eigen::Vector2d(-3.0, 0.0));
-    for (int dy = -2; dy <= 2; ++dy) {
-      for (int dx = -2; dx <= 2; ++dx) m.AddEvidence(seen + cv::Point(dx, dy), OneHot(RoomType::kKitchen));
-    }
+    SeeKitchen(m, Eigen::Vector2d(-3.0, 0.0));
     return m;
   };
   {
