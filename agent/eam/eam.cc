@@ -114,9 +114,9 @@ EnvironmentalAttributesMap::EnvironmentalAttributesMap(const Eigen::Vector2d& or
   pred_conf_.assign(n, 0.0f);
   pred_floor_.assign(n, -1.0f);  // -1: never inside an inpainter window
   if (!(config_.seen_prediction >= 0.0 && config_.seen_prediction <= 1.0)) {
-    throw Error("EAM: seen_prediction must lie in [0, 1]");
+    throw Error("EAM: eam_seen_prediction must lie in [0, 1], not " + std::to_string(config_.seen_prediction));
   }
-  if (config_.seen_prediction > 0.0) {
+  if (config_.seen_prediction > 0.0 && config_.diffusion && inpainter_) {
     seen_pred_.assign(n * kRooms, 0.0f);
     seen_pred_floor_.assign(n, -1.0f);
   }
@@ -634,7 +634,7 @@ void EnvironmentalAttributesMap::Propagate(int iterations) {
 }
 
 void EnvironmentalAttributesMap::Predict(const Eigen::Vector2d& robot) {
-  if (!inpainter_ || known_.empty()) return;
+  if (!inpainter_ || known_.empty() || !oracle_.empty()) return;  // an oracle's room layer is the truth
   const auto t0 = std::chrono::steady_clock::now();
   ++stats_.predictions;
   last_predict_frame_ = stats_.frames;
@@ -645,13 +645,12 @@ void EnvironmentalAttributesMap::Predict(const Eigen::Vector2d& robot) {
   const diffusion::PlanGrid observed = InpainterInput(map, window, config_.wall);
   const diffusion::RoomPrediction pred = inpainter_->Inpaint(observed);
   const std::vector<int> back = MapToWindow(geometry, window);
-  const bool keep_seen = !seen_pred_.empty() && !pred.model.empty();
   for (size_t m = 0; m < back.size(); ++m) {
     const int j = back[m];
     if (j < 0 && config_.keep_beliefs) continue;  // outside this window: the last call's belief stays
-    if (keep_seen) {
-      seen_pred_floor_[m] = -1.0f;
-      if (j >= 0 && seen_[m]) {
+    if (!seen_pred_.empty()) {
+      seen_pred_floor_[m] = -1.0f;  // no answer from an inpainter that only fills
+      if (j >= 0 && seen_[m] && !pred.model.empty()) {
         const float* q = pred.model.data() + static_cast<size_t>(j) * kRooms;
         std::copy(q, q + kRooms, seen_pred_.data() + m * kRooms);
         seen_pred_floor_[m] = pred.model_floor[j];

@@ -396,7 +396,7 @@ void RegisterMhrStrategy(StrategyRegistry& registry) {
   // sampler is the EAM's (one step of 4 samples) since 2026-12-22, with the
   // model's answer on the seen cells (eam_seen_prediction): against the 5 DDIM
   // steps of 2 samples before, SUC at the episodes' ends +28.7 points, SPL
-  // +0.5 [-1.9, +3.0] under three seeds, 1.28x Frontier's step against 1.40x
+  // +0.5 [-1.9, +3.0] under three seeds, 1.25x Frontier's step against 1.43x
   // (results/reference/procgen-val-long-seeds).
   // Its window is centred on the robot and cells outside a call's window keep
   // their last belief: SPL +1.9 [+0.2, +3.7], SR +3.4 [+0.5, +6.6] (three

@@ -21,7 +21,7 @@ struct StrategyEntry {
   std::string summary;
   bool keeps_eam = false;            // the loop keeps an EAM for it (GoalContext::eam; its flags: EamParams)
   std::vector<ParamSpec> params;     // its own flags, declared once (ParamTable)
-  Params eam_defaults;               // EAM flags whose defaults differ for it (eam-mhr's own sampler and call gap)
+  Params eam_defaults;               // EAM flags whose defaults differ for it (eam-mhr's call gap, window and kept beliefs)
   // Makes the selector from the policy's flags (every declared one present).
   std::function<std::unique_ptr<GoalSelector>(const Params&)> make;
 };

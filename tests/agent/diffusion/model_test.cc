@@ -147,6 +147,12 @@ TEST(DiffusionInpainter, KeepsTheObservationAndGivesDistributions) {
       ASSERT_FLOAT_EQ(p.model_floor[i], p.floor[i]);
     }
   }
+  // On observed cells it is the network's own answer, not the observation copied.
+  bool answers = false;
+  for (int i = 0; i < 256 && !answers; ++i) {
+    if (IsRoom(obs.cells[i])) answers = p.model[static_cast<size_t>(i) * kNumRooms + obs.cells[i]] < 0.99f;
+  }
+  EXPECT_TRUE(answers);
   ExpectSame(p, inp->Inpaint(obs));  // seeded
   // The observation reaches the U-Net: without it the answer differs.
   const RoomPrediction blind = MakeRepaintOnlyInpainter(m, SamplerOptions{4, 2, 3, 9})->Inpaint(obs);

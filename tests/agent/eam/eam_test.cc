@@ -576,7 +576,7 @@ TEST(EamPrediction, TheWindowCanFollowTheRobotAndCellsItLeavesKeepTheirBelief) {
     EXPECT_FALSE(m.predicted(m.ToCell(Eigen::Vector2d(12.0, 0.0))));
   }
   for (bool keep : {false, true}) {
-    // On the robot at (6, 0): (12, 0) is inside, (-10, 0) is not.
+    // On the robot: first at (-3, 0), then at (14, 0), whose window holds (12, 0) but not (-10, 0).
     EnvironmentalAttributesMap m = build(true, keep);
     const cv::Point far_west = m.ToCell(Eigen::Vector2d(-10.0, 0.0)), east = m.ToCell(Eigen::Vector2d(12.0, 0.0));
     const cv::Point kitchen = m.ToCell(Eigen::Vector2d(-3.0, 0.0));
