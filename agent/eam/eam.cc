@@ -715,15 +715,17 @@ double EnvironmentalAttributesMap::ObjectProbability(const cv::Point& c, api::Ob
   return 1.0 / (1.0 + std::exp(-l));
 }
 
+const float* EnvironmentalAttributesMap::SeenAnswer(size_t i) const {
+  if (seen_pred_floor_.empty() || !seen_[i] || seen_pred_floor_[i] < 0.0f) return nullptr;
+  const float* q = seen_pred_.data() + i * kRooms;
+  return Sum(q) > 0.0f ? q : nullptr;
+}
+
 bool EnvironmentalAttributesMap::ObservedRooms(size_t i, float* out, bool model) const {
   const float* own = room_.data() + i * kRooms;
   const float total = Sum(own);
   const int rc = seen_[i] ? region_class_[i] : -1;
-  const float* answer = nullptr;  // the model's, at its last call
-  if (model && !seen_pred_floor_.empty() && seen_[i] && seen_pred_floor_[i] >= 0.0f) {
-    const float* q = seen_pred_.data() + i * kRooms;
-    if (Sum(q) > 0.0f) answer = q;
-  }
+  const float* answer = model ? SeenAnswer(i) : nullptr;
   if (total <= 0.0f && rc < 0) {
     if (!answer || seen_pred_floor_[i] < config_.min_floor) return false;
     std::copy(answer, answer + kRooms, out);
@@ -844,8 +846,10 @@ RoomTypeMap EnvironmentalAttributesMap::Export() const {
         m.type[i] = static_cast<int8_t>(t);
         m.confidence[i] = v[t];
       }
-      if (!m.observed_type.empty() && ObservedRooms(i, v.data(), /*model=*/false)) {
-        m.observed_type[i] = static_cast<int8_t>(Argmax(v.data()));
+      if (!m.observed_type.empty()) {  // without an answer the observed type is the type
+        m.observed_type[i] = !SeenAnswer(i)                             ? m.type[i]
+                             : ObservedRooms(i, v.data(), /*model=*/false) ? static_cast<int8_t>(Argmax(v.data()))
+                                                                           : int8_t{-1};
       }
     } else if (predicted(c)) {
       const float* v = pred_.data() + i * kRooms;

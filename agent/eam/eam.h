@@ -239,6 +239,8 @@ class EnvironmentalAttributesMap {
   // With `model`, fused with the model's answer at the last call
   // (seen_prediction); without, the observation alone (the inpainter's input).
   bool ObservedRooms(size_t i, float* out, bool model = true) const;
+  // The model's answer on seen cell i at its last call, null when none.
+  const float* SeenAnswer(size_t i) const;
   // A cell just given evidence: its room vector is the evidence normalised.
   void ResetRoomFromEvidence(size_t i);
   // Observe's parts: the view fan, the object layer, the room layer (from
