@@ -115,7 +115,7 @@ struct EamConfig {
   int diffusion_every = 100;     // frames between calls; 0: on room changes only
   int diffusion_min_gap = 25;    // frames at least between two calls
   double min_floor = 0.25;       // a predicted cell must be a room with at least this probability
-  double min_prediction = 0.0;   // and its type at least this confident
+  double min_prediction = 0.3;   // and its type at least this share of its vector (docs/eam.md)
   WallRule wall;                 // which obstacles the inpainter is shown as walls
   // The model's answer on the seen cells (RoomPrediction::model: the
   // inpainter trained on the EAM's own maps against the true plan estimates

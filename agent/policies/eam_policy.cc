@@ -73,6 +73,8 @@ const ParamTable<EamSettings>& EamTable() {
         .Add("diffusion_repaint", &S::diffusion_repaint,
              "1: RePaint's replacement of the observed cells at every step; 0: the conditional U-Net alone")
         .Field("eam_min_floor", e(&C::min_floor), "a predicted cell must be a room with this probability")
+        .Field("eam_min_prediction", e(&C::min_prediction),
+               "a predicted cell's type must have at least this share of its room vector (0: any)")
         .Field("eam_window_on_robot", e(&C::window_on_robot),
                "1: the inpainter's 16 m window centred on the robot; 0: on the seen part while it fits")
         .Field("eam_keep_beliefs", e(&C::keep_beliefs),

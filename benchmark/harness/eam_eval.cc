@@ -100,7 +100,7 @@ std::vector<EamShareRow> ShareRows(const std::vector<const EamEvalEpisode*>& epi
 // offline ceiling (null without shares or diffusion) and the policy's rules.
 struct ShareScoring {
   std::shared_ptr<const agent::diffusion::Inpainter> offline;
-  double min_floor = 0.0;
+  double min_floor = 0.0, min_prediction = 0.0;  // eam_min_floor, eam_min_prediction
   agent::eam::WallRule wall_rule;
   bool window_on_robot = false;  // the EAM's window (eam_window_on_robot)
   // Per room classifier that reads object lists: it, for TrueRoomLists and
@@ -166,7 +166,7 @@ void Explore(const EamEvalOptions& o, const EvalHouse& h, const std::string& cla
     const RoomTruth truth{nav.room_type(), Eigen::Vector2d(nav.spec().origin.x(), nav.spec().origin.y()), nav.spec().cell};
     for (const RoomMapAtShare& a : r.telemetry.room_at_share) {
       ShareScore sc = ScoreAtShare(a.map, a.robot, truth, scene->layout(), diffusion ? scoring.offline.get() : nullptr,
-                                   scoring.min_floor, scoring.wall_rule, scoring.window_on_robot);
+                                   scoring.min_floor, scoring.wall_rule, scoring.window_on_robot, scoring.min_prediction);
       sc.share = a.share, sc.observed = a.observed, sc.step = a.step;
       const auto lists = scoring.lists.find(classifier);
       if (lists != scoring.lists.end()) TrueRoomLists(a.map, scene->layout(), *lists->second, sc);
@@ -311,6 +311,7 @@ EamEvalReport EvaluateEam(const EamEvalOptions& o) {
   }
   ShareScoring scoring;
   scoring.min_floor = agent::Param(o.params, agent::EamParams(), "eam_min_floor");
+  scoring.min_prediction = agent::Param(o.params, agent::EamParams(), "eam_min_prediction");
   scoring.wall_rule = agent::WallRuleFrom(o.params, agent::EamParams());
   scoring.window_on_robot = agent::Param(o.params, agent::EamParams(), "eam_window_on_robot") != 0.0;
   if (!o.shares.empty() && std::count(o.diffusion.begin(), o.diffusion.end(), 1) > 0) scoring.offline = OfflineInpainter(o.params);

@@ -72,7 +72,7 @@ double PerfectEpp(const agent::RoomTypeMap& map, const RoomTruth& truth) {
 
 agent::RoomTypeMap OfflinePrediction(const agent::RoomTypeMap& map, const Eigen::Vector2d& robot,
                                      const scenes::Layout& layout, const diffusion::Inpainter& inpainter,
-                                     double min_floor, bool window_on_robot) {
+                                     double min_floor, bool window_on_robot, double min_prediction) {
   const eam::PlanWindow window =
       eam::InpainterWindow(map, robot, diffusion::kGridSize, diffusion::kCellSize, window_on_robot);
   diffusion::RasterizeOptions ro;
@@ -95,6 +95,7 @@ agent::RoomTypeMap OfflinePrediction(const agent::RoomTypeMap& map, const Eigen:
     if (j < 0) continue;
     const float floor = pred.floor.empty() ? 1.0f : pred.floor[j];
     if (floor < min_floor) continue;
+    if (!pred.confidence.empty() && pred.confidence[j] < min_prediction) continue;
     out.type[i] = static_cast<int8_t>(pred.Argmax(j));
     out.predicted[i] = out.type[i] >= 0;
   }
@@ -103,7 +104,7 @@ agent::RoomTypeMap OfflinePrediction(const agent::RoomTypeMap& map, const Eigen:
 
 ShareScore ScoreAtShare(const agent::RoomTypeMap& map, const Eigen::Vector2d& robot, const RoomTruth& truth,
                         const scenes::Layout& layout, const diffusion::Inpainter* inpainter, double min_floor,
-                        const eam::WallRule& rule, bool window_on_robot) {
+                        const eam::WallRule& rule, bool window_on_robot, double min_prediction) {
   ShareScore s;
   const RoomMapScore agent = ScoreRoomMap(map, truth);
   s.epp = agent.epp;
@@ -123,7 +124,7 @@ ShareScore ScoreAtShare(const agent::RoomTypeMap& map, const Eigen::Vector2d& ro
   s.perfect = PerfectEpp(map, truth);
   s.offline_epp = s.offline_precision = kNan;
   if (inpainter) {
-    const RoomMapScore off = ScoreRoomMap(OfflinePrediction(map, robot, layout, *inpainter, min_floor, window_on_robot), truth);
+    const RoomMapScore off = ScoreRoomMap(OfflinePrediction(map, robot, layout, *inpainter, min_floor, window_on_robot, min_prediction), truth);
     s.offline_epp = off.epp;
     s.offline_precision = off.predicted_precision;
   }

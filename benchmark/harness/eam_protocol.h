@@ -47,15 +47,17 @@ double PerfectEpp(const agent::RoomTypeMap& map, const RoomTruth& truth);
 // The map with its unseen cells replaced by `inpainter`'s answer to the
 // ground-truth plan (rasterised from `layout` on the EAM's window) observed on
 // the model cells the map has mostly seen; unseen cells are predicted where the
-// model gives a room at least `min_floor`.
+// model gives a room at least `min_floor` and its type a confidence at least
+// `min_prediction` (the EAM's own rules, eam_min_floor and eam_min_prediction).
 agent::RoomTypeMap OfflinePrediction(const agent::RoomTypeMap& map, const Eigen::Vector2d& robot,
                                      const scenes::Layout& layout, const agent::diffusion::Inpainter& inpainter,
-                                     double min_floor, bool window_on_robot = false);
+                                     double min_floor, bool window_on_robot = false, double min_prediction = 0.0);
 
 // Everything above for one map (`inpainter` may be null: no offline figures).
 ShareScore ScoreAtShare(const agent::RoomTypeMap& map, const Eigen::Vector2d& robot, const RoomTruth& truth,
                         const scenes::Layout& layout, const agent::diffusion::Inpainter* inpainter, double min_floor,
-                        const agent::eam::WallRule& rule = {}, bool window_on_robot = false);
+                        const agent::eam::WallRule& rule = {}, bool window_on_robot = false,
+                        double min_prediction = 0.0);
 
 // The room classifier's ceiling on a house: each room's whole object list
 // (every instance the layout puts in it, each category once, in the EAM's

@@ -473,6 +473,24 @@ TEST(EamPrediction, UnseenCellsTakeTheModelsRoomSeenOnesKeepTheirs) {
   s.AddEvidence(seen, OneHot(RoomType::kKitchen));
   s.Predict(Eigen::Vector2d(-3.0, 0.0));
   EXPECT_FALSE(s.predicted(unseen));
+  // A type less sure than min_prediction (the model's 0.7 against 0.75): not a prediction, no
+  // type; the cell's belief (what MHR weighs behind a frontier) is still the model's.
+  EamConfig unsure;
+  unsure.min_prediction = 0.75;
+  EnvironmentalAttributesMap u = Map(unsure, nullptr, inpainter);
+  u.AddEvidence(seen, OneHot(RoomType::kKitchen));
+  u.Predict(Eigen::Vector2d(-3.0, 0.0));
+  EXPECT_FALSE(u.predicted(unseen));
+  EXPECT_EQ(u.RoomType(unseen), -1);
+  RoomVector belief{};
+  double floor = 0.0;
+  ASSERT_TRUE(u.UnseenBelief(unseen, &belief, &floor));
+  EXPECT_EQ(std::max_element(belief.begin(), belief.end()) - belief.begin(), static_cast<int>(RoomType::kHallway));
+  unsure.min_prediction = 0.65;
+  EnvironmentalAttributesMap p = Map(unsure, nullptr, inpainter);
+  p.AddEvidence(seen, OneHot(RoomType::kKitchen));
+  p.Predict(Eigen::Vector2d(-3.0, 0.0));
+  EXPECT_TRUE(p.predicted(unseen));
 }
 
 // A kitchen seen on the 5 x 5 cells around `at` (1 m square).

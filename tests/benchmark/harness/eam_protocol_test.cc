@@ -74,8 +74,14 @@ class KitchenEverywhere final : public diffusion::Inpainter {
     fill[kKitchen] = 1.0;
     diffusion::RoomPrediction p = diffusion::StartPrediction(observed, fill);
     p.floor.assign(observed.cells.size(), 0.6f);
+    if (confidence >= 0.0f) {
+      for (size_t j = 0; j < p.confidence.size(); ++j) {
+        if (observed.cells[j] == diffusion::kUnknown) p.confidence[j] = confidence;
+      }
+    }
     return p;
   }
+  float confidence = -1.0f;  // >= 0: every unknown cell's type confidence
   mutable diffusion::PlanGrid last;
 };
 
@@ -107,6 +113,11 @@ TEST(EamProtocol, OfflineTheInpainterIsGivenTheTruePlanOnTheSeenCells) {
   EXPECT_NEAR(s.epp, 1.0, 1e-12);
   // Under the floor threshold nothing is predicted.
   EXPECT_EQ(ScoreRoomMap(OfflinePrediction(m, Eigen::Vector2d(2, 1.5), layout, inpainter, 0.7), Truth()).predicted, 0);
+  // Nor under the type-confidence threshold (the EAM's eam_min_prediction): here every type is a sure kitchen (1).
+  inpainter.confidence = 0.4f;
+  EXPECT_EQ(ScoreRoomMap(OfflinePrediction(m, Eigen::Vector2d(2, 1.5), layout, inpainter, 0.5, false, 0.5), Truth()).predicted, 0);
+  EXPECT_EQ(ScoreRoomMap(OfflinePrediction(m, Eigen::Vector2d(2, 1.5), layout, inpainter, 0.5, false, 0.3), Truth()).predicted,
+            20 * 15);
 }
 
 TEST(EamProtocol, TheAgentsScoreItsPredictionsOutsideAndItsInput) {
