@@ -30,4 +30,12 @@ plot 'spl_d0.dat' index 0 using 1:2 with points pt 7 ps 0.5 lc rgb '#3c78b4' not
      'spl_d0.dat' index 9 using 1:2 with points pt 7 ps 0.5 lc rgb '#e69632' notitle, \
      'spl_d0_bins.dat' index 9 using 1:2 with linespoints lw 2 pt 5 lc rgb '#e69632' title "no-propagation (2 m bins)", \
      'spl_d0.dat' index 10 using 1:2 with points pt 7 ps 0.5 lc rgb '#50a050' notitle, \
-     'spl_d0_bins.dat' index 10 using 1:2 with linespoints lw 2 pt 5 lc rgb '#50a050' title "no-tsp (2 m bins)"
+     'spl_d0_bins.dat' index 10 using 1:2 with linespoints lw 2 pt 5 lc rgb '#50a050' title "no-tsp (2 m bins)", \
+     'spl_d0.dat' index 11 using 1:2 with points pt 7 ps 0.5 lc rgb '#c83c3c' notitle, \
+     'spl_d0_bins.dat' index 11 using 1:2 with linespoints lw 2 pt 5 lc rgb '#c83c3c' title "oracle-rooms (2 m bins)", \
+     'spl_d0.dat' index 12 using 1:2 with points pt 7 ps 0.5 lc rgb '#8c64b4' notitle, \
+     'spl_d0_bins.dat' index 12 using 1:2 with linespoints lw 2 pt 5 lc rgb '#8c64b4' title "oracle-seen-rooms (2 m bins)", \
+     'spl_d0.dat' index 13 using 1:2 with points pt 7 ps 0.5 lc rgb '#8c5a46' notitle, \
+     'spl_d0_bins.dat' index 13 using 1:2 with linespoints lw 2 pt 5 lc rgb '#8c5a46' title "frontier-oracle-detector (2 m bins)", \
+     'spl_d0.dat' index 14 using 1:2 with points pt 7 ps 0.5 lc rgb '#d278be' notitle, \
+     'spl_d0_bins.dat' index 14 using 1:2 with linespoints lw 2 pt 5 lc rgb '#d278be' title "eam-mhr-oracle-detector (2 m bins)"
