@@ -438,6 +438,9 @@ TEST(EamMhrPolicy, TakesTheEamsSamplerWithItsOwnCallGap) {
   EXPECT_EQ(eam["diffusion_samples"], 4);
   EXPECT_EQ(eam["diffusion_min_gap"], 25);
   EXPECT_EQ(eam["eam_seen_prediction"], 0.75);
+  // A predicted type needs 0.3 of its vector (docs/eam.md, "Which predictions count"), for both.
+  EXPECT_EQ(mhr["eam_min_prediction"], 0.3);
+  EXPECT_EQ(eam["eam_min_prediction"], 0.3);
 }
 
 TEST(EamMhrPolicy, FindsTheBedThroughTheDoorAndRepeatsItself) {

@@ -150,6 +150,13 @@ TEST(EamProtocol, TheAgentsScoreItsPredictionsOutsideAndItsInput) {
   EXPECT_FALSE(s.wall_recall > 0.0);
   // Without an inpainter there is no offline figure.
   EXPECT_TRUE(std::isnan(ScoreAtShare(m, Eigen::Vector2d(2, 1.5), t, layout, nullptr, 0.5).offline_epp));
+  // The offline ceiling takes the agent's confidence rule: types 0.4 sure fall under 0.5, not under 0.3;
+  // the agent's own figures are its map's, whatever the rule.
+  inpainter.confidence = 0.4f;
+  const ShareScore strict = ScoreAtShare(m, Eigen::Vector2d(2, 1.5), t, layout, &inpainter, 0.5, {}, false, 0.5);
+  EXPECT_NEAR(strict.offline_epp, 0.0, 1e-12);
+  EXPECT_NEAR(strict.epp, 1.0, 1e-12);
+  EXPECT_NEAR(ScoreAtShare(m, Eigen::Vector2d(2, 1.5), t, layout, &inpainter, 0.5, {}, false, 0.3).offline_epp, 1.0, 1e-12);
 }
 
 TEST(EamProtocol, WallsOnThePlansWallsAreRightAndFound) {
