@@ -466,20 +466,22 @@ TEST(EamPrediction, UnseenCellsTakeTheModelsRoomSeenOnesKeepTheirs) {
   EXPECT_EQ(e.observed[si], 1);
   EXPECT_EQ(e.predicted[si], 0);
   EXPECT_EQ(e.type[si], static_cast<int8_t>(RoomType::kKitchen));
+  // The same kitchen cell seen and one call, under other rules.
+  auto predicted_under = [&](const EamConfig& config) {
+    EnvironmentalAttributesMap r = Map(config, nullptr, inpainter);
+    r.AddEvidence(seen, OneHot(RoomType::kKitchen));
+    r.Predict(Eigen::Vector2d(-3.0, 0.0));
+    return r;
+  };
   // A floor probability below min_floor: not a prediction.
   EamConfig strict;
   strict.min_floor = 0.95;
-  EnvironmentalAttributesMap s = Map(strict, nullptr, inpainter);
-  s.AddEvidence(seen, OneHot(RoomType::kKitchen));
-  s.Predict(Eigen::Vector2d(-3.0, 0.0));
-  EXPECT_FALSE(s.predicted(unseen));
+  EXPECT_FALSE(predicted_under(strict).predicted(unseen));
   // A type less sure than min_prediction (the model's 0.7 against 0.75): not a prediction, no
   // type; the cell's belief (what MHR weighs behind a frontier) is still the model's.
   EamConfig unsure;
   unsure.min_prediction = 0.75;
-  EnvironmentalAttributesMap u = Map(unsure, nullptr, inpainter);
-  u.AddEvidence(seen, OneHot(RoomType::kKitchen));
-  u.Predict(Eigen::Vector2d(-3.0, 0.0));
+  const EnvironmentalAttributesMap u = predicted_under(unsure);
   EXPECT_FALSE(u.predicted(unseen));
   EXPECT_EQ(u.RoomType(unseen), -1);
   RoomVector belief{};
@@ -487,10 +489,7 @@ TEST(EamPrediction, UnseenCellsTakeTheModelsRoomSeenOnesKeepTheirs) {
   ASSERT_TRUE(u.UnseenBelief(unseen, &belief, &floor));
   EXPECT_EQ(std::max_element(belief.begin(), belief.end()) - belief.begin(), static_cast<int>(RoomType::kHallway));
   unsure.min_prediction = 0.65;
-  EnvironmentalAttributesMap p = Map(unsure, nullptr, inpainter);
-  p.AddEvidence(seen, OneHot(RoomType::kKitchen));
-  p.Predict(Eigen::Vector2d(-3.0, 0.0));
-  EXPECT_TRUE(p.predicted(unseen));
+  EXPECT_TRUE(predicted_under(unsure).predicted(unseen));
 }
 
 // A kitchen seen on the 5 x 5 cells around `at` (1 m square).
